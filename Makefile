@@ -1,0 +1,81 @@
+# glsandbox: see config.mk for settings, README.md for the quick start.
+
+include config.mk
+
+COMMON_SRC = \
+  bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
+  bindings/gl_state.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
+  bindings/gl_light.c bindings/glut.c \
+  core/camera.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
+  core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c
+HEADLESS_SRC = core/main.c core/backend_osmesa.c
+WINDOW_SRC = core/window.c core/window_views.c core/backend_glut.c
+
+COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
+HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)
+WINDOW_OBJ = $(WINDOW_SRC:%.c=build/obj/%.o)
+
+HEADLESS_LIBS = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) 2>/dev/null) -lm
+WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lm
+PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags lua5.4 libpng 2>/dev/null)
+
+ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
+
+HEADERS = $(wildcard core/*.h bindings/*.h)
+
+.PHONY: all deps run test test-lua test-window bench install uninstall clean
+
+all: build/glsandbox build/glsandbox-window
+
+# Missing Debian packages are installed here, as root or through sudo;
+# where neither works, the exact command is printed and make stops.
+build/.deps-build: config.mk
+	@sh .ci/ensure-debs $(BUILD_DEBS)
+	@mkdir -p build && touch $@
+
+build/.deps-test: config.mk
+	@sh .ci/ensure-debs $(TEST_DEBS)
+	@mkdir -p build && touch $@
+
+deps: build/.deps-build build/.deps-test
+
+build/obj/%.o: %.c $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ)
+	$(CC) $(LDFLAGS) -o $@ $^ $(HEADLESS_LIBS)
+
+build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
+	$(CC) $(LDFLAGS) -o $@ $^ $(WINDOW_LIBS)
+
+# The lab in a window where there is a display, else rendered to a PNG.
+SCRIPT ?= examples/reflection/solution.lua
+run: all
+	@if [ -n "$$DISPLAY" ] && command -v xdpyinfo >/dev/null 2>&1 && xdpyinfo >/dev/null 2>&1; then \
+	  build/glsandbox run $(SCRIPT); \
+	else \
+	  build/glsandbox render $(SCRIPT) -o build/reflection.png && \
+	  echo "no display: rendered $(SCRIPT) to build/reflection.png"; \
+	fi
+
+test: all build/.deps-test
+	@sh tests/run-all
+
+bench: all
+	@sh .ci/ensure-debs $(BENCH_DEBS)
+	@build/glsandbox test --trusted-script bench/run.lua
+
+install: all
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)/scripts/glsandbox
+	install -m 755 build/glsandbox $(DESTDIR)$(BINDIR)/glsandbox
+	install -m 755 build/glsandbox-window $(DESTDIR)$(LIBEXECDIR)/glsandbox-window
+	install -m 644 scripts/glsandbox/*.lua $(DESTDIR)$(SHAREDIR)/scripts/glsandbox/
+	cp -R examples editor $(DESTDIR)$(SHAREDIR)/
+
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/glsandbox
+	rm -rf $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)
+
+clean:
+	rm -rf build/obj build/glsandbox build/glsandbox-window

@@ -1,0 +1,123 @@
+/* What every Lua<->GL binding shares: the per-scene state the bindings keep
+ * beside GL's own, and the argument and error checks they all use.
+ *
+ * A scene's lua_State carries a pointer to its BindState in the state's
+ * extra space (LUA_EXTRASPACE), so a binding reaches it in one load and the
+ * hot path (glVertex3f) pays no table lookup. */
+#ifndef GLSANDBOX_BINDINGS_H
+#define GLSANDBOX_BINDINGS_H
+
+#include <GL/gl.h>
+#include <stdint.h>
+#include <lua.h>
+#include <lauxlib.h>
+
+#include "enums.h"
+
+#define MAX_TRACKED_PUSHES 64
+
+typedef struct Trace Trace;
+
+typedef enum { PHASE_LOAD, PHASE_INIT, PHASE_DISPLAY, PHASE_CALLBACK } Phase;
+
+typedef struct {
+  int depth;                          /* as GL counts it: 1 when nothing is pushed */
+  int lines[MAX_TRACKED_PUSHES];      /* the line of each glPushMatrix still open */
+} PushStack;
+
+typedef struct BindState {
+  Phase phase;
+  int has_context;          /* 0 while the script's top level runs */
+  int width, height;        /* of the surface */
+  int depth_bits, stencil_bits;
+
+  /* glBegin bookkeeping: GL forbids glGetError between glBegin and glEnd, and
+   * an unclosed glBegin is reported at its own line. */
+  int in_begin;
+  int begin_line;
+  GLenum begin_mode;
+  int in_list;              /* between glNewList and glEndList */
+  GLenum list_mode;
+
+  GLenum matrix_mode;
+  PushStack stacks[3];      /* modelview, projection, texture */
+  /* A matrix stack the script has written at its base level is the
+   * script's: the host stops loading the camera into it. */
+  unsigned owned_stacks;
+
+  /* Drawing: every glBegin/glEnd, glCallList and shape is one draw. */
+  int draw_count;
+  int draw_limit;           /* step mode: draws past this are skipped; <0 = all */
+  int skipping;             /* inside a skipped glBegin/glEnd */
+  Trace *trace;             /* NULL unless the caller asked for a trace */
+
+  /* Teaching warnings, each printed once per scene. */
+  unsigned warned;
+  void (*warn)(void *ud, const char *source, int line, const char *msg);
+  void *warn_ud;
+  double time_ms;           /* glutGet(GLUT_ELAPSED_TIME) */
+
+  /* What the top level asked for with glutInitDisplayMode/WindowSize. */
+  unsigned display_mode;
+  int mode_set;
+  int req_width, req_height;
+  int redisplay;            /* glutPostRedisplay was called */
+  int color_mask_line, depth_mask_line;  /* where a mask was last turned off */
+  const char *begin_source;
+} BindState;
+
+enum { STACK_MODELVIEW, STACK_PROJECTION, STACK_TEXTURE };
+
+static inline BindState *bind_state(lua_State *L)
+{
+  return *(BindState **)lua_getextraspace(L);
+}
+
+/* Registers every binding and constant as globals of L. */
+void bindings_open(lua_State *L);
+void bind_state_init(BindState *B);
+
+/* {====== checks (check.c) */
+/* A GL call needs a context: at the script's top level there is none yet. */
+void need_context(lua_State *L, const char *fn);
+/* luaL_checknumber that also refuses NaN and infinities, naming the argument. */
+lua_Number check_finite(lua_State *L, int arg);
+lua_Number opt_finite(lua_State *L, int arg, lua_Number def);
+/* GLboolean from a Lua boolean or a number (0 is false, as in C). */
+GLboolean check_glbool(lua_State *L, int arg);
+lua_Integer check_range(lua_State *L, int arg, lua_Integer lo, lua_Integer hi);
+/* Exactly n arguments; C's compiler would have said so. */
+void check_nargs(lua_State *L, int n, const char *fn);
+/* Raises the pending GL error, if any, as a Lua error naming fn. */
+void gl_check(lua_State *L, const char *fn);
+const char *gl_error_words(GLenum e);
+/* Reads n numbers from a table of n (glLoadMatrixf, glLightfv). */
+void check_number_table(lua_State *L, int arg, int n, GLdouble *out);
+void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, int *count);
+/* The caller's script position, for warnings and the trace. */
+int caller_line(lua_State *L, const char **source);
+void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...);
+/* }====== */
+
+/* {====== draws (draw.c): counted for step mode and the trace */
+int draw_begin(lua_State *L, const char *call);  /* 0: skip this draw */
+void draw_end(lua_State *L, const char *call);
+/* }====== */
+
+enum {
+  WARN_STENCIL_NO_BUFFER = 1u << 0,
+  WARN_DEPTH_NO_BUFFER = 1u << 1,
+  WARN_MIRROR_CULL = 1u << 2,
+  WARN_COLOR_MASK_OFF = 1u << 3,
+  WARN_DEPTH_MASK_OFF = 1u << 4,
+  WARN_STENCIL_REF_MASKED = 1u << 5,
+};
+
+void open_gl_state(lua_State *L);
+void open_gl_matrix(lua_State *L);
+void open_gl_draw(lua_State *L);
+void open_gl_get(lua_State *L);
+void open_gl_light(lua_State *L);
+void open_glut(lua_State *L);
+
+#endif

@@ -1,0 +1,152 @@
+/* Argument and error checks shared by every binding. Each ends in
+ * luaL_argerror or luaL_error, so the message starts with the script's
+ * file:line (luaL_where) and names the call. */
+#include "bindings.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+void need_context(lua_State *L, const char *fn)
+{
+  if (!bind_state(L)->has_context)
+    luaL_error(L, "%s called at the top level of the script: OpenGL calls belong in init() "
+               "or display(), which run once the window and its buffers exist (the top level "
+               "may only call glutInitDisplayMode, glutInitWindowSize and camera)", fn);
+}
+
+lua_Number check_finite(lua_State *L, int arg)
+{
+  lua_Number v = luaL_checknumber(L, arg);
+  if (!isfinite(v))
+    luaL_argerror(L, arg, isnan(v) ? "number is NaN; pass a finite number"
+                                   : "number is infinite; pass a finite number");
+  return v;
+}
+
+lua_Number opt_finite(lua_State *L, int arg, lua_Number def)
+{
+  return lua_isnoneornil(L, arg) ? def : check_finite(L, arg);
+}
+
+GLboolean check_glbool(lua_State *L, int arg)
+{
+  switch (lua_type(L, arg)) {
+  case LUA_TBOOLEAN: return lua_toboolean(L, arg) ? GL_TRUE : GL_FALSE;
+  case LUA_TNUMBER: return lua_tonumber(L, arg) != 0 ? GL_TRUE : GL_FALSE;
+  default:
+    return (GLboolean)luaL_typeerror(L, arg, "boolean (GL_TRUE or GL_FALSE)");
+  }
+}
+
+lua_Integer check_range(lua_State *L, int arg, lua_Integer lo, lua_Integer hi)
+{
+  lua_Integer v = luaL_checkinteger(L, arg);
+  if (v < lo || v > hi)
+    luaL_argerror(L, arg, lua_pushfstring(L, "%I is out of range [%I, %I]", v, lo, hi));
+  return v;
+}
+
+void check_nargs(lua_State *L, int n, const char *fn)
+{
+  int got = lua_gettop(L);
+  if (got > n)
+    luaL_error(L, "%s takes %d argument%s, got %d", fn, n, n == 1 ? "" : "s", got);
+}
+
+const char *gl_error_words(GLenum e)
+{
+  switch (e) {
+  case GL_INVALID_ENUM: return "GL_INVALID_ENUM: an enum argument is not accepted by this call";
+  case GL_INVALID_VALUE: return "GL_INVALID_VALUE: a numeric argument is out of range";
+  case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION: the call is not allowed in the current state";
+  case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW: the stack is full; every push needs a pop";
+  case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW: the stack is empty; a pop without its push";
+  case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY: OpenGL ran out of memory";
+  default: return "an unknown GL error";
+  }
+}
+
+void gl_check(lua_State *L, const char *fn)
+{
+  if (bind_state(L)->in_begin) return;  /* glGetError is itself an error there */
+  GLenum e = glGetError();
+  if (e == GL_NO_ERROR) return;
+  /* Drain the rest so the next call starts clean; report the first. */
+  for (int i = 0; i < 8 && glGetError() != GL_NO_ERROR; i++) {}
+  luaL_error(L, "%s: %s", fn, gl_error_words(e));
+}
+
+void check_number_table(lua_State *L, int arg, int n, GLdouble *out)
+{
+  luaL_checktype(L, arg, LUA_TTABLE);
+  lua_Integer len = luaL_len(L, arg);
+  if (len != n)
+    luaL_argerror(L, arg, lua_pushfstring(L, "table of %d numbers expected, got %I", n, len));
+  for (int i = 0; i < n; i++) {
+    int t = lua_geti(L, arg, i + 1);
+    int ok;
+    lua_Number v = lua_tonumberx(L, -1, &ok);
+    lua_pop(L, 1);
+    if (t != LUA_TNUMBER || !ok)
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s, number expected", i + 1, lua_typename(L, t)));
+    if (!isfinite(v))
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s; pass finite numbers", i + 1, isnan(v) ? "NaN" : "infinite"));
+    out[i] = v;
+  }
+}
+
+void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, int *count)
+{
+  luaL_checktype(L, arg, LUA_TTABLE);
+  lua_Integer len = luaL_len(L, arg);
+  if (len < min || len > max) {
+    if (min == max)
+      luaL_argerror(L, arg, lua_pushfstring(L, "table of %d numbers expected, got %I", min, len));
+    luaL_argerror(L, arg, lua_pushfstring(L, "table of %d to %d numbers expected, got %I", min, max, len));
+  }
+  GLdouble tmp[16];
+  lua_Integer n = len < 16 ? len : 16;  /* callers pass max <= 16 */
+  for (lua_Integer i = 0; i < n; i++) {
+    int t = lua_geti(L, arg, i + 1);
+    int ok;
+    tmp[i] = lua_tonumberx(L, -1, &ok);
+    lua_pop(L, 1);
+    if (t != LUA_TNUMBER || !ok)
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s, number expected", (int)i + 1, lua_typename(L, t)));
+    if (!isfinite(tmp[i]))
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s; pass finite numbers", (int)i + 1, isnan(tmp[i]) ? "NaN" : "infinite"));
+    out[i] = (GLfloat)tmp[i];
+  }
+  *count = (int)n;
+}
+
+int caller_line(lua_State *L, const char **source)
+{
+  lua_Debug ar;
+  for (int level = 1; lua_getstack(L, level, &ar); level++) {
+    if (!lua_getinfo(L, "Sl", &ar)) break;
+    if (ar.currentline > 0) {
+      if (source) *source = ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
+      return ar.currentline;
+    }
+  }
+  if (source) *source = "?";
+  return 0;
+}
+
+void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
+{
+  BindState *B = bind_state(L);
+  if (once_bit && (B->warned & once_bit)) return;
+  B->warned |= once_bit;
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  const char *source;
+  int line = caller_line(L, &source);
+  if (B->warn) B->warn(B->warn_ud, source, line, msg);
+}

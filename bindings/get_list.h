@@ -1,0 +1,180 @@
+/* get_list.h - every glGet pname the sandbox accepts.
+ *
+ * X(NAME, count, type): count is how many values glGet*v writes for NAME, so
+ * a wrong count here makes glGet write past the binding's buffer.  Counts are
+ * from the state tables of the GL 4.5 compatibility specification (chapter
+ * 23) and agree with Mesa's get_hash_params.py.  None exceeds GET_MAX_VALUES
+ * (16, the matrices); enums.c static-asserts that for every entry.
+ *
+ * Every NAME must also be in enum_list.h with K_GET, and every K_GET name
+ * must be here; enums.c checks both at compile time, and also that no two
+ * entries share a value (GL_BLEND_EQUATION_RGB is therefore not listed: it is
+ * GL_BLEND_EQUATION, and get_find() finds it by value).
+ *
+ * Capabilities come first, in the same order as in enum_list.h: GL answers
+ * glGet on any of them like glIsEnabled.
+ */
+#ifndef GLSANDBOX_GET_LIST_H
+#define GLSANDBOX_GET_LIST_H
+
+#include "enum_list.h" /* GL_IF_<version> */
+
+#define GL_GET_LIST(X) \
+  /* Capabilities */ \
+  X(GL_DEPTH_TEST, 1, GET_BOOL) \
+  X(GL_BLEND, 1, GET_BOOL) \
+  X(GL_CULL_FACE, 1, GET_BOOL) \
+  X(GL_STENCIL_TEST, 1, GET_BOOL) \
+  X(GL_LIGHTING, 1, GET_BOOL) \
+  X(GL_LIGHT0, 1, GET_BOOL) \
+  X(GL_COLOR_MATERIAL, 1, GET_BOOL) \
+  X(GL_NORMALIZE, 1, GET_BOOL) \
+  X(GL_TEXTURE_2D, 1, GET_BOOL) \
+  X(GL_ALPHA_TEST, 1, GET_BOOL) \
+  X(GL_SCISSOR_TEST, 1, GET_BOOL) \
+  X(GL_POLYGON_OFFSET_FILL, 1, GET_BOOL) \
+  X(GL_LIGHT1, 1, GET_BOOL) \
+  X(GL_LIGHT2, 1, GET_BOOL) \
+  X(GL_LIGHT3, 1, GET_BOOL) \
+  X(GL_LIGHT4, 1, GET_BOOL) \
+  X(GL_LIGHT5, 1, GET_BOOL) \
+  X(GL_LIGHT6, 1, GET_BOOL) \
+  X(GL_LIGHT7, 1, GET_BOOL) \
+  GL_IF_1_2(X(GL_RESCALE_NORMAL, 1, GET_BOOL)) \
+  X(GL_FOG, 1, GET_BOOL) \
+  X(GL_LINE_SMOOTH, 1, GET_BOOL) \
+  X(GL_POINT_SMOOTH, 1, GET_BOOL) \
+  X(GL_POLYGON_SMOOTH, 1, GET_BOOL) \
+  X(GL_POLYGON_OFFSET_LINE, 1, GET_BOOL) \
+  X(GL_POLYGON_OFFSET_POINT, 1, GET_BOOL) \
+  X(GL_LINE_STIPPLE, 1, GET_BOOL) \
+  X(GL_DITHER, 1, GET_BOOL) \
+  X(GL_COLOR_LOGIC_OP, 1, GET_BOOL) \
+  GL_IF_1_3(X(GL_MULTISAMPLE, 1, GET_BOOL)) \
+  X(GL_CLIP_PLANE0, 1, GET_BOOL) \
+  X(GL_CLIP_PLANE1, 1, GET_BOOL) \
+  X(GL_CLIP_PLANE2, 1, GET_BOOL) \
+  X(GL_CLIP_PLANE3, 1, GET_BOOL) \
+  X(GL_CLIP_PLANE4, 1, GET_BOOL) \
+  X(GL_CLIP_PLANE5, 1, GET_BOOL) \
+  X(GL_AUTO_NORMAL, 1, GET_BOOL) \
+  \
+  /* Framebuffer configuration */ \
+  X(GL_RED_BITS, 1, GET_INT) \
+  X(GL_GREEN_BITS, 1, GET_INT) \
+  X(GL_BLUE_BITS, 1, GET_INT) \
+  X(GL_ALPHA_BITS, 1, GET_INT) \
+  X(GL_DEPTH_BITS, 1, GET_INT) \
+  X(GL_STENCIL_BITS, 1, GET_INT) \
+  GL_IF_1_3(X(GL_SAMPLE_BUFFERS, 1, GET_INT)) \
+  GL_IF_1_3(X(GL_SAMPLES, 1, GET_INT)) \
+  X(GL_DOUBLEBUFFER, 1, GET_BOOL) \
+  \
+  /* Stencil */ \
+  X(GL_STENCIL_FUNC, 1, GET_ENUM) \
+  X(GL_STENCIL_REF, 1, GET_INT) \
+  X(GL_STENCIL_VALUE_MASK, 1, GET_MASK) \
+  X(GL_STENCIL_WRITEMASK, 1, GET_MASK) \
+  X(GL_STENCIL_FAIL, 1, GET_ENUM) \
+  X(GL_STENCIL_PASS_DEPTH_FAIL, 1, GET_ENUM) \
+  X(GL_STENCIL_PASS_DEPTH_PASS, 1, GET_ENUM) \
+  X(GL_STENCIL_CLEAR_VALUE, 1, GET_INT) \
+  \
+  /* Depth and color writes */ \
+  X(GL_COLOR_WRITEMASK, 4, GET_BOOL) \
+  X(GL_DEPTH_WRITEMASK, 1, GET_BOOL) \
+  X(GL_DEPTH_FUNC, 1, GET_ENUM) \
+  X(GL_DEPTH_RANGE, 2, GET_FLOAT) \
+  X(GL_DEPTH_CLEAR_VALUE, 1, GET_FLOAT) \
+  X(GL_COLOR_CLEAR_VALUE, 4, GET_FLOAT) \
+  \
+  /* Culling */ \
+  X(GL_CULL_FACE_MODE, 1, GET_ENUM) \
+  X(GL_FRONT_FACE, 1, GET_ENUM) \
+  \
+  /* Blending and logic ops */ \
+  X(GL_BLEND_SRC, 1, GET_ENUM) \
+  X(GL_BLEND_DST, 1, GET_ENUM) \
+  GL_IF_1_4(X(GL_BLEND_SRC_RGB, 1, GET_ENUM)) \
+  GL_IF_1_4(X(GL_BLEND_DST_RGB, 1, GET_ENUM)) \
+  GL_IF_1_4(X(GL_BLEND_SRC_ALPHA, 1, GET_ENUM)) \
+  GL_IF_1_4(X(GL_BLEND_DST_ALPHA, 1, GET_ENUM)) \
+  GL_IF_IMAGING(X(GL_BLEND_EQUATION, 1, GET_ENUM)) /* = GL_BLEND_EQUATION_RGB */ \
+  GL_IF_2_0(X(GL_BLEND_EQUATION_ALPHA, 1, GET_ENUM)) \
+  GL_IF_IMAGING(X(GL_BLEND_COLOR, 4, GET_FLOAT)) \
+  X(GL_LOGIC_OP_MODE, 1, GET_ENUM) \
+  \
+  /* Current vertex attributes */ \
+  X(GL_CURRENT_COLOR, 4, GET_FLOAT) \
+  X(GL_CURRENT_NORMAL, 3, GET_FLOAT) \
+  X(GL_CURRENT_TEXTURE_COORDS, 4, GET_FLOAT) \
+  \
+  /* Transformation */ \
+  X(GL_MATRIX_MODE, 1, GET_ENUM) \
+  X(GL_MODELVIEW_MATRIX, 16, GET_FLOAT) \
+  X(GL_PROJECTION_MATRIX, 16, GET_FLOAT) \
+  X(GL_TEXTURE_MATRIX, 16, GET_FLOAT) \
+  X(GL_MODELVIEW_STACK_DEPTH, 1, GET_INT) \
+  X(GL_PROJECTION_STACK_DEPTH, 1, GET_INT) \
+  X(GL_TEXTURE_STACK_DEPTH, 1, GET_INT) \
+  X(GL_MAX_MODELVIEW_STACK_DEPTH, 1, GET_INT) \
+  X(GL_MAX_PROJECTION_STACK_DEPTH, 1, GET_INT) \
+  X(GL_MAX_TEXTURE_STACK_DEPTH, 1, GET_INT) \
+  X(GL_ATTRIB_STACK_DEPTH, 1, GET_INT) \
+  X(GL_MAX_ATTRIB_STACK_DEPTH, 1, GET_INT) \
+  X(GL_VIEWPORT, 4, GET_INT) \
+  X(GL_MAX_VIEWPORT_DIMS, 2, GET_INT) \
+  X(GL_SCISSOR_BOX, 4, GET_INT) \
+  X(GL_MAX_CLIP_PLANES, 1, GET_INT) \
+  \
+  /* Rasterization */ \
+  X(GL_POLYGON_MODE, 2, GET_ENUM) /* front, back */ \
+  X(GL_POLYGON_OFFSET_FACTOR, 1, GET_FLOAT) \
+  X(GL_POLYGON_OFFSET_UNITS, 1, GET_FLOAT) \
+  X(GL_LINE_WIDTH, 1, GET_FLOAT) \
+  X(GL_LINE_WIDTH_RANGE, 2, GET_FLOAT) \
+  X(GL_LINE_STIPPLE_PATTERN, 1, GET_MASK) \
+  X(GL_LINE_STIPPLE_REPEAT, 1, GET_INT) \
+  X(GL_POINT_SIZE, 1, GET_FLOAT) \
+  X(GL_POINT_SIZE_RANGE, 2, GET_FLOAT) \
+  X(GL_SHADE_MODEL, 1, GET_ENUM) \
+  \
+  /* Lighting */ \
+  X(GL_MAX_LIGHTS, 1, GET_INT) \
+  X(GL_LIGHT_MODEL_AMBIENT, 4, GET_FLOAT) \
+  X(GL_LIGHT_MODEL_TWO_SIDE, 1, GET_BOOL) \
+  X(GL_LIGHT_MODEL_LOCAL_VIEWER, 1, GET_BOOL) \
+  GL_IF_1_2(X(GL_LIGHT_MODEL_COLOR_CONTROL, 1, GET_ENUM)) \
+  X(GL_COLOR_MATERIAL_FACE, 1, GET_ENUM) \
+  X(GL_COLOR_MATERIAL_PARAMETER, 1, GET_ENUM) \
+  \
+  /* Alpha test */ \
+  X(GL_ALPHA_TEST_FUNC, 1, GET_ENUM) \
+  X(GL_ALPHA_TEST_REF, 1, GET_FLOAT) \
+  \
+  /* Fog */ \
+  X(GL_FOG_MODE, 1, GET_ENUM) \
+  X(GL_FOG_DENSITY, 1, GET_FLOAT) \
+  X(GL_FOG_START, 1, GET_FLOAT) \
+  X(GL_FOG_END, 1, GET_FLOAT) \
+  X(GL_FOG_COLOR, 4, GET_FLOAT) \
+  \
+  /* Hints */ \
+  X(GL_PERSPECTIVE_CORRECTION_HINT, 1, GET_ENUM) \
+  X(GL_POINT_SMOOTH_HINT, 1, GET_ENUM) \
+  X(GL_LINE_SMOOTH_HINT, 1, GET_ENUM) \
+  X(GL_POLYGON_SMOOTH_HINT, 1, GET_ENUM) \
+  X(GL_FOG_HINT, 1, GET_ENUM) \
+  \
+  /* Display lists */ \
+  X(GL_LIST_INDEX, 1, GET_INT) \
+  X(GL_LIST_MODE, 1, GET_ENUM) \
+  X(GL_MAX_LIST_NESTING, 1, GET_INT) \
+  \
+  /* Texturing and pixel transfer */ \
+  X(GL_MAX_TEXTURE_SIZE, 1, GET_INT) \
+  X(GL_TEXTURE_BINDING_2D, 1, GET_INT) \
+  X(GL_UNPACK_ALIGNMENT, 1, GET_INT) \
+  X(GL_PACK_ALIGNMENT, 1, GET_INT)
+
+#endif

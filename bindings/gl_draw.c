@@ -1,0 +1,348 @@
+/* Drawing: glBegin/glEnd with the per-vertex calls, glRect and display
+ * lists. Every glBegin/glEnd pair, glCallList and GLUT shape is one "draw":
+ * counted for step mode (draws past the limit are skipped while state calls
+ * still run), and recorded in the trace when one is asked for. */
+#include "bindings.h"
+#include "trace.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* {====== draws */
+
+static void trace_where(lua_State *L, Trace *t, TraceDraw *d)
+{
+  lua_Debug ar;
+  int first = 1;
+  for (int level = 1; d->nlines < TRACE_MAX_LINES && lua_getstack(L, level, &ar); level++) {
+    if (!lua_getinfo(L, "Sl", &ar) || ar.currentline <= 0) continue;
+    if (first) {
+      const char *src = ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
+      d->source = trace_source(t, src);
+      first = 0;
+    }
+    d->lines[d->nlines++] = ar.currentline;
+  }
+}
+
+static void warn_mirrored_cull(lua_State *L)
+{
+  if (!glIsEnabled(GL_CULL_FACE)) return;
+  GLfloat mv[16];
+  GLint front;
+  glGetFloatv(GL_MODELVIEW_MATRIX, mv);
+  glGetIntegerv(GL_FRONT_FACE, &front);
+  if (trace_det3(mv) < 0 && front == GL_CCW)
+    bind_warn(L, WARN_MIRROR_CULL,
+              "mirrored geometry (the modelview has a negative determinant) drawn with GL_CULL_FACE on "
+              "and glFrontFace unchanged: mirroring flips the winding, so its front faces are culled. "
+              "Call glFrontFace(GL_CW) around mirrored draws, or disable culling");
+}
+
+int draw_begin(lua_State *L, const char *call)
+{
+  BindState *B = bind_state(L);
+  if (B->in_list && B->list_mode == GL_COMPILE) return 1;  /* compiled, not drawn */
+  int index = B->draw_count++;
+  if (B->draw_limit >= 0 && index >= B->draw_limit) return 0;
+  warn_mirrored_cull(L);
+  if (B->trace) trace_before_draw(B->trace);
+  (void)call;
+  return 1;
+}
+
+static void draw_record(lua_State *L, const char *call, GLenum primitive)
+{
+  BindState *B = bind_state(L);
+  if (!B->trace || (B->in_list && B->list_mode == GL_COMPILE)) return;
+  if (B->draw_limit >= 0 && B->draw_count > B->draw_limit) return;
+  TraceDraw *d = trace_after_draw(B->trace);
+  if (!d) return;
+  snprintf(d->call, sizeof d->call, "%s", call);
+  d->primitive = primitive;
+  trace_where(L, B->trace, d);
+}
+
+void draw_end(lua_State *L, const char *call)
+{
+  draw_record(L, call, 0);
+}
+
+/* }====== */
+
+/* {====== glBegin / glEnd */
+
+static int l_glBegin(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  need_context(L, "glBegin");
+  check_nargs(L, 1, "glBegin");
+  GLenum mode = enum_check(L, 1, K_PRIMITIVE);
+  if (B->in_begin)
+    return luaL_error(L, "glBegin: called again before glEnd (the open glBegin is at line %d); "
+                      "close each glBegin with glEnd", B->begin_line);
+  B->skipping = !draw_begin(L, "glBegin");
+  B->begin_line = caller_line(L, &B->begin_source);
+  B->begin_mode = mode;
+  if (!B->skipping) {
+    gl_check(L, "glBegin");  /* anything pending belongs to earlier calls */
+    glBegin(mode);
+  }
+  B->in_begin = 1;
+  return 0;
+}
+
+static int l_glEnd(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  need_context(L, "glEnd");
+  check_nargs(L, 0, "glEnd");
+  if (!B->in_begin)
+    return luaL_error(L, "glEnd: no glBegin is open; each glEnd closes one glBegin");
+  B->in_begin = 0;
+  if (B->skipping) {
+    B->skipping = 0;
+    return 0;
+  }
+  glEnd();
+  gl_check(L, "glEnd");
+  draw_record(L, "glBegin", B->begin_mode);
+  return 0;
+}
+
+/* }====== */
+
+/* {====== per-vertex calls: the hot path, kept to a type test and a compare */
+
+static int bad_number(lua_State *L, int arg, int as_float)
+{
+  int ok;
+  lua_Number v = lua_tonumberx(L, arg, &ok);
+  if (!ok) return (int)luaL_checknumber(L, arg);  /* Lua's own wording */
+  if (isnan(v)) return luaL_argerror(L, arg, "number is NaN; pass a finite number");
+  if (isinf(v)) return luaL_argerror(L, arg, "number is infinite; pass a finite number");
+  (void)as_float;
+  return luaL_argerror(L, arg, lua_pushfstring(L, "%f overflows a GLfloat; use the 'd' form of the call", v));
+}
+
+static inline GLfloat arg_f(lua_State *L, int arg)
+{
+  int ok;
+  lua_Number v = lua_tonumberx(L, arg, &ok);
+  if (!ok || !(fabs(v) <= FLT_MAX)) bad_number(L, arg, 1);
+  return (GLfloat)v;
+}
+
+static inline GLdouble arg_d(lua_State *L, int arg)
+{
+  int ok;
+  lua_Number v = lua_tonumberx(L, arg, &ok);
+  if (!ok || !(fabs(v) <= DBL_MAX)) bad_number(L, arg, 0);
+  return v;
+}
+
+static inline GLint arg_i(lua_State *L, int arg)
+{
+  return (GLint)check_range(L, arg, INT32_MIN, INT32_MAX);
+}
+
+static inline GLubyte arg_ub(lua_State *L, int arg)
+{
+  return (GLubyte)check_range(L, arg, 0, 255);
+}
+
+static inline BindState *vertex_call(lua_State *L, int n, const char *fn)
+{
+  BindState *B = bind_state(L);
+  if (!B->has_context) need_context(L, fn);
+  if (lua_gettop(L) != n) {
+    if (lua_gettop(L) > n) check_nargs(L, n, fn);
+    luaL_checknumber(L, lua_gettop(L) + 1);  /* "number expected, got no value" */
+  }
+  return B;
+}
+
+/* Arguments are read left to right so the first bad one is the one named. */
+#define A(T, i) arg_##T(L, i)
+
+static int l_glVertex2f(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2f"); GLfloat x = A(f, 1), y = A(f, 2); if (!B->skipping) glVertex2f(x, y); return 0; }
+static int l_glVertex3f(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3); if (!B->skipping) glVertex3f(x, y, z); return 0; }
+static int l_glVertex4f(lua_State *L) { BindState *B = vertex_call(L, 4, "glVertex4f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3), w = A(f, 4); if (!B->skipping) glVertex4f(x, y, z, w); return 0; }
+static int l_glVertex2d(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2d"); GLdouble x = A(d, 1), y = A(d, 2); if (!B->skipping) glVertex2d(x, y); return 0; }
+static int l_glVertex3d(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3); if (!B->skipping) glVertex3d(x, y, z); return 0; }
+static int l_glVertex4d(lua_State *L) { BindState *B = vertex_call(L, 4, "glVertex4d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3), w = A(d, 4); if (!B->skipping) glVertex4d(x, y, z, w); return 0; }
+static int l_glVertex2i(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2i"); GLint x = A(i, 1), y = A(i, 2); if (!B->skipping) glVertex2i(x, y); return 0; }
+static int l_glVertex3i(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3i"); GLint x = A(i, 1), y = A(i, 2), z = A(i, 3); if (!B->skipping) glVertex3i(x, y, z); return 0; }
+
+/* Current colour, normal and texture coordinate are state that outlives the
+ * draw, so they are set even inside a skipped draw. */
+static int l_glColor3f(lua_State *L) { vertex_call(L, 3, "glColor3f"); GLfloat r = A(f, 1), g = A(f, 2), b = A(f, 3); glColor3f(r, g, b); return 0; }
+static int l_glColor4f(lua_State *L) { vertex_call(L, 4, "glColor4f"); GLfloat r = A(f, 1), g = A(f, 2), b = A(f, 3), a = A(f, 4); glColor4f(r, g, b, a); return 0; }
+static int l_glColor3d(lua_State *L) { vertex_call(L, 3, "glColor3d"); GLdouble r = A(d, 1), g = A(d, 2), b = A(d, 3); glColor3d(r, g, b); return 0; }
+static int l_glColor4d(lua_State *L) { vertex_call(L, 4, "glColor4d"); GLdouble r = A(d, 1), g = A(d, 2), b = A(d, 3), a = A(d, 4); glColor4d(r, g, b, a); return 0; }
+static int l_glColor3ub(lua_State *L) { vertex_call(L, 3, "glColor3ub"); GLubyte r = A(ub, 1), g = A(ub, 2), b = A(ub, 3); glColor3ub(r, g, b); return 0; }
+static int l_glColor4ub(lua_State *L) { vertex_call(L, 4, "glColor4ub"); GLubyte r = A(ub, 1), g = A(ub, 2), b = A(ub, 3), a = A(ub, 4); glColor4ub(r, g, b, a); return 0; }
+static int l_glNormal3f(lua_State *L) { vertex_call(L, 3, "glNormal3f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3); glNormal3f(x, y, z); return 0; }
+static int l_glNormal3d(lua_State *L) { vertex_call(L, 3, "glNormal3d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3); glNormal3d(x, y, z); return 0; }
+static int l_glTexCoord1f(lua_State *L) { vertex_call(L, 1, "glTexCoord1f"); GLfloat s = A(f, 1); glTexCoord1f(s); return 0; }
+static int l_glTexCoord2f(lua_State *L) { vertex_call(L, 2, "glTexCoord2f"); GLfloat s = A(f, 1), t = A(f, 2); glTexCoord2f(s, t); return 0; }
+static int l_glTexCoord3f(lua_State *L) { vertex_call(L, 3, "glTexCoord3f"); GLfloat s = A(f, 1), t = A(f, 2), r = A(f, 3); glTexCoord3f(s, t, r); return 0; }
+static int l_glTexCoord4f(lua_State *L) { vertex_call(L, 4, "glTexCoord4f"); GLfloat s = A(f, 1), t = A(f, 2), r = A(f, 3), q = A(f, 4); glTexCoord4f(s, t, r, q); return 0; }
+static int l_glTexCoord2d(lua_State *L) { vertex_call(L, 2, "glTexCoord2d"); GLdouble s = A(d, 1), t = A(d, 2); glTexCoord2d(s, t); return 0; }
+
+/* The "v" forms take a table, as C takes an array. */
+static void vector_arg(lua_State *L, int n, const char *fn, GLfloat *out)
+{
+  int count;
+  if (!bind_state(L)->has_context) need_context(L, fn);
+  check_nargs(L, 1, fn);
+  check_float_table(L, 1, n, n, out, &count);
+}
+
+static int l_glVertex2fv(lua_State *L) { GLfloat v[2]; vector_arg(L, 2, "glVertex2fv", v); if (!bind_state(L)->skipping) glVertex2fv(v); return 0; }
+static int l_glVertex3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glVertex3fv", v); if (!bind_state(L)->skipping) glVertex3fv(v); return 0; }
+static int l_glColor3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glColor3fv", v); glColor3fv(v); return 0; }
+static int l_glColor4fv(lua_State *L) { GLfloat v[4]; vector_arg(L, 4, "glColor4fv", v); glColor4fv(v); return 0; }
+static int l_glNormal3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glNormal3fv", v); glNormal3fv(v); return 0; }
+
+static int l_glRectf(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  need_context(L, "glRectf");
+  check_nargs(L, 4, "glRectf");
+  GLfloat x1 = A(f, 1), y1 = A(f, 2), x2 = A(f, 3), y2 = A(f, 4);
+  if (B->in_begin) return luaL_error(L, "glRectf: not allowed between glBegin and glEnd");
+  if (!draw_begin(L, "glRectf")) return 0;
+  glRectf(x1, y1, x2, y2);
+  gl_check(L, "glRectf");
+  draw_record(L, "glRectf", GL_POLYGON);
+  return 0;
+}
+
+/* }====== */
+
+/* {====== display lists */
+
+#define MAX_LIST_RANGE 1000000
+
+static int l_glGenLists(lua_State *L)
+{
+  need_context(L, "glGenLists");
+  check_nargs(L, 1, "glGenLists");
+  GLsizei range = (GLsizei)check_range(L, 1, 1, MAX_LIST_RANGE);
+  GLuint first = glGenLists(range);
+  gl_check(L, "glGenLists");
+  if (first == 0) return luaL_error(L, "glGenLists: no %d consecutive list names are free", (int)range);
+  lua_pushinteger(L, first);
+  return 1;
+}
+
+static int l_glNewList(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  need_context(L, "glNewList");
+  check_nargs(L, 2, "glNewList");
+  GLuint list = (GLuint)check_range(L, 1, 1, UINT32_MAX);
+  GLenum mode = enum_check(L, 2, K_LIST_MODE);
+  if (B->in_list) return luaL_error(L, "glNewList: a list is already being compiled; call glEndList first");
+  if (B->in_begin) return luaL_error(L, "glNewList: not allowed between glBegin and glEnd");
+  glNewList(list, mode);
+  gl_check(L, "glNewList");
+  B->in_list = 1;
+  B->list_mode = mode;
+  return 0;
+}
+
+static int l_glEndList(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  need_context(L, "glEndList");
+  check_nargs(L, 0, "glEndList");
+  if (!B->in_list) return luaL_error(L, "glEndList: no glNewList is open");
+  if (B->in_begin) return luaL_error(L, "glEndList: the list's glBegin (line %d) has no glEnd", B->begin_line);
+  glEndList();
+  B->in_list = 0;
+  gl_check(L, "glEndList");
+  return 0;
+}
+
+/* A list may push or pop matrices: read the depths back afterwards. */
+static void resync_stacks(BindState *B)
+{
+  static const GLenum q[3] = {GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH, GL_TEXTURE_STACK_DEPTH};
+  for (int s = 0; s < 3; s++) {
+    GLint d = 1;
+    glGetIntegerv(q[s], &d);
+    for (int i = B->stacks[s].depth; i < d && i < MAX_TRACKED_PUSHES; i++) B->stacks[s].lines[i] = 0;
+    B->stacks[s].depth = d;
+  }
+  GLint mode = GL_MODELVIEW;
+  glGetIntegerv(GL_MATRIX_MODE, &mode);
+  B->matrix_mode = (GLenum)mode;
+}
+
+static int l_glCallList(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  need_context(L, "glCallList");
+  check_nargs(L, 1, "glCallList");
+  GLuint list = (GLuint)check_range(L, 1, 1, UINT32_MAX);
+  if (B->in_begin) return luaL_error(L, "glCallList: call it outside glBegin/glEnd here, so its draws are counted");
+  if (!glIsList(list))
+    bind_warn(L, 0, "glCallList(%u): list %u was never compiled with glNewList/glEndList, so nothing is drawn",
+              list, list);
+  if (!draw_begin(L, "glCallList")) return 0;
+  glCallList(list);
+  gl_check(L, "glCallList");
+  if (!(B->in_list && B->list_mode == GL_COMPILE)) resync_stacks(B);
+  draw_record(L, "glCallList", 0);
+  return 0;
+}
+
+static int l_glDeleteLists(lua_State *L)
+{
+  need_context(L, "glDeleteLists");
+  check_nargs(L, 2, "glDeleteLists");
+  GLuint list = (GLuint)check_range(L, 1, 0, UINT32_MAX);
+  GLsizei range = (GLsizei)check_range(L, 2, 0, MAX_LIST_RANGE);
+  glDeleteLists(list, range);
+  gl_check(L, "glDeleteLists");
+  return 0;
+}
+
+static int l_glIsList(lua_State *L)
+{
+  need_context(L, "glIsList");
+  check_nargs(L, 1, "glIsList");
+  lua_pushboolean(L, glIsList((GLuint)check_range(L, 1, 0, UINT32_MAX)));
+  return 1;
+}
+
+/* }====== */
+
+static const luaL_Reg draw_funcs[] = {
+  {"glBegin", l_glBegin}, {"glEnd", l_glEnd},
+  {"glVertex2f", l_glVertex2f}, {"glVertex3f", l_glVertex3f}, {"glVertex4f", l_glVertex4f},
+  {"glVertex2d", l_glVertex2d}, {"glVertex3d", l_glVertex3d}, {"glVertex4d", l_glVertex4d},
+  {"glVertex2i", l_glVertex2i}, {"glVertex3i", l_glVertex3i},
+  {"glVertex2fv", l_glVertex2fv}, {"glVertex3fv", l_glVertex3fv},
+  {"glColor3f", l_glColor3f}, {"glColor4f", l_glColor4f}, {"glColor3d", l_glColor3d},
+  {"glColor4d", l_glColor4d}, {"glColor3ub", l_glColor3ub}, {"glColor4ub", l_glColor4ub},
+  {"glColor3fv", l_glColor3fv}, {"glColor4fv", l_glColor4fv},
+  {"glNormal3f", l_glNormal3f}, {"glNormal3d", l_glNormal3d}, {"glNormal3fv", l_glNormal3fv},
+  {"glTexCoord1f", l_glTexCoord1f}, {"glTexCoord2f", l_glTexCoord2f},
+  {"glTexCoord3f", l_glTexCoord3f}, {"glTexCoord4f", l_glTexCoord4f}, {"glTexCoord2d", l_glTexCoord2d},
+  {"glRectf", l_glRectf},
+  {"glGenLists", l_glGenLists}, {"glNewList", l_glNewList}, {"glEndList", l_glEndList},
+  {"glCallList", l_glCallList}, {"glDeleteLists", l_glDeleteLists}, {"glIsList", l_glIsList},
+  {NULL, NULL}
+};
+
+void open_gl_draw(lua_State *L)
+{
+  lua_pushglobaltable(L);
+  luaL_setfuncs(L, draw_funcs, 0);
+  lua_pop(L, 1);
+}

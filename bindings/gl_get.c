@@ -1,0 +1,81 @@
+/* glGet* returning Lua values, glGetError and glGetString.
+ * One value comes back as itself, several as a table (a matrix is 16
+ * numbers, column-major, as GL returns it). */
+#include "bindings.h"
+
+static void push_values(lua_State *L, const GlGet *g, GLenum as)
+{
+  GLint iv[GET_MAX_VALUES];
+  GLboolean bv[GET_MAX_VALUES];
+  GLdouble dv[GET_MAX_VALUES];
+  int n = g->count;
+  if (n > 1) lua_createtable(L, n, 0);
+  for (int i = 0; i < n; i++) {
+    if (i == 0) {
+      if (as == GL_BOOL) glGetBooleanv(g->pname, bv);
+      else if (as == GL_INT) glGetIntegerv(g->pname, iv);
+      else glGetDoublev(g->pname, dv);
+    }
+    if (as == GL_BOOL) lua_pushboolean(L, bv[i]);
+    else if (as == GL_INT) lua_pushinteger(L, iv[i]);
+    else lua_pushnumber(L, dv[i]);
+    if (n > 1) lua_rawseti(L, -2, i + 1);
+  }
+}
+
+static int get_as(lua_State *L, const char *fn, GLenum as)
+{
+  need_context(L, fn);
+  check_nargs(L, 1, fn);
+  if (bind_state(L)->in_begin) return luaL_error(L, "%s: not allowed between glBegin and glEnd", fn);
+  GLenum pname = enum_check(L, 1, K_GET);
+  const GlGet *g = get_find(pname);
+  if (!g) return luaL_argerror(L, 1, "not a state name glsandbox can read");
+  push_values(L, g, as);
+  gl_check(L, fn);
+  return 1;
+}
+
+static int l_glGetIntegerv(lua_State *L) { return get_as(L, "glGetIntegerv", GL_INT); }
+static int l_glGetBooleanv(lua_State *L) { return get_as(L, "glGetBooleanv", GL_BOOL); }
+static int l_glGetFloatv(lua_State *L) { return get_as(L, "glGetFloatv", GL_FLOAT); }
+static int l_glGetDoublev(lua_State *L) { return get_as(L, "glGetDoublev", GL_DOUBLE); }
+
+static int l_glGetError(lua_State *L)
+{
+  need_context(L, "glGetError");
+  check_nargs(L, 0, "glGetError");
+  /* The bindings raise GL errors as they happen, so this is GL_NO_ERROR
+   * unless a call outside the bindings' checks left one. */
+  if (bind_state(L)->in_begin) {
+    lua_pushinteger(L, GL_INVALID_OPERATION);
+    return 1;
+  }
+  lua_pushinteger(L, glGetError());
+  return 1;
+}
+
+static int l_glGetString(lua_State *L)
+{
+  need_context(L, "glGetString");
+  check_nargs(L, 1, "glGetString");
+  const GLubyte *s = glGetString(enum_check(L, 1, K_STRING));
+  gl_check(L, "glGetString");
+  if (s) lua_pushstring(L, (const char *)s);
+  else lua_pushnil(L);
+  return 1;
+}
+
+static const luaL_Reg get_funcs[] = {
+  {"glGetIntegerv", l_glGetIntegerv}, {"glGetBooleanv", l_glGetBooleanv},
+  {"glGetFloatv", l_glGetFloatv}, {"glGetDoublev", l_glGetDoublev},
+  {"glGetError", l_glGetError}, {"glGetString", l_glGetString},
+  {NULL, NULL}
+};
+
+void open_gl_get(lua_State *L)
+{
+  lua_pushglobaltable(L);
+  luaL_setfuncs(L, get_funcs, 0);
+  lua_pop(L, 1);
+}

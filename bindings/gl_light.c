@@ -1,0 +1,130 @@
+/* Basic lighting and material. The "v" calls take a table where C takes an
+ * array; the scalar forms take a number. */
+#include "bindings.h"
+
+#define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
+
+/* How many values a light or material parameter takes. */
+static int param_size(GLenum pname)
+{
+  switch (pname) {
+  case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION:
+  case GL_EMISSION: case GL_AMBIENT_AND_DIFFUSE: case GL_LIGHT_MODEL_AMBIENT:
+    return 4;
+  case GL_SPOT_DIRECTION: case GL_COLOR_INDEXES:
+    return 3;
+  default:
+    return 1;
+  }
+}
+
+static void values_arg(lua_State *L, int arg, GLenum pname, GLfloat *v)
+{
+  int n = param_size(pname), count;
+  if (lua_type(L, arg) == LUA_TNUMBER && n == 1) {
+    v[0] = (GLfloat)check_finite(L, arg);
+    return;
+  }
+  check_float_table(L, arg, n, n, v, &count);
+}
+
+static void scalar_only(lua_State *L, GLenum pname, const char *fn)
+{
+  if (param_size(pname) != 1)
+    luaL_argerror(L, 2, lua_pushfstring(L, "%s takes %d values: use %sv with a table",
+                                        enum_name(pname, K_LIGHT_PARAM | K_MATERIAL_PARAM | K_LIGHT_MODEL),
+                                        param_size(pname), fn));
+}
+
+static int l_glLightfv(lua_State *L)
+{
+  CALL("glLightfv", 3);
+  GLenum light = enum_check(L, 1, K_LIGHT);
+  GLenum pname = enum_check(L, 2, K_LIGHT_PARAM);
+  GLfloat v[4];
+  values_arg(L, 3, pname, v);
+  glLightfv(light, pname, v);
+  gl_check(L, "glLightfv");
+  return 0;
+}
+
+static int l_glLightf(lua_State *L)
+{
+  CALL("glLightf", 3);
+  GLenum light = enum_check(L, 1, K_LIGHT);
+  GLenum pname = enum_check(L, 2, K_LIGHT_PARAM);
+  scalar_only(L, pname, "glLightf");
+  glLightf(light, pname, (GLfloat)check_finite(L, 3));
+  gl_check(L, "glLightf");
+  return 0;
+}
+
+static int l_glMaterialfv(lua_State *L)
+{
+  CALL("glMaterialfv", 3);
+  GLenum face = enum_check(L, 1, K_FACE);
+  GLenum pname = enum_check(L, 2, K_MATERIAL_PARAM);
+  GLfloat v[4];
+  values_arg(L, 3, pname, v);
+  glMaterialfv(face, pname, v);
+  gl_check(L, "glMaterialfv");
+  return 0;
+}
+
+static int l_glMaterialf(lua_State *L)
+{
+  CALL("glMaterialf", 3);
+  GLenum face = enum_check(L, 1, K_FACE);
+  GLenum pname = enum_check(L, 2, K_MATERIAL_PARAM);
+  scalar_only(L, pname, "glMaterialf");
+  glMaterialf(face, pname, (GLfloat)check_finite(L, 3));
+  gl_check(L, "glMaterialf");
+  return 0;
+}
+
+static int l_glLightModelfv(lua_State *L)
+{
+  CALL("glLightModelfv", 2);
+  GLenum pname = enum_check(L, 1, K_LIGHT_MODEL);
+  GLfloat v[4];
+  int n = param_size(pname), count;
+  if (n == 1) v[0] = (GLfloat)check_finite(L, 2);
+  else check_float_table(L, 2, n, n, v, &count);
+  glLightModelfv(pname, v);
+  gl_check(L, "glLightModelfv");
+  return 0;
+}
+
+static int l_glLightModeli(lua_State *L)
+{
+  CALL("glLightModeli", 2);
+  GLenum pname = enum_check(L, 1, K_LIGHT_MODEL);
+  GLint v = lua_isboolean(L, 2) ? check_glbool(L, 2) : (GLint)check_range(L, 2, INT32_MIN, INT32_MAX);
+  glLightModeli(pname, v);
+  gl_check(L, "glLightModeli");
+  return 0;
+}
+
+static int l_glColorMaterial(lua_State *L)
+{
+  CALL("glColorMaterial", 2);
+  GLenum face = enum_check(L, 1, K_FACE);
+  glColorMaterial(face, enum_check(L, 2, K_COLOR_MATERIAL_MODE));
+  gl_check(L, "glColorMaterial");
+  return 0;
+}
+
+static const luaL_Reg light_funcs[] = {
+  {"glLightfv", l_glLightfv}, {"glLightf", l_glLightf},
+  {"glMaterialfv", l_glMaterialfv}, {"glMaterialf", l_glMaterialf},
+  {"glLightModelfv", l_glLightModelfv}, {"glLightModeli", l_glLightModeli},
+  {"glColorMaterial", l_glColorMaterial},
+  {NULL, NULL}
+};
+
+void open_gl_light(lua_State *L)
+{
+  lua_pushglobaltable(L);
+  luaL_setfuncs(L, light_funcs, 0);
+  lua_pop(L, 1);
+}

@@ -1,0 +1,126 @@
+#include "trace.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+Trace *trace_new(int width, int height, int has_stencil)
+{
+  Trace *t = calloc(1, sizeof *t);
+  if (!t) return NULL;
+  size_t px = (size_t)width * (size_t)height;
+  t->width = width;
+  t->height = height;
+  t->has_stencil = has_stencil;
+  t->before_color = malloc(px * 4);
+  t->before_stencil = has_stencil ? malloc(px) : NULL;
+  if (!t->before_color || (has_stencil && !t->before_stencil)) {
+    trace_free(t);
+    return NULL;
+  }
+  return t;
+}
+
+void trace_free(Trace *t)
+{
+  if (!t) return;
+  free(t->draws);
+  for (int i = 0; i < t->nsources; i++) free(t->sources[i]);
+  free(t->before_color);
+  free(t->before_stencil);
+  free(t);
+}
+
+void trace_reset(Trace *t)
+{
+  t->count = 0;
+  t->truncated = 0;
+}
+
+int trace_source(Trace *t, const char *source)
+{
+  for (int i = 0; i < t->nsources; i++)
+    if (strcmp(t->sources[i], source) == 0) return i;
+  if (t->nsources == TRACE_MAX_SOURCES) return 0;
+  char *copy = strdup(source);
+  if (!copy) return 0;
+  t->sources[t->nsources] = copy;
+  return t->nsources++;
+}
+
+void trace_before_draw(Trace *t)
+{
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
+  if (t->has_stencil)
+    glReadPixels(0, 0, t->width, t->height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, t->before_stencil);
+}
+
+static long count_changed(Trace *t, GLenum format, int channels, const unsigned char *before)
+{
+  size_t n = (size_t)t->width * (size_t)t->height * (size_t)channels;
+  unsigned char *now = malloc(n);
+  if (!now) return -1;
+  glReadPixels(0, 0, t->width, t->height, format, GL_UNSIGNED_BYTE, now);
+  long changed = 0;
+  for (size_t i = 0; i < n; i += (size_t)channels)
+    if (memcmp(now + i, before + i, (size_t)channels) != 0) changed++;
+  free(now);
+  return changed;
+}
+
+void trace_snapshot(TraceState *s)
+{
+  s->stencil_test = glIsEnabled(GL_STENCIL_TEST);
+  s->depth_test = glIsEnabled(GL_DEPTH_TEST);
+  s->cull_face = glIsEnabled(GL_CULL_FACE);
+  s->blend = glIsEnabled(GL_BLEND);
+  s->lighting = glIsEnabled(GL_LIGHTING);
+  glGetIntegerv(GL_STENCIL_FUNC, &s->stencil_func);
+  glGetIntegerv(GL_STENCIL_REF, &s->stencil_ref);
+  glGetIntegerv(GL_STENCIL_VALUE_MASK, &s->stencil_value_mask);
+  glGetIntegerv(GL_STENCIL_WRITEMASK, &s->stencil_writemask);
+  glGetIntegerv(GL_STENCIL_FAIL, &s->stencil_fail);
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &s->stencil_pass_depth_fail);
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &s->stencil_pass_depth_pass);
+  glGetBooleanv(GL_COLOR_WRITEMASK, s->color_writemask);
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &s->depth_writemask);
+  glGetIntegerv(GL_DEPTH_FUNC, &s->depth_func);
+  glGetIntegerv(GL_CULL_FACE_MODE, &s->cull_face_mode);
+  glGetIntegerv(GL_FRONT_FACE, &s->front_face);
+  glGetIntegerv(GL_BLEND_SRC, &s->blend_src);
+  glGetIntegerv(GL_BLEND_DST, &s->blend_dst);
+  glGetFloatv(GL_CURRENT_COLOR, s->current_color);
+  glGetFloatv(GL_MODELVIEW_MATRIX, s->modelview);
+  glGetFloatv(GL_PROJECTION_MATRIX, s->projection);
+}
+
+TraceDraw *trace_after_draw(Trace *t)
+{
+  if (t->count == TRACE_MAX_DRAWS) {
+    t->truncated = 1;
+    return NULL;
+  }
+  if (t->count == t->cap) {
+    size_t cap = t->cap ? t->cap * 2 : 64;
+    TraceDraw *d = realloc(t->draws, cap * sizeof *d);
+    if (!d) {
+      t->truncated = 1;
+      return NULL;
+    }
+    t->draws = d;
+    t->cap = cap;
+  }
+  TraceDraw *d = &t->draws[t->count++];
+  memset(d, 0, sizeof *d);
+  trace_snapshot(&d->state);
+  d->changed_color = count_changed(t, GL_RGBA, 4, t->before_color);
+  d->changed_stencil = t->has_stencil ? count_changed(t, GL_STENCIL_INDEX, 1, t->before_stencil) : 0;
+  return d;
+}
+
+double trace_det3(const GLfloat m[16])
+{
+  return (double)m[0] * ((double)m[5] * m[10] - (double)m[9] * m[6])
+       - (double)m[4] * ((double)m[1] * m[10] - (double)m[9] * m[2])
+       + (double)m[8] * ((double)m[1] * m[6] - (double)m[5] * m[2]);
+}

@@ -1,0 +1,210 @@
+/* gs.compare(a, b, opts): the position-deviation compare the GL conformance
+ * suites use. A pixel passes when every channel is within `threshold` of
+ * the other image's pixel; failing that, when some pixel within `slack`
+ * pixels of it in the other image is (so a 1-pixel shift of an edge between
+ * two rasterisers is not a failure). Both directions are checked.
+ *
+ * opts: threshold (3 levels), slack (1 px), allowed (0.001: the fraction of
+ * failing pixels that still passes), buffer ("color" | "stencil"),
+ * stencil ("exact" | "mask": zero against non-zero, so another reference
+ * value still passes), ignore_alpha (true), region {x0, y0, x1, y1}. */
+#include "compare.h"
+#include "frame.h"
+
+#include <lauxlib.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  const Frame *a, *b;
+  int threshold, slack, stencil_mask, channels;
+  int use_stencil;
+} Cmp;
+
+static int pixel_close(const Cmp *c, const Frame *p, size_t i, const Frame *q, size_t j, int *diff)
+{
+  if (c->use_stencil) {
+    int u = p->stencil[i], v = q->stencil[j];
+    if (c->stencil_mask) { u = u != 0; v = v != 0; }
+    *diff = abs(u - v);
+    return u == v;
+  }
+  int worst = 0;
+  for (int ch = 0; ch < c->channels; ch++) {
+    int d = abs((int)p->rgba[i * 4 + ch] - (int)q->rgba[j * 4 + ch]);
+    if (d > worst) worst = d;
+  }
+  *diff = worst;
+  return worst <= c->threshold;
+}
+
+/* 0 = match, 1 = saved by the slack, 2 = fails. */
+static int classify(const Cmp *c, const Frame *p, const Frame *q, int x, int y, int *diff)
+{
+  size_t i = (size_t)y * (size_t)p->width + (size_t)x;
+  if (pixel_close(c, p, i, q, i, diff)) return 0;
+  int d;
+  for (int dy = -c->slack; dy <= c->slack; dy++)
+    for (int dx = -c->slack; dx <= c->slack; dx++) {
+      int nx = x + dx, ny = y + dy;
+      if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= q->width || ny >= q->height) continue;
+      if (pixel_close(c, p, i, q, (size_t)ny * (size_t)q->width + (size_t)nx, &d)) return 1;
+    }
+  return 2;
+}
+
+CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOptions *o, Frame *diff_out)
+{
+  CompareResult r;
+  memset(&r, 0, sizeof r);
+  Cmp c = {a, b, o->threshold, o->slack, o->stencil_mask, o->ignore_alpha ? 3 : 4, o->use_stencil};
+  r.box[0] = a->width;
+  r.box[1] = a->height;
+  r.box[2] = r.box[3] = -1;
+  int x0 = o->region[0], y0 = o->region[1];
+  int x1 = o->region[2] < a->width ? o->region[2] : a->width - 1;
+  int y1 = o->region[3] < a->height ? o->region[3] : a->height - 1;
+  for (int y = y0; y <= y1; y++)
+    for (int x = x0; x <= x1; x++) {
+      int d1 = 0, d2 = 0;
+      int k1 = classify(&c, a, b, x, y, &d1);
+      int k2 = k1 == 2 ? 2 : classify(&c, b, a, x, y, &d2);
+      int k = k1 > k2 ? k1 : k2;
+      int d = d1 > d2 ? d1 : d2;
+      if (d > r.max_diff) r.max_diff = d;
+      r.compared++;
+      size_t i = (size_t)y * (size_t)a->width + (size_t)x;
+      if (k == 1) r.slack_saved++;
+      if (k == 2) {
+        r.mismatched++;
+        if (x < r.box[0]) r.box[0] = x;
+        if (y < r.box[1]) r.box[1] = y;
+        if (x > r.box[2]) r.box[2] = x;
+        if (y > r.box[3]) r.box[3] = y;
+      }
+      if (diff_out) {
+        unsigned char *p = diff_out->rgba + i * 4;
+        if (k == 2) { p[0] = 255; p[1] = 0; p[2] = 0; }
+        else if (k == 1) { p[0] = 255; p[1] = 220; p[2] = 0; }
+        else {
+          /* Matching pixels as a faint grey of the first image, for context. */
+          const unsigned char *s = a->rgba + i * 4;
+          unsigned char g = (unsigned char)(200 + ((int)s[0] + s[1] + s[2]) / 3 * 55 / 255);
+          p[0] = p[1] = p[2] = g;
+        }
+        p[3] = 255;
+      }
+    }
+  r.fraction = r.compared ? (double)r.mismatched / (double)r.compared : 0;
+  r.passed = r.fraction <= o->allowed;
+  return r;
+}
+
+void compare_options_default(CompareOptions *o)
+{
+  memset(o, 0, sizeof *o);
+  o->threshold = 3;
+  o->slack = 1;
+  o->allowed = 0.001;
+  o->ignore_alpha = 1;
+  o->region[2] = o->region[3] = 1 << 30;
+}
+
+static int opt_int(lua_State *L, int t, const char *key, int def, int lo, int hi)
+{
+  int v = def;
+  if (lua_getfield(L, t, key) != LUA_TNIL) {
+    lua_Integer i = luaL_checkinteger(L, -1);
+    if (i < lo || i > hi) luaL_error(L, "compare: %s must be in %d..%d", key, lo, hi);
+    v = (int)i;
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+int l_compare(lua_State *L)
+{
+  const Frame *a = frame_check(L, 1), *b = frame_check(L, 2);
+  CompareOptions o;
+  compare_options_default(&o);
+  if (!lua_isnoneornil(L, 3)) {
+    luaL_checktype(L, 3, LUA_TTABLE);
+    o.threshold = opt_int(L, 3, "threshold", o.threshold, 0, 255);
+    o.slack = opt_int(L, 3, "slack", o.slack, 0, 8);
+    if (lua_getfield(L, 3, "allowed") != LUA_TNIL) o.allowed = luaL_checknumber(L, -1);
+    lua_pop(L, 1);
+    if (lua_getfield(L, 3, "ignore_alpha") != LUA_TNIL) o.ignore_alpha = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    if (lua_getfield(L, 3, "buffer") != LUA_TNIL) {
+      const char *buf = luaL_checkstring(L, -1);
+      if (strcmp(buf, "stencil") == 0) o.use_stencil = 1;
+      else if (strcmp(buf, "color") != 0) luaL_error(L, "compare: buffer is 'color' or 'stencil', not '%s'", buf);
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, 3, "stencil") != LUA_TNIL) {
+      const char *m = luaL_checkstring(L, -1);
+      if (strcmp(m, "mask") == 0) o.stencil_mask = 1;
+      else if (strcmp(m, "exact") != 0) luaL_error(L, "compare: stencil is 'exact' or 'mask', not '%s'", m);
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, 3, "region") == LUA_TTABLE) {
+      for (int i = 0; i < 4; i++) {
+        lua_geti(L, -1, i + 1);
+        o.region[i] = (int)luaL_checkinteger(L, -1);
+        lua_pop(L, 1);
+      }
+      if (o.region[0] < 0) o.region[0] = 0;
+      if (o.region[1] < 0) o.region[1] = 0;
+    }
+    lua_pop(L, 1);
+  }
+  if (a->width != b->width || a->height != b->height)
+    return luaL_error(L, "compare: the frames differ in size (%dx%d against %dx%d)", a->width, a->height, b->width, b->height);
+  if (o.use_stencil && (!a->stencil || !b->stencil))
+    return luaL_error(L, "compare: buffer 'stencil' needs both frames to have a stencil buffer (GLUT_STENCIL)");
+  Frame *diff = frame_alloc(a->width, a->height, 0, 0);
+  if (!diff) return luaL_error(L, "compare: out of memory");
+  CompareResult r = compare_frames(a, b, &o, diff);
+  lua_createtable(L, 0, 8);
+  lua_pushboolean(L, r.passed);
+  lua_setfield(L, -2, "passed");
+  lua_pushinteger(L, r.mismatched);
+  lua_setfield(L, -2, "mismatched");
+  lua_pushinteger(L, r.slack_saved);
+  lua_setfield(L, -2, "slack_saved");
+  lua_pushinteger(L, r.compared);
+  lua_setfield(L, -2, "compared");
+  lua_pushnumber(L, r.fraction);
+  lua_setfield(L, -2, "fraction");
+  lua_pushinteger(L, r.max_diff);
+  lua_setfield(L, -2, "max_diff");
+  if (r.mismatched) {
+    lua_createtable(L, 4, 0);
+    for (int i = 0; i < 4; i++) {
+      lua_pushinteger(L, r.box[i]);
+      lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "box");
+  }
+  frame_push(L, diff);
+  lua_setfield(L, -2, "diff");
+  return 1;
+}
+
+/* gs.triptych(a, b, diff): the three side by side, for feedback. */
+int l_triptych(lua_State *L)
+{
+  const Frame *f[3] = {frame_check(L, 1), frame_check(L, 2), frame_check(L, 3)};
+  int w = f[0]->width, h = f[0]->height, gap = 4;
+  for (int i = 1; i < 3; i++)
+    if (f[i]->width != w || f[i]->height != h) return luaL_error(L, "triptych: the frames differ in size");
+  Frame *t = frame_alloc(3 * w + 2 * gap, h, 0, 0);
+  if (!t) return luaL_error(L, "triptych: out of memory");
+  memset(t->rgba, 255, (size_t)t->width * (size_t)h * 4);
+  for (int i = 0; i < 3; i++)
+    for (int y = 0; y < h; y++)
+      memcpy(t->rgba + ((size_t)y * (size_t)t->width + (size_t)(i * (w + gap))) * 4,
+             f[i]->rgba + (size_t)y * (size_t)w * 4, (size_t)w * 4);
+  frame_push(L, t);
+  return 1;
+}

@@ -1,0 +1,28 @@
+#ifndef GLSANDBOX_COMPARE_H
+#define GLSANDBOX_COMPARE_H
+
+#include <lua.h>
+
+#include "frame.h"
+
+typedef struct {
+  int threshold, slack, stencil_mask, ignore_alpha, use_stencil;
+  double allowed;
+  int region[4];
+} CompareOptions;
+
+typedef struct {
+  long compared, mismatched, slack_saved;
+  int max_diff;
+  int box[4];
+  double fraction;
+  int passed;
+} CompareResult;
+
+void compare_options_default(CompareOptions *o);
+/* diff_out, if not NULL, is a frame of a's size: red fails, yellow slack. */
+CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOptions *o, Frame *diff_out);
+int l_compare(lua_State *L);
+int l_triptych(lua_State *L);
+
+#endif

@@ -1,0 +1,403 @@
+/* The Frame userdata: pixel, stencil and depth probes, region queries,
+ * saving and the trace as Lua tables. */
+#include "frame.h"
+#include "image.h"
+#include "../bindings/enums.h"
+
+#include <lauxlib.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+Frame *frame_alloc(int width, int height, int with_depth, int with_stencil)
+{
+  Frame *f = calloc(1, sizeof *f);
+  if (!f) return NULL;
+  size_t px = (size_t)width * (size_t)height;
+  f->width = width;
+  f->height = height;
+  f->rgba = malloc(px * 4);
+  if (with_depth) f->depth = malloc(px * sizeof(float));
+  if (with_stencil) f->stencil = malloc(px);
+  if (!f->rgba || (with_depth && !f->depth) || (with_stencil && !f->stencil)) {
+    frame_free(f);
+    return NULL;
+  }
+  return f;
+}
+
+void frame_free(Frame *f)
+{
+  if (!f) return;
+  free(f->rgba);
+  free(f->depth);
+  free(f->stencil);
+  trace_free(f->trace);
+  free(f);
+}
+
+Frame *frame_downsample(const Frame *f, int n)
+{
+  int w = f->width / n, h = f->height / n;
+  Frame *d = frame_alloc(w, h, f->depth != NULL, f->stencil != NULL);
+  if (!d) return NULL;
+  d->depth_bits = f->depth_bits;
+  d->stencil_bits = f->stencil_bits;
+  double inv = 1.0 / (n * n);
+  for (int y = 0; y < h; y++)
+    for (int x = 0; x < w; x++) {
+      double sum[4] = {0, 0, 0, 0}, dsum = 0;
+      for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+          size_t k = (size_t)(y * n + j) * (size_t)f->width + (size_t)(x * n + i);
+          for (int c = 0; c < 4; c++) sum[c] += f->rgba[k * 4 + c];
+          if (f->depth) dsum += f->depth[k];
+        }
+      size_t o = (size_t)y * (size_t)w + (size_t)x;
+      for (int c = 0; c < 4; c++) d->rgba[o * 4 + c] = (unsigned char)lrint(sum[c] * inv);
+      if (f->depth) d->depth[o] = (float)(dsum * inv);
+      /* Stencil values are labels, not intensities: keep the centre sample. */
+      if (f->stencil) d->stencil[o] = f->stencil[(size_t)(y * n + n / 2) * (size_t)f->width + (size_t)(x * n + n / 2)];
+    }
+  return d;
+}
+
+/* {====== userdata */
+
+typedef struct {
+  Frame *f;
+} FrameBox;
+
+void frame_push(lua_State *L, Frame *f)
+{
+  FrameBox *box = lua_newuserdatauv(L, sizeof *box, 1);
+  box->f = f;
+  luaL_setmetatable(L, FRAME_MT);
+}
+
+Frame *frame_check(lua_State *L, int arg)
+{
+  FrameBox *box = luaL_checkudata(L, arg, FRAME_MT);
+  if (!box->f) luaL_argerror(L, arg, "the frame was freed");
+  return box->f;
+}
+
+static int frame_gc(lua_State *L)
+{
+  FrameBox *box = luaL_checkudata(L, 1, FRAME_MT);
+  frame_free(box->f);
+  box->f = NULL;
+  return 0;
+}
+
+static size_t check_xy(lua_State *L, const Frame *f)
+{
+  lua_Integer x = luaL_checkinteger(L, 2), y = luaL_checkinteger(L, 3);
+  if (x < 0 || y < 0 || x >= f->width || y >= f->height)
+    luaL_error(L, "pixel (%I, %I) is outside the %dx%d frame (x in 0..%d, y in 0..%d, y = 0 is the bottom row)",
+               x, y, f->width, f->height, f->width - 1, f->height - 1);
+  return (size_t)y * (size_t)f->width + (size_t)x;
+}
+
+static int frame_pixel(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  size_t k = check_xy(L, f) * 4;
+  for (int c = 0; c < 4; c++) lua_pushinteger(L, f->rgba[k + c]);
+  return 4;
+}
+
+static int frame_stencil(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  if (!f->stencil) return luaL_error(L, "this frame has no stencil buffer: the script's glutInitDisplayMode lacks GLUT_STENCIL");
+  lua_pushinteger(L, f->stencil[check_xy(L, f)]);
+  return 1;
+}
+
+static int frame_depth(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  if (!f->depth) return luaL_error(L, "this frame has no depth buffer: the script's glutInitDisplayMode lacks GLUT_DEPTH");
+  lua_pushnumber(L, f->depth[check_xy(L, f)]);
+  return 1;
+}
+
+/* frame:count(query) -> n, {x0, y0, x1, y1} or nil
+ * query.color = {r, g, b[, a]} with query.tolerance (default 3) per channel,
+ * or query.stencil = v (exact), or query.nonzero_stencil = true, or
+ * query.where = function(r, g, b, a, x, y) -> boolean; query.region =
+ * {x0, y0, x1, y1} (inclusive) limits the search. */
+static int frame_count(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  int x0 = 0, y0 = 0, x1 = f->width - 1, y1 = f->height - 1;
+  if (lua_getfield(L, 2, "region") == LUA_TTABLE) {
+    int *v[4] = {&x0, &y0, &x1, &y1};
+    for (int i = 0; i < 4; i++) {
+      lua_geti(L, -1, i + 1);
+      *v[i] = (int)luaL_checkinteger(L, -1);
+      lua_pop(L, 1);
+    }
+    if (x0 < 0) x0 = 0;
+    if (y0 < 0) y0 = 0;
+    if (x1 >= f->width) x1 = f->width - 1;
+    if (y1 >= f->height) y1 = f->height - 1;
+  }
+  lua_pop(L, 1);
+  int mode = 0, want[4] = {0, 0, 0, -1};
+  lua_Integer tol = 3, stencil_value = 0;
+  if (lua_getfield(L, 2, "color") == LUA_TTABLE) {
+    mode = 1;
+    lua_Integer n = luaL_len(L, -1);
+    if (n < 3 || n > 4) return luaL_error(L, "count: color is {r, g, b} or {r, g, b, a} in 0..255");
+    for (int i = 0; i < n; i++) {
+      lua_geti(L, -1, i + 1);
+      want[i] = (int)luaL_checkinteger(L, -1);
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
+  if (lua_getfield(L, 2, "tolerance") != LUA_TNIL) tol = luaL_checkinteger(L, -1);
+  lua_pop(L, 1);
+  if (lua_getfield(L, 2, "stencil") != LUA_TNIL) {
+    mode = 2;
+    stencil_value = luaL_checkinteger(L, -1);
+  }
+  lua_pop(L, 1);
+  if (lua_getfield(L, 2, "nonzero_stencil") != LUA_TNIL && lua_toboolean(L, -1)) mode = 3;
+  lua_pop(L, 1);
+  int where = lua_getfield(L, 2, "where") == LUA_TFUNCTION;
+  if (where) mode = 4;
+  else lua_pop(L, 1);
+  if (mode == 0) return luaL_error(L, "count: give color = {r, g, b}, stencil = v, nonzero_stencil = true or where = function");
+  if ((mode == 2 || mode == 3) && !f->stencil) return luaL_error(L, "count: this frame has no stencil buffer");
+  long n = 0;
+  int bx0 = f->width, by0 = f->height, bx1 = -1, by1 = -1;
+  for (int y = y0; y <= y1; y++)
+    for (int x = x0; x <= x1; x++) {
+      size_t k = (size_t)y * (size_t)f->width + (size_t)x;
+      const unsigned char *p = f->rgba + k * 4;
+      int hit;
+      if (mode == 1) {
+        hit = 1;
+        for (int c = 0; c < 4 && hit; c++)
+          if (want[c] >= 0 && labs((long)p[c] - want[c]) > tol) hit = 0;
+      } else if (mode == 2) {
+        hit = f->stencil[k] == stencil_value;
+      } else if (mode == 3) {
+        hit = f->stencil[k] != 0;
+      } else {
+        lua_pushvalue(L, -1);
+        for (int c = 0; c < 4; c++) lua_pushinteger(L, p[c]);
+        lua_pushinteger(L, x);
+        lua_pushinteger(L, y);
+        lua_call(L, 6, 1);
+        hit = lua_toboolean(L, -1);
+        lua_pop(L, 1);
+      }
+      if (!hit) continue;
+      n++;
+      if (x < bx0) bx0 = x;
+      if (y < by0) by0 = y;
+      if (x > bx1) bx1 = x;
+      if (y > by1) by1 = y;
+    }
+  lua_pushinteger(L, n);
+  if (n == 0) {
+    lua_pushnil(L);
+    return 2;
+  }
+  lua_createtable(L, 4, 0);
+  int b[4] = {bx0, by0, bx1, by1};
+  for (int i = 0; i < 4; i++) {
+    lua_pushinteger(L, b[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  return 2;
+}
+
+static int frame_save(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  const char *path = luaL_checkstring(L, 2);
+  static const char *const buffers[] = {"color", "depth", "stencil", NULL};
+  int which = luaL_checkoption(L, 3, "color", buffers);
+  char err[512];
+  int r;
+  size_t px = (size_t)f->width * (size_t)f->height;
+  if (which == 0) {
+    r = image_write_png(path, f->width, f->height, IMAGE_RGBA8, f->rgba, err, sizeof err);
+  } else if (which == 2) {
+    if (!f->stencil) return luaL_error(L, "save: this frame has no stencil buffer (add GLUT_STENCIL)");
+    r = image_write_png(path, f->width, f->height, IMAGE_GRAY8, f->stencil, err, sizeof err);
+  } else {
+    if (!f->depth) return luaL_error(L, "save: this frame has no depth buffer (add GLUT_DEPTH)");
+    unsigned short *d = malloc(px * sizeof *d);
+    if (!d) return luaL_error(L, "save: out of memory");
+    for (size_t i = 0; i < px; i++) d[i] = (unsigned short)lrint(f->depth[i] * 65535.0);
+    r = image_write_png(path, f->width, f->height, IMAGE_GRAY16, d, err, sizeof err);
+    free(d);
+  }
+  if (r) return luaL_error(L, "%s", err);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+static void set_enum(lua_State *L, const char *key, GLint v)
+{
+  const char *name = enum_name(v, K_FUNC | K_STENCIL_OP | K_BLEND_FACTOR | K_FACE | K_WINDING);
+  if (name) lua_pushstring(L, name);
+  else lua_pushinteger(L, v);
+  lua_setfield(L, -2, key);
+}
+
+static void set_bool(lua_State *L, const char *key, GLboolean v)
+{
+  lua_pushboolean(L, v);
+  lua_setfield(L, -2, key);
+}
+
+static void set_floats(lua_State *L, const char *key, const GLfloat *v, int n)
+{
+  lua_createtable(L, n, 0);
+  for (int i = 0; i < n; i++) {
+    lua_pushnumber(L, v[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, key);
+}
+
+/* The state of one draw keyed by glGet names, enums as their names. */
+static void push_state(lua_State *L, const TraceState *s)
+{
+  lua_createtable(L, 0, 24);
+  set_bool(L, "GL_STENCIL_TEST", s->stencil_test);
+  set_enum(L, "GL_STENCIL_FUNC", s->stencil_func);
+  lua_pushinteger(L, s->stencil_ref);
+  lua_setfield(L, -2, "GL_STENCIL_REF");
+  lua_pushinteger(L, (lua_Integer)(GLuint)s->stencil_value_mask);
+  lua_setfield(L, -2, "GL_STENCIL_VALUE_MASK");
+  lua_pushinteger(L, (lua_Integer)(GLuint)s->stencil_writemask);
+  lua_setfield(L, -2, "GL_STENCIL_WRITEMASK");
+  set_enum(L, "GL_STENCIL_FAIL", s->stencil_fail);
+  set_enum(L, "GL_STENCIL_PASS_DEPTH_FAIL", s->stencil_pass_depth_fail);
+  set_enum(L, "GL_STENCIL_PASS_DEPTH_PASS", s->stencil_pass_depth_pass);
+  lua_createtable(L, 4, 0);
+  for (int i = 0; i < 4; i++) {
+    lua_pushboolean(L, s->color_writemask[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "GL_COLOR_WRITEMASK");
+  set_bool(L, "GL_DEPTH_TEST", s->depth_test);
+  set_bool(L, "GL_DEPTH_WRITEMASK", s->depth_writemask);
+  set_enum(L, "GL_DEPTH_FUNC", s->depth_func);
+  set_bool(L, "GL_CULL_FACE", s->cull_face);
+  set_enum(L, "GL_CULL_FACE_MODE", s->cull_face_mode);
+  set_enum(L, "GL_FRONT_FACE", s->front_face);
+  set_bool(L, "GL_BLEND", s->blend);
+  set_enum(L, "GL_BLEND_SRC", s->blend_src);
+  set_enum(L, "GL_BLEND_DST", s->blend_dst);
+  set_bool(L, "GL_LIGHTING", s->lighting);
+  set_floats(L, "GL_CURRENT_COLOR", s->current_color, 4);
+  set_floats(L, "GL_MODELVIEW_MATRIX", s->modelview, 16);
+  set_floats(L, "GL_PROJECTION_MATRIX", s->projection, 16);
+}
+
+void trace_push(lua_State *L, const Trace *t)
+{
+  lua_createtable(L, 0, 2);
+  lua_createtable(L, (int)t->count, 0);
+  for (size_t i = 0; i < t->count; i++) {
+    const TraceDraw *d = &t->draws[i];
+    lua_createtable(L, 0, 10);
+    lua_pushinteger(L, (lua_Integer)i + 1);
+    lua_setfield(L, -2, "index");
+    lua_pushstring(L, t->nsources ? t->sources[d->source] : "?");
+    lua_setfield(L, -2, "source");
+    lua_pushinteger(L, d->nlines ? d->lines[0] : 0);
+    lua_setfield(L, -2, "line");
+    lua_createtable(L, d->nlines, 0);
+    for (int j = 0; j < d->nlines; j++) {
+      lua_pushinteger(L, d->lines[j]);
+      lua_rawseti(L, -2, j + 1);
+    }
+    lua_setfield(L, -2, "lines");
+    lua_pushstring(L, d->call);
+    lua_setfield(L, -2, "call");
+    if (d->primitive || strcmp(d->call, "glBegin") == 0) {
+      const char *p = enum_name(d->primitive, K_PRIMITIVE);
+      lua_pushstring(L, p ? p : "?");
+      lua_setfield(L, -2, "primitive");
+    }
+    push_state(L, &d->state);
+    lua_setfield(L, -2, "state");
+    lua_pushnumber(L, trace_det3(d->state.modelview));
+    lua_setfield(L, -2, "modelview_determinant");
+    lua_pushinteger(L, d->changed_color);
+    lua_setfield(L, -2, "changed_color");
+    lua_pushinteger(L, d->changed_stencil);
+    lua_setfield(L, -2, "changed_stencil");
+    lua_rawseti(L, -2, (lua_Integer)i + 1);
+  }
+  lua_setfield(L, -2, "draws");
+  lua_pushboolean(L, t->truncated);
+  lua_setfield(L, -2, "truncated");
+}
+
+static int frame_trace(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  if (!f->trace) return luaL_error(L, "trace: render with {trace = true} (or --trace) to record one");
+  trace_push(L, f->trace);
+  return 1;
+}
+
+static int frame_index(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  const char *key = luaL_checkstring(L, 2);
+  if (strcmp(key, "width") == 0) lua_pushinteger(L, f->width);
+  else if (strcmp(key, "height") == 0) lua_pushinteger(L, f->height);
+  else if (strcmp(key, "stencil_bits") == 0) lua_pushinteger(L, f->stencil_bits);
+  else if (strcmp(key, "depth_bits") == 0) lua_pushinteger(L, f->depth_bits);
+  else if (strcmp(key, "warnings") == 0 || strcmp(key, "output") == 0 || strcmp(key, "seconds") == 0 ||
+           strcmp(key, "files") == 0) {
+    if (lua_getiuservalue(L, 1, 1) == LUA_TTABLE) lua_getfield(L, -1, key);
+    else lua_pushnil(L);
+  } else {
+    luaL_getmetafield(L, 1, "methods");
+    lua_getfield(L, -1, key);
+  }
+  return 1;
+}
+
+static int frame_tostring(lua_State *L)
+{
+  Frame *f = frame_check(L, 1);
+  lua_pushfstring(L, "frame %dx%d (depth %d bits, stencil %d bits)", f->width, f->height, f->depth_bits, f->stencil_bits);
+  return 1;
+}
+
+/* }====== */
+
+void frame_open(lua_State *L)
+{
+  static const luaL_Reg methods[] = {
+    {"pixel", frame_pixel}, {"stencil", frame_stencil}, {"depth", frame_depth},
+    {"count", frame_count}, {"save", frame_save}, {"trace", frame_trace},
+    {NULL, NULL}
+  };
+  if (luaL_newmetatable(L, FRAME_MT)) {
+    lua_pushcfunction(L, frame_gc);
+    lua_setfield(L, -2, "__gc");
+    lua_pushcfunction(L, frame_index);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, frame_tostring);
+    lua_setfield(L, -2, "__tostring");
+    luaL_newlib(L, methods);
+    lua_setfield(L, -2, "methods");
+  }
+  lua_pop(L, 1);
+}

@@ -1,0 +1,108 @@
+#include "image.h"
+
+#include <errno.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static void png_error_fn(png_structp png, png_const_charp msg)
+{
+  char *err = png_get_error_ptr(png);
+  snprintf(err, 256, "libpng: %s", msg);
+  png_longjmp(png, 1);
+}
+
+static void png_warning_fn(png_structp png, png_const_charp msg)
+{
+  (void)png;
+  (void)msg;
+}
+
+static int write_stream(FILE *f, int width, int height, ImageFormat format, const void *pixels, char *msg)
+{
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, msg, png_error_fn, png_warning_fn);
+  if (!png) return -1;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return -1;
+  }
+  png_init_io(png, f);
+  /* Speed over size: these images are read once, by a test or a person. */
+  png_set_compression_level(png, 1);
+  int type = format == IMAGE_RGBA8 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_GRAY;
+  int depth = format == IMAGE_GRAY16 ? 16 : 8;
+  size_t bpp = format == IMAGE_RGBA8 ? 4 : format == IMAGE_GRAY16 ? 2 : 1;
+  png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, depth, type, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  if (depth == 16) png_set_swap(png);  /* our samples are host-order uint16 */
+  const unsigned char *bytes = pixels;
+  size_t stride = (size_t)width * bpp;
+  for (int y = height - 1; y >= 0; y--) png_write_row(png, (png_const_bytep)(bytes + (size_t)y * stride));
+  png_write_end(png, NULL);
+  png_destroy_write_struct(&png, &info);
+  return 0;
+}
+
+int image_write_png(const char *path, int width, int height, ImageFormat format,
+                    const void *pixels, char *err, size_t errlen)
+{
+  char tmp[4096];
+  if (snprintf(tmp, sizeof tmp, "%s.tmp-%ld", path, (long)getpid()) >= (int)sizeof tmp) {
+    snprintf(err, errlen, "%s: path too long", path);
+    return -1;
+  }
+  FILE *f = fopen(tmp, "wb");
+  if (!f) {
+    snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
+    return -1;
+  }
+  char msg[256] = "";
+  int r = write_stream(f, width, height, format, pixels, msg);
+  if (fclose(f) != 0 && r == 0) {
+    snprintf(msg, sizeof msg, "%s", strerror(errno));
+    r = -1;
+  }
+  if (r == 0 && rename(tmp, path) != 0) {
+    snprintf(msg, sizeof msg, "%s", strerror(errno));
+    r = -1;
+  }
+  if (r != 0) {
+    unlink(tmp);
+    snprintf(err, errlen, "cannot write %s: %s", path, msg[0] ? msg : "libpng failed");
+  }
+  return r;
+}
+
+int image_read_png(const char *path, int *width, int *height, unsigned char **pixels,
+                   char *err, size_t errlen)
+{
+  png_image image;
+  memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path)) {
+    snprintf(err, errlen, "cannot read %s: %s", path, image.message);
+    return -1;
+  }
+  image.format = PNG_FORMAT_RGBA;
+  size_t stride = PNG_IMAGE_ROW_STRIDE(image);
+  unsigned char *buf = malloc(PNG_IMAGE_BUFFER_SIZE(image, stride));
+  if (!buf) {
+    png_image_free(&image);
+    snprintf(err, errlen, "out of memory reading %s", path);
+    return -1;
+  }
+  /* A negative stride stores the file's top row last: bottom row first. */
+  if (!png_image_finish_read(&image, NULL, buf, -(png_int_32)stride, NULL)) {
+    free(buf);
+    snprintf(err, errlen, "cannot read %s: %s", path, image.message);
+    return -1;
+  }
+  *width = (int)image.width;
+  *height = (int)image.height;
+  *pixels = buf;
+  return 0;
+}

@@ -1,0 +1,222 @@
+/* gs.parallel(n, jobs, fn, {timeout = s, on_done = function(i, result)})
+ *
+ * Runs fn(i) for i = 1..n, each in its own forked child, at most `jobs` at
+ * once. fn returns a string (the child's whole answer, e.g. JSON). Each
+ * result is {ok = true, value = string} or {ok = false, reason = "..."} for
+ * a child that raised, crashed, was killed at the timeout or exceeded the
+ * output cap. The parent never runs task code. */
+#include "isolate.h"
+#include "sandbox.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <lauxlib.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+typedef struct {
+  pid_t pid;
+  int fd;                 /* read end of the child's pipe */
+  int index;
+  double deadline;
+  char *buf;
+  size_t len, cap;
+  int killed_for_time, overflow;
+} Child;
+
+static void child_main(lua_State *L, int fn, int index, int fd)
+{
+  /* The child's stdout and stderr stay the parent's: students' prints are
+   * captured by the scene, not here. */
+  lua_pushvalue(L, fn);
+  lua_pushinteger(L, index);
+  int status = lua_pcall(L, 1, 1, 0);
+  size_t len = 0;
+  const char *s = lua_tolstring(L, -1, &len);
+  char tag = status == LUA_OK && s ? 'V' : 'E';
+  if (!s) {
+    s = "the task returned no string";
+    len = strlen(s);
+  }
+  if (write(fd, &tag, 1) != 1) _exit(3);
+  while (len > 0) {
+    ssize_t n = write(fd, s, len);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) _exit(3);
+    s += n;
+    len -= (size_t)n;
+  }
+  _exit(0);
+}
+
+static int spawn(lua_State *L, int fn, int index, double timeout, Child *c)
+{
+  int p[2];
+  if (pipe(p) != 0) return -1;
+  fflush(stdout);
+  fflush(stderr);
+  pid_t pid = fork();
+  if (pid < 0) {
+    close(p[0]);
+    close(p[1]);
+    return -1;
+  }
+  if (pid == 0) {
+    close(p[0]);
+    child_main(L, fn, index, p[1]);
+  }
+  close(p[1]);
+  fcntl(p[0], F_SETFL, O_NONBLOCK);
+  memset(c, 0, sizeof *c);
+  c->pid = pid;
+  c->fd = p[0];
+  c->index = index;
+  c->deadline = monotonic_seconds() + timeout;
+  return 0;
+}
+
+static void drain(Child *c)
+{
+  for (;;) {
+    if (c->len + 65536 > c->cap) {
+      if (c->cap >= ISOLATE_MAX_OUTPUT) {
+        c->overflow = 1;
+        kill(c->pid, SIGKILL);
+        char sink[65536];
+        while (read(c->fd, sink, sizeof sink) > 0) {}
+        return;
+      }
+      size_t cap = c->cap ? c->cap * 2 : 65536 * 2;
+      char *b = realloc(c->buf, cap);
+      if (!b) {
+        c->overflow = 1;
+        kill(c->pid, SIGKILL);
+        return;
+      }
+      c->buf = b;
+      c->cap = cap;
+    }
+    ssize_t n = read(c->fd, c->buf + c->len, c->cap - c->len);
+    if (n > 0) c->len += (size_t)n;
+    else if (n < 0 && errno == EINTR) continue;
+    else return;  /* EAGAIN or EOF */
+  }
+}
+
+/* Pushes the result table of a finished child. */
+static void push_result(lua_State *L, Child *c, int status, double timeout)
+{
+  lua_createtable(L, 0, 3);
+  char reason[256] = "";
+  if (c->killed_for_time)
+    snprintf(reason, sizeof reason, "killed after the wall-time budget of %g s (a hang, or an endless loop in C)", timeout);
+  else if (c->overflow)
+    snprintf(reason, sizeof reason, "killed: its answer passed %zu MiB", ISOLATE_MAX_OUTPUT >> 20);
+  else if (WIFSIGNALED(status))
+    snprintf(reason, sizeof reason, "crashed: %s (signal %d)", strsignal(WTERMSIG(status)), WTERMSIG(status));
+  else if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    snprintf(reason, sizeof reason, "the worker exited with status %d", WEXITSTATUS(status));
+  else if (c->len == 0)
+    snprintf(reason, sizeof reason, "the worker ended without an answer");
+  if (!reason[0] && c->buf[0] == 'E') {
+    lua_pushboolean(L, 0);
+    lua_setfield(L, -2, "ok");
+    lua_pushlstring(L, c->buf + 1, c->len - 1);
+    lua_setfield(L, -2, "reason");
+    return;
+  }
+  lua_pushboolean(L, reason[0] == '\0');
+  lua_setfield(L, -2, "ok");
+  if (reason[0]) {
+    lua_pushstring(L, reason);
+    lua_setfield(L, -2, "reason");
+  } else {
+    lua_pushlstring(L, c->buf + 1, c->len - 1);
+    lua_setfield(L, -2, "value");
+  }
+}
+
+static int l_parallel(lua_State *L)
+{
+  lua_Integer n = luaL_checkinteger(L, 1);
+  lua_Integer jobs = luaL_checkinteger(L, 2);
+  luaL_checktype(L, 3, LUA_TFUNCTION);
+  luaL_argcheck(L, n >= 0, 1, "task count must be >= 0");
+  luaL_argcheck(L, jobs >= 1 && jobs <= ISOLATE_MAX_JOBS, 2, "jobs must be in 1..64");
+  double timeout = 60;
+  int on_done = 0;
+  if (lua_istable(L, 4)) {
+    lua_getfield(L, 4, "timeout");
+    timeout = luaL_optnumber(L, -1, timeout);
+    lua_pop(L, 1);
+    if (lua_getfield(L, 4, "on_done") == LUA_TFUNCTION) on_done = lua_gettop(L);
+    else lua_pop(L, 1);
+  }
+  luaL_argcheck(L, timeout > 0, 4, "timeout must be > 0");
+  lua_createtable(L, (int)n, 0);
+  int results = lua_gettop(L);
+  Child kids[ISOLATE_MAX_JOBS];
+  int running = 0;
+  lua_Integer next = 1, done = 0;
+  while (done < n) {
+    while (running < jobs && next <= n) {
+      if (spawn(L, 3, (int)next, timeout, &kids[running]) != 0) {
+        lua_createtable(L, 0, 2);
+        lua_pushboolean(L, 0);
+        lua_setfield(L, -2, "ok");
+        lua_pushfstring(L, "could not start a worker: %s", strerror(errno));
+        lua_setfield(L, -2, "reason");
+        lua_rawseti(L, results, next);
+        next++;
+        done++;
+        continue;
+      }
+      running++;
+      next++;
+    }
+    if (running == 0) continue;
+    struct pollfd pfd[ISOLATE_MAX_JOBS];
+    for (int i = 0; i < running; i++) pfd[i] = (struct pollfd){kids[i].fd, POLLIN, 0};
+    poll(pfd, (nfds_t)running, 50);
+    double now = monotonic_seconds();
+    for (int i = 0; i < running; i++) {
+      Child *c = &kids[i];
+      if (pfd[i].revents) drain(c);
+      if (now > c->deadline && !c->killed_for_time) {
+        c->killed_for_time = 1;
+        kill(c->pid, SIGKILL);
+      }
+      int status;
+      pid_t r = waitpid(c->pid, &status, WNOHANG);
+      if (r == 0) continue;
+      drain(c);
+      close(c->fd);
+      push_result(L, c, status, timeout);
+      if (on_done) {
+        lua_pushvalue(L, on_done);
+        lua_pushinteger(L, c->index);
+        lua_pushvalue(L, -3);
+        lua_call(L, 2, 0);
+      }
+      lua_rawseti(L, results, c->index);
+      free(c->buf);
+      kids[i] = kids[--running];
+      pfd[i] = pfd[running];
+      i--;
+      done++;
+    }
+  }
+  lua_pushvalue(L, results);
+  return 1;
+}
+
+void isolate_open(lua_State *L)
+{
+  lua_pushcfunction(L, l_parallel);
+  lua_setfield(L, -2, "parallel");
+}

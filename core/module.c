@@ -1,0 +1,237 @@
+/* The `glsandbox` Lua module: what tests, the grader and the command line
+ * are written with.
+ *
+ *   local gs = require "glsandbox"
+ *   local frame, err = gs.render("lab.lua", {size = {256, 256}, eye = {0, 3, 5}})
+ *   frame:pixel(x, y), frame:stencil(x, y), frame:depth(x, y), frame:count{...}
+ *   gs.compare(a, b, opts), gs.triptych(a, b, diff)
+ *
+ * A script that fails does not raise: gs.render returns nil and a table
+ * {message, source, line, traceback, kind}, so one broken script can't stop
+ * a test run or a grading batch. */
+#include "module.h"
+#include "compare.h"
+#include "frame.h"
+#include "image.h"
+#include "render.h"
+#include "watch.h"
+#include "isolate.h"
+
+#include <lauxlib.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void get_vec3(lua_State *L, int t, const char *key, double out[3], int *has)
+{
+  if (lua_getfield(L, t, key) != LUA_TNIL) {
+    if (!lua_istable(L, -1)) luaL_error(L, "render: %s must be {x, y, z}", key);
+    for (int i = 0; i < 3; i++) {
+      lua_geti(L, -1, i + 1);
+      int ok;
+      out[i] = lua_tonumberx(L, -1, &ok);
+      if (!ok || !isfinite(out[i])) luaL_error(L, "render: %s[%d] must be a finite number", key, i + 1);
+      lua_pop(L, 1);
+    }
+    *has = 1;
+  }
+  lua_pop(L, 1);
+}
+
+static lua_Integer get_int(lua_State *L, int t, const char *key, lua_Integer def, lua_Integer lo, lua_Integer hi)
+{
+  lua_Integer v = def;
+  if (lua_getfield(L, t, key) != LUA_TNIL) {
+    int ok;
+    v = lua_tointegerx(L, -1, &ok);
+    if (!ok || v < lo || v > hi) luaL_error(L, "render: %s must be an integer in %I..%I", key, lo, hi);
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+static double get_num(lua_State *L, int t, const char *key, double def)
+{
+  double v = def;
+  if (lua_getfield(L, t, key) != LUA_TNIL) {
+    int ok;
+    v = lua_tonumberx(L, -1, &ok);
+    if (!ok || !isfinite(v)) luaL_error(L, "render: %s must be a finite number", key);
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+static int get_bool(lua_State *L, int t, const char *key)
+{
+  lua_getfield(L, t, key);
+  int v = lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  return v;
+}
+
+static void get_size(lua_State *L, int t, SceneOptions *o)
+{
+  int type = lua_getfield(L, t, "size");
+  if (type == LUA_TNUMBER) {
+    o->width = o->height = (int)luaL_checkinteger(L, -1);
+  } else if (type == LUA_TTABLE) {
+    lua_geti(L, -1, 1);
+    lua_geti(L, -2, 2);
+    o->width = (int)luaL_checkinteger(L, -2);
+    o->height = (int)luaL_checkinteger(L, -1);
+    lua_pop(L, 2);
+  } else if (type != LUA_TNIL) {
+    luaL_error(L, "render: size is a number or {width, height}");
+  }
+  lua_pop(L, 1);
+  if (type != LUA_TNIL && (o->width < 1 || o->height < 1 || o->width > 16384 || o->height > 16384))
+    luaL_error(L, "render: size %dx%d is outside 1x1..16384x16384", o->width, o->height);
+}
+
+void push_script_error(lua_State *L, const ScriptError *e)
+{
+  lua_createtable(L, 0, 5);
+  lua_pushstring(L, e->message);
+  lua_setfield(L, -2, "message");
+  lua_pushstring(L, e->source);
+  lua_setfield(L, -2, "source");
+  lua_pushinteger(L, e->line);
+  lua_setfield(L, -2, "line");
+  lua_pushstring(L, e->traceback);
+  lua_setfield(L, -2, "traceback");
+  lua_pushstring(L, e->kind);
+  lua_setfield(L, -2, "kind");
+  luaL_getmetatable(L, "glsandbox.Error");
+  lua_setmetatable(L, -2);
+}
+
+static int error_tostring(lua_State *L)
+{
+  lua_getfield(L, 1, "message");
+  return 1;
+}
+
+static void push_result_extras(lua_State *L, const RenderResult *r)
+{
+  lua_createtable(L, 0, 4);
+  lua_createtable(L, r->warnings.count, 0);
+  for (int i = 0; i < r->warnings.count; i++) {
+    lua_pushstring(L, r->warnings.items[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "warnings");
+  lua_pushlstring(L, r->output ? r->output : "", r->output_len);
+  lua_setfield(L, -2, "output");
+  lua_pushnumber(L, r->seconds);
+  lua_setfield(L, -2, "seconds");
+  lua_createtable(L, r->nfiles, 0);
+  for (int i = 0; i < r->nfiles; i++) {
+    lua_pushstring(L, r->files[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "files");
+}
+
+/* gs.render(path, opts) -> frame | nil, error, extras */
+static int l_render(lua_State *L)
+{
+  const char *path = luaL_checkstring(L, 1);
+  RenderRequest req;
+  render_request_default(&req);
+  req.path = path;
+  if (!lua_isnoneornil(L, 2)) {
+    luaL_checktype(L, 2, LUA_TTABLE);
+    get_size(L, 2, &req.scene);
+    get_vec3(L, 2, "eye", req.scene.eye, &req.scene.has_eye);
+    get_vec3(L, 2, "target", req.scene.target, &req.scene.has_target);
+    req.frames = (int)get_int(L, 2, "frames", 1, 1, MAX_FRAMES);
+    req.time = get_num(L, 2, "time", 0);
+    req.scene.trace = get_bool(L, 2, "trace");
+    req.scene.draw_limit = (int)get_int(L, 2, "draws", -1, -1, 1 << 30);
+    req.scene.supersample = (int)get_int(L, 2, "supersample", 1, 1, 16);
+    req.scene.trusted = get_bool(L, 2, "trusted");
+    req.scene.budget.max_instructions = get_int(L, 2, "max_instructions", 0, 0, (lua_Integer)1 << 50);
+    req.scene.budget.max_memory = (size_t)get_int(L, 2, "max_memory", 0, 0, 1 << 16) << 20;
+    req.scene.budget.max_seconds = get_num(L, 2, "max_seconds", 0);
+    req.echo = get_bool(L, 2, "echo");
+    if (lua_getfield(L, 2, "source") == LUA_TSTRING) req.text = lua_tolstring(L, -1, &req.text_len);
+    lua_pop(L, 1);
+  }
+  /* Keep the inline source alive: opts is still on the stack. */
+  RenderResult res;
+  int r = render_run(&req, &res);
+  if (r != 0) {
+    lua_pushnil(L);
+    push_script_error(L, &res.err);
+    push_result_extras(L, &res);
+    render_result_free(&res);
+    return 3;
+  }
+  Frame *f = res.frame;
+  res.frame = NULL;
+  frame_push(L, f);
+  push_result_extras(L, &res);
+  lua_pushvalue(L, -1);
+  lua_setiuservalue(L, -3, 1);  /* frame.warnings, frame.output ... */
+  render_result_free(&res);
+  lua_pushnil(L);
+  lua_insert(L, -2);
+  return 3;  /* frame, nil, extras */
+}
+
+static int l_load_png(lua_State *L)
+{
+  const char *path = luaL_checkstring(L, 1);
+  int w, h;
+  unsigned char *px;
+  char err[512];
+  if (image_read_png(path, &w, &h, &px, err, sizeof err)) {
+    lua_pushnil(L);
+    lua_pushstring(L, err);
+    return 2;
+  }
+  Frame *f = calloc(1, sizeof *f);
+  if (!f) {
+    free(px);
+    return luaL_error(L, "load_png: out of memory");
+  }
+  f->width = w;
+  f->height = h;
+  f->rgba = px;
+  frame_push(L, f);
+  return 1;
+}
+
+static int l_clock(lua_State *L)
+{
+  lua_pushnumber(L, monotonic_seconds());
+  return 1;
+}
+
+static int l_backend(lua_State *L)
+{
+  lua_pushstring(L, surface_backend_name());
+  return 1;
+}
+
+int luaopen_glsandbox(lua_State *L)
+{
+  static const luaL_Reg funcs[] = {
+    {"render", l_render}, {"compare", l_compare}, {"triptych", l_triptych},
+    {"load_png", l_load_png}, {"clock", l_clock}, {"backend", l_backend},
+    {NULL, NULL}
+  };
+  frame_open(L);
+  if (luaL_newmetatable(L, "glsandbox.Error")) {
+    lua_pushcfunction(L, error_tostring);
+    lua_setfield(L, -2, "__tostring");
+  }
+  lua_pop(L, 1);
+  luaL_newlib(L, funcs);
+  watch_open(L);
+  isolate_open(L);
+  lua_pushinteger(L, DEFAULT_SIZE);
+  lua_setfield(L, -2, "DEFAULT_SIZE");
+  return 1;
+}

@@ -1,0 +1,130 @@
+#include "render.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void list_add(StringList *l, const char *s)
+{
+  if (l->count == l->cap) {
+    int cap = l->cap ? l->cap * 2 : 8;
+    char **items = realloc(l->items, (size_t)cap * sizeof *items);
+    if (!items) return;
+    l->items = items;
+    l->cap = cap;
+  }
+  char *copy = strdup(s);
+  if (copy) l->items[l->count++] = copy;
+}
+
+static void collect_warning(void *ud, const char *source, int line, const char *msg)
+{
+  RenderResult *r = ud;
+  char text[1024];
+  if (line > 0) snprintf(text, sizeof text, "%s:%d: warning: %s", source, line, msg);
+  else snprintf(text, sizeof text, "%s: warning: %s", source, msg);
+  for (int i = 0; i < r->warnings.count; i++)
+    if (strcmp(r->warnings.items[i], text) == 0) return;
+  list_add(&r->warnings, text);
+}
+
+typedef struct {
+  RenderResult *result;
+  int echo;
+} PrintSink;
+
+static void capture_print(void *ud, const char *text, size_t len)
+{
+  PrintSink *sink = ud;
+  RenderResult *r = sink->result;
+  if (sink->echo) fwrite(text, 1, len, stdout);
+  if (r->output_len >= MAX_CAPTURED_OUTPUT) return;
+  size_t room = MAX_CAPTURED_OUTPUT - r->output_len;
+  if (len > room) len = room;
+  char *grown = realloc(r->output, r->output_len + len + 1);
+  if (!grown) return;
+  memcpy(grown + r->output_len, text, len);
+  r->output = grown;
+  r->output_len += len;
+  r->output[r->output_len] = '\0';
+}
+
+void render_request_default(RenderRequest *r)
+{
+  memset(r, 0, sizeof *r);
+  scene_options_default(&r->scene);
+  r->frames = 1;
+}
+
+static Frame *capture(Scene *s, ScriptError *err)
+{
+  Frame *f = frame_alloc(s->spec.width, s->spec.height, s->bind.depth_bits > 0, s->bind.stencil_bits > 0);
+  if (!f) {
+    script_error_set(err, "gl", s->path, 0, "out of memory reading back a %dx%d frame", s->spec.width, s->spec.height);
+    return NULL;
+  }
+  f->depth_bits = s->bind.depth_bits;
+  f->stencil_bits = s->bind.stencil_bits;
+  if (scene_read_rgba(s, f->rgba) || (f->depth && scene_read_depth(s, f->depth)) ||
+      (f->stencil && scene_read_stencil(s, f->stencil))) {
+    frame_free(f);
+    script_error_set(err, "gl", s->path, 0, "glReadPixels failed");
+    return NULL;
+  }
+  return f;
+}
+
+int render_run(const RenderRequest *req, RenderResult *result)
+{
+  memset(result, 0, sizeof *result);
+  double t0 = monotonic_seconds();
+  PrintSink sink = {result, req->echo};
+  SceneOptions o = req->scene;
+  o.warn = collect_warning;
+  o.warn_ud = result;
+  o.print = capture_print;
+  o.print_ud = &sink;
+  Scene *s = scene_new(&o);
+  if (!s) {
+    script_error_set(&result->err, "gl", req->path, 0, "out of memory creating the Lua state");
+    return -1;
+  }
+  int frames = req->frames < 1 ? 1 : req->frames;
+  int ok = scene_load(s, req->path, req->text, req->text_len) == 0 && scene_start(s) == 0;
+  for (int i = 0; ok && i < frames; i++) {
+    /* Only the last frame is traced: that is the one written. */
+    if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
+    ok = scene_frame(s, (req->time + i / 60.0) * 1000.0) == 0;
+  }
+  Frame *f = ok ? capture(s, &s->err) : NULL;
+  if (f && s->trace) {
+    f->trace = s->trace;
+    s->trace = NULL;
+    s->bind.trace = NULL;
+  }
+  if (f && s->opt.supersample > 1) {
+    Frame *small = frame_downsample(f, s->opt.supersample);
+    frame_free(f);
+    f = small;
+    if (!f) script_error_set(&s->err, "gl", s->path, 0, "out of memory downsampling");
+  }
+  result->err = s->err;
+  result->nfiles = s->nfiles;
+  memcpy(result->files, s->files, sizeof result->files);
+  scene_free(s);
+  result->frame = f;
+  result->seconds = monotonic_seconds() - t0;
+  return f ? 0 : -1;
+}
+
+void render_result_free(RenderResult *r)
+{
+  frame_free(r->frame);
+  r->frame = NULL;
+  for (int i = 0; i < r->warnings.count; i++) free(r->warnings.items[i]);
+  free(r->warnings.items);
+  r->warnings.items = NULL;
+  r->warnings.count = r->warnings.cap = 0;
+  free(r->output);
+  r->output = NULL;
+}

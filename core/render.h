@@ -1,0 +1,43 @@
+/* One headless render: a script in, a frame out. Shared by gs.render, the
+ * render and watch commands and the grader. */
+#ifndef GLSANDBOX_RENDER_H
+#define GLSANDBOX_RENDER_H
+
+#include "frame.h"
+#include "scene.h"
+
+#define MAX_FRAMES 100000
+#define MAX_CAPTURED_OUTPUT 65536
+
+typedef struct {
+  const char *path;          /* the chunk name, and the file unless text is set */
+  const char *text;          /* inline source, or NULL */
+  size_t text_len;
+  SceneOptions scene;
+  int frames;                /* >= 1, at a fixed step of 1/60 s */
+  double time;               /* seconds at the first frame */
+  int echo;                  /* print() goes to stdout as well */
+} RenderRequest;
+
+typedef struct {
+  char **items;
+  int count, cap;
+} StringList;
+
+typedef struct {
+  Frame *frame;              /* NULL on error */
+  ScriptError err;
+  StringList warnings;       /* "path:line: warning: ..." */
+  char *output;              /* what the script printed, capped */
+  size_t output_len;
+  double seconds;            /* wall time of the whole render */
+  char files[MAX_SCENE_FILES][512];  /* the script and what it required */
+  int nfiles;
+} RenderResult;
+
+void render_request_default(RenderRequest *r);
+/* Returns 0 with result->frame set, or -1 with result->err set. */
+int render_run(const RenderRequest *req, RenderResult *result);
+void render_result_free(RenderResult *r);
+
+#endif

@@ -1,0 +1,333 @@
+#include "sandbox.h"
+#include "../bindings/names.h"
+
+#include <errno.h>
+#include <lauxlib.h>
+#include <lualib.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+double monotonic_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* {====== memory cap: a lua_Alloc that refuses past the limit */
+
+static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
+{
+  Budget *b = ud;
+  if (ptr == NULL) osize = 0;  /* osize is a type tag when ptr is NULL */
+  if (nsize == 0) {
+    free(ptr);
+    b->used -= osize;
+    return NULL;
+  }
+  if (nsize > osize && b->used + (nsize - osize) > b->max_memory) return NULL;
+  void *p = realloc(ptr, nsize);
+  if (p) b->used = b->used - osize + nsize;
+  return p;
+}
+
+/* }====== */
+
+/* {====== instruction and wall-clock budgets */
+
+#define HOOK_EVERY 1000
+
+static Budget *budget_of(lua_State *L)
+{
+  void *ud;
+  lua_getallocf(L, &ud);
+  return ud;
+}
+
+static void budget_hook(lua_State *L, lua_Debug *ar)
+{
+  Budget *b = budget_of(L);
+  const char *what = NULL;
+  if (b->killed) {
+    what = "the budget already ran out; pcall cannot catch it";
+  } else {
+    b->instructions += HOOK_EVERY;
+    if (b->instructions > b->max_instructions) what = "instruction";
+    else if (monotonic_seconds() > b->deadline) what = "time";
+  }
+  if (!what) return;
+  char msg[512];
+  if (b->killed)
+    snprintf(msg, sizeof msg, "%s stopped: %s", b->phase, what);
+  else if (what[0] == 'i')
+    snprintf(msg, sizeof msg, "instruction budget exceeded: %s ran more than %lld Lua instructions "
+             "(an endless loop?); raise it with --max-instructions", b->phase, b->max_instructions);
+  else
+    snprintf(msg, sizeof msg, "time budget exceeded: %s ran longer than %g s; raise it with --max-seconds",
+             b->phase, b->max_seconds);
+  b->killed = 1;
+  /* Fire on every instruction from now on, so a pcall in the script that
+   * swallows this error is stopped again at once. */
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1);
+  lua_getinfo(L, "Sl", ar);
+  lua_pushfstring(L, "%s:%d: %s", ar->short_src, ar->currentline, msg);
+  lua_error(L);
+}
+
+void budget_arm(lua_State *L, Budget *b, const char *phase)
+{
+  b->instructions = 0;
+  b->killed = 0;
+  b->phase = phase;
+  b->deadline = monotonic_seconds() + b->max_seconds;
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, HOOK_EVERY);
+}
+
+/* }====== */
+
+/* {====== the allow-listed library */
+
+/* load() with text chunks only: hand-made bytecode can crash the VM. */
+static int safe_load(lua_State *L)
+{
+  int n = lua_gettop(L);
+  if (n > 4) lua_settop(L, n = 4);
+  /* Pad chunkname and mode, but keep env absent if it was: load() treats
+   * an absent env (use the globals) differently from a nil one. */
+  if (n < 3) lua_settop(L, 3);
+  lua_pushliteral(L, "t");
+  lua_replace(L, 3);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+static void open_sandboxed(lua_State *L)
+{
+  static const luaL_Reg libs[] = {
+    {LUA_GNAME, luaopen_base}, {LUA_STRLIBNAME, luaopen_string}, {LUA_TABLIBNAME, luaopen_table},
+    {LUA_MATHLIBNAME, luaopen_math}, {LUA_UTF8LIBNAME, luaopen_utf8}, {LUA_COLIBNAME, luaopen_coroutine},
+    {NULL, NULL}
+  };
+  for (const luaL_Reg *lib = libs; lib->func; lib++) {
+    luaL_requiref(L, lib->name, lib->func, 1);
+    lua_pop(L, 1);
+  }
+  lua_pushglobaltable(L);
+  lua_pushnil(L);
+  lua_setfield(L, -2, "dofile");
+  lua_pushnil(L);
+  lua_setfield(L, -2, "loadfile");
+  lua_getfield(L, -1, "load");
+  lua_pushcclosure(L, safe_load, 1);
+  lua_setfield(L, -2, "load");
+  /* os is trimmed to its clocks; os.exit can't end the host. */
+  luaL_requiref(L, "os", luaopen_os, 0);
+  lua_createtable(L, 0, 2);
+  lua_getfield(L, -2, "clock");
+  lua_setfield(L, -2, "clock");
+  lua_getfield(L, -2, "time");
+  lua_setfield(L, -2, "time");
+  lua_setfield(L, -3, "os");
+  lua_pop(L, 2);
+}
+
+lua_State *sandbox_new(Budget *budget, int trusted)
+{
+  budget->used = 0;
+  if (budget->max_memory == 0) budget->max_memory = DEFAULT_MAX_MEMORY;
+  if (budget->max_instructions <= 0) budget->max_instructions = DEFAULT_MAX_INSTRUCTIONS;
+  if (budget->max_seconds <= 0) budget->max_seconds = DEFAULT_MAX_SECONDS;
+  lua_State *L = lua_newstate(capped_alloc, budget);
+  if (!L) return NULL;
+  if (trusted) luaL_openlibs(L);
+  else open_sandboxed(L);
+  budget_arm(L, budget, "the script's top level");
+  return L;
+}
+
+void sandbox_close(lua_State *L)
+{
+  if (L) lua_close(L);
+}
+
+/* }====== */
+
+/* {====== errors */
+
+void script_error_set(ScriptError *err, const char *kind, const char *source, int line, const char *fmt, ...)
+{
+  char what[1536];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(what, sizeof what, fmt, ap);
+  va_end(ap);
+  snprintf(err->kind, sizeof err->kind, "%s", kind);
+  snprintf(err->source, sizeof err->source, "%s", source ? source : "");
+  err->line = line;
+  if (source && line > 0) snprintf(err->message, sizeof err->message, "%s:%d: %s", source, line, what);
+  else if (source) snprintf(err->message, sizeof err->message, "%s: %s", source, what);
+  else snprintf(err->message, sizeof err->message, "%s", what);
+  err->traceback[0] = '\0';
+}
+
+/* "attempt to call a nil value (global 'drawFlor')" gets a suggestion. */
+static void suggest_for_nil_global(lua_State *L, luaL_Buffer *b, const char *msg)
+{
+  const char *p = strstr(msg, "(global '");
+  if (!p) return;
+  p += 9;
+  const char *q = strchr(p, '\'');
+  if (!q || q - p >= 64) return;
+  char name[64];
+  memcpy(name, p, (size_t)(q - p));
+  name[q - p] = '\0';
+  lua_pushglobaltable(L);
+  const char *hint = names_suggest(L, -1, name);
+  if (hint) {
+    luaL_addstring(b, "; did you mean ");
+    luaL_addstring(b, hint);
+    luaL_addstring(b, "?");
+  }
+  lua_pop(L, 1);
+}
+
+static int message_handler(lua_State *L)
+{
+  ScriptError *err = lua_touserdata(L, lua_upvalueindex(1));
+  const char *msg = lua_tostring(L, 1);
+  if (!msg) {
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) msg = lua_tostring(L, -1);
+    else msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  }
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  luaL_addstring(&b, msg);
+  suggest_for_nil_global(L, &b, msg);
+  luaL_pushresult(&b);
+  const char *full = lua_tostring(L, -1);
+  snprintf(err->message, sizeof err->message, "%s", full);
+  /* Where: the first frame that has a line, which is the script's. */
+  lua_Debug ar;
+  err->source[0] = '\0';
+  err->line = 0;
+  for (int level = 1; lua_getstack(L, level, &ar); level++) {
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+      snprintf(err->source, sizeof err->source, "%s", ar.short_src);
+      err->line = ar.currentline;
+      break;
+    }
+  }
+  snprintf(err->kind, sizeof err->kind, "%s", strstr(full, "budget exceeded") ? "budget" : "runtime");
+  if (strstr(full, "not enough memory")) snprintf(err->kind, sizeof err->kind, "budget");
+  luaL_traceback(L, L, NULL, 1);
+  snprintf(err->traceback, sizeof err->traceback, "%s", lua_tostring(L, -1));
+  lua_pop(L, 1);
+  return 1;
+}
+
+int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
+{
+  int base = lua_gettop(L) - nargs;
+  lua_pushlightuserdata(L, err);
+  lua_pushcclosure(L, message_handler, 1);
+  lua_insert(L, base);
+  int status = lua_pcall(L, nargs, nresults, base);
+  lua_remove(L, base);
+  if (status == LUA_OK) return 0;
+  Budget *b = budget_of(L);
+  if (status == LUA_ERRMEM) {
+    snprintf(err->kind, sizeof err->kind, "budget");
+    char where[600] = "";
+    if (err->line > 0) snprintf(where, sizeof where, "%s:%d: ", err->source, err->line);
+    snprintf(err->message, sizeof err->message,
+             "%smemory budget exceeded: the script asked for more than %zu MiB; raise it with --max-memory",
+             where, b->max_memory >> 20);
+  } else if (strstr(err->message, "stack overflow")) {
+    snprintf(err->kind, sizeof err->kind, "budget");
+    size_t n = strlen(err->message);
+    snprintf(err->message + n, sizeof err->message - n,
+             " (the call-depth budget: Lua allows about 200 nested C calls and 1,000,000 stack slots; "
+             "is a recursion missing its base case?)");
+  }
+  lua_pop(L, 1);
+  return -1;
+}
+
+static void parse_syntax_error(ScriptError *err, const char *msg, const char *path)
+{
+  snprintf(err->kind, sizeof err->kind, "syntax");
+  snprintf(err->message, sizeof err->message, "%s", msg);
+  snprintf(err->source, sizeof err->source, "%s", path);
+  err->line = 0;
+  size_t n = strlen(path);
+  if (strncmp(msg, path, n) == 0 && msg[n] == ':') err->line = atoi(msg + n + 1);
+  err->traceback[0] = '\0';
+}
+
+int sandbox_load_buffer(lua_State *L, const char *text, size_t len, const char *path, ScriptError *err)
+{
+  char chunkname[520];
+  snprintf(chunkname, sizeof chunkname, "@%s", path);
+  int status = luaL_loadbufferx(L, text, len, chunkname, "t");
+  if (status == LUA_OK) return 0;
+  if (status == LUA_ERRMEM)
+    script_error_set(err, "budget", path, 0, "memory budget exceeded while compiling the script");
+  else
+    parse_syntax_error(err, lua_tostring(L, -1), path);
+  lua_pop(L, 1);
+  return -1;
+}
+
+int sandbox_load_file(lua_State *L, const char *path, ScriptError *err)
+{
+  struct stat st;
+  if (stat(path, &st) != 0) {
+    script_error_set(err, "file", path, 0, "cannot read the script: %s", strerror(errno));
+    return -1;
+  }
+  if (S_ISDIR(st.st_mode)) {
+    script_error_set(err, "file", path, 0, "is a folder; give the path of a .lua script");
+    return -1;
+  }
+  if ((size_t)st.st_size > MAX_SCRIPT_BYTES) {
+    script_error_set(err, "file", path, 0, "is %lld bytes; a script may be at most %zu MiB",
+                     (long long)st.st_size, MAX_SCRIPT_BYTES >> 20);
+    return -1;
+  }
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    script_error_set(err, "file", path, 0, "cannot read the script: %s", strerror(errno));
+    return -1;
+  }
+  size_t cap = (size_t)st.st_size + 1;
+  char *buf = malloc(cap);
+  if (!buf) {
+    fclose(f);
+    script_error_set(err, "file", path, 0, "out of memory reading the script");
+    return -1;
+  }
+  size_t len = fread(buf, 1, cap, f);
+  int read_error = ferror(f);
+  fclose(f);
+  if (read_error || len > MAX_SCRIPT_BYTES) {
+    free(buf);
+    script_error_set(err, "file", path, 0, read_error ? "cannot read the script" : "grew past the size limit while being read");
+    return -1;
+  }
+  if (len == 0) {
+    free(buf);
+    script_error_set(err, "file", path, 0, "is empty (a save may still be in progress); a scene defines display()");
+    return -1;
+  }
+  int r = sandbox_load_buffer(L, buf, len, path, err);
+  free(buf);
+  return r;
+}
+
+/* }====== */

@@ -1,0 +1,472 @@
+#include "scene.h"
+#include "glu.h"
+
+#include <ctype.h>
+#include <lauxlib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define GLUT_DEPTH_BIT 16u
+#define GLUT_STENCIL_BIT 32u
+#define GLUT_DOUBLE_BIT 2u
+#define GLUT_ALPHA_BIT 8u
+
+static Scene *scene_of(lua_State *L)
+{
+  return (Scene *)bind_state(L);  /* BindState is Scene's first member */
+}
+
+/* {====== host globals a scene sees besides GL: camera, print, require */
+
+static void read_vec3(lua_State *L, int t, const char *key, double out[3])
+{
+  if (lua_getfield(L, t, key) != LUA_TNIL) {
+    if (!lua_istable(L, -1)) luaL_error(L, "camera: %s must be a table of 3 numbers, like {0, 2, 5}", key);
+    for (int i = 0; i < 3; i++) {
+      lua_geti(L, -1, i + 1);
+      int ok;
+      out[i] = lua_tonumberx(L, -1, &ok);
+      if (!ok) luaL_error(L, "camera: %s[%d] must be a number", key, i + 1);
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
+}
+
+static void read_num(lua_State *L, int t, const char *key, double *out)
+{
+  if (lua_getfield(L, t, key) != LUA_TNIL) {
+    int ok;
+    *out = lua_tonumberx(L, -1, &ok);
+    if (!ok) luaL_error(L, "camera: %s must be a number", key);
+  }
+  lua_pop(L, 1);
+}
+
+/* camera{eye=, target=, up=, fovy=, near=, far=}: at the top level it sets
+ * the scene's default camera; in a callback it moves the camera. With no
+ * argument it returns the camera in force as such a table. */
+static int l_camera(lua_State *L)
+{
+  Scene *s = scene_of(L);
+  if (lua_isnoneornil(L, 1)) {
+    lua_createtable(L, 0, 6);
+    const double *v[3] = {s->camera.eye, s->camera.target, s->camera.up};
+    const char *k[3] = {"eye", "target", "up"};
+    for (int j = 0; j < 3; j++) {
+      lua_createtable(L, 3, 0);
+      for (int i = 0; i < 3; i++) {
+        lua_pushnumber(L, v[j][i]);
+        lua_rawseti(L, -2, i + 1);
+      }
+      lua_setfield(L, -2, k[j]);
+    }
+    lua_pushnumber(L, s->camera.fovy);
+    lua_setfield(L, -2, "fovy");
+    lua_pushnumber(L, s->camera.znear);
+    lua_setfield(L, -2, "near");
+    lua_pushnumber(L, s->camera.zfar);
+    lua_setfield(L, -2, "far");
+    return 1;
+  }
+  luaL_checktype(L, 1, LUA_TTABLE);
+  Camera c = s->camera;
+  read_vec3(L, 1, "eye", c.eye);
+  read_vec3(L, 1, "target", c.target);
+  read_vec3(L, 1, "up", c.up);
+  read_num(L, 1, "fovy", &c.fovy);
+  read_num(L, 1, "near", &c.znear);
+  read_num(L, 1, "far", &c.zfar);
+  const char *err = camera_check(&c);
+  if (err) return luaL_error(L, "camera: %s", err);
+  s->camera = c;
+  if (!s->bind.has_context) s->script_camera = c;
+  return 0;
+}
+
+static int l_print(lua_State *L)
+{
+  Scene *s = scene_of(L);
+  int n = lua_gettop(L);
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  for (int i = 1; i <= n; i++) {
+    size_t len;
+    const char *str = luaL_tolstring(L, i, &len);
+    if (i > 1) luaL_addchar(&b, '\t');
+    luaL_addvalue(&b);
+    (void)str;
+  }
+  luaL_addchar(&b, '\n');
+  luaL_pushresult(&b);
+  size_t len;
+  const char *text = lua_tolstring(L, -1, &len);
+  if (s->opt.print) s->opt.print(s->opt.print_ud, text, len);
+  return 0;
+}
+
+static int valid_module_name(const char *name)
+{
+  if (!*name || *name == '.') return 0;
+  for (const char *p = name; *p; p++) {
+    if (!(isalnum((unsigned char)*p) || *p == '_' || *p == '.')) return 0;
+    if (p[0] == '.' && p[1] == '.') return 0;
+  }
+  return 1;
+}
+
+/* require "name" loads name.lua from the script's own folder (dots become
+ * folders), text only, into the same sandbox, and the file joins the ones a
+ * hot reload watches. Nothing outside the folder can be named. */
+static int l_require(lua_State *L)
+{
+  Scene *s = scene_of(L);
+  const char *name = luaL_checkstring(L, 1);
+  if (!valid_module_name(name))
+    return luaL_argerror(L, 1, "a module name is letters, digits, '_' and '.', naming a .lua file beside the script");
+  lua_getfield(L, LUA_REGISTRYINDEX, "glsandbox.modules");
+  if (lua_getfield(L, -1, name) != LUA_TNIL) return 1;
+  lua_pop(L, 1);
+  char path[sizeof s->files[0]];
+  size_t n = (size_t)snprintf(path, sizeof path, "%s/", s->dir);
+  if (n + strlen(name) + 5 > sizeof path) return luaL_argerror(L, 1, "the module's path is too long");
+  for (const char *p = name; *p; p++) path[n++] = *p == '.' ? '/' : *p;
+  memcpy(path + n, ".lua", 5);
+  ScriptError err;
+  if (sandbox_load_file(L, path, &err) != 0) {
+    if (strcmp(err.kind, "file") == 0)
+      return luaL_error(L, "require '%s': %s (modules are .lua files beside the script)", name, err.message);
+    lua_pushstring(L, err.message);
+    return lua_error(L);
+  }
+  if (s->nfiles < MAX_SCENE_FILES) snprintf(s->files[s->nfiles++], sizeof s->files[0], "%s", path);
+  lua_pushstring(L, name);
+  lua_call(L, 1, 1);
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    lua_pushboolean(L, 1);
+  }
+  lua_pushvalue(L, -1);
+  lua_setfield(L, -3, name);
+  return 1;
+}
+
+static void open_host_globals(lua_State *L)
+{
+  lua_register(L, "camera", l_camera);
+  lua_register(L, "print", l_print);
+  lua_register(L, "require", l_require);
+  lua_newtable(L);
+  lua_setfield(L, LUA_REGISTRYINDEX, "glsandbox.modules");
+  lua_newtable(L);
+  lua_setglobal(L, "keep");
+}
+
+/* }====== */
+
+static void default_print(void *ud, const char *text, size_t len)
+{
+  (void)ud;
+  fwrite(text, 1, len, stdout);
+}
+
+void scene_options_default(SceneOptions *o)
+{
+  memset(o, 0, sizeof *o);
+  o->supersample = 1;
+  o->draw_limit = -1;
+  o->print = default_print;
+}
+
+Scene *scene_new(const SceneOptions *o)
+{
+  Scene *s = calloc(1, sizeof *s);
+  if (!s) return NULL;
+  s->opt = *o;
+  if (s->opt.supersample < 1) s->opt.supersample = 1;
+  bind_state_init(&s->bind);
+  s->bind.warn = o->warn;
+  s->bind.warn_ud = o->warn_ud;
+  s->bind.draw_limit = o->draw_limit;
+  camera_default(&s->camera);
+  s->script_camera = s->camera;
+  s->L = sandbox_new(&s->opt.budget, o->trusted);
+  if (!s->L) {
+    free(s);
+    return NULL;
+  }
+  *(BindState **)lua_getextraspace(s->L) = &s->bind;
+  bindings_open(s->L);
+  open_host_globals(s->L);
+  return s;
+}
+
+void scene_free(Scene *s)
+{
+  if (!s) return;
+  sandbox_close(s->L);
+  trace_free(s->trace);
+  if (s->surface) surface_close(s->surface);
+  free(s);
+}
+
+static void set_paths(Scene *s, const char *path)
+{
+  snprintf(s->path, sizeof s->path, "%s", path);
+  snprintf(s->dir, sizeof s->dir, "%s", path);
+  char *slash = strrchr(s->dir, '/');
+  if (slash) *slash = '\0';
+  else snprintf(s->dir, sizeof s->dir, ".");
+  snprintf(s->files[0], sizeof s->files[0], "%s", path);
+  s->nfiles = 1;
+}
+
+int scene_load(Scene *s, const char *path, const char *text, size_t len)
+{
+  set_paths(s, path);
+  lua_State *L = s->L;
+  int r = text ? sandbox_load_buffer(L, text, len, path, &s->err) : sandbox_load_file(L, path, &s->err);
+  if (r) return -1;
+  s->bind.phase = PHASE_LOAD;
+  budget_arm(L, &s->opt.budget, "the script's top level");
+  if (sandbox_call(L, 0, 0, &s->err)) return -1;
+  int t = lua_getglobal(L, "display");
+  lua_pop(L, 1);
+  if (t != LUA_TFUNCTION) {
+    script_error_set(&s->err, "runtime", path, 0,
+                     t == LUA_TNIL ? "the script defines no display() function: a scene draws its frame in "
+                                     "function display() ... end"
+                                   : "display is a %s, not a function", lua_typename(L, t));
+    return -1;
+  }
+  t = lua_getglobal(L, "init");
+  lua_pop(L, 1);
+  if (t != LUA_TNIL && t != LUA_TFUNCTION) {
+    script_error_set(&s->err, "runtime", path, 0, "init is a %s, not a function", lua_typename(L, t));
+    return -1;
+  }
+  if (s->opt.has_eye) memcpy(s->camera.eye, s->opt.eye, sizeof s->camera.eye);
+  if (s->opt.has_target) memcpy(s->camera.target, s->opt.target, sizeof s->camera.target);
+  const char *cerr = camera_check(&s->camera);
+  if (cerr) {
+    script_error_set(&s->err, "usage", path, 0, "the camera is degenerate: %s", cerr);
+    return -1;
+  }
+  return 0;
+}
+
+/* The state after init() or display(): what must be closed by then. */
+static int check_balanced(Scene *s, const char *callback)
+{
+  BindState *B = &s->bind;
+  static const char *const names[3] = {"GL_MODELVIEW", "GL_PROJECTION", "GL_TEXTURE"};
+  if (B->in_begin) {
+    B->in_begin = 0;
+    if (!B->skipping) glEnd();
+    B->skipping = 0;
+    glGetError();
+    script_error_set(&s->err, "runtime", B->begin_source ? B->begin_source : s->path, B->begin_line,
+                     "glBegin without glEnd: %s returned with this glBegin still open; add glEnd() after its last vertex",
+                     callback);
+    return -1;
+  }
+  if (B->in_list) {
+    glEndList();
+    B->in_list = 0;
+    script_error_set(&s->err, "runtime", s->path, 0, "glNewList without glEndList: %s returned with a display list still open", callback);
+    return -1;
+  }
+  for (int st = 0; st < 3; st++) {
+    PushStack *p = &B->stacks[st];
+    if (p->depth <= 1) continue;
+    int line = p->depth - 1 < MAX_TRACKED_PUSHES ? p->lines[p->depth - 1] : 0;
+    int depth = p->depth;
+    GLint mode;
+    glGetIntegerv(GL_MATRIX_MODE, &mode);
+    glMatrixMode(st == 0 ? GL_MODELVIEW : st == 1 ? GL_PROJECTION : GL_TEXTURE);
+    while (p->depth > 1) {
+      glPopMatrix();
+      p->depth--;
+    }
+    glMatrixMode((GLenum)mode);
+    script_error_set(&s->err, "runtime", s->path, line,
+                     "glPushMatrix without glPopMatrix: the %s stack is %d deep when %s returns; "
+                     "add glPopMatrix() after the draws this push was for",
+                     names[st], depth, callback);
+    return -1;
+  }
+  return 0;
+}
+
+static void frame_end_warnings(Scene *s)
+{
+  BindState *B = &s->bind;
+  if (!B->warn) return;
+  if (B->color_mask_line && !(B->warned & WARN_COLOR_MASK_OFF)) {
+    B->warned |= WARN_COLOR_MASK_OFF;
+    B->warn(B->warn_ud, s->path, B->color_mask_line,
+            "the colour mask set off here is still off when display() returns, so later frames draw no colour; "
+            "restore it with glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)");
+  }
+  if (B->depth_mask_line && !(B->warned & WARN_DEPTH_MASK_OFF)) {
+    B->warned |= WARN_DEPTH_MASK_OFF;
+    B->warn(B->warn_ud, s->path, B->depth_mask_line,
+            "the depth mask set off here is still off when display() returns, so glClear can't clear depth next frame; "
+            "restore it with glDepthMask(GL_TRUE)");
+  }
+}
+
+static int call_global(Scene *s, const char *name, Phase phase, const char *label, int nargs)
+{
+  lua_State *L = s->L;
+  int t = lua_getglobal(L, name);
+  if (t != LUA_TFUNCTION) {
+    lua_pop(L, 1 + nargs);
+    return 0;
+  }
+  if (nargs) lua_insert(L, -1 - nargs);
+  s->bind.phase = phase;
+  budget_arm(L, &s->opt.budget, label);
+  if (sandbox_call(L, nargs, 0, &s->err)) return -1;
+  return 0;
+}
+
+int scene_start(Scene *s)
+{
+  BindState *B = &s->bind;
+  unsigned mode = B->mode_set ? B->display_mode : 0;  /* GLUT's default: RGBA, single, no depth */
+  int w = s->opt.width ? s->opt.width : B->req_width ? B->req_width : DEFAULT_SIZE;
+  int h = s->opt.height ? s->opt.height : B->req_height ? B->req_height : DEFAULT_SIZE;
+  long long ss = s->opt.supersample;
+  int max = surface_max_size();
+  if ((long long)w * ss > max || (long long)h * ss > max) {
+    script_error_set(&s->err, "usage", s->path, 0, "%dx%d%s is larger than the %s backend's limit of %d",
+                     w, h, ss > 1 ? " supersampled" : "", surface_backend_name(), max);
+    return -1;
+  }
+  s->spec.width = (int)(w * ss);
+  s->spec.height = (int)(h * ss);
+  s->spec.depth_bits = (mode & GLUT_DEPTH_BIT) ? 24 : 0;
+  s->spec.stencil_bits = (mode & GLUT_STENCIL_BIT) ? 8 : 0;
+  s->spec.double_buffer = (mode & GLUT_DOUBLE_BIT) != 0;
+  s->spec.alpha = (mode & GLUT_ALPHA_BIT) != 0;
+  char why[256];
+  s->surface = surface_open(&s->spec, why, sizeof why);
+  if (!s->surface) {
+    script_error_set(&s->err, "gl", s->path, 0, "cannot create the GL surface: %s", why);
+    return -1;
+  }
+  GLint bits;
+  B->has_context = 1;
+  B->width = s->spec.width;
+  B->height = s->spec.height;
+  glGetIntegerv(GL_DEPTH_BITS, &bits);
+  B->depth_bits = bits;
+  glGetIntegerv(GL_STENCIL_BITS, &bits);
+  B->stencil_bits = bits;
+  while (glGetError() != GL_NO_ERROR) {}
+  if (s->opt.trace) {
+    s->trace = trace_new(s->spec.width, s->spec.height, B->stencil_bits > 0);
+    if (!s->trace) {
+      script_error_set(&s->err, "gl", s->path, 0, "out of memory for the trace at %dx%d", s->spec.width, s->spec.height);
+      return -1;
+    }
+    B->trace = s->trace;
+  }
+  if (call_global(s, "init", PHASE_INIT, "init()", 0)) return -1;
+  return check_balanced(s, "init()");
+}
+
+/* Before each display(): the camera goes into every matrix stack the
+ * script hasn't taken for itself. */
+static void load_camera(Scene *s)
+{
+  BindState *B = &s->bind;
+  int take_proj = !(B->owned_stacks & (1u << STACK_PROJECTION));
+  int take_view = !(B->owned_stacks & (1u << STACK_MODELVIEW));
+  if (!take_proj && !take_view) return;
+  if (take_proj) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glu_perspective(s->camera.fovy, (double)B->width / B->height, s->camera.znear, s->camera.zfar);
+  }
+  if (take_view) {
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glu_look_at(s->camera.eye, s->camera.target, s->camera.up);
+  }
+  glMatrixMode(B->matrix_mode);
+}
+
+int scene_frame(Scene *s, double time_ms)
+{
+  BindState *B = &s->bind;
+  B->time_ms = time_ms;
+  B->draw_count = 0;
+  if (s->trace) trace_reset(s->trace);
+  load_camera(s);
+  s->frame_index++;
+  if (call_global(s, "display", PHASE_DISPLAY, "display()", 0)) {
+    BindState *b = &s->bind;
+    if (b->in_begin) {
+      if (!b->skipping) glEnd();
+      b->in_begin = b->skipping = 0;
+    }
+    while (glGetError() != GL_NO_ERROR) {}
+    return -1;
+  }
+  if (check_balanced(s, "display()")) return -1;
+  frame_end_warnings(s);
+  B->phase = PHASE_CALLBACK;
+  return 0;
+}
+
+int scene_has_callback(Scene *s, const char *name)
+{
+  int t = lua_getglobal(s->L, name);
+  lua_pop(s->L, 1);
+  return t == LUA_TFUNCTION;
+}
+
+int scene_callback(Scene *s, const char *name, int nargs, const lua_Integer *args)
+{
+  static char label[64];
+  snprintf(label, sizeof label, "%s()", name);
+  for (int i = 0; i < nargs; i++) {
+    if (i == 0 && strcmp(name, "keyboard") == 0) {
+      char ch = (char)args[0];
+      lua_pushlstring(s->L, &ch, 1);  /* GLUT passes the key as a char */
+    } else {
+      lua_pushinteger(s->L, args[i]);
+    }
+  }
+  if (call_global(s, name, PHASE_CALLBACK, label, nargs)) return -1;
+  return check_balanced(s, label);
+}
+
+static void read_pixels(Scene *s, GLenum format, GLenum type, void *out)
+{
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, s->spec.width, s->spec.height, format, type, out);
+}
+
+int scene_read_rgba(Scene *s, unsigned char *out)
+{
+  read_pixels(s, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  return glGetError() == GL_NO_ERROR ? 0 : -1;
+}
+
+int scene_read_depth(Scene *s, float *out)
+{
+  if (s->bind.depth_bits == 0) return -1;
+  read_pixels(s, GL_DEPTH_COMPONENT, GL_FLOAT, out);
+  return glGetError() == GL_NO_ERROR ? 0 : -1;
+}
+
+int scene_read_stencil(Scene *s, unsigned char *out)
+{
+  if (s->bind.stencil_bits == 0) return -1;
+  read_pixels(s, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, out);
+  return glGetError() == GL_NO_ERROR ? 0 : -1;
+}
