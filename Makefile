@@ -60,7 +60,7 @@ run: all
 	fi
 
 test: all build/.deps-test
-	@sh tests/run-all
+	@build/glsandbox test tests examples/reflection/tests
 
 bench: all
 	@sh .ci/ensure-debs $(BENCH_DEBS)

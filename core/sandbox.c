@@ -59,7 +59,13 @@ static void budget_hook(lua_State *L, lua_Debug *ar)
     if (b->instructions > b->max_instructions) what = "instruction";
     else if (monotonic_seconds() > b->deadline) what = "time";
   }
-  if (!what) return;
+  if (!what) {
+    if (lua_getinfo(L, "Sl", ar) && ar->currentline > 0) {
+      snprintf(b->last_source, sizeof b->last_source, "%s", ar->short_src);
+      b->last_line = ar->currentline;
+    }
+    return;
+  }
   char msg[512];
   if (b->killed)
     snprintf(msg, sizeof msg, "%s stopped: %s", b->phase, what);
@@ -84,6 +90,7 @@ void budget_arm(lua_State *L, Budget *b, const char *phase)
   b->killed = 0;
   b->phase = phase;
   b->deadline = monotonic_seconds() + b->max_seconds;
+  b->last_line = 0;
   lua_sethook(L, budget_hook, LUA_MASKCOUNT, HOOK_EVERY);
 }
 
@@ -244,7 +251,12 @@ int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
   if (status == LUA_ERRMEM) {
     snprintf(err->kind, sizeof err->kind, "budget");
     char where[600] = "";
-    if (err->line > 0) snprintf(where, sizeof where, "%s:%d: ", err->source, err->line);
+    if (b->last_line > 0) {
+      snprintf(where, sizeof where, "%s:%d: ", b->last_source, b->last_line);
+      snprintf(err->source, sizeof err->source, "%s", b->last_source);
+      err->line = b->last_line;
+    }
+    err->traceback[0] = '\0';
     snprintf(err->message, sizeof err->message,
              "%smemory budget exceeded: the script asked for more than %zu MiB; raise it with --max-memory",
              where, b->max_memory >> 20);

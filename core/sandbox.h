@@ -18,6 +18,10 @@ typedef struct {
   double max_seconds, deadline;
   const char *phase;        /* "display()", for the budget messages */
   int killed;               /* a budget ran out: every later instruction errs */
+  /* Where the hook last saw the script: Lua runs no message handler for a
+   * memory error, so this is the best position such an error can have. */
+  char last_source[256];
+  int last_line;
 } Budget;
 
 typedef struct {

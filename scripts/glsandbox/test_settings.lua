@@ -1,0 +1,2 @@
+-- Settings `glsandbox test` hands to its busted output handler.
+return {tap = false}
