@@ -64,7 +64,7 @@ test: all build/.deps-test
 
 bench: all
 	@sh .ci/ensure-debs $(BENCH_DEBS)
-	@build/glsandbox test --trusted-script bench/run.lua
+	@build/glsandbox exec bench/run.lua
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)/scripts/glsandbox

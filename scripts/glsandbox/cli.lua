@@ -11,6 +11,7 @@ local commands = {
   watch = "glsandbox.watch",
   test = "glsandbox.test",
   grade = "glsandbox.grade",
+  exec = "glsandbox.exec",
 }
 
 local HELP = [[
@@ -23,6 +24,8 @@ commands:
   test [PATH...]             run busted specs written with require "glsandbox"
   grade --reference REF.lua SUBMISSION... --out DIR
                              grade student variants of a lab
+  exec FILE [ARGS...]        run a trusted Lua program with require "glsandbox"
+                             (benchmarks, an instructor's tooling)
 
 'glsandbox COMMAND --help' describes a command's options.
 ]]
