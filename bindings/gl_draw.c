@@ -4,6 +4,7 @@
  * still run), and recorded in the trace when one is asked for. */
 #include "bindings.h"
 #include "trace.h"
+#include "../core/gl_defaults.h"
 
 #include <float.h>
 #include <math.h>
@@ -235,6 +236,7 @@ static int l_glGenLists(lua_State *L)
   GLuint first = glGenLists(range);
   gl_check(L, "glGenLists");
   if (first == 0) return luaL_error(L, "glGenLists: no %d consecutive list names are free", (int)range);
+  gl_defaults_note_lists(first, (unsigned)range);
   lua_pushinteger(L, first);
   return 1;
 }

@@ -114,7 +114,49 @@ static int l_glColorMaterial(lua_State *L)
   return 0;
 }
 
+/* glGetLightfv(light, pname) and glGetMaterialfv(face, pname) return the
+ * value, or a table for the vector parameters. */
+static int push_params(lua_State *L, GLenum pname, const GLfloat *v)
+{
+  int n = param_size(pname);
+  if (n == 1) {
+    lua_pushnumber(L, v[0]);
+    return 1;
+  }
+  lua_createtable(L, n, 0);
+  for (int i = 0; i < n; i++) {
+    lua_pushnumber(L, v[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  return 1;
+}
+
+static int l_glGetLightfv(lua_State *L)
+{
+  CALL("glGetLightfv", 2);
+  GLenum light = enum_check(L, 1, K_LIGHT);
+  GLenum pname = enum_check(L, 2, K_LIGHT_PARAM);
+  GLfloat v[4] = {0, 0, 0, 0};
+  glGetLightfv(light, pname, v);
+  gl_check(L, "glGetLightfv");
+  return push_params(L, pname, v);
+}
+
+static int l_glGetMaterialfv(lua_State *L)
+{
+  CALL("glGetMaterialfv", 2);
+  GLenum face = enum_check(L, 1, K_FACE);
+  GLenum pname = enum_check(L, 2, K_MATERIAL_PARAM);
+  luaL_argcheck(L, face != GL_FRONT_AND_BACK, 1, "read GL_FRONT or GL_BACK, one face at a time");
+  luaL_argcheck(L, pname != GL_AMBIENT_AND_DIFFUSE, 2, "read GL_AMBIENT and GL_DIFFUSE separately");
+  GLfloat v[4] = {0, 0, 0, 0};
+  glGetMaterialfv(face, pname, v);
+  gl_check(L, "glGetMaterialfv");
+  return push_params(L, pname, v);
+}
+
 static const luaL_Reg light_funcs[] = {
+  {"glGetLightfv", l_glGetLightfv}, {"glGetMaterialfv", l_glGetMaterialfv},
   {"glLightfv", l_glLightfv}, {"glLightf", l_glLightf},
   {"glMaterialfv", l_glMaterialfv}, {"glMaterialf", l_glMaterialf},
   {"glLightModelfv", l_glLightModelfv}, {"glLightModeli", l_glLightModeli},

@@ -14,6 +14,10 @@ typedef struct {
   int stencil_bits;  /* 0 unless the script asked for GLUT_STENCIL */
   int double_buffer; /* GLUT_DOUBLE; headless backends render to one buffer */
   int alpha;         /* GLUT_ALPHA */
+  /* The caller resets GL state itself (core/gl_defaults.c), so a backend
+   * may hand back a context kept from an earlier surface with the same
+   * buffers, and keep this one when it is closed. Backends may ignore it. */
+  int allow_reuse;
 } SurfaceSpec;
 
 typedef struct Surface Surface;

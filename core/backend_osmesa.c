@@ -14,7 +14,23 @@ struct Surface {
   OSMesaContext ctx;
   unsigned char *pixels;
   int width, height;
+  int depth_bits, stencil_bits, reusable;
 };
+
+/* One kept context: the grader renders the views of a submission one after
+ * another with the same buffers, and a kept context keeps llvmpipe's
+ * compiled shaders. */
+static Surface *kept;
+
+static void destroy(Surface *s)
+{
+  if (s->ctx) {
+    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(s->ctx);
+  }
+  free(s->pixels);
+  free(s);
+}
 
 const char *surface_backend_name(void)
 {
@@ -32,6 +48,13 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
 {
   if (spec->width < 1 || spec->height < 1 || spec->width > surface_max_size() || spec->height > surface_max_size()) {
     snprintf(err, errlen, "size %dx%d is outside 1..%d", spec->width, spec->height, surface_max_size());
+    return NULL;
+  }
+  if (spec->allow_reuse && kept && kept->depth_bits == spec->depth_bits && kept->stencil_bits == spec->stencil_bits) {
+    Surface *s = kept;
+    kept = NULL;
+    if (surface_resize(s, spec->width, spec->height, err, errlen) == 0) return s;
+    destroy(s);
     return NULL;
   }
   const int attribs[] = {
@@ -54,8 +77,11 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
     free(s);
     return NULL;
   }
+  s->depth_bits = spec->depth_bits;
+  s->stencil_bits = spec->stencil_bits;
+  s->reusable = spec->allow_reuse;
   if (surface_resize(s, spec->width, spec->height, err, errlen) != 0) {
-    surface_close(s);
+    destroy(s);
     return NULL;
   }
   return s;
@@ -68,6 +94,10 @@ int surface_resize(Surface *s, int width, int height, char *err, size_t errlen)
   if (!pixels) {
     snprintf(err, errlen, "out of memory for a %dx%d colour buffer (%zu MiB)", width, height, bytes >> 20);
     return -1;
+  }
+  if (s->pixels && width == s->width && height == s->height) {
+    free(pixels);
+    return OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, width, height) ? 0 : -1;
   }
   if (!OSMesaMakeCurrent(s->ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
     snprintf(err, errlen, "OSMesaMakeCurrent refused %dx%d", width, height);
@@ -84,12 +114,12 @@ int surface_resize(Surface *s, int width, int height, char *err, size_t errlen)
 void surface_close(Surface *s)
 {
   if (!s) return;
-  if (s->ctx) {
-    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(s->ctx);
+  if (s->reusable) {
+    if (kept) destroy(kept);
+    kept = s;
+    return;
   }
-  free(s->pixels);
-  free(s);
+  destroy(s);
 }
 
 void surface_present(Surface *s)

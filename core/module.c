@@ -5,6 +5,8 @@
  *   local frame, err = gs.render("lab.lua", {size = {256, 256}, eye = {0, 3, 5}})
  *   frame:pixel(x, y), frame:stencil(x, y), frame:depth(x, y), frame:count{...}
  *   gs.compare(a, b, opts), gs.triptych(a, b, diff)
+ *   gs.render(path, {frames = 20, timing = true}) also gives extras.frame_ms:
+ *   each frame's ms from the camera load to glFinish, for the benchmark
  *
  * A script that fails does not raise: gs.render returns nil and a table
  * {message, source, line, traceback, kind}, so one broken script can't stop
@@ -131,6 +133,14 @@ static void push_result_extras(lua_State *L, const RenderResult *r)
     lua_rawseti(L, -2, i + 1);
   }
   lua_setfield(L, -2, "files");
+  if (r->frame_ms) {
+    lua_createtable(L, r->nframe_ms, 0);
+    for (int i = 0; i < r->nframe_ms; i++) {
+      lua_pushnumber(L, r->frame_ms[i]);
+      lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "frame_ms");
+  }
 }
 
 /* gs.render(path, opts) -> frame | nil, error, extras */
@@ -151,10 +161,12 @@ static int l_render(lua_State *L)
     req.scene.draw_limit = (int)get_int(L, 2, "draws", -1, -1, 1 << 30);
     req.scene.supersample = (int)get_int(L, 2, "supersample", 1, 1, 16);
     req.scene.trusted = get_bool(L, 2, "trusted");
+    req.scene.reuse_context = get_bool(L, 2, "reuse_context");
     req.scene.budget.max_instructions = get_int(L, 2, "max_instructions", 0, 0, (lua_Integer)1 << 50);
     req.scene.budget.max_memory = (size_t)get_int(L, 2, "max_memory", 0, 0, 1 << 16) << 20;
     req.scene.budget.max_seconds = get_num(L, 2, "max_seconds", 0);
     req.echo = get_bool(L, 2, "echo");
+    req.timing = get_bool(L, 2, "timing");
     if (lua_getfield(L, 2, "source") == LUA_TSTRING) req.text = lua_tolstring(L, -1, &req.text_len);
     lua_pop(L, 1);
   }

@@ -91,10 +91,23 @@ int render_run(const RenderRequest *req, RenderResult *result)
   }
   int frames = req->frames < 1 ? 1 : req->frames;
   int ok = scene_load(s, req->path, req->text, req->text_len) == 0 && scene_start(s) == 0;
+  if (ok && req->timing) {
+    result->frame_ms = calloc((size_t)frames, sizeof *result->frame_ms);
+    if (!result->frame_ms) {
+      script_error_set(&s->err, "gl", s->path, 0, "out of memory for %d frame times", frames);
+      ok = 0;
+    }
+  }
   for (int i = 0; ok && i < frames; i++) {
     /* Only the last frame is traced: that is the one written. */
     if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
+    double frame_start = req->timing ? monotonic_seconds() : 0;
     ok = scene_frame(s, (req->time + i / 60.0) * 1000.0) == 0;
+    if (ok && req->timing) {
+      /* llvmpipe draws when flushed: a frame's time ends when it is done. */
+      surface_present(s->surface);
+      result->frame_ms[result->nframe_ms++] = (monotonic_seconds() - frame_start) * 1000.0;
+    }
   }
   Frame *f = ok ? capture(s, &s->err) : NULL;
   if (f && s->trace) {
@@ -127,4 +140,7 @@ void render_result_free(RenderResult *r)
   r->warnings.count = r->warnings.cap = 0;
   free(r->output);
   r->output = NULL;
+  free(r->frame_ms);
+  r->frame_ms = NULL;
+  r->nframe_ms = 0;
 }

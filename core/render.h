@@ -17,6 +17,7 @@ typedef struct {
   int frames;                /* >= 1, at a fixed step of 1/60 s */
   double time;               /* seconds at the first frame */
   int echo;                  /* print() goes to stdout as well */
+  int timing;                /* time each frame, glFinish included, into frame_ms */
 } RenderRequest;
 
 typedef struct {
@@ -33,6 +34,8 @@ typedef struct {
   double seconds;            /* wall time of the whole render */
   char files[MAX_SCENE_FILES][512];  /* the script and what it required */
   int nfiles;
+  double *frame_ms;          /* with timing: each frame's display() to glFinish, in ms */
+  int nframe_ms;
 } RenderResult;
 
 void render_request_default(RenderRequest *r);

@@ -1,4 +1,5 @@
 #include "scene.h"
+#include "gl_defaults.h"
 #include "glu.h"
 
 #include <ctype.h>
@@ -351,12 +352,18 @@ int scene_start(Scene *s)
   s->spec.stencil_bits = (mode & GLUT_STENCIL_BIT) ? 8 : 0;
   s->spec.double_buffer = (mode & GLUT_DOUBLE_BIT) != 0;
   s->spec.alpha = (mode & GLUT_ALPHA_BIT) != 0;
+  s->spec.allow_reuse = s->opt.reuse_context;
   char why[256];
   s->surface = surface_open(&s->spec, why, sizeof why);
   if (!s->surface) {
     script_error_set(&s->err, "gl", s->path, 0, "cannot create the GL surface: %s", why);
     return -1;
   }
+  if (s->opt.reuse_context) gl_defaults_reset(s->spec.width, s->spec.height);
+  /* A new buffer's content is undefined; start every scene from the
+   * default clear values (black, depth 1, stencil 0), so a script that
+   * forgets glClear still renders the same everywhere. */
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   GLint bits;
   B->has_context = 1;
   B->width = s->spec.width;

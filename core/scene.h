@@ -29,6 +29,7 @@ typedef struct {
   Budget budget;               /* limits; zeros take the defaults */
   int trace;                   /* record the per-draw trace of each frame */
   int draw_limit;              /* step mode: draws past this are skipped; <0 = all */
+  int reuse_context;           /* may render in a kept context, reset to defaults */
   WarnFn warn; void *warn_ud;
   PrintFn print; void *print_ud;
 } SceneOptions;

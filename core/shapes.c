@@ -710,12 +710,12 @@ void shape_solid_teapot(GLdouble size)
     for (copy = 0; copy < teapot_copies(patch); copy++) {
       for (r = 0; r < grid - 1; r++) {
         for (c = 0; c < grid - 1; c++) {
-          /* Quad A (r,c), B (r+1,c), C (r+1,c+1), D (r,c+1).  freeglut
-           * draws ABC and ACD, clockwise from outside; BAC and CAD are
-           * the same triangles counter-clockwise, still ending on C and
-           * D so flat shading picks the same normals. */
-          const int t1[3][2] = { { r + 1, c }, { r, c }, { r + 1, c + 1 } };
-          const int t2[3][2] = { { r + 1, c + 1 }, { r, c }, { r, c + 1 } };
+          /* Quad A (r,c), B (r+1,c), C (r+1,c+1), D (r,c+1), drawn as
+           * ABC and ACD in freeglut's order: clockwise seen from outside,
+           * as GLUT's teapot has always been, so a course program that
+           * culls or lights it renders the same pixels here. */
+          const int t1[3][2] = { { r, c }, { r + 1, c }, { r + 1, c + 1 } };
+          const int t2[3][2] = { { r, c }, { r + 1, c + 1 }, { r, c + 1 } };
 
           teapot_triangle(&g, grid, patch, copy, t1, scale);
           teapot_triangle(&g, grid, patch, copy, t2, scale);

@@ -5,11 +5,10 @@
  *
  * Geometry, triangle order, normals and default tessellation follow
  * freeglut 3.x, so a course program written against glutSolidCube() and
- * friends renders about the same here.  Differences from freeglut:
- *   - the solid teapot's front faces wind counter-clockwise seen from
- *     outside, like every other solid here; freeglut (like GLUT before it)
- *     winds the teapot clockwise.  Lighting is identical; only face culling
- *     and two-sided lighting see the difference.
+ * friends renders about the same here.  Like freeglut (and GLUT before
+ * it), the solid teapot alone winds clockwise seen from outside: courses
+ * wrap it in glFrontFace(GL_CW), and that must keep working.
+ * Differences from freeglut:
  *   - counts below the minimums below draw nothing, counts above
  *     SHAPE_MAX_DIVISIONS are clamped to it (the Lua bindings are expected
  *     to reject both before calling).

@@ -1,0 +1,112 @@
+#include "gl_defaults.h"
+#include "../bindings/enums.h"
+
+#include <GL/gl.h>
+
+static unsigned list_high_water;
+
+void gl_defaults_note_lists(unsigned first, unsigned range)
+{
+  if (first + range - 1 > list_high_water) list_high_water = first + range - 1;
+}
+
+static void reset_lights(void)
+{
+  static const GLfloat black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1};
+  static const GLfloat position[4] = {0, 0, 1, 0}, direction[3] = {0, 0, -1};
+  for (int i = 0; i < 8; i++) {
+    GLenum light = GL_LIGHT0 + (GLenum)i;
+    glLightfv(light, GL_AMBIENT, black);
+    glLightfv(light, GL_DIFFUSE, i == 0 ? white : black);
+    glLightfv(light, GL_SPECULAR, i == 0 ? white : black);
+    /* Positions are stored in eye space: set them under an identity
+     * modelview, as a fresh context holds them. */
+    glLightfv(light, GL_POSITION, position);
+    glLightfv(light, GL_SPOT_DIRECTION, direction);
+    glLightf(light, GL_SPOT_EXPONENT, 0);
+    glLightf(light, GL_SPOT_CUTOFF, 180);
+    glLightf(light, GL_CONSTANT_ATTENUATION, 1);
+    glLightf(light, GL_LINEAR_ATTENUATION, 0);
+    glLightf(light, GL_QUADRATIC_ATTENUATION, 0);
+  }
+  static const GLfloat amb[4] = {0.2f, 0.2f, 0.2f, 1}, dif[4] = {0.8f, 0.8f, 0.8f, 1};
+  static const GLfloat indexes[3] = {0, 1, 1};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, amb);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, dif);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, black);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, black);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 0);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_COLOR_INDEXES, indexes);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+}
+
+static void reset_matrices(void)
+{
+  static const GLenum modes[3] = {GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE};
+  static const GLenum depths[3] = {GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH, GL_TEXTURE_STACK_DEPTH};
+  for (int i = 0; i < 3; i++) {
+    glMatrixMode(modes[i]);
+    GLint depth = 1;
+    glGetIntegerv(depths[i], &depth);
+    while (depth-- > 1) glPopMatrix();
+    glLoadIdentity();
+  }
+  glMatrixMode(GL_MODELVIEW);
+}
+
+void gl_defaults_reset(int width, int height)
+{
+  if (glGetError() != GL_NO_ERROR)
+    while (glGetError() != GL_NO_ERROR) {}
+  GLint depth = 0;
+  glGetIntegerv(GL_ATTRIB_STACK_DEPTH, &depth);
+  while (depth-- > 0) glPopAttrib();
+  if (list_high_water) glDeleteLists(1, (GLsizei)list_high_water);
+  reset_matrices();
+
+  for (size_t i = 0; i < enum_count(); i++) {
+    const GlEnum *e = enum_at(i);
+    if (e->kinds & K_CAP) glDisable((GLenum)e->value);
+    if (e->kinds & K_HINT_TARGET) glHint((GLenum)e->value, GL_DONT_CARE);
+  }
+  glEnable(GL_DITHER);
+#ifdef GL_MULTISAMPLE
+  glEnable(GL_MULTISAMPLE);
+#endif
+  /* Mesa starts both masks at 0xff (its stencil buffers are 8 bits), not ~0. */
+  glStencilFunc(GL_ALWAYS, 0, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glStencilMask(0xff);
+  glClearStencil(0);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glDepthRange(0, 1);
+  glClearDepth(1);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glBlendFunc(GL_ONE, GL_ZERO);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendColor(0, 0, 0, 0);
+  glClearColor(0, 0, 0, 0);
+  glViewport(0, 0, width, height);
+  glScissor(0, 0, width, height);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glPolygonOffset(0, 0);
+  glLineWidth(1);
+  glPointSize(1);
+  glShadeModel(GL_SMOOTH);
+  glAlphaFunc(GL_ALWAYS, 0);
+  glLogicOp(GL_COPY);
+  reset_lights();
+  glColor4f(1, 1, 1, 1);
+  glNormal3f(0, 0, 1);
+  glTexCoord4f(0, 0, 0, 1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  while (glGetError() != GL_NO_ERROR) {}
+}
