@@ -108,122 +108,66 @@ static int l_glPopMatrix(lua_State *L)
   return 0;
 }
 
-static int l_glTranslatef(lua_State *L)
+/* The f and d forms of each transform share one body: the f form refuses
+ * numbers a GLfloat can't hold, as a C compiler's conversion would not. */
+typedef void (*Transform3f)(GLfloat, GLfloat, GLfloat);
+typedef void (*Transform3d)(GLdouble, GLdouble, GLdouble);
+
+static int transform3(lua_State *L, const char *fn, Transform3f ff, Transform3d fd)
 {
-  CALL("glTranslatef", 3);
-  GLfloat x = check_float(L, 1), y = check_float(L, 2), z = check_float(L, 3);
+  CALL(fn, 3);
+  GLdouble v[3];
+  for (int i = 0; i < 3; i++) v[i] = ff ? check_float(L, i + 1) : check_finite(L, i + 1);
   note_write(L);
-  glTranslatef(x, y, z);
-  gl_check(L, "glTranslatef");
+  if (ff) ff((GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2]);
+  else fd(v[0], v[1], v[2]);
+  gl_check(L, fn);
   return 0;
 }
 
-static int l_glTranslated(lua_State *L)
+static int l_glTranslatef(lua_State *L) { return transform3(L, "glTranslatef", glTranslatef, NULL); }
+static int l_glTranslated(lua_State *L) { return transform3(L, "glTranslated", NULL, glTranslated); }
+static int l_glScalef(lua_State *L) { return transform3(L, "glScalef", glScalef, NULL); }
+static int l_glScaled(lua_State *L) { return transform3(L, "glScaled", NULL, glScaled); }
+
+static int rotate(lua_State *L, const char *fn, int as_float)
 {
-  CALL("glTranslated", 3);
-  GLdouble x = check_finite(L, 1), y = check_finite(L, 2), z = check_finite(L, 3);
+  CALL(fn, 4);
+  GLdouble v[4];
+  for (int i = 0; i < 4; i++) v[i] = as_float ? check_float(L, i + 1) : check_finite(L, i + 1);
   note_write(L);
-  glTranslated(x, y, z);
-  gl_check(L, "glTranslated");
+  if (as_float) glRotatef((GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]);
+  else glRotated(v[0], v[1], v[2], v[3]);
+  gl_check(L, fn);
   return 0;
 }
 
-static int l_glScalef(lua_State *L)
-{
-  CALL("glScalef", 3);
-  GLfloat x = check_float(L, 1), y = check_float(L, 2), z = check_float(L, 3);
-  note_write(L);
-  glScalef(x, y, z);
-  gl_check(L, "glScalef");
-  return 0;
-}
+static int l_glRotatef(lua_State *L) { return rotate(L, "glRotatef", 1); }
+static int l_glRotated(lua_State *L) { return rotate(L, "glRotated", 0); }
 
-static int l_glScaled(lua_State *L)
+/* glLoadMatrix and glMultMatrix take a table of 16, column-major as in C. */
+static int matrix_call(lua_State *L, const char *fn, void (*callf)(const GLfloat *), void (*calld)(const GLdouble *))
 {
-  CALL("glScaled", 3);
-  GLdouble x = check_finite(L, 1), y = check_finite(L, 2), z = check_finite(L, 3);
-  note_write(L);
-  glScaled(x, y, z);
-  gl_check(L, "glScaled");
-  return 0;
-}
-
-static int l_glRotatef(lua_State *L)
-{
-  CALL("glRotatef", 4);
-  GLfloat a = check_float(L, 1), x = check_float(L, 2), y = check_float(L, 3), z = check_float(L, 4);
-  note_write(L);
-  glRotatef(a, x, y, z);
-  gl_check(L, "glRotatef");
-  return 0;
-}
-
-static int l_glRotated(lua_State *L)
-{
-  CALL("glRotated", 4);
-  GLdouble a = check_finite(L, 1), x = check_finite(L, 2), y = check_finite(L, 3), z = check_finite(L, 4);
-  note_write(L);
-  glRotated(a, x, y, z);
-  gl_check(L, "glRotated");
-  return 0;
-}
-
-static void check_matrix(lua_State *L, GLdouble m[16], int as_float)
-{
+  CALL(fn, 1);
+  GLdouble m[16];
+  GLfloat f[16];
   check_number_table(L, 1, 16, m);
-  if (as_float)
-    for (int i = 0; i < 16; i++)
-      if (fabs(m[i]) > FLT_MAX)
-        luaL_argerror(L, 1, lua_pushfstring(L, "element %d overflows a GLfloat; use the 'd' form of the call", i + 1));
-}
-
-static int l_glLoadMatrixf(lua_State *L)
-{
-  CALL("glLoadMatrixf", 1);
-  GLdouble m[16];
-  GLfloat f[16];
-  check_matrix(L, m, 1);
-  for (int i = 0; i < 16; i++) f[i] = (GLfloat)m[i];
+  for (int i = 0; i < 16; i++) {
+    if (callf && fabs(m[i]) > FLT_MAX)
+      luaL_argerror(L, 1, lua_pushfstring(L, "element %d overflows a GLfloat; use the 'd' form of the call", i + 1));
+    f[i] = (GLfloat)m[i];
+  }
   note_write(L);
-  glLoadMatrixf(f);
-  gl_check(L, "glLoadMatrixf");
+  if (callf) callf(f);
+  else calld(m);
+  gl_check(L, fn);
   return 0;
 }
 
-static int l_glLoadMatrixd(lua_State *L)
-{
-  CALL("glLoadMatrixd", 1);
-  GLdouble m[16];
-  check_matrix(L, m, 0);
-  note_write(L);
-  glLoadMatrixd(m);
-  gl_check(L, "glLoadMatrixd");
-  return 0;
-}
-
-static int l_glMultMatrixf(lua_State *L)
-{
-  CALL("glMultMatrixf", 1);
-  GLdouble m[16];
-  GLfloat f[16];
-  check_matrix(L, m, 1);
-  for (int i = 0; i < 16; i++) f[i] = (GLfloat)m[i];
-  note_write(L);
-  glMultMatrixf(f);
-  gl_check(L, "glMultMatrixf");
-  return 0;
-}
-
-static int l_glMultMatrixd(lua_State *L)
-{
-  CALL("glMultMatrixd", 1);
-  GLdouble m[16];
-  check_matrix(L, m, 0);
-  note_write(L);
-  glMultMatrixd(m);
-  gl_check(L, "glMultMatrixd");
-  return 0;
-}
+static int l_glLoadMatrixf(lua_State *L) { return matrix_call(L, "glLoadMatrixf", glLoadMatrixf, NULL); }
+static int l_glLoadMatrixd(lua_State *L) { return matrix_call(L, "glLoadMatrixd", NULL, glLoadMatrixd); }
+static int l_glMultMatrixf(lua_State *L) { return matrix_call(L, "glMultMatrixf", glMultMatrixf, NULL); }
+static int l_glMultMatrixd(lua_State *L) { return matrix_call(L, "glMultMatrixd", NULL, glMultMatrixd); }
 
 static void check_six(lua_State *L, GLdouble v[6])
 {

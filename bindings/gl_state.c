@@ -215,29 +215,22 @@ static int l_glClear(lua_State *L)
   return 0;
 }
 
-static int l_glViewport(lua_State *L)
+/* glViewport and glScissor: x, y, then a width and height that GL refuses
+ * when negative. */
+static int rect_call(lua_State *L, const char *fn, void (*call)(GLint, GLint, GLsizei, GLsizei))
 {
-  CALL("glViewport", 4);
+  CALL(fn, 4);
   GLint x = (GLint)check_range(L, 1, INT32_MIN, INT32_MAX);
   GLint y = (GLint)check_range(L, 2, INT32_MIN, INT32_MAX);
   GLsizei w = (GLsizei)check_range(L, 3, 0, INT32_MAX);
   GLsizei h = (GLsizei)check_range(L, 4, 0, INT32_MAX);
-  glViewport(x, y, w, h);
-  gl_check(L, "glViewport");
+  call(x, y, w, h);
+  gl_check(L, fn);
   return 0;
 }
 
-static int l_glScissor(lua_State *L)
-{
-  CALL("glScissor", 4);
-  GLint x = (GLint)check_range(L, 1, INT32_MIN, INT32_MAX);
-  GLint y = (GLint)check_range(L, 2, INT32_MIN, INT32_MAX);
-  GLsizei w = (GLsizei)check_range(L, 3, 0, INT32_MAX);
-  GLsizei h = (GLsizei)check_range(L, 4, 0, INT32_MAX);
-  glScissor(x, y, w, h);
-  gl_check(L, "glScissor");
-  return 0;
-}
+static int l_glViewport(lua_State *L) { return rect_call(L, "glViewport", glViewport); }
+static int l_glScissor(lua_State *L) { return rect_call(L, "glScissor", glScissor); }
 
 static int l_glPolygonMode(lua_State *L)
 {

@@ -1,0 +1,116 @@
+/* The harness every twin shares.
+ *
+ *   twin --size N [--frames F] [--out OUT.png] [VARIANT_FLAG]
+ *
+ * prints "frame_ms t1 t2 ... tF" (each frame from the camera load to
+ * glFinish, as gs.render's timing=true measures it) and writes the last
+ * frame to OUT.png. Exit status 0, 1 on a GL failure, 2 on bad usage. */
+#include "twin.h"
+#include "../../core/camera.h"
+#include "../../core/glu.h"
+#include "../../core/image.h"
+
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now_ms(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+static int usage(const char *prog)
+{
+  fprintf(stderr, "usage: %s --size N [--frames F] [--out OUT.png]%s%s\n", prog,
+          twin_scene.variant_flag ? " " : "", twin_scene.variant_flag ? twin_scene.variant_flag : "");
+  return 2;
+}
+
+/* core/scene.c load_camera, for a script that owns neither stack. */
+static void load_camera(const Camera *c, int width, int height)
+{
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glu_perspective(c->fovy, (double)width / height, c->znear, c->zfar);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glu_look_at(c->eye, c->target, c->up);
+  glMatrixMode(GL_MODELVIEW);
+}
+
+int main(int argc, char **argv)
+{
+  int size = 0, frames = 1, variant = 0;
+  const char *out = NULL;
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) size = atoi(argv[++i]);
+    else if (strcmp(argv[i], "--frames") == 0 && i + 1 < argc) frames = atoi(argv[++i]);
+    else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) out = argv[++i];
+    else if (twin_scene.variant_flag && strcmp(argv[i], twin_scene.variant_flag) == 0) variant = 1;
+    else return usage(argv[0]);
+  }
+  if (size < 1 || size > 16384 || frames < 1) return usage(argv[0]);
+
+  const int attribs[] = {
+    OSMESA_FORMAT, OSMESA_RGBA,
+    OSMESA_DEPTH_BITS, twin_scene.depth_bits,
+    OSMESA_STENCIL_BITS, twin_scene.stencil_bits,
+    OSMESA_ACCUM_BITS, 0,
+    OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
+    0
+  };
+  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, NULL);
+  unsigned char *buffer = malloc((size_t)size * (size_t)size * 4);
+  if (!ctx || !buffer || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, size, size)) {
+    fprintf(stderr, "%s: cannot make a %dx%d OSMesa context\n", twin_scene.name, size, size);
+    return 1;
+  }
+  /* As core/scene.c does once the surface exists. */
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+  Camera camera;
+  camera_default(&camera);
+  memcpy(camera.eye, twin_scene.eye, sizeof camera.eye);
+  memcpy(camera.target, twin_scene.target, sizeof camera.target);
+
+  twin_scene.init(variant);
+  double *ms = malloc((size_t)frames * sizeof *ms);
+  if (!ms) return 1;
+  for (int f = 0; f < frames; f++) {
+    double t0 = now_ms();
+    if (twin_scene.host_camera) load_camera(&camera, size, size);
+    twin_scene.display();
+    glFinish();
+    ms[f] = now_ms() - t0;
+  }
+  GLenum e = glGetError();
+  if (e != GL_NO_ERROR) {
+    fprintf(stderr, "%s: GL error 0x%04x\n", twin_scene.name, e);
+    return 1;
+  }
+  printf("frame_ms");
+  for (int f = 0; f < frames; f++) printf(" %.4f", ms[f]);
+  printf("\n");
+
+  if (out) {
+    unsigned char *rgba = malloc((size_t)size * (size_t)size * 4);
+    if (!rgba) return 1;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    char err[512] = "glReadPixels failed";
+    if (glGetError() != GL_NO_ERROR || image_write_png(out, size, size, IMAGE_RGBA8, rgba, err, sizeof err)) {
+      fprintf(stderr, "%s: cannot write %s: %s\n", twin_scene.name, out, err);
+      return 1;
+    }
+    free(rgba);
+  }
+  free(ms);
+  OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+  OSMesaDestroyContext(ctx);
+  free(buffer);
+  return 0;
+}
