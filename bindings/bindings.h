@@ -64,6 +64,11 @@ typedef struct BindState {
   int redisplay;            /* glutPostRedisplay was called */
   int color_mask_line, depth_mask_line;  /* where a mask was last turned off */
   const char *begin_source;
+  /* What this frame's glClear calls cleared, and where the last one is:
+   * a stencil test reading a buffer nobody cleared sees the last frame. */
+  unsigned cleared_bits;
+  int clear_line;
+  const char *clear_source;
 } BindState;
 
 enum { STACK_MODELVIEW, STACK_PROJECTION, STACK_TEXTURE };
@@ -111,6 +116,10 @@ enum {
   WARN_COLOR_MASK_OFF = 1u << 3,
   WARN_DEPTH_MASK_OFF = 1u << 4,
   WARN_STENCIL_REF_MASKED = 1u << 5,
+  WARN_STENCIL_NOT_CLEARED = 1u << 6,
+  WARN_DST_ALPHA_NO_BUFFER = 1u << 7,
+  WARN_DRAW_WRITES_NOTHING = 1u << 8,
+  WARN_MATRIX_NOT_FINITE = 1u << 9,
 };
 
 void open_gl_state(lua_State *L);

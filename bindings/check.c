@@ -70,7 +70,17 @@ const char *gl_error_words(GLenum e)
 
 void gl_check(lua_State *L, const char *fn)
 {
-  if (bind_state(L)->in_begin) return;  /* glGetError is itself an error there */
+  BindState *B = bind_state(L);
+  if (B->in_begin) {
+    /* glGetError is itself an error there, and GL would only report the
+     * call at glEnd under glEnd's name. Between glBegin and glEnd GL takes
+     * the per-vertex calls (which skip gl_check) and glMaterial. */
+    if (strncmp(fn, "glMaterial", 10) != 0)
+      luaL_error(L, "%s: not allowed between glBegin and glEnd (the open glBegin is at line %d); "
+                 "only glVertex, glColor, glNormal, glTexCoord and glMaterial go there: "
+                 "move this call before the glBegin or after the glEnd", fn, B->begin_line);
+    return;
+  }
   GLenum e = glGetError();
   if (e == GL_NO_ERROR) return;
   /* Drain the rest so the next call starts clean; report the first. */

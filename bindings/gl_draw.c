@@ -8,6 +8,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -28,6 +29,46 @@ static void trace_where(lua_State *L, Trace *t, TraceDraw *d)
   }
 }
 
+/* {====== teaching warnings: state mistakes a draw reveals, each once a scene */
+
+/* " (in drawFloor(), called from line 81)": a draw's own line is inside a
+ * helper; the student looks for the line in display() that reached it.
+ * Nothing is added for a draw made in display() itself. */
+static void append_call_chain(lua_State *L, char *buf, size_t size)
+{
+  lua_Debug ar;
+  int lines[4], nlines = 0;
+  char name[64] = "";
+  for (int level = 1; nlines < 4 && lua_getstack(L, level, &ar); level++) {
+    if (!lua_getinfo(L, "Sln", &ar) || ar.currentline <= 0) continue;
+    if (nlines == 0 && ar.name) snprintf(name, sizeof name, "%s", ar.name);
+    lines[nlines++] = ar.currentline;
+  }
+  if (nlines < 2) return;
+  size_t n = strlen(buf);
+  int w = name[0] ? snprintf(buf + n, size - n, " (in %s(), called from line %d", name, lines[1])
+                  : snprintf(buf + n, size - n, " (called from line %d", lines[1]);
+  for (int i = 2; i < nlines && w > 0 && (size_t)w < size - n; i++) {
+    n += (size_t)w;
+    w = snprintf(buf + n, size - n, ", from line %d", lines[i]);
+  }
+  if (w > 0 && (size_t)w < size - n) {
+    n += (size_t)w;
+    snprintf(buf + n, size - n, ")");
+  }
+}
+
+static void draw_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
+{
+  char msg[640];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  append_call_chain(L, msg, sizeof msg);
+  bind_warn(L, once_bit, "%s", msg);
+}
+
 static void warn_mirrored_cull(lua_State *L)
 {
   if (!glIsEnabled(GL_CULL_FACE)) return;
@@ -36,11 +77,140 @@ static void warn_mirrored_cull(lua_State *L)
   glGetFloatv(GL_MODELVIEW_MATRIX, mv);
   glGetIntegerv(GL_FRONT_FACE, &front);
   if (trace_det3(mv) < 0 && front == GL_CCW)
-    bind_warn(L, WARN_MIRROR_CULL,
+    draw_warn(L, WARN_MIRROR_CULL,
               "mirrored geometry (the modelview has a negative determinant) drawn with GL_CULL_FACE on "
               "and glFrontFace unchanged: mirroring flips the winding, so its front faces are culled. "
               "Call glFrontFace(GL_CW) around mirrored draws, or disable culling");
 }
+
+/* The stencil test reads values: in display() they must come from this
+ * frame. The warning points at the glClear to fix, when there is one. */
+static void warn_stencil_not_cleared(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  if (B->phase != PHASE_DISPLAY || B->stencil_bits == 0 || (B->cleared_bits & GL_STENCIL_BUFFER_BIT)) return;
+  if (!glIsEnabled(GL_STENCIL_TEST)) return;
+  int draw_line = caller_line(L, NULL);
+  if (B->clear_line > 0 && B->warn) {
+    B->warned |= WARN_STENCIL_NOT_CLEARED;
+    char where[160], msg[640];
+    snprintf(where, sizeof where, "the draw at line %d", draw_line);
+    append_call_chain(L, where, sizeof where);
+    snprintf(msg, sizeof msg,
+             "this glClear does not clear the stencil buffer, but %s uses the stencil test: "
+             "it reads the values the last frame left. Add GL_STENCIL_BUFFER_BIT to this glClear",
+             where);
+    B->warn(B->warn_ud, B->clear_source, B->clear_line, msg);
+    return;
+  }
+  draw_warn(L, WARN_STENCIL_NOT_CLEARED,
+            "this draw uses the stencil test, but nothing cleared the stencil buffer in this frame: "
+            "the test reads the values the last frame left. Start display() with "
+            "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)");
+}
+
+static int reads_dst_alpha(GLint factor)
+{
+  return factor == GL_DST_ALPHA || factor == GL_ONE_MINUS_DST_ALPHA || factor == GL_SRC_ALPHA_SATURATE;
+}
+
+/* Headless surfaces always have alpha; a window has it only with
+ * GLUT_ALPHA, and without it destination alpha reads as 1. */
+static void warn_dst_alpha(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  if ((B->display_mode & 8u /* GLUT_ALPHA */) || !glIsEnabled(GL_BLEND)) return;
+  static const GLenum q[4] = {GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_DST_ALPHA};
+  for (int i = 0; i < 4; i++) {
+    GLint f = GL_ONE;
+    glGetIntegerv(q[i], &f);
+    if (!reads_dst_alpha(f)) continue;
+    const char *name = enum_name(f, K_BLEND_FACTOR);
+    draw_warn(L, WARN_DST_ALPHA_NO_BUFFER,
+              "this draw blends with %s, which reads the destination alpha, but glutInitDisplayMode "
+              "asked for no alpha buffer: in a window without one destination alpha is always 1, so the "
+              "blend differs from this render. Add GLUT_ALPHA to glutInitDisplayMode",
+              name ? name : "a destination-alpha factor");
+    return;
+  }
+}
+
+/* Colour masked off, depth not written and the stencil buffer not written:
+ * the draw changes nothing, which is how a stencil pass without
+ * glEnable(GL_STENCIL_TEST) looks. */
+static void warn_writes_nothing(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  GLboolean color[4];
+  glGetBooleanv(GL_COLOR_WRITEMASK, color);
+  if (color[0] || color[1] || color[2] || color[3]) return;
+  GLboolean depth_mask;
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+  if (B->depth_bits > 0 && glIsEnabled(GL_DEPTH_TEST) && depth_mask) return;
+  const char *stencil_why, *hint;
+  if (B->stencil_bits == 0) {
+    stencil_why = "there is no stencil buffer";
+    hint = "add GLUT_STENCIL to glutInitDisplayMode to tag pixels";
+  } else if (!glIsEnabled(GL_STENCIL_TEST)) {
+    stencil_why = "GL_STENCIL_TEST is off, so the stencil buffer is not written either";
+    hint = "to tag pixels in the stencil buffer, call glEnable(GL_STENCIL_TEST) before this draw";
+  } else {
+    GLdouble mask;
+    GLint op[3];
+    glGetDoublev(GL_STENCIL_WRITEMASK, &mask);
+    glGetIntegerv(GL_STENCIL_FAIL, &op[0]);
+    glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &op[1]);
+    glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &op[2]);
+    unsigned bits = (1u << B->stencil_bits) - 1;
+    if (((unsigned long long)mask & bits) == 0) {
+      stencil_why = "the stencil write mask is 0";
+      hint = "restore it with glStencilMask(0xFF) before this draw";
+    } else if (op[0] == GL_KEEP && op[1] == GL_KEEP && op[2] == GL_KEEP) {
+      stencil_why = "glStencilOp is GL_KEEP in all three cases";
+      hint = "to write the reference value, use glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)";
+    } else {
+      return;
+    }
+  }
+  draw_warn(L, WARN_DRAW_WRITES_NOTHING,
+            "this draw changes no buffer: glColorMask has colour writes off, depth is not written (%s), "
+            "and %s; %s",
+            B->depth_bits == 0 ? "no depth buffer" : !glIsEnabled(GL_DEPTH_TEST) ? "GL_DEPTH_TEST is off" : "glDepthMask is off",
+            stencil_why, hint);
+}
+
+/* GL keeps matrices in single precision: glScaled(1e30) twice, or a
+ * frustum as thin as rounding, leaves infinities and NaN there, and the
+ * draw vanishes without a GL error. */
+static void warn_matrix_not_finite(lua_State *L)
+{
+  static const GLenum q[2] = {GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX};
+  static const char *const names[2] = {"modelview", "projection"};
+  for (int k = 0; k < 2; k++) {
+    GLfloat m[16];
+    glGetFloatv(q[k], m);
+    for (int i = 0; i < 16; i++) {
+      if (isfinite(m[i])) continue;
+      draw_warn(L, WARN_MATRIX_NOT_FINITE,
+                "the %s matrix holds %s: a transform overflowed single precision (GL keeps matrices as "
+                "floats), so this draw is lost. Use smaller factors, or start again from glLoadIdentity()",
+                names[k], isnan(m[i]) ? "NaN" : "an infinity");
+      return;
+    }
+  }
+}
+
+static void warn_draw_state(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  if (!(B->warned & WARN_MATRIX_NOT_FINITE)) warn_matrix_not_finite(L);
+  if (!(B->warned & WARN_MIRROR_CULL)) warn_mirrored_cull(L);
+  if (!(B->warned & WARN_STENCIL_NOT_CLEARED)) warn_stencil_not_cleared(L);
+  if (!(B->warned & WARN_DST_ALPHA_NO_BUFFER)) warn_dst_alpha(L);
+  if (!(B->warned & WARN_DRAW_WRITES_NOTHING)) warn_writes_nothing(L);
+}
+
+/* }====== */
 
 int draw_begin(lua_State *L, const char *call)
 {
@@ -48,7 +218,7 @@ int draw_begin(lua_State *L, const char *call)
   if (B->in_list && B->list_mode == GL_COMPILE) return 1;  /* compiled, not drawn */
   int index = B->draw_count++;
   if (B->draw_limit >= 0 && index >= B->draw_limit) return 0;
-  warn_mirrored_cull(L);
+  warn_draw_state(L);
   if (B->trace) trace_before_draw(B->trace);
   (void)call;
   return 1;
@@ -115,7 +285,8 @@ static int l_glEnd(lua_State *L)
 
 /* }====== */
 
-/* {====== per-vertex calls: the hot path, kept to a type test and a compare */
+/* {====== per-vertex calls: the hot path, kept to a type test and a compare
+ * (and, only while a trace is recorded, the draw's box for the grader) */
 
 static int bad_number(lua_State *L, int arg, int as_float)
 {
@@ -168,14 +339,14 @@ static inline BindState *vertex_call(lua_State *L, int n, const char *fn)
 /* Arguments are read left to right so the first bad one is the one named. */
 #define A(T, i) arg_##T(L, i)
 
-static int l_glVertex2f(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2f"); GLfloat x = A(f, 1), y = A(f, 2); if (!B->skipping) glVertex2f(x, y); return 0; }
-static int l_glVertex3f(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3); if (!B->skipping) glVertex3f(x, y, z); return 0; }
-static int l_glVertex4f(lua_State *L) { BindState *B = vertex_call(L, 4, "glVertex4f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3), w = A(f, 4); if (!B->skipping) glVertex4f(x, y, z, w); return 0; }
-static int l_glVertex2d(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2d"); GLdouble x = A(d, 1), y = A(d, 2); if (!B->skipping) glVertex2d(x, y); return 0; }
-static int l_glVertex3d(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3); if (!B->skipping) glVertex3d(x, y, z); return 0; }
-static int l_glVertex4d(lua_State *L) { BindState *B = vertex_call(L, 4, "glVertex4d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3), w = A(d, 4); if (!B->skipping) glVertex4d(x, y, z, w); return 0; }
-static int l_glVertex2i(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2i"); GLint x = A(i, 1), y = A(i, 2); if (!B->skipping) glVertex2i(x, y); return 0; }
-static int l_glVertex3i(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3i"); GLint x = A(i, 1), y = A(i, 2), z = A(i, 3); if (!B->skipping) glVertex3i(x, y, z); return 0; }
+static int l_glVertex2f(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2f"); GLfloat x = A(f, 1), y = A(f, 2); if (!B->skipping) { glVertex2f(x, y); if (B->trace) trace_vertex(B->trace, x, y, 0, 1); } return 0; }
+static int l_glVertex3f(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3); if (!B->skipping) { glVertex3f(x, y, z); if (B->trace) trace_vertex(B->trace, x, y, z, 1); } return 0; }
+static int l_glVertex4f(lua_State *L) { BindState *B = vertex_call(L, 4, "glVertex4f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3), w = A(f, 4); if (!B->skipping) { glVertex4f(x, y, z, w); if (B->trace) trace_vertex(B->trace, x, y, z, w); } return 0; }
+static int l_glVertex2d(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2d"); GLdouble x = A(d, 1), y = A(d, 2); if (!B->skipping) { glVertex2d(x, y); if (B->trace) trace_vertex(B->trace, x, y, 0, 1); } return 0; }
+static int l_glVertex3d(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3); if (!B->skipping) { glVertex3d(x, y, z); if (B->trace) trace_vertex(B->trace, x, y, z, 1); } return 0; }
+static int l_glVertex4d(lua_State *L) { BindState *B = vertex_call(L, 4, "glVertex4d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3), w = A(d, 4); if (!B->skipping) { glVertex4d(x, y, z, w); if (B->trace) trace_vertex(B->trace, x, y, z, w); } return 0; }
+static int l_glVertex2i(lua_State *L) { BindState *B = vertex_call(L, 2, "glVertex2i"); GLint x = A(i, 1), y = A(i, 2); if (!B->skipping) { glVertex2i(x, y); if (B->trace) trace_vertex(B->trace, x, y, 0, 1); } return 0; }
+static int l_glVertex3i(lua_State *L) { BindState *B = vertex_call(L, 3, "glVertex3i"); GLint x = A(i, 1), y = A(i, 2), z = A(i, 3); if (!B->skipping) { glVertex3i(x, y, z); if (B->trace) trace_vertex(B->trace, x, y, z, 1); } return 0; }
 
 /* Current colour, normal and texture coordinate are state that outlives the
  * draw, so they are set even inside a skipped draw. */
@@ -202,8 +373,8 @@ static void vector_arg(lua_State *L, int n, const char *fn, GLfloat *out)
   check_float_table(L, 1, n, n, out, &count);
 }
 
-static int l_glVertex2fv(lua_State *L) { GLfloat v[2]; vector_arg(L, 2, "glVertex2fv", v); if (!bind_state(L)->skipping) glVertex2fv(v); return 0; }
-static int l_glVertex3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glVertex3fv", v); if (!bind_state(L)->skipping) glVertex3fv(v); return 0; }
+static int l_glVertex2fv(lua_State *L) { GLfloat v[2]; vector_arg(L, 2, "glVertex2fv", v); BindState *B = bind_state(L); if (!B->skipping) { glVertex2fv(v); if (B->trace) trace_vertex(B->trace, v[0], v[1], 0, 1); } return 0; }
+static int l_glVertex3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glVertex3fv", v); BindState *B = bind_state(L); if (!B->skipping) { glVertex3fv(v); if (B->trace) trace_vertex(B->trace, v[0], v[1], v[2], 1); } return 0; }
 static int l_glColor3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glColor3fv", v); glColor3fv(v); return 0; }
 static int l_glColor4fv(lua_State *L) { GLfloat v[4]; vector_arg(L, 4, "glColor4fv", v); glColor4fv(v); return 0; }
 static int l_glNormal3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glNormal3fv", v); glNormal3fv(v); return 0; }
@@ -217,6 +388,10 @@ static int l_glRectf(lua_State *L)
   if (B->in_begin) return luaL_error(L, "glRectf: not allowed between glBegin and glEnd");
   if (!draw_begin(L, "glRectf")) return 0;
   glRectf(x1, y1, x2, y2);
+  if (B->trace) {
+    trace_vertex(B->trace, x1, y1, 0, 1);
+    trace_vertex(B->trace, x2, y2, 0, 1);
+  }
   gl_check(L, "glRectf");
   draw_record(L, "glRectf", GL_POLYGON);
   return 0;

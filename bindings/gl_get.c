@@ -3,21 +3,27 @@
  * numbers, column-major, as GL returns it). */
 #include "bindings.h"
 
+/* glGetBooleanv converts as C does (any non-zero value is GL_TRUE). The
+ * other three return the state in its own Lua type, whichever is called:
+ * a boolean state comes back as a Lua boolean (C's 1 would be truthy and
+ * never == GL_TRUE), integers and enums as integers, a mask as its
+ * unsigned value (glGetIntegerv would clamp 0xFFFFFFFF to INT_MAX), and
+ * everything else as numbers. */
 static void push_values(lua_State *L, const GlGet *g, GLenum as)
 {
   GLint iv[GET_MAX_VALUES];
   GLboolean bv[GET_MAX_VALUES];
   GLdouble dv[GET_MAX_VALUES];
   int n = g->count;
+  GetType type = as == GL_BOOL ? GET_BOOL : g->type;
+  if (type == GET_BOOL) glGetBooleanv(g->pname, bv);
+  else if (type == GET_INT || type == GET_ENUM) glGetIntegerv(g->pname, iv);
+  else glGetDoublev(g->pname, dv);  /* a uint32 mask is exact in a double */
   if (n > 1) lua_createtable(L, n, 0);
   for (int i = 0; i < n; i++) {
-    if (i == 0) {
-      if (as == GL_BOOL) glGetBooleanv(g->pname, bv);
-      else if (as == GL_INT) glGetIntegerv(g->pname, iv);
-      else glGetDoublev(g->pname, dv);
-    }
-    if (as == GL_BOOL) lua_pushboolean(L, bv[i]);
-    else if (as == GL_INT) lua_pushinteger(L, iv[i]);
+    if (type == GET_BOOL) lua_pushboolean(L, bv[i]);
+    else if (type == GET_INT || type == GET_ENUM) lua_pushinteger(L, iv[i]);
+    else if (type == GET_MASK) lua_pushinteger(L, (lua_Integer)dv[i]);
     else lua_pushnumber(L, dv[i]);
     if (n > 1) lua_rawseti(L, -2, i + 1);
   }

@@ -87,9 +87,8 @@ static int l_glLightModelfv(lua_State *L)
   CALL("glLightModelfv", 2);
   GLenum pname = enum_check(L, 1, K_LIGHT_MODEL);
   GLfloat v[4];
-  int n = param_size(pname), count;
-  if (n == 1) v[0] = (GLfloat)check_finite(L, 2);
-  else check_float_table(L, 2, n, n, v, &count);
+  if (lua_isboolean(L, 2) && param_size(pname) == 1) v[0] = check_glbool(L, 2);  /* GL_TRUE */
+  else values_arg(L, 2, pname, v);
   glLightModelfv(pname, v);
   gl_check(L, "glLightModelfv");
   return 0;

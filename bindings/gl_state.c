@@ -210,8 +210,14 @@ static int l_glClearColor(lua_State *L)
 static int l_glClear(lua_State *L)
 {
   CALL("glClear", 1);
-  glClear((GLbitfield)bits_check(L, 1, K_CLEAR_BIT));
+  GLbitfield bits = (GLbitfield)bits_check(L, 1, K_CLEAR_BIT);
+  glClear(bits);
   gl_check(L, "glClear");
+  BindState *B = bind_state(L);
+  if (!(B->in_list && B->list_mode == GL_COMPILE)) {  /* for the stencil-not-cleared warning */
+    B->cleared_bits |= bits;
+    B->clear_line = caller_line(L, &B->clear_source);
+  }
   return 0;
 }
 

@@ -64,11 +64,10 @@ static int global_index(lua_State *L)
   const char *name = lua_tostring(L, 2);
   if (lua_type(L, 2) != LUA_TSTRING || !looks_like_gl(name)) return 0;
   const char *hint = names_suggest(L, 1, name);
-  luaL_where(L, 2);
-  if (hint)
-    return luaL_error(L, "%s%s is not defined; did you mean %s?", lua_tostring(L, -1), name, hint);
-  return luaL_error(L, "%s%s is not an OpenGL or GLUT call glsandbox provides (docs/api.md lists them)",
-                    lua_tostring(L, -1), name);
+  /* luaL_error's position (level 1) is the script line that read the name:
+   * this metamethod is level 0. */
+  if (hint) return luaL_error(L, "%s is not defined; did you mean %s?", name, hint);
+  return luaL_error(L, "%s is not an OpenGL or GLUT call glsandbox provides (docs/api.md lists them)", name);
 }
 
 void names_install(lua_State *L)

@@ -49,6 +49,7 @@ int trace_source(Trace *t, const char *source)
 
 void trace_before_draw(Trace *t)
 {
+  t->vertices = 0;
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
   if (t->has_stencil)
@@ -77,8 +78,13 @@ void trace_snapshot(TraceState *s)
   s->lighting = glIsEnabled(GL_LIGHTING);
   glGetIntegerv(GL_STENCIL_FUNC, &s->stencil_func);
   glGetIntegerv(GL_STENCIL_REF, &s->stencil_ref);
-  glGetIntegerv(GL_STENCIL_VALUE_MASK, &s->stencil_value_mask);
-  glGetIntegerv(GL_STENCIL_WRITEMASK, &s->stencil_writemask);
+  /* Masks are unsigned: glGetIntegerv would clamp 0xFFFFFFFF (GL's
+   * default) to INT_MAX, a double holds it exactly. */
+  GLdouble mask;
+  glGetDoublev(GL_STENCIL_VALUE_MASK, &mask);
+  s->stencil_value_mask = (GLint)(GLuint)mask;
+  glGetDoublev(GL_STENCIL_WRITEMASK, &mask);
+  s->stencil_writemask = (GLint)(GLuint)mask;
   glGetIntegerv(GL_STENCIL_FAIL, &s->stencil_fail);
   glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &s->stencil_pass_depth_fail);
   glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &s->stencil_pass_depth_pass);
@@ -115,6 +121,11 @@ TraceDraw *trace_after_draw(Trace *t)
   trace_snapshot(&d->state);
   d->changed_color = count_changed(t, GL_RGBA, 4, t->before_color);
   d->changed_stencil = t->has_stencil ? count_changed(t, GL_STENCIL_INDEX, 1, t->before_stencil) : 0;
+  d->vertices = t->vertices;
+  for (int i = 0; i < 3 && t->vertices > 0; i++) {
+    d->bounds[i] = (float)t->lo[i];
+    d->bounds[i + 3] = (float)t->hi[i];
+  }
   return d;
 }
 

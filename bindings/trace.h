@@ -29,6 +29,10 @@ typedef struct {
   GLenum primitive;         /* for glBegin draws, else 0 */
   TraceState state;
   long changed_color, changed_stencil;
+  /* Object-space box of the glVertex calls of this draw (min xyz, max xyz),
+   * valid when vertices > 0; display lists and shapes don't feed it. */
+  float bounds[6];
+  long vertices;
 } TraceDraw;
 
 typedef struct Trace {
@@ -40,6 +44,9 @@ typedef struct Trace {
   /* Pixels before the current draw, for the change counts. */
   unsigned char *before_color, *before_stencil;
   int width, height, has_stencil;
+  /* The box of the draw in progress, fed by trace_vertex. */
+  double lo[3], hi[3];
+  long vertices;
 } Trace;
 
 Trace *trace_new(int width, int height, int has_stencil);
@@ -51,5 +58,23 @@ void trace_before_draw(Trace *t);     /* reads the buffers */
 TraceDraw *trace_after_draw(Trace *t);
 void trace_snapshot(TraceState *s);
 double trace_det3(const GLfloat m[16]);
+
+/* A vertex of the draw in progress (the glVertex bindings call it only
+ * while a trace is recorded). A w of 0 is a point at infinity: no box. */
+static inline void trace_vertex(Trace *t, double x, double y, double z, double w)
+{
+  if (w != 1.0) {
+    if (w == 0.0) return;
+    x /= w;
+    y /= w;
+    z /= w;
+  }
+  const double v[3] = {x, y, z};
+  for (int i = 0; i < 3; i++) {
+    if (t->vertices == 0 || v[i] < t->lo[i]) t->lo[i] = v[i];
+    if (t->vertices == 0 || v[i] > t->hi[i]) t->hi[i] = v[i];
+  }
+  t->vertices++;
+}
 
 #endif

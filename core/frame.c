@@ -339,6 +339,9 @@ void trace_push(lua_State *L, const Trace *t)
     lua_setfield(L, -2, "changed_color");
     lua_pushinteger(L, d->changed_stencil);
     lua_setfield(L, -2, "changed_stencil");
+    if (d->vertices > 0) set_floats(L, "bounds", d->bounds, 6);  /* object space: min xyz, max xyz */
+    lua_pushinteger(L, d->vertices);
+    lua_setfield(L, -2, "vertices");
     lua_rawseti(L, -2, (lua_Integer)i + 1);
   }
   lua_setfield(L, -2, "draws");

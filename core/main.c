@@ -8,6 +8,7 @@
 #include <lauxlib.h>
 #include <limits.h>
 #include <lualib.h>
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,6 +77,12 @@ static int traceback_handler(lua_State *L)
 
 int main(int argc, char **argv)
 {
+  /* Mesa's immediate mode grows and frees its vertex storage many times a
+   * frame; with glibc's default trim threshold each free hands the top of
+   * the heap back to the kernel and the next growth faults it in again
+   * (about 90 brk calls a frame for 10^5 points, 5x the frame time). Keep
+   * freed heap for reuse instead. */
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   find_exe_dir();
   if (argc > 1 && strcmp(argv[1], "run") == 0 && !(argc > 2 && strcmp(argv[2], "--help") == 0))
     return exec_window(argc - 1, argv + 1);

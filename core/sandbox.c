@@ -20,6 +20,22 @@ double monotonic_seconds(void)
 
 /* {====== memory cap: a lua_Alloc that refuses past the limit */
 
+/* A refused allocation ends in a memory error, for which Lua runs no
+ * message handler: note the script's line now. Reading the call stack
+ * allocates nothing, and Lua saves the position before it allocates. */
+static void note_refusal(Budget *b)
+{
+  lua_Debug ar;
+  if (!b->L) return;
+  for (int level = 0; lua_getstack(b->L, level, &ar); level++) {
+    if (lua_getinfo(b->L, "Sl", &ar) && ar.currentline > 0) {
+      snprintf(b->last_source, sizeof b->last_source, "%s", ar.short_src);
+      b->last_line = ar.currentline;
+      return;
+    }
+  }
+}
+
 static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 {
   Budget *b = ud;
@@ -29,7 +45,10 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
     b->used -= osize;
     return NULL;
   }
-  if (nsize > osize && b->used + (nsize - osize) > b->max_memory) return NULL;
+  if (nsize > osize && b->used + (nsize - osize) > b->max_memory) {
+    note_refusal(b);
+    return NULL;
+  }
   void *p = realloc(ptr, nsize);
   if (p) b->used = b->used - osize + nsize;
   return p;
@@ -51,36 +70,31 @@ static Budget *budget_of(lua_State *L)
 static void budget_hook(lua_State *L, lua_Debug *ar)
 {
   Budget *b = budget_of(L);
-  const char *what = NULL;
-  if (b->killed) {
-    what = "the budget already ran out; pcall cannot catch it";
-  } else {
+  if (!b->killed) {
     b->instructions += HOOK_EVERY;
-    if (b->instructions > b->max_instructions) what = "instruction";
-    else if (monotonic_seconds() > b->deadline) what = "time";
-  }
-  if (!what) {
-    if (lua_getinfo(L, "Sl", ar) && ar->currentline > 0) {
-      snprintf(b->last_source, sizeof b->last_source, "%s", ar->short_src);
-      b->last_line = ar->currentline;
+    int over_count = b->instructions > b->max_instructions;
+    if (!over_count && monotonic_seconds() <= b->deadline) {
+      if (lua_getinfo(L, "Sl", ar) && ar->currentline > 0) {
+        snprintf(b->last_source, sizeof b->last_source, "%s", ar->short_src);
+        b->last_line = ar->currentline;
+      }
+      return;
     }
-    return;
+    if (over_count)
+      snprintf(b->stop_message, sizeof b->stop_message,
+               "instruction budget exceeded: %s ran more than %lld Lua instructions "
+               "(an endless loop?); raise it with --max-instructions", b->phase, b->max_instructions);
+    else
+      snprintf(b->stop_message, sizeof b->stop_message,
+               "time budget exceeded: %s ran longer than %g s; raise it with --max-seconds",
+               b->phase, b->max_seconds);
+    b->killed = 1;
+    /* Fire on every instruction from now on, so a pcall in the script that
+     * swallows this error is stopped again at once, with the same words. */
+    lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1);
   }
-  char msg[512];
-  if (b->killed)
-    snprintf(msg, sizeof msg, "%s stopped: %s", b->phase, what);
-  else if (what[0] == 'i')
-    snprintf(msg, sizeof msg, "instruction budget exceeded: %s ran more than %lld Lua instructions "
-             "(an endless loop?); raise it with --max-instructions", b->phase, b->max_instructions);
-  else
-    snprintf(msg, sizeof msg, "time budget exceeded: %s ran longer than %g s; raise it with --max-seconds",
-             b->phase, b->max_seconds);
-  b->killed = 1;
-  /* Fire on every instruction from now on, so a pcall in the script that
-   * swallows this error is stopped again at once. */
-  lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1);
   lua_getinfo(L, "Sl", ar);
-  lua_pushfstring(L, "%s:%d: %s", ar->short_src, ar->currentline, msg);
+  lua_pushfstring(L, "%s:%d: %s", ar->short_src, ar->currentline, b->stop_message);
   lua_error(L);
 }
 
@@ -150,8 +164,10 @@ lua_State *sandbox_new(Budget *budget, int trusted)
   if (budget->max_memory == 0) budget->max_memory = DEFAULT_MAX_MEMORY;
   if (budget->max_instructions <= 0) budget->max_instructions = DEFAULT_MAX_INSTRUCTIONS;
   if (budget->max_seconds <= 0) budget->max_seconds = DEFAULT_MAX_SECONDS;
+  budget->L = NULL;
   lua_State *L = lua_newstate(capped_alloc, budget);
   if (!L) return NULL;
+  budget->L = L;
   if (trusted) luaL_openlibs(L);
   else open_sandboxed(L);
   budget_arm(L, budget, "the script's top level");
@@ -204,6 +220,20 @@ static void suggest_for_nil_global(lua_State *L, luaL_Buffer *b, const char *msg
   lua_pop(L, 1);
 }
 
+/* coroutine.wrap adds its position to an error at each level it passes
+ * it through: "f.lua:1: f.lua:1: ... C stack overflow". Keep one. */
+static const char *skip_repeated_position(const char *msg)
+{
+  const char *p = strchr(msg, ':');
+  if (!p || p[1] < '0' || p[1] > '9') return msg;
+  p++;
+  while (*p >= '0' && *p <= '9') p++;
+  if (p[0] != ':' || p[1] != ' ') return msg;
+  size_t n = (size_t)(p + 2 - msg);
+  while (strncmp(msg + n, msg, n) == 0) msg += n;
+  return msg;
+}
+
 static int message_handler(lua_State *L)
 {
   ScriptError *err = lua_touserdata(L, lua_upvalueindex(1));
@@ -214,6 +244,7 @@ static int message_handler(lua_State *L)
   }
   luaL_Buffer b;
   luaL_buffinit(L, &b);
+  msg = skip_repeated_position(msg);
   luaL_addstring(&b, msg);
   suggest_for_nil_global(L, &b, msg);
   luaL_pushresult(&b);
@@ -262,6 +293,17 @@ int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
              where, b->max_memory >> 20);
   } else if (strstr(err->message, "stack overflow")) {
     snprintf(err->kind, sizeof err->kind, "budget");
+    /* Raised inside a C function (string.gsub, tostring) it has no position. */
+    size_t src_len = strlen(err->source);
+    if (err->line > 0 && !(strncmp(err->message, err->source, src_len) == 0 && err->message[src_len] == ':')) {
+      char where[600];
+      int k = snprintf(where, sizeof where, "%s:%d: ", err->source, err->line);
+      size_t len = strlen(err->message);
+      if (k > 0 && (size_t)k + len < sizeof err->message) {
+        memmove(err->message + k, err->message, len + 1);
+        memcpy(err->message, where, (size_t)k);
+      }
+    }
     size_t n = strlen(err->message);
     snprintf(err->message + n, sizeof err->message - n,
              " (the call-depth budget: Lua allows about 200 nested C calls and 1,000,000 stack slots; "

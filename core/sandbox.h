@@ -18,10 +18,12 @@ typedef struct {
   double max_seconds, deadline;
   const char *phase;        /* "display()", for the budget messages */
   int killed;               /* a budget ran out: every later instruction errs */
+  char stop_message[320];   /* what ran out, repeated to a script that pcalls on */
   /* Where the hook last saw the script: Lua runs no message handler for a
    * memory error, so this is the best position such an error can have. */
   char last_source[256];
   int last_line;
+  lua_State *L;             /* the main thread, to place a refused allocation */
 } Budget;
 
 typedef struct {

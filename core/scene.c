@@ -250,6 +250,16 @@ int scene_load(Scene *s, const char *path, const char *text, size_t len)
   if (s->opt.has_eye) memcpy(s->camera.eye, s->opt.eye, sizeof s->camera.eye);
   if (s->opt.has_target) memcpy(s->camera.target, s->opt.target, sizeof s->camera.target);
   const char *cerr = camera_check(&s->camera);
+  if (cerr && (s->opt.has_eye || s->opt.has_target)) {
+    /* The command line can't set up: say what to move instead. */
+    const Camera *c = &s->camera;
+    script_error_set(&s->err, "usage", path, 0,
+                     "the camera is degenerate: %s (eye %g,%g,%g and target %g,%g,%g from the command line, "
+                     "the script's up %g,%g,%g: move --eye a little sideways)",
+                     cerr, c->eye[0], c->eye[1], c->eye[2], c->target[0], c->target[1], c->target[2],
+                     c->up[0], c->up[1], c->up[2]);
+    return -1;
+  }
   if (cerr) {
     script_error_set(&s->err, "usage", path, 0, "the camera is degenerate: %s", cerr);
     return -1;
@@ -411,6 +421,8 @@ int scene_frame(Scene *s, double time_ms)
   BindState *B = &s->bind;
   B->time_ms = time_ms;
   B->draw_count = 0;
+  B->cleared_bits = 0;
+  B->clear_line = 0;
   if (s->trace) trace_reset(s->trace);
   load_camera(s);
   s->frame_index++;

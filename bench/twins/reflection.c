@@ -106,5 +106,4 @@ const TwinScene twin_scene = {
   .target = {0, 0, 0},
   .init = init,
   .display = display,
-  .variant_flag = NULL,
 };

@@ -1,6 +1,6 @@
 /* The harness every twin shares.
  *
- *   twin --size N [--frames F] [--out OUT.png] [VARIANT_FLAG]
+ *   twin --size N [--frames F] [--out OUT.png] [--default-malloc] [VARIANT_FLAG]
  *
  * prints "frame_ms t1 t2 ... tF" (each frame from the camera load to
  * glFinish, as gs.render's timing=true measures it) and writes the last
@@ -11,6 +11,7 @@
 #include "../../core/image.h"
 
 #include <GL/osmesa.h>
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,7 +26,7 @@ static double now_ms(void)
 
 static int usage(const char *prog)
 {
-  fprintf(stderr, "usage: %s --size N [--frames F] [--out OUT.png]%s%s\n", prog,
+  fprintf(stderr, "usage: %s --size N [--frames F] [--out OUT.png] [--default-malloc]%s%s\n", prog,
           twin_scene.variant_flag ? " " : "", twin_scene.variant_flag ? twin_scene.variant_flag : "");
   return 2;
 }
@@ -44,16 +45,20 @@ static void load_camera(const Camera *c, int width, int height)
 
 int main(int argc, char **argv)
 {
-  int size = 0, frames = 1, variant = 0;
+  int size = 0, frames = 1, variant = 0, default_malloc = 0;
   const char *out = NULL;
   for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) size = atoi(argv[++i]);
     else if (strcmp(argv[i], "--frames") == 0 && i + 1 < argc) frames = atoi(argv[++i]);
     else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) out = argv[++i];
+    else if (strcmp(argv[i], "--default-malloc") == 0) default_malloc = 1;
     else if (twin_scene.variant_flag && strcmp(argv[i], twin_scene.variant_flag) == 0) variant = 1;
     else return usage(argv[0]);
   }
   if (size < 1 || size > 16384 || frames < 1) return usage(argv[0]);
+  /* As core/main.c does, so both sides run under the same allocator policy;
+   * --default-malloc shows what glibc's default costs. */
+  if (!default_malloc) mallopt(M_TRIM_THRESHOLD, 256 << 20);
 
   const int attribs[] = {
     OSMESA_FORMAT, OSMESA_RGBA,

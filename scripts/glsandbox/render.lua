@@ -51,7 +51,7 @@ function M.main(args)
   if not opts.quiet then report.warnings(extras and extras.warnings) end
   if not frame then
     report.script_error(err)
-    return err.kind == "usage" and 2 or 1
+    return (err.kind == "usage" or err.kind == "file") and 2 or 1  -- a missing script is bad usage
   end
   local buffer = opts.buffer or "color"
   if buffer == "stencil" and frame.stencil_bits == 0 then

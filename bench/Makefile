@@ -1,0 +1,26 @@
+# The benchmark's native programs: the C twins of the Lua scenes and the
+# process timer. Run from the top of the tree: make -f bench/Makefile
+# (bench/run.lua does). They link OSMesa, libpng (the PNG writer glsandbox
+# itself uses, so start-up to PNG compares like with like) and libm; never
+# libGL, which would bind the gl* calls away from OSMesa.
+
+include config.mk
+
+BENCH_BUILD = build/bench
+TWIN_COMMON = bench/twins/twin.c core/glu.c core/camera.c core/image.c
+TWIN_LIBS = $(shell $(PKG_CONFIG) --libs osmesa libpng) -lm
+TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng) $(CFLAGS)
+
+TWINS = $(BENCH_BUILD)/reflection $(BENCH_BUILD)/points
+
+all: $(TWINS) $(BENCH_BUILD)/proc_stat
+
+$(BENCH_BUILD)/%: bench/twins/%.c $(TWIN_COMMON) bench/twins/twin.h core/glu.h core/camera.h core/image.h
+	@mkdir -p $(BENCH_BUILD)
+	$(CC) $(TWIN_CFLAGS) -o $@ $< $(TWIN_COMMON) $(TWIN_LIBS)
+
+$(BENCH_BUILD)/proc_stat: bench/proc_stat.c
+	@mkdir -p $(BENCH_BUILD)
+	$(CC) $(GS_CFLAGS) $(CFLAGS) -o $@ $<
+
+.PHONY: all

@@ -1,0 +1,653 @@
+-- make bench: build/glsandbox exec bench/run.lua
+--
+-- Measures glsandbox against the same GL calls issued from C (bench/twins)
+-- and from Python with PyOpenGL (bench/pyopengl), the image error of each
+-- render setting against its run time, grading, reload latency and depth
+-- precision, and writes bench/REPORT.md and bench/error-vs-time.png.
+--
+-- Every figure is the median of at least RUNS runs, shown with its min–max;
+-- the programs compared in a ratio run interleaved, round by round, so a
+-- noisy neighbour on this shared machine hits both sides alike.
+
+package.path = "bench/?.lua;" .. package.path
+local gs = require "glsandbox"
+local measure = require "lib.measure"
+local image_error = require "lib.image_error"
+local grading = require "lib.grading"
+
+local RUNS = 5
+local SIZES = {256, 512, 1024}
+local TMP = "build/bench/tmp"
+local GLSANDBOX = "build/glsandbox"
+local PROC_STAT = "build/bench/proc_stat"
+local PYTHON = "/usr/bin/python3"
+local PY_ENV = {PYOPENGL_PLATFORM = "osmesa"}
+-- glibc's trim threshold as core/main.c sets it, for Python's process.
+local TRIM_ENV = {PYOPENGL_PLATFORM = "osmesa", GLIBC_TUNABLES = "glibc.malloc.trim_threshold=268435456"}
+
+local started = gs.clock()
+local fmt = measure.fmt
+
+local function say(...)
+  io.write(string.format(...), "\n")
+  io.flush()
+end
+
+local function file_exists(path)
+  local f = io.open(path, "r")
+  if f then f:close() end
+  return f ~= nil
+end
+
+local function first_line(cmd)
+  local ok, out = pcall(measure.run, cmd)
+  return ok and (out:match("[^\n]+") or "") or "unknown"
+end
+
+-- {====== build and machine
+
+measure.run("make -s -f bench/Makefile")
+measure.run("mkdir -p " .. TMP)
+
+local function machine()
+  local cpu = "unknown"
+  local f = io.open("/proc/cpuinfo", "r")
+  if f then
+    cpu = f:read("a"):match("model name%s*:%s*([^\n]+)") or cpu
+    f:close()
+  end
+  local probe = [[
+glutInitDisplayMode(GLUT_RGBA)
+function display() print(glGetString(GL_VERSION)) print(glGetString(GL_RENDERER)) end
+]]
+  local frame, err, extras = gs.render("mesa_probe.lua", {source = probe, size = 8})
+  local output = frame and extras.output or tostring(err and err.message)
+  local version, renderer = output:match("([^\n]*)\n([^\n]*)")
+  return {
+    cpu = cpu,
+    cores = first_line("nproc"),
+    gl_version = version or output,
+    renderer = renderer or "unknown",
+    llvm = (renderer or ""):match("LLVM ([%d.]+)") or "unknown",
+    kernel = first_line("uname -r"),
+    date = first_line("date -u '+%Y-%m-%d %H:%M UTC'"),
+    glibc = first_line("ldd --version"),
+    lua = _VERSION,
+    python = first_line(PYTHON .. " --version 2>&1"),
+    pyopengl = first_line(PYTHON .. " -c 'import OpenGL; print(OpenGL.__version__)'"),
+  }
+end
+
+local M = machine()
+say("machine: %s, %s cores, %s, %s", M.cpu, M.cores, M.gl_version, M.renderer)
+
+-- }======
+
+-- {====== the scenes and the programs that render them
+
+local SCENES = {
+  {key = "lab", title = "reflection lab", lua = "examples/reflection/solution.lua",
+   twin = {"build/bench/reflection"}, py = {"bench/pyopengl/reflection.py"}, frames = 100, warmup = 5},
+  {key = "immediate", title = "10^5 points, immediate", lua = "bench/scenes/points_immediate.lua",
+   twin = {"build/bench/points"}, py = {"bench/pyopengl/points.py"}, frames = 10, warmup = 2},
+  {key = "list", title = "10^5 points, display list", lua = "bench/scenes/points_list.lua",
+   twin = {"build/bench/points", "--list"}, py = {"bench/pyopengl/points.py", "--list"}, frames = 10, warmup = 2},
+}
+
+local function concat(a, b)
+  local out = {table.unpack(a)}
+  for _, v in ipairs(b) do out[#out + 1] = v end
+  return out
+end
+
+-- The programs compared for one scene at one size, each a function
+-- (frames, out) -> env, words. Python and the allocator variants run at
+-- 512² only: they are the side-by-side rows, not the size sweep.
+local function programs(sc, size)
+  local list = {
+    {key = "lua", build = function(frames, out)
+      return nil, {GLSANDBOX, "exec", "bench/frames.lua", sc.lua, size, frames, out}
+    end},
+    {key = "c", build = function(frames, out)
+      return nil, concat(sc.twin, {"--size", size, "--frames", frames, "--out", out})
+    end},
+  }
+  if size == 512 then
+    list[#list + 1] = {key = "py", build = function(frames, out)
+      return PY_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", frames, "--out", out}))
+    end}
+    if sc.key == "lab" then
+      -- Single-threaded llvmpipe: all of a frame on the calling thread, so
+      -- the ratio is the host's CPU cost over the C program's.
+      local t0 = {LP_NUM_THREADS = "0"}
+      list[#list + 1] = {key = "lua_t0", build = function(frames, out)
+        return t0, {GLSANDBOX, "exec", "bench/frames.lua", sc.lua, size, frames, out}
+      end}
+      list[#list + 1] = {key = "c_t0", build = function(frames, out)
+        return t0, concat(sc.twin, {"--size", size, "--frames", frames})
+      end}
+    else
+      list[#list + 1] = {key = "py_trim", build = function(frames, out)
+        return TRIM_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", frames}))
+      end}
+      list[#list + 1] = {key = "c_default_malloc", build = function(frames, out)
+        return nil, concat(sc.twin, {"--size", size, "--frames", frames, "--default-malloc"})
+      end}
+    end
+  end
+  return list
+end
+
+-- }======
+
+-- {====== 1-3: frame times, pixel difference, start-up and memory
+
+local function png_diff(a_path, b_path)
+  local a, ea = gs.load_png(a_path)
+  local b, eb = gs.load_png(b_path)
+  if not a or not b then return {error = ea or eb} end
+  if a.width ~= b.width or a.height ~= b.height then return {error = "sizes differ"} end
+  local r = gs.compare(a, b, {threshold = 0, slack = 0, allowed = 0, ignore_alpha = false})
+  return {mismatched = r.mismatched, max_diff = r.max_diff, compared = r.compared}
+end
+
+-- frames[scene][size][program] = summary of per-run steady frame ms
+local frames = {}
+local diffs = {}
+for _, sc in ipairs(SCENES) do
+  frames[sc.key], diffs[sc.key] = {}, {}
+  for _, size in ipairs(SIZES) do
+    local progs = programs(sc, size)
+    local runs, pair_ratio, pair_t0 = {}, {}, {}
+    for _, p in ipairs(progs) do runs[p.key] = {} end
+    for round = 1, RUNS do
+      for k = 1, #progs do
+        -- Alternate the order, so neither side always runs first.
+        local p = progs[round % 2 == 1 and k or #progs + 1 - k]
+        local out = ("%s/%s_%d_%s.png"):format(TMP, sc.key, size, p.key)
+        local env, words = p.build(sc.frames, out)
+        local ms = measure.parse_frames(measure.run(measure.line(env, words)))
+        runs[p.key][round] = measure.steady(ms, sc.warmup)
+      end
+      pair_ratio[round] = runs.lua[round] / runs.c[round]
+      if runs.lua_t0 then pair_t0[round] = runs.lua_t0[round] / runs.c_t0[round] end
+    end
+    local s = {}
+    for key, list in pairs(runs) do s[key] = measure.summary(list) end
+    s.pair_ratio = measure.summary(pair_ratio)
+    if runs.lua_t0 then s.pair_t0 = measure.summary(pair_t0) end
+    frames[sc.key][size] = s
+    local base = ("%s/%s_%d_"):format(TMP, sc.key, size)
+    diffs[sc.key][size] = {c = png_diff(base .. "lua.png", base .. "c.png")}
+    if runs.py then diffs[sc.key][size].py = png_diff(base .. "lua.png", base .. "py.png") end
+    say("%-28s %4d²  Lua %s ms  C %s ms  ratio %.3f%s  pixels differing %s", sc.title, size,
+        fmt(s.lua, 3), fmt(s.c, 3), s.lua.median / s.c.median,
+        s.py and ("  PyOpenGL " .. fmt(s.py, 2) .. " ms") or "",
+        tostring(diffs[sc.key][size].c.mismatched or diffs[sc.key][size].c.error))
+  end
+end
+
+-- Whole process, start to PNG written: glsandbox render against the twin
+-- (and PyOpenGL at 512²), interleaved; peak RSS from the same runs.
+local STARTUP_RUNS = 5
+local startup = {}
+for _, sc in ipairs(SCENES) do
+  startup[sc.key] = {}
+  for _, size in ipairs(SIZES) do
+    local progs = {
+      {key = "lua", env = nil, words = {GLSANDBOX, "render", sc.lua, "-o", TMP .. "/startup_lua.png",
+                                         "--size", size .. "x" .. size, "--quiet"}},
+      {key = "c", env = nil, words = concat(sc.twin, {"--size", size, "--out", TMP .. "/startup_c.png"})},
+    }
+    if size == 512 then
+      progs[3] = {key = "py", env = PY_ENV,
+                  words = concat({PYTHON}, concat(sc.py, {"--size", size, "--out", TMP .. "/startup_py.png"}))}
+    end
+    local wall, rss, pair = {}, {}, {}
+    for _, p in ipairs(progs) do wall[p.key], rss[p.key] = {}, {} end
+    for round = 1, STARTUP_RUNS do
+      for k = 1, #progs do
+        local p = progs[round % 2 == 1 and k or #progs + 1 - k]
+        wall[p.key][round], rss[p.key][round] = measure.process(PROC_STAT, p.env, p.words)
+      end
+      pair[round] = wall.lua[round] / wall.c[round]
+    end
+    local s = {pair_ratio = measure.summary(pair)}
+    for key in pairs(wall) do
+      s[key] = {wall = measure.summary(wall[key]), rss = measure.summary(rss[key])}
+    end
+    startup[sc.key][size] = s
+    say("start-up to PNG %-14s %4d²  glsandbox %s ms  C %s ms  ratio %.3f  peak RSS %d / %d KiB", sc.key, size,
+        fmt(s.lua.wall, 1), fmt(s.c.wall, 1), s.lua.wall.median / s.c.wall.median,
+        s.lua.rss.median, s.c.rss.median)
+  end
+end
+
+-- }======
+
+-- {====== 4: render error against run time (the lab at 512²)
+
+local ERROR_SIZE = 512
+local reference_png = TMP .. "/lab_ss8_reference.png"
+local settings = {
+  {key = "ss1", label = "llvmpipe, 1× (default threads)", ss = 1},
+  {key = "ss2", label = "llvmpipe, --supersample 2", ss = 2},
+  {key = "ss4", label = "llvmpipe, --supersample 4", ss = 4},
+  {key = "ss8", label = "llvmpipe, --supersample 8 (the reference)", ss = 8},
+  {key = "lp0", label = "llvmpipe, LP_NUM_THREADS=0", ss = 1, env = {LP_NUM_THREADS = "0"}},
+  {key = "lp1", label = "llvmpipe, LP_NUM_THREADS=1", ss = 1, env = {LP_NUM_THREADS = "1"}},
+  {key = "lp2", label = "llvmpipe, LP_NUM_THREADS=2", ss = 1, env = {LP_NUM_THREADS = "2"}},
+  {key = "softpipe", label = "softpipe (GALLIUM_DRIVER=softpipe)", ss = 1, env = {GALLIUM_DRIVER = "softpipe"}},
+}
+local ERROR_FRAMES, ERROR_WARMUP = 8, 2
+local err_runs = {}
+for _, st in ipairs(settings) do err_runs[st.key] = {frame = {}, render = {}} end
+for round = 1, RUNS do
+  for _, st in ipairs(settings) do
+    local out = st.key == "ss8" and reference_png or ("%s/lab_err_%s.png"):format(TMP, st.key)
+    local words = {GLSANDBOX, "exec", "bench/frames.lua", "examples/reflection/solution.lua",
+                   ERROR_SIZE, ERROR_FRAMES, out, st.ss}
+    local ms, render_s = measure.parse_frames(measure.run(measure.line(st.env, words)))
+    err_runs[st.key].frame[round] = measure.steady(ms, ERROR_WARMUP)
+    -- A one-frame render's whole cost: what one test or one graded view pays.
+    local one = {GLSANDBOX, "exec", "bench/frames.lua", "examples/reflection/solution.lua", ERROR_SIZE, 1, "", st.ss}
+    local _, one_s = measure.parse_frames(measure.run(measure.line(st.env, one)))
+    err_runs[st.key].render[round] = one_s * 1000
+    assert(render_s)
+  end
+end
+local reference = assert(gs.load_png(reference_png))
+local errors = {}
+for _, st in ipairs(settings) do
+  local png = st.key == "ss8" and reference_png or ("%s/lab_err_%s.png"):format(TMP, st.key)
+  local e = image_error.measure(assert(gs.load_png(png)), reference)
+  e.frame = measure.summary(err_runs[st.key].frame)
+  e.render = measure.summary(err_runs[st.key].render)
+  errors[st.key] = e
+  say("%-42s %s ms/frame  one render %s ms  mean |err| %.3f %.3f %.3f  max %d %d %d  >3 levels: %d px",
+      st.label, fmt(e.frame, 3), fmt(e.render, 1), e.mean[1], e.mean[2], e.mean[3],
+      e.max[1], e.max[2], e.max[3], e.off3)
+end
+
+local function plot_errors()
+  -- One data block per setting, so each gets its own marker and key entry.
+  local dat = TMP .. "/error-vs-time.dat"
+  local f = assert(io.open(dat, "w"))
+  local titles = {}
+  for _, st in ipairs(settings) do
+    if st.key ~= "ss8" then
+      local e = errors[st.key]
+      f:write(("%.6f %.6f %d\n\n\n"):format(e.frame.median, (e.mean[1] + e.mean[2] + e.mean[3]) / 3, e.off3))
+      titles[#titles + 1] = ("\"%s\""):format(st.label:gsub("\"", ""))
+    end
+  end
+  f:close()
+  local gp = TMP .. "/error-vs-time.gp"
+  f = assert(io.open(gp, "w"))
+  f:write(([[
+set terminal pngcairo noenhanced size 900,720 font "DejaVu Sans,10"
+set output "bench/error-vs-time.png"
+array titles[%d] = [%s]
+set logscale x
+set grid
+set yrange [0:*]
+set offsets graph 0.05, graph 0.05, graph 0.15, 0
+set multiplot layout 2,1 title "Reflection lab at %d²: error against a --supersample 8 render, and ms per frame (median of %d runs)"
+set ylabel "mean |error| (levels of 255, RGB average)"
+set key outside right
+plot for [i=0:%d] "%s" index i using 1:2 with points pt (i %% 7 + 4) ps 1.8 lw 2 title titles[i+1]
+set xlabel "ms per frame (log scale)"
+set ylabel "pixels off by more than 3 levels"
+plot for [i=0:%d] "%s" index i using 1:3 with points pt (i %% 7 + 4) ps 1.8 lw 2 title titles[i+1]
+unset multiplot
+]]):format(#titles, table.concat(titles, ","), ERROR_SIZE, RUNS, #titles - 1, dat, #titles - 1, dat))
+  f:close()
+  measure.run("gnuplot " .. gp)
+end
+local plotted, plot_err = pcall(plot_errors)
+if not plotted then say("plot failed: %s", plot_err) end
+
+-- }======
+
+-- {====== where the time goes: perf's share of samples per library
+
+-- Single-threaded (LP_NUM_THREADS=0), so the shares are of one thread's time.
+local function profile(scene, frames)
+  local data = TMP .. "/perf.data"
+  local words = {"perf", "record", "-q", "-F", "2000", "-o", data, "--", GLSANDBOX, "exec", "bench/frames.lua",
+                 scene, 512, frames}
+  local ok = pcall(measure.run, measure.line({LP_NUM_THREADS = "0"}, words))
+  if not ok then return nil end
+  local ok2, out = pcall(measure.run, "perf report -i " .. data .. " --no-children --sort dso --stdio -q")
+  if not ok2 then return nil end
+  local rows = {}
+  for share, dso in out:gmatch("%s*([%d.]+)%%%s+(%S+)") do
+    if #rows < 7 then rows[#rows + 1] = {share = tonumber(share), dso = dso} end
+  end
+  return rows
+end
+local profiles = {
+  lab = profile("examples/reflection/solution.lua", 1500),
+  immediate = profile("bench/scenes/points_immediate.lua", 60),
+}
+say("profiled: %s", profiles.lab and "yes" or "perf unavailable")
+
+-- }======
+
+-- {====== 5: grading accuracy against run time
+
+local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = TMP, runs = RUNS, say = say})
+
+-- }======
+
+-- {====== 6: reload latency (bench/reload.lua)
+
+local reload = {available = file_exists("bench/reload.lua")}
+if reload.available then
+  local ok, out = pcall(measure.run, GLSANDBOX .. " exec bench/reload.lua 100")
+  reload.ok, reload.output = ok, out
+  if ok then
+    local worst
+    for p95 in out:gmatch("p95[%s=:]*([%d.]+)") do
+      local v = tonumber(p95)
+      if v and (not worst or v > worst) then worst = v end
+    end
+    reload.worst_p95 = worst
+  end
+  say("reload: %s", ok and "measured" or ("failed: " .. tostring(out)))
+else
+  say("reload: bench/reload.lua does not exist yet")
+end
+
+-- }======
+
+-- {====== 7: depth precision
+
+local zfight_text = assert(io.open("bench/scenes/zfight.lua")):read("a")
+local lab_text = assert(io.open("examples/reflection/solution.lua")):read("a")
+
+local function with_planes(text, kind, near, far)
+  local out, n
+  if kind == "zfight" then
+    out, n = text:gsub("\nNEAR, FAR = [^\n]*", ("\nNEAR, FAR = %.17g, %.17g"):format(near, far), 1)
+  else
+    out, n = text:gsub("camera{eye = {0, 2.5, 5}, target = {0, 0, 0}}",
+                       ("camera{eye = {0, 2.5, 5}, target = {0, 0, 0}, near = %.17g, far = %.17g}"):format(near, far), 1)
+  end
+  assert(n == 1, "depth precision: the camera line of the scene has changed")
+  return out
+end
+
+local function render_planes(kind, near, far)
+  local text = kind == "zfight" and zfight_text or lab_text
+  local name = kind == "zfight" and "bench/scenes/zfight.lua" or "examples/reflection/solution.lua"
+  local frame, err = gs.render(name, {source = with_planes(text, kind, near, far), size = 512})
+  if not frame then error("depth precision render failed: " .. err.message, 0) end
+  return frame
+end
+
+local depth = {}
+local RATIOS = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}
+local DEPTH_FAR, DEPTH_NEAR = 10, 1
+for _, kind in ipairs({"zfight", "lab"}) do
+  local ref = render_planes(kind, DEPTH_NEAR, DEPTH_FAR)
+  depth[kind] = {}
+  for i, ratio in ipairs(RATIOS) do
+    local row = {ratio = ratio}
+    for _, sweep in ipairs({"near", "far"}) do
+      local near, far
+      if sweep == "near" then near, far = DEPTH_FAR * ratio, DEPTH_FAR
+      else near, far = DEPTH_NEAR, DEPTH_NEAR / ratio end
+      local frame = render_planes(kind, near, far)
+      local r = gs.compare(frame, ref, {threshold = 3, slack = 0, allowed = 0})
+      row[sweep] = {near = near, far = far, pixels = r.mismatched}
+    end
+    depth[kind][i] = row
+  end
+  say("depth precision (%s): pixels differing at near/far 1e-9, near swept: %d", kind,
+      depth[kind][#RATIOS].near.pixels)
+end
+
+-- }======
+
+-- {====== the report
+
+local total_s = gs.clock() - started
+local L = {}
+local function w(fmtstr, ...) L[#L + 1] = select("#", ...) > 0 and fmtstr:format(...) or fmtstr end
+
+local function ratio(a, b) return a.median / b.median end
+
+local lab512, imm512, list512 = frames.lab[512], frames.immediate[512], frames.list[512]
+local st256 = startup.lab[256]
+local goal_rows = {
+  {"Lua/C frame ratio, lab at 512²", "≤ 1.05", ratio(lab512.lua, lab512.c), 1.05, "le",
+   ("%.3f (rounds %.3f–%.3f)"):format(ratio(lab512.lua, lab512.c), lab512.pair_ratio.min, lab512.pair_ratio.max)},
+  {"call-heavy scene, immediate mode (Lua/C, 512²)", "≤ 1.5", ratio(imm512.lua, imm512.c), 1.5, "le",
+   ("%.3f (rounds %.3f–%.3f)"):format(ratio(imm512.lua, imm512.c), imm512.pair_ratio.min, imm512.pair_ratio.max)},
+  {"call-heavy scene, display list (Lua/C, 512²)", "≤ 1.05", ratio(list512.lua, list512.c), 1.05, "le",
+   ("%.3f (rounds %.3f–%.3f)"):format(ratio(list512.lua, list512.c), list512.pair_ratio.min, list512.pair_ratio.max)},
+  {"start-up to PNG (lab, 256²)", "≤ 1.15× the C twin", ratio(st256.lua.wall, st256.c.wall), 1.15, "le",
+   ("%.3f× (%.0f ms against %.0f ms)"):format(ratio(st256.lua.wall, st256.c.wall), st256.lua.wall.median,
+                                               st256.c.wall.median)},
+  {"against PyOpenGL on the immediate call-heavy scene (512²)", "≥ 7× faster", ratio(imm512.py, imm512.lua), 7, "ge",
+   ("%.2f× (PyOpenGL %.1f ms, glsandbox %.1f ms; with glsandbox's allocator setting PyOpenGL takes %.1f ms: %.2f×)"):format(
+     ratio(imm512.py, imm512.lua), imm512.py.median, imm512.lua.median, imm512.py_trim.median,
+     ratio(imm512.py_trim, imm512.lua))},
+}
+if reload.worst_p95 then
+  goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", reload.worst_p95, 50, "le",
+                               ("worst p95 %.1f ms"):format(reload.worst_p95)}
+else
+  goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", nil, 50, "le",
+                               reload.available and "bench/reload.lua printed no p95" or "not measured: bench/reload.lua does not exist yet"}
+end
+if grade.headline_s then
+  goal_rows[#goal_rows + 1] = {"grading 300 submissions × 4 views at 256²", "≤ 10 s", grade.headline_s, 10, "le",
+                               ("%s s"):format(fmt(grade.headline, 2))}
+else
+  goal_rows[#goal_rows + 1] = {"grading 300 submissions × 4 views at 256²", "≤ 10 s", nil, 10, "le",
+                               "not measured: " .. grade.why}
+end
+
+w("# glsandbox benchmark")
+w("")
+w("Written by `make bench` (bench/run.lua) in %.0f s on %s.", total_s, M.date)
+w("")
+w("| machine | |")
+w("| --- | --- |")
+w("| CPU | %s, %s cores |", M.cpu, M.cores)
+w("| Mesa (glGetString) | %s; %s |", M.gl_version, M.renderer)
+w("| LLVM | %s |", M.llvm)
+w("| kernel | %s |", M.kernel)
+w("| C library | %s |", M.glibc)
+w("| Lua / Python / PyOpenGL | %s / %s / PyOpenGL %s |", M.lua, M.python, M.pyopengl)
+w("| date | %s |", M.date)
+w("")
+w("Each figure is the median of %d runs (start-up: %d runs) with the min–max over the runs in brackets.", RUNS, STARTUP_RUNS)
+w("A run is one process. Frame time is one frame from the camera load to glFinish, the median of a run's")
+w("frames after its first few (the first pays llvmpipe's shader compilation). The programs of a ratio run")
+w("interleaved in the same rounds of this one run; \"rounds\" gives the range of the per-round ratios.")
+w("")
+w("## Goals")
+w("")
+w("| figure | goal | measured | |")
+w("| --- | --- | --- | --- |")
+for _, g in ipairs(goal_rows) do
+  local verdict = "not measured"
+  if g[3] then
+    local met = (g[5] == "le" and g[3] <= g[4]) or (g[5] == "ge" and g[3] >= g[4])
+    verdict = met and "**met**" or "**not met**"
+  end
+  w("| %s | %s | %s | %s |", g[1], g[2], g[6], verdict)
+end
+w("")
+
+w("## 1. Native C twins")
+w("")
+w("`bench/twins/` issue the same GL calls as the Lua scenes through the same OSMesa, with the host's own")
+w("camera code (core/glu.c, core/camera.c) and PNG writer (core/image.c). They link OSMesa, libpng and libm.")
+w("Both sides run with glibc's malloc trim threshold at 256 MiB (core/main.c sets it for glsandbox, the twins")
+w("the same; see section 2 for why).")
+w("")
+w("| scene | size | Lua ms/frame | C ms/frame | Lua/C | pixels differing (max level diff) |")
+w("| --- | --- | --- | --- | --- | --- |")
+for _, sc in ipairs(SCENES) do
+  for _, size in ipairs(SIZES) do
+    local s, d = frames[sc.key][size], diffs[sc.key][size].c
+    w("| %s | %d² | %s | %s | %.3f (rounds %.3f–%.3f) | %s |", sc.title, size, fmt(s.lua, 3), fmt(s.c, 3),
+      ratio(s.lua, s.c), s.pair_ratio.min, s.pair_ratio.max,
+      d.error and ("error: " .. d.error) or ("%d of %d (%d)"):format(d.mismatched, d.compared, d.max_diff))
+  end
+end
+w("| reflection lab, LP_NUM_THREADS=0 | 512² | %s | %s | %.3f (rounds %.3f–%.3f) | |", fmt(lab512.lua_t0, 3),
+  fmt(lab512.c_t0, 3), ratio(lab512.lua_t0, lab512.c_t0), lab512.pair_t0.min, lab512.pair_t0.max)
+w("")
+w("Whole process, start to PNG written (`glsandbox render SCENE -o OUT.png --size N`, against the twin")
+w("writing its PNG), and peak memory (ru_maxrss of the child, from wait4, in build/bench/proc_stat):")
+w("")
+w("| scene | size | glsandbox ms | C ms | ratio | glsandbox peak RSS MiB | C peak RSS MiB |")
+w("| --- | --- | --- | --- | --- | --- | --- |")
+for _, sc in ipairs(SCENES) do
+  for _, size in ipairs(SIZES) do
+    local s = startup[sc.key][size]
+    w("| %s | %d² | %s | %s | %.3f (rounds %.3f–%.3f) | %.1f | %.1f |", sc.title, size, fmt(s.lua.wall, 1),
+      fmt(s.c.wall, 1), ratio(s.lua.wall, s.c.wall), s.pair_ratio.min, s.pair_ratio.max,
+      s.lua.rss.median / 1024, s.c.rss.median / 1024)
+  end
+end
+w("")
+
+w("## 2. Call-heavy scene")
+w("")
+w("10^5 GL_POINTS a frame (a 400 × 250 grid, one glColor3f a row), at 512²: bench/scenes/points_immediate.lua")
+w("issues them with glVertex2f each frame, bench/scenes/points_list.lua replays them from a display list.")
+w("")
+w("| | Lua ms/frame | C ms/frame | Lua/C | Lua cost per vertex |")
+w("| --- | --- | --- | --- | --- |")
+for _, key in ipairs({"immediate", "list"}) do
+  local s = frames[key][512]
+  w("| %s | %s | %s | %.3f | %.0f ns |", key == "immediate" and "immediate mode" or "display list",
+    fmt(s.lua, 2), fmt(s.c, 2), ratio(s.lua, s.c), (s.lua.median - s.c.median) * 1e6 / 1e5)
+end
+w("| C twin, immediate, glibc's default malloc | | %s | | |", fmt(imm512.c_default_malloc, 2))
+w("| C twin, display list, glibc's default malloc | | %s | | |", fmt(list512.c_default_malloc, 2))
+w("")
+w("With glibc's default trim threshold, Mesa's immediate mode hands the top of the heap back to the kernel")
+w("and faults it in again many times a frame (strace: about 90 brk calls a frame for these 10^5 points, 6")
+w("with the threshold raised; perf: a third of the time in page faults). core/main.c now raises the threshold")
+w("with mallopt(M_TRIM_THRESHOLD, 256 MiB); the rows above show what the default costs the same C program.")
+w("")
+
+w("## 3. PyOpenGL")
+w("")
+w("bench/pyopengl/ renders the same scenes with Debian's python3-opengl (PYOPENGL_PLATFORM=osmesa, its default")
+w("error checking on), through the same OSMesa, at 512². GLU's matrices are computed as core/glu.c computes")
+w("them (libGLU would call libGL, not OSMesa). Interleaved with the Lua and C runs above.")
+w("")
+w("| scene | glsandbox ms/frame | PyOpenGL ms/frame | PyOpenGL / glsandbox | PyOpenGL, trim threshold as glsandbox | pixels differing from glsandbox |")
+w("| --- | --- | --- | --- | --- | --- |")
+for _, sc in ipairs(SCENES) do
+  local s, d = frames[sc.key][512], diffs[sc.key][512].py
+  w("| %s | %s | %s | %.2f× | %s | %s |", sc.title, fmt(s.lua, 2), fmt(s.py, 2), ratio(s.py, s.lua),
+    s.py_trim and (fmt(s.py_trim, 2) .. (" (%.2f×)"):format(ratio(s.py_trim, s.lua))) or "—",
+    d and (d.error or ("%d (%d)"):format(d.mismatched, d.max_diff)) or "—")
+end
+w("")
+w("| start-up to PNG, 512² | glsandbox ms | PyOpenGL ms | C ms | glsandbox peak RSS MiB | PyOpenGL peak RSS MiB |")
+w("| --- | --- | --- | --- | --- | --- |")
+for _, sc in ipairs(SCENES) do
+  local s = startup[sc.key][512]
+  w("| %s | %s | %s | %s | %.1f | %.1f |", sc.title, fmt(s.lua.wall, 1), fmt(s.py.wall, 1), fmt(s.c.wall, 1),
+    s.lua.rss.median / 1024, s.py.rss.median / 1024)
+end
+w("")
+
+w("### Where glsandbox's frame time goes")
+w("")
+w("`perf record` of glsandbox rendering each scene at 512² with LP_NUM_THREADS=0 (one thread does all of a")
+w("frame), share of samples by library. liblua5.4 is the interpreter running the scene's loops and its calls")
+w("into C; glsandbox is the bindings (argument checks, bookkeeping); libOSMesa, [JIT] (llvmpipe's compiled")
+w("shaders) and libLLVM are Mesa, the part the C twin pays too.")
+w("")
+if profiles.lab and profiles.immediate then
+  w("| lab (1500 frames) | share | 10^5 points immediate (60 frames) | share |")
+  w("| --- | --- | --- | --- |")
+  for i = 1, math.max(#profiles.lab, #profiles.immediate) do
+    local a, b = profiles.lab[i], profiles.immediate[i]
+    w("| %s | %s | %s | %s |", a and a.dso or "", a and ("%.1f %%"):format(a.share) or "",
+      b and b.dso or "", b and ("%.1f %%"):format(b.share) or "")
+  end
+else
+  w("perf was not available, so no profile was taken.")
+end
+w("")
+
+w("## 4. Render error against run time")
+w("")
+w("The lab at %d², against a `--supersample 8` render (4096² box-filtered down) with llvmpipe's default", ERROR_SIZE)
+w("threads. Error in levels of 255 per channel; \"> 3\" counts pixels where some channel is off by more than")
+w("3 levels. ms/frame is one %d² frame at the setting; \"one render\" is a whole one-frame gs.render", ERROR_SIZE)
+w("(context, script, frame, read-back, box filter), what one test or one graded view pays.")
+w("")
+w("| setting | ms/frame | one render ms | mean R G B | max R G B | pixels > 3 |")
+w("| --- | --- | --- | --- | --- | --- |")
+for _, st in ipairs(settings) do
+  local e = errors[st.key]
+  w("| %s | %s | %s | %.3f %.3f %.3f | %d %d %d | %d of %d |", st.label, fmt(e.frame, 3), fmt(e.render, 1),
+    e.mean[1], e.mean[2], e.mean[3], e.max[1], e.max[2], e.max[3], e.off3, e.pixels)
+end
+w("")
+w(plotted and "![error against time](error-vs-time.png)" or ("The plot failed: " .. tostring(plot_err)))
+w("")
+
+w("## 5. Grading accuracy against run time")
+w("")
+for _, line in ipairs(grade.lines) do w("%s", line) end
+w("")
+
+w("## 6. Reload latency")
+w("")
+if not reload.available then
+  w("Not measured: bench/reload.lua (a program `build/glsandbox exec bench/reload.lua N` printing p50/p95 per")
+  w("save pattern) does not exist yet. run.lua calls it when it does.")
+elseif not reload.ok then
+  w("bench/reload.lua failed:")
+  w("")
+  w("```")
+  w("%s", tostring(reload.output))
+  w("```")
+else
+  w("`build/glsandbox exec bench/reload.lua 100` printed:")
+  w("")
+  w("```")
+  w("%s", (reload.output:gsub("%s+$", "")))
+  w("```")
+end
+w("")
+
+w("## 7. Extreme cases: depth precision")
+w("")
+w("Pixels (of 512²) differing by more than 3 levels from a render with near = %g, far = %g. \"zfight\" is", DEPTH_NEAR, DEPTH_FAR)
+w("bench/scenes/zfight.lua (a floor, a mat 0.001 above it, a cube on the mat); \"lab\" is the reflection lab")
+w("with the same camera{near=, far=}. Left: far = %g and near = far × ratio; right: near = %g and", DEPTH_FAR, DEPTH_NEAR)
+w("far = near / ratio. 24-bit depth, llvmpipe.")
+w("")
+w("| near/far | zfight, near shrinks | zfight, far grows | lab, near shrinks | lab, far grows |")
+w("| --- | --- | --- | --- | --- |")
+for i, ratio_v in ipairs(RATIOS) do
+  local z, l = depth.zfight[i], depth.lab[i]
+  w("| %g | %d (near %g) | %d (far %g) | %d | %d |", ratio_v, z.near.pixels, z.near.near, z.far.pixels, z.far.far,
+    l.near.pixels, l.far.pixels)
+end
+w("")
+
+local report = table.concat(L, "\n") .. "\n"
+local f = assert(io.open("bench/REPORT.md.tmp", "w"))
+f:write(report)
+f:close()
+assert(os.rename("bench/REPORT.md.tmp", "bench/REPORT.md"))
+say("wrote bench/REPORT.md and bench/error-vs-time.png in %.0f s", gs.clock() - started)
+return 0
+
+-- }======

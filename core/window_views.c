@@ -1,0 +1,492 @@
+/* Host drawing in the live window, over whatever the script drew: the
+ * stencil and depth views with their legends, the last good frame under an
+ * error, text boxes. All of it goes through host_draw_begin/end, which save
+ * and restore the script's GL state, so drawing a view never changes what
+ * the script's next frame sees. */
+#include "window.h"
+
+#include <GL/freeglut.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define FONT GLUT_BITMAP_8_BY_13
+#define CHAR_W 8
+#define LINE_H 15
+#define PAD 6
+#define MAX_LEGEND 12
+
+/* {====== images and read-backs */
+
+int image_store(Image *im, int width, int height)
+{
+  size_t bytes = (size_t)width * (size_t)height * 4;
+  if (im->rgba && im->width == width && im->height == height) return 0;
+  unsigned char *p = realloc(im->rgba, bytes);
+  if (!p) return -1;
+  im->rgba = p;
+  im->width = width;
+  im->height = height;
+  return 0;
+}
+
+void image_clear(Image *im)
+{
+  free(im->rgba);
+  memset(im, 0, sizeof *im);
+}
+
+void view_buffer_free(ViewBuffer *v)
+{
+  free(v->rgba);
+  free(v->stencil);
+  free(v->depth);
+  BufferView keep = v->view;
+  memset(v, 0, sizeof *v);
+  v->view = keep;
+}
+
+const char *view_name(BufferView v)
+{
+  static const char *const names[VIEW_COUNT] = {"colour", "stencil", "depth"};
+  return v >= 0 && v < VIEW_COUNT ? names[v] : "?";
+}
+
+static int ensure_capacity(ViewBuffer *v, size_t px)
+{
+  if (px <= v->cap) return 0;
+  unsigned char *rgba = realloc(v->rgba, px * 4);
+  if (!rgba) return -1;
+  v->rgba = rgba;
+  unsigned char *st = realloc(v->stencil, px);
+  if (!st) return -1;
+  v->stencil = st;
+  float *d = realloc(v->depth, px * sizeof *d);
+  if (!d) return -1;
+  v->depth = d;
+  v->cap = px;
+  return 0;
+}
+
+/* Depths this close to the clear value count as cleared: a 24-bit buffer
+ * resolves 6e-8, and a draw at the far plane still differs by more. */
+#define DEPTH_CLEARED_EPS 1e-6f
+
+int view_buffer_read(ViewBuffer *v, Scene *s)
+{
+  int w = s->spec.width, h = s->spec.height;
+  size_t px = (size_t)w * (size_t)h;
+  v->width = w;
+  v->height = h;
+  v->present = 0;
+  if (ensure_capacity(v, px) != 0) return -1;
+  if (scene_read_rgba(s, v->rgba) != 0) return -1;
+  if (v->view == VIEW_COLOR) {
+    v->present = 1;
+  } else if (v->view == VIEW_STENCIL) {
+    if (s->bind.stencil_bits == 0) return 0;
+    if (scene_read_stencil(s, v->stencil) != 0) return -1;
+    memset(v->stencil_count, 0, sizeof v->stencil_count);
+    for (size_t i = 0; i < px; i++) v->stencil_count[v->stencil[i]]++;
+    v->present = 1;
+  } else {
+    if (s->bind.depth_bits == 0) return 0;
+    if (scene_read_depth(s, v->depth) != 0) return -1;
+    glGetFloatv(GL_DEPTH_CLEAR_VALUE, &v->depth_clear);
+    float lo = INFINITY, hi = -INFINITY;
+    int drawn = 0;
+    for (size_t i = 0; i < px; i++) {
+      float d = v->depth[i];
+      if (fabsf(d - v->depth_clear) <= DEPTH_CLEARED_EPS) continue;
+      drawn = 1;
+      if (d < lo) lo = d;
+      if (d > hi) hi = d;
+    }
+    v->depth_drawn = drawn;
+    v->depth_near = drawn ? lo : 0;
+    v->depth_far = drawn ? hi : 0;
+    v->present = 1;
+  }
+  return 0;
+}
+
+/* }====== */
+
+/* {====== false colours */
+
+/* Distinct colours for the values a lab uses most (1 and 2 above all);
+ * none of them is black, which stays for 0, the cleared value. */
+static const unsigned char PALETTE[16][3] = {
+  {255, 225, 25},   /* 1 yellow */
+  {70, 240, 240},   /* 2 cyan */
+  {240, 50, 230},   /* 3 magenta */
+  {60, 180, 75},    /* 4 green */
+  {245, 130, 48},   /* 5 orange */
+  {0, 130, 200},    /* 6 blue */
+  {210, 245, 60},   /* 7 lime */
+  {250, 190, 212},  /* 8 pink */
+  {0, 128, 128},    /* 9 teal */
+  {220, 190, 255},  /* 10 lavender */
+  {170, 110, 40},   /* 11 brown */
+  {255, 250, 200},  /* 12 beige */
+  {128, 0, 0},      /* 13 maroon */
+  {170, 255, 195},  /* 14 mint */
+  {128, 128, 0},    /* 15 olive */
+  {255, 255, 255},  /* 16 white */
+};
+
+void stencil_color(int value, unsigned char rgb[3])
+{
+  if (value <= 0) {
+    rgb[0] = rgb[1] = rgb[2] = 0;
+  } else if (value <= 16) {
+    memcpy(rgb, PALETTE[value - 1], 3);
+  } else {
+    /* Past the palette: hues spread by the golden ratio, full brightness. */
+    double hue = fmod(value * 0.6180339887, 1.0) * 6.0;
+    int sector = (int)hue;
+    double f = hue - sector;
+    double c[6][3] = {{1, f, 0}, {1 - f, 1, 0}, {0, 1, f}, {0, 1 - f, 1}, {f, 0, 1}, {1, 0, 1 - f}};
+    for (int i = 0; i < 3; i++) rgb[i] = (unsigned char)(55 + 200 * c[sector % 6][i]);
+  }
+}
+
+/* Near is white and far a dark grey; cleared pixels, where nothing was
+ * drawn, are black. */
+static void depth_color(const ViewBuffer *v, float d, unsigned char rgb[3])
+{
+  if (fabsf(d - v->depth_clear) <= DEPTH_CLEARED_EPS) {
+    rgb[0] = rgb[1] = rgb[2] = 0;
+    return;
+  }
+  float range = v->depth_far - v->depth_near;
+  float t = range > 0 ? (d - v->depth_near) / range : 0;
+  unsigned char g = (unsigned char)lrintf(255.0f - 200.0f * fminf(1.0f, fmaxf(0.0f, t)));
+  rgb[0] = rgb[1] = rgb[2] = g;
+}
+
+void view_describe(const ViewBuffer *v, const Image *color, int x, int y, char *out, size_t n)
+{
+  out[0] = '\0';
+  int w = v->width, h = v->height;
+  if (x < 0 || y < 0 || x >= w || y >= h) return;
+  size_t i = (size_t)(h - 1 - y) * (size_t)w + (size_t)x;
+  int yb = h - 1 - y;  /* the script's window coordinates: y = 0 at the bottom */
+  if (v->view == VIEW_COLOR || !v->present) {
+    const unsigned char *rgba = v->rgba;
+    if (!rgba && color && color->rgba && color->width == w && color->height == h) rgba = color->rgba;
+    if (!rgba) return;
+    const unsigned char *p = rgba + i * 4;
+    snprintf(out, n, "x %d y %d: rgba %d %d %d %d", x, yb, p[0], p[1], p[2], p[3]);
+  } else if (v->view == VIEW_STENCIL) {
+    snprintf(out, n, "x %d y %d: stencil %d", x, yb, v->stencil[i]);
+  } else {
+    float d = v->depth[i];
+    if (fabsf(d - v->depth_clear) <= DEPTH_CLEARED_EPS) snprintf(out, n, "x %d y %d: depth %.6f (cleared)", x, yb, d);
+    else snprintf(out, n, "x %d y %d: depth %.6f", x, yb, d);
+  }
+}
+
+/* }====== */
+
+/* {====== drawing with the script's state saved */
+
+static int stack_has_room(GLenum depth_query, GLenum max_query)
+{
+  GLint depth = 0, max = 0;
+  glGetIntegerv(depth_query, &depth);
+  glGetIntegerv(max_query, &max);
+  return depth < max;
+}
+
+static void set_host_state(int width, int height);
+
+int host_draw_begin(int width, int height)
+{
+  if (!stack_has_room(GL_ATTRIB_STACK_DEPTH, GL_MAX_ATTRIB_STACK_DEPTH) ||
+      !stack_has_room(GL_CLIENT_ATTRIB_STACK_DEPTH, GL_MAX_CLIENT_ATTRIB_STACK_DEPTH) ||
+      !stack_has_room(GL_PROJECTION_STACK_DEPTH, GL_MAX_PROJECTION_STACK_DEPTH) ||
+      !stack_has_room(GL_MODELVIEW_STACK_DEPTH, GL_MAX_MODELVIEW_STACK_DEPTH))
+    return 0;
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  set_host_state(width, height);
+  return 1;
+}
+
+void host_draw_takeover(int width, int height)
+{
+  set_host_state(width, height);
+}
+
+static void set_host_state(int width, int height)
+{
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  /* Everything that would alter a pixel on its way to the colour buffer. */
+  static const GLenum off[] = {
+    GL_DEPTH_TEST, GL_STENCIL_TEST, GL_ALPHA_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING, GL_FOG,
+    GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_SCISSOR_TEST,
+    GL_COLOR_LOGIC_OP, GL_POLYGON_STIPPLE, GL_LINE_STIPPLE, GL_COLOR_MATERIAL, GL_POLYGON_OFFSET_FILL,
+    GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5,
+  };
+  for (size_t i = 0; i < sizeof off / sizeof off[0]; i++) glDisable(off[i]);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glShadeModel(GL_FLAT);
+  glDrawBuffer(GL_BACK);
+  glViewport(0, 0, width, height);
+  glPixelZoom(1, 1);
+  glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+}
+
+void host_draw_end(void)
+{
+  glMatrixMode(GL_MODELVIEW);
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glPopClientAttrib();
+  glPopAttrib();
+  /* Our calls are correct by construction; an error here is the driver's,
+   * and must not be blamed on the script's next call. */
+  while (glGetError() != GL_NO_ERROR) {}
+}
+
+void draw_image(const Image *im, int width, int height)
+{
+  if (!im->rgba || im->width < 1 || im->height < 1) return;
+  glWindowPos2i(0, 0);
+  glPixelZoom((GLfloat)width / im->width, (GLfloat)height / im->height);
+  glDrawPixels(im->width, im->height, GL_RGBA, GL_UNSIGNED_BYTE, im->rgba);
+  glPixelZoom(1, 1);
+}
+
+static void text_at(int x, int y, const char *s)
+{
+  glWindowPos2i(x, y);
+  glutBitmapString(FONT, (const unsigned char *)s);
+}
+
+static void box(int x0, int y0, int x1, int y1, const GLfloat rgba[4])
+{
+  if (rgba[3] < 1) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  glColor4fv(rgba);
+  glRecti(x0, y0, x1, y1);
+  glDisable(GL_BLEND);
+}
+
+static const GLfloat BOX_BG[4] = {0, 0, 0, 0.72f};
+static const GLfloat TEXT_FG[4] = {1, 1, 1, 1};
+
+void draw_text_box(const char *const *lines, int n, int top, int width, int height)
+{
+  if (n <= 0) return;
+  int longest = 0;
+  for (int i = 0; i < n; i++) {
+    int len = (int)strlen(lines[i]);
+    if (len > longest) longest = len;
+  }
+  int bw = longest * CHAR_W + 2 * PAD, bh = n * LINE_H + PAD;
+  if (bw > width) bw = width;
+  int y0 = top ? height - bh : 0;
+  box(0, y0, bw, y0 + bh, BOX_BG);
+  glColor4fv(TEXT_FG);
+  for (int i = 0; i < n; i++) text_at(PAD, y0 + bh - (i + 1) * LINE_H + 2, lines[i]);
+}
+
+static void draw_legend_stencil(const ViewBuffer *v, int height)
+{
+  (void)height;
+  int values[MAX_LEGEND], n = 0, more = 0;
+  for (int s = 0; s < 256; s++) {
+    if (!v->stencil_count[s]) continue;
+    if (n < MAX_LEGEND) values[n++] = s;
+    else more++;
+  }
+  int rows = n + 1 + (more > 0);
+  int bh = rows * LINE_H + PAD, bw = 26 * CHAR_W;
+  box(0, 0, bw, bh, BOX_BG);
+  glColor4fv(TEXT_FG);
+  int y = bh - LINE_H + 2;
+  text_at(PAD, y, "stencil value: pixels");
+  for (int i = 0; i < n; i++) {
+    y -= LINE_H;
+    unsigned char rgb[3];
+    stencil_color(values[i], rgb);
+    GLfloat sw[4] = {rgb[0] / 255.0f, rgb[1] / 255.0f, rgb[2] / 255.0f, 1};
+    box(PAD, y - 1, PAD + 11, y + 10, sw);
+    if (values[i] == 0) {  /* black on black: outline it */
+      glColor4fv(TEXT_FG);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+      glRecti(PAD, y - 1, PAD + 11, y + 10);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
+    char text[64];
+    snprintf(text, sizeof text, "%3d: %ld", values[i], v->stencil_count[values[i]]);
+    glColor4fv(TEXT_FG);
+    text_at(PAD + 16, y, text);
+  }
+  if (more) {
+    y -= LINE_H;
+    char text[64];
+    snprintf(text, sizeof text, "and %d more values", more);
+    text_at(PAD, y, text);
+  }
+}
+
+static void draw_legend_depth(const ViewBuffer *v, int height)
+{
+  char a[96], b[96];
+  const char *lines[3] = {a, b, "cleared (nothing drawn): black"};
+  if (v->depth_drawn) {
+    snprintf(a, sizeof a, "depth near %.6f: white", v->depth_near);
+    snprintf(b, sizeof b, "depth far  %.6f: dark grey", v->depth_far);
+  } else {
+    snprintf(a, sizeof a, "depth: nothing drawn");
+    snprintf(b, sizeof b, "every pixel holds the clear value %.6f", v->depth_clear);
+  }
+  draw_text_box(lines, 3, 0, 40 * CHAR_W, height);
+}
+
+void draw_view(const ViewBuffer *v, int width, int height)
+{
+  if (v->view == VIEW_COLOR) return;
+  if (!v->present) {
+    const char *lines[2];
+    if (v->view == VIEW_STENCIL) {
+      lines[0] = "stencil view: the scene has no stencil buffer";
+      lines[1] = "ask for one: glutInitDisplayMode(... | GLUT_STENCIL)";
+    } else {
+      lines[0] = "depth view: the scene has no depth buffer";
+      lines[1] = "ask for one: glutInitDisplayMode(... | GLUT_DEPTH)";
+    }
+    draw_text_box(lines, 2, 0, width, height);
+    return;
+  }
+  static unsigned char *img;
+  static size_t img_cap;
+  size_t px = (size_t)v->width * (size_t)v->height;
+  if (px * 4 > img_cap) {
+    unsigned char *p = realloc(img, px * 4);
+    if (!p) return;
+    img = p;
+    img_cap = px * 4;
+  }
+  for (size_t i = 0; i < px; i++) {
+    unsigned char *o = img + i * 4;
+    if (v->view == VIEW_STENCIL) stencil_color(v->stencil[i], o);
+    else depth_color(v, v->depth[i], o);
+    o[3] = 255;
+  }
+  Image im = {v->width, v->height, img};
+  draw_image(&im, width, height);
+  if (v->view == VIEW_STENCIL) draw_legend_stencil(v, height);
+  else draw_legend_depth(v, height);
+}
+
+/* }====== */
+
+/* {====== the error overlay */
+
+static int add_wrapped(char out[][160], int n, int max, const char *text, size_t len, int columns, const char *indent)
+{
+  if (columns > 159) columns = 159;
+  int first = 1;
+  while (len > 0 && n < max) {
+    const char *lead = first ? "" : indent;
+    int room = columns - (int)strlen(lead);
+    if (room < 8) room = 8;
+    size_t take = len;
+    if ((int)take > room) {
+      take = (size_t)room;
+      /* Break at the last space that leaves a reasonable line. */
+      for (size_t k = take; k > (size_t)room / 2; k--)
+        if (text[k] == ' ') {
+          take = k;
+          break;
+        }
+    }
+    snprintf(out[n], 160, "%s%.*s", lead, (int)take, text);
+    n++;
+    first = 0;
+    text += take;
+    len -= take;
+    while (len > 0 && *text == ' ') {
+      text++;
+      len--;
+    }
+  }
+  return n;
+}
+
+#define TRACEBACK_LINES 5
+
+int error_lines(const ScriptError *e, char out[][160], int max, int columns)
+{
+  int n = 0;
+  const char *p = e->message;
+  while (*p && n < max) {
+    const char *nl = strchr(p, '\n');
+    size_t len = nl ? (size_t)(nl - p) : strlen(p);
+    n = add_wrapped(out, n, max, p, len, columns, "  ");
+    p += len;
+    if (*p == '\n') p++;
+  }
+  int shown = 0;
+  for (p = e->traceback; *p && n < max && shown <= TRACEBACK_LINES;) {
+    const char *nl = strchr(p, '\n');
+    size_t len = nl ? (size_t)(nl - p) : strlen(p);
+    const char *line = p;
+    p += len;
+    if (*p == '\n') p++;
+    while (len > 0 && (*line == '\t' || *line == ' ')) {
+      line++;
+      len--;
+    }
+    /* The host's own frames say nothing to the student. */
+    if (len == 0 || strncmp(line, "[C]: in ?", 9) == 0) continue;
+    char buf[200];
+    snprintf(buf, sizeof buf, "%s%.*s", shown ? "  " : "", (int)len, line);
+    n = add_wrapped(out, n, max, buf, strlen(buf), columns, "    ");
+    shown++;
+  }
+  return n;
+}
+
+/* Opaque, so the message reads the same over any frame. */
+static const GLfloat ERROR_BG[4] = {0.45f, 0, 0, 1};
+
+#define MAX_ERROR_LINES 16
+
+void draw_error(const ScriptError *e, int width, int height)
+{
+  char lines[MAX_ERROR_LINES + 1][160];
+  int columns = (width - 2 * PAD) / CHAR_W;
+  int n = error_lines(e, lines, MAX_ERROR_LINES, columns < 20 ? 20 : columns);
+  snprintf(lines[n++], 160, "%s", "save the file to reload; the last good frame is below");
+  int bh = n * LINE_H + PAD;
+  box(0, height - bh, width, height, ERROR_BG);
+  glColor4fv(TEXT_FG);
+  for (int i = 0; i < n; i++) {
+    if (i == n - 1) glColor4f(1, 0.8f, 0.8f, 1);
+    text_at(PAD, height - (i + 1) * LINE_H + 2, lines[i]);
+  }
+}
+
+/* }====== */

@@ -1,0 +1,335 @@
+-- glsandbox grade --reference REF.lua [--spec SPEC.lua] SUBMISSION... --out DIR
+--
+-- The parent renders the reference once, from every view, before any fork;
+-- each submission is then graded in its own forked worker (gs.parallel),
+-- which inherits the reference's frames and the warm GL context through
+-- fork's copy. A crash or hang costs only that worker: the parent still
+-- writes the submission's results.json, with score 0 and the reason.
+
+local gs = require "glsandbox"
+local json = require "dkjson"
+local options = require "glsandbox.options"
+local report = require "glsandbox.report"
+local files = require "glsandbox.grade_files"
+local formats = require "glsandbox.grade_formats"
+local hints = require "glsandbox.grade_hints"
+local run = require "glsandbox.grade_run"
+local specs = require "glsandbox.grade_spec"
+local T = require "glsandbox.grade_trace"
+local views = require "glsandbox.grade_views"
+
+local M = {}
+
+M.DEFAULT_TIMEOUT = 10
+
+M.HELP = [[
+usage: glsandbox grade --reference REF.lua [--spec SPEC.lua] SUBMISSION... --out DIR
+                       [--jobs N] [--format json|gradescope|prairielearn]
+
+A SUBMISSION is a .lua file or a folder holding one (with several, the one
+named like REF.lua, else lab.lua, solution.lua or main.lua). Each is graded
+in its own sandboxed worker against REF.lua rendered in the same run.
+
+  --reference REF.lua      the lab's solution
+  --spec SPEC.lua          views, tests, points and messages (see
+                           examples/reflection/grading.lua); without it, four
+                           views around the reference's draws (two above, one
+                           grazing the floor, one below), each with a colour and
+                           a stencil compare worth a point, and hints from the
+                           state trace
+  --out DIR                DIR/<name>/results.json and its pictures, and
+                           DIR/summary.csv; <name> is the file's name without
+                           .lua, or the folder's name, made file-safe
+  --jobs N                 workers side by side (default: the CPUs, at most 64)
+  --format F               results.json as json (glsandbox's own, default),
+                           gradescope or prairielearn
+  --timeout S              wall time per submission, all views (default 10)
+  --size WxH               size of the views that don't set one (default 256)
+  --max-instructions N     Lua instructions per callback (default 200000000)
+  --max-memory MIB         memory cap of a submission's script (default 256)
+  --max-seconds S          wall time per callback (default: half the timeout)
+  --quiet                  don't print the table
+
+Submissions always run sandboxed: grade has no --trusted.
+
+exit status: 0 every submission graded (whatever its score; a script that
+errs, crashes or hangs is graded 0 with the reason); 1 some submission could
+not be graded (no script found, unreadable, or a syntax error: gradable false
+for PrairieLearn), its results.json written all the same; 2 bad usage, a
+reference that fails or a bad spec; 3 the grader itself broke.
+]]
+
+M.spec = {
+  ["--reference"] = options.text,
+  ["--spec"] = options.text,
+  ["--out"] = options.text,
+  ["--jobs"] = options.int(1, 64),
+  ["--format"] = options.choice(formats.NAMES),
+  ["--timeout"] = options.number(0.1, 86400),
+  ["--size"] = options.size,
+  ["--max-instructions"] = options.int(1000, 1 << 50),
+  ["--max-memory"] = options.int(1, 65536),
+  ["--max-seconds"] = options.number(0.001, 86400),
+  ["--trusted"] = options.flag,
+  ["--quiet"] = options.flag,
+  ["--help"] = options.flag,
+}
+
+local function cpu_count()
+  local f = io.open("/proc/cpuinfo", "r")
+  if not f then return 1 end
+  local n = 0
+  for line in f:lines() do
+    if line:match("^processor%s*:") then n = n + 1 end
+  end
+  f:close()
+  return math.max(1, math.min(n, 64))
+end
+
+local function usage_exit(fmt, ...)
+  io.stderr:write("glsandbox grade: ", fmt:format(...), "\n")
+  return 2
+end
+
+-- The eye, target and size of every view.
+local function place_views(spec, info)
+  local placed = {}
+  for i, v in ipairs(spec.views) do
+    local out = {}
+    for k, x in pairs(v) do out[k] = x end
+    if not v.eye then out.eye, out.target = views.place(v, info, v.size[1], v.size[2]) end
+    placed[i] = out
+  end
+  return placed
+end
+
+-- A result for a submission no worker graded, or whose worker died.
+local function failed_result(job, reason, graded, spec, seconds)
+  local res = {name = job.name, submission = job.shown, script = job.script, graded = graded, reason = reason,
+               tests = {}, hints = {}, warnings = {}, output = "", score = 0, max_score = 0, passed = false,
+               seconds = seconds or 0}
+  local shown = graded and ("Not graded: the grader stopped your submission: " .. reason) or ("Not graded: " .. reason)
+  for _, t in ipairs(spec.tests) do
+    res.tests[#res.tests + 1] = {id = t.id, name = t.name, group = t.group, kind = t.kind, view = t.view,
+                                 points = 0, max_points = t.points, passed = false, output = shown,
+                                 visibility = t.visibility}
+    res.max_score = res.max_score + t.points
+  end
+  return res
+end
+
+local function worker_reason(reason, timeout)
+  if reason:match("^killed after the wall%-time budget") then
+    return ("it ran past the %g s time limit (a hang, or an endless loop inside a GL call)"):format(timeout), "timeout"
+  elseif reason:match("^crashed") then
+    return "the renderer " .. reason .. " while running it", "crashed"
+  end
+  return reason, "crashed"
+end
+
+local function status_of(res)
+  if not res.graded then return "ungradable" end
+  if res.status then return res.status end
+  if res.error then return "error" end
+  return res.passed and "passed" or "failed"
+end
+
+local function write_result(out_dir, res, format)
+  local dir = out_dir .. "/" .. res.name
+  local ok, err = files.make_dirs(dir)
+  if not ok then return nil, err end
+  return report.write_json(dir .. "/results.json", formats[format](res))
+end
+
+local function shorten(s, n)
+  s = tostring(s or ""):gsub("%s+", " ")
+  if #s > n then s = s:sub(1, n - 3) .. "..." end
+  return s
+end
+
+local function print_table(results, seconds, out_dir)
+  local width = 4
+  for _, r in ipairs(results) do width = math.max(width, #r.name) end
+  width = math.min(width, 40)
+  local row = "%-" .. width .. "s  %9s  %-10s  %s\n"
+  io.write(row:format("name", "score", "status", "note"))
+  for _, r in ipairs(results) do
+    local note = r.reason or (r.hints and r.hints[1] and r.hints[1].message) or ""
+    io.write(row:format(shorten(r.name, width), ("%g/%g"):format(r.score, r.max_score), r.status, shorten(note, 70)))
+  end
+  io.write(("%d submission%s graded in %.2f s (%.3f s each); %s/summary.csv\n"):format(#results,
+    #results == 1 and "" or "s", seconds, #results > 0 and seconds / #results or 0, out_dir))
+end
+
+function M.main(args)
+  local started = gs.clock()
+  local opts, subs = options.parse(args, M.spec, "grade")
+  if opts.help then io.write(M.HELP) return 0 end
+  if opts.trusted then
+    options.usage_error("grade: --trusted is refused: submissions are student code and always run sandboxed")
+  end
+  if not opts.reference then options.usage_error("grade: give the lab's solution with --reference REF.lua") end
+  if not opts.out then options.usage_error("grade: give the output folder with --out DIR") end
+  if #subs == 0 then options.usage_error("grade: give at least one SUBMISSION (a .lua file or a folder)") end
+  local format = opts.format or "json"
+  local timeout = opts.timeout or M.DEFAULT_TIMEOUT
+  local jobs = opts.jobs or cpu_count()
+
+  local ok, err = files.make_dirs(opts.out)
+  if not ok then return usage_exit("--out: %s", err) end
+  local out_dir = files.real_dir(opts.out)
+  if not out_dir then return usage_exit("--out: cannot enter %s", opts.out) end
+
+  local spec
+  if opts.spec then
+    local loaded, value = pcall(specs.load, opts.spec)
+    if not loaded then
+      if specs.is_spec_error(value) then return usage_exit("%s", value.message) end
+      error(value, 0)
+    end
+    spec = value
+  end
+
+  -- The reference renders under the students' sandbox and budgets, so both
+  -- run alike; every render keeps its GL context for the next.
+  local render = {reuse_context = true, max_instructions = opts.max_instructions, max_memory = opts.max_memory,
+                  max_seconds = opts.max_seconds or math.min(timeout / 2, 10)}
+  local size = opts.size or {specs.DEFAULT_SIZE, specs.DEFAULT_SIZE}
+  local probe_opts = {}
+  for k, v in pairs(render) do probe_opts[k] = v end
+  probe_opts.size = size
+  local info, rerr = views.measure(opts.reference, probe_opts)
+  if not info then
+    report.script_error(rerr)
+    return usage_exit("the reference %s fails, so nothing can be graded against it", opts.reference)
+  end
+  if not spec then spec = specs.default(info.stencil_bits > 0) end
+  if opts.size then
+    for _, v in ipairs(spec.views) do
+      if not v.size_set then v.size = opts.size end
+    end
+  end
+  local placed = place_views(spec, info)
+  local view_by_name = {}
+  for _, v in ipairs(placed) do view_by_name[v.name] = v end
+
+  local ref_frames, ref_trace = {}, nil
+  local ref_lines = T.split_lines((function()
+    local f = io.open(opts.reference, "rb")
+    if not f then return "" end
+    local text = f:read("a")
+    f:close()
+    return text
+  end)())
+  for _, v in ipairs(placed) do
+    local o = {}
+    for k, x in pairs(render) do o[k] = x end
+    o.size, o.eye, o.target, o.time = v.size, v.eye, v.target, v.time
+    o.trace = v.name == spec.trace_view
+    local frame, e = gs.render(opts.reference, o)
+    if not frame then
+      report.script_error(e)
+      return usage_exit("the reference %s fails from the view '%s'", opts.reference, v.name)
+    end
+    ref_frames[v.name] = frame
+    if o.trace then
+      local raw = frame:trace()
+      ref_trace = T.wrap(raw, v, ref_lines)
+      views.check_camera(info, raw, opts.reference)
+    end
+  end
+  report.warnings(info.warnings)
+
+  local rctx = {words = spec.words, plane = info}
+  local hint_rules = spec.hints
+  if hint_rules == "default" then hint_rules = hints.for_reference(ref_trace, rctx) end
+  for _, t in ipairs(spec.tests) do
+    if t.kind == "rule" then
+      local ran, passed = pcall(t.rule.check, ref_trace, ref_trace, rctx)
+      if not ran then
+        return usage_exit("%s: the rule of the test '%s' raised on the reference: %s", opts.spec, t.name, tostring(passed))
+      elseif not passed then
+        io.stderr:write(("glsandbox grade: warning: the reference itself fails the rule of the test '%s'\n"):format(t.name))
+      end
+    end
+  end
+
+  -- The submissions and their names.
+  local used, queue, results = {}, {}, {}
+  for i, path in ipairs(subs) do
+    local job = files.resolve(path, opts.reference)
+    job.index = i
+    job.name = files.unique(files.sanitize(job.raw_name), used)
+    local dir = out_dir .. "/" .. job.name
+    local made, merr = files.make_dirs(dir)
+    if not made then return usage_exit("--out: %s", merr) end
+    files.clear_results(dir)
+    if job.error then
+      results[i] = failed_result(job, job.error, false, spec)
+    else
+      queue[#queue + 1] = job
+    end
+  end
+
+  local ctx = {spec = spec, views = placed, view_by_name = view_by_name, plane = info,
+               reference = {frames = ref_frames, trace = ref_trace}, hint_rules = hint_rules,
+               render = render, format = format, out_dir = out_dir}
+
+  local broken = 0
+  local function finish(job, res)
+    res.status = status_of(res)
+    if (res.rule_errors or 0) > 0 then broken = broken + 1 end
+    local written, werr = write_result(out_dir, res, format)
+    if not written then
+      io.stderr:write("glsandbox grade: ", werr, "\n")
+      broken = broken + 1
+    end
+    results[job.index] = res
+  end
+  for i, res in pairs(results) do finish({index = i}, res) end
+
+  gs.parallel(#queue, math.min(jobs, math.max(#queue, 1)), function(i)
+    local done, res = xpcall(run.grade, debug.traceback, queue[i], ctx)
+    if not done then return json.encode({internal_error = tostring(res)}) end
+    return report.encode(res)
+  end, {timeout = timeout, on_done = function(i, answer)
+    local job = queue[i]
+    local res
+    if answer.ok then
+      res = json.decode(answer.value)
+      if type(res) ~= "table" or res.internal_error then
+        local why = type(res) == "table" and res.internal_error or "its answer was not JSON"
+        io.stderr:write(("glsandbox grade: internal error grading %s: %s\n"):format(job.shown, why))
+        broken = broken + 1
+        res = failed_result(job, "the grader failed on this submission; the instructor has been told", true, spec)
+      end
+    else
+      local reason, status = worker_reason(answer.reason, timeout)
+      res = failed_result(job, reason, true, spec, status == "timeout" and timeout or 0)
+      res.status = status
+    end
+    finish(job, res)
+  end})
+
+  local csv = {formats.csv_line(formats.HEADER)}
+  local ungradable = 0
+  for i = 1, #subs do
+    local res = results[i]
+    csv[#csv + 1] = formats.csv_row(res)
+    if not res.graded then ungradable = ungradable + 1 end
+  end
+  local written, werr = report.write_file(out_dir .. "/summary.csv", table.concat(csv))
+  if not written then
+    io.stderr:write("glsandbox grade: ", werr, "\n")
+    return 3
+  end
+  if not opts.quiet then print_table(results, gs.clock() - started, out_dir) end
+  if broken > 0 then
+    io.stderr:write(("glsandbox grade: the grader failed on %d submission%s (see above); their results may be wrong\n")
+      :format(broken, broken == 1 and "" or "s"))
+    return 3
+  end
+  return ungradable > 0 and 1 or 0
+end
+
+return M

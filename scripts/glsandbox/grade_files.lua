@@ -1,0 +1,172 @@
+-- Submissions on disk: which script of a submission is graded, and the name
+-- its results go under. Names come from students' files and folders, so
+-- they are cut to a file-safe basename that can never leave the output
+-- folder (no "/", no leading dot, nothing but [A-Za-z0-9_.-]).
+
+local lfs = require "lfs"
+
+local M = {}
+
+-- Names the grader writes beside the submissions' folders.
+M.RESERVED = {["summary.csv"] = true, ["summary.csv.tmp"] = true}
+
+-- Preferred scripts when a folder holds several, after the reference's own
+-- file name.
+M.PREFERRED = {"lab.lua", "solution.lua", "main.lua"}
+
+local MAX_NAME = 100
+local MAX_DEPTH = 3
+
+function M.basename(path)
+  local p = path:gsub("/+$", "")
+  return p:match("([^/]*)$")
+end
+
+function M.dirname(path)
+  local d = path:match("^(.*)/[^/]*$")
+  if d == nil then return "." end
+  if d == "" then return "/" end
+  return d
+end
+
+function M.absolute(path)
+  if path:sub(1, 1) == "/" then return path end
+  local joined = (lfs.currentdir() .. "/" .. path):gsub("/%./", "/"):gsub("/%.$", "")
+  return joined
+end
+
+-- The real path of a folder, "." and ".." resolved.
+function M.real_dir(path)
+  local here = lfs.currentdir()
+  if not lfs.chdir(path) then return nil end
+  local real = lfs.currentdir()
+  lfs.chdir(here)
+  return real
+end
+
+function M.sanitize(raw)
+  local s = tostring(raw or ""):gsub("[^%w_.-]", "_"):gsub("^[.-]+", function(m) return ("_"):rep(#m) end)
+  if #s > MAX_NAME then s = s:sub(1, MAX_NAME) end
+  if s == "" then s = "submission" end
+  return s
+end
+
+-- A name not used yet (case-insensitively, for file systems that fold case).
+function M.unique(name, used)
+  local base, n = name, 1
+  while used[name:lower()] or M.RESERVED[name:lower()] do
+    n = n + 1
+    name = base .. "-" .. n
+  end
+  used[name:lower()] = true
+  return name
+end
+
+local function is_hidden(entry)
+  return entry:sub(1, 1) == "." or entry == "__MACOSX"
+end
+
+-- .lua files of a folder at the shallowest depth holding any.
+local function find_scripts(dir)
+  local level = {dir}
+  for _ = 0, MAX_DEPTH do
+    local found, next_level = {}, {}
+    for _, d in ipairs(level) do
+      local ok, iter, state = pcall(lfs.dir, d)
+      if ok then
+        for entry in iter, state do
+          if not is_hidden(entry) then
+            local full = d .. "/" .. entry
+            local mode = lfs.symlinkattributes(full, "mode")
+            if mode == "file" and entry:match("%.lua$") then found[#found + 1] = full
+            elseif mode == "directory" then next_level[#next_level + 1] = full end
+          end
+        end
+      end
+    end
+    if #found > 0 then
+      table.sort(found)
+      return found
+    end
+    level = next_level
+    table.sort(level)
+  end
+  return {}
+end
+
+-- What to grade for one SUBMISSION argument: {dir, script, shown, raw_name}
+-- or {raw_name, error = "why it can't be graded"}.
+function M.resolve(path, reference)
+  local mode = lfs.attributes(path, "mode")
+  local raw = M.basename(path):gsub("%.lua$", "")
+  if mode == nil then
+    return {raw_name = raw, shown = path, error = ("%s: no such file or folder"):format(path)}
+  end
+  if mode == "file" then
+    if not path:match("%.lua$") then
+      return {raw_name = raw, shown = path, error = ("%s: not a .lua file; submit the lab's .lua script"):format(path)}
+    end
+    local dir = M.real_dir(M.dirname(path))
+    if not dir then return {raw_name = raw, shown = path, error = ("%s: its folder cannot be entered"):format(path)} end
+    return {dir = dir, script = M.basename(path), shown = M.basename(path), raw_name = raw}
+  end
+  if mode ~= "directory" then
+    return {raw_name = raw, shown = path, error = ("%s: neither a .lua file nor a folder"):format(path)}
+  end
+  local real = M.real_dir(path)
+  if not real then return {raw_name = raw, shown = path, error = ("%s: the folder cannot be entered"):format(path)} end
+  raw = M.basename(real)
+  local scripts = find_scripts(real)
+  if #scripts == 0 then
+    return {raw_name = raw, shown = path, error = ("%s: the submission holds no .lua file"):format(path)}
+  end
+  local pick
+  if #scripts == 1 then
+    pick = scripts[1]
+  else
+    local wanted = {M.basename(reference)}
+    for _, p in ipairs(M.PREFERRED) do wanted[#wanted + 1] = p end
+    for _, w in ipairs(wanted) do
+      for _, s in ipairs(scripts) do
+        if not pick and M.basename(s) == w then pick = s end
+      end
+    end
+    if not pick then
+      local names = {}
+      for i, s in ipairs(scripts) do names[i] = s:sub(#real + 2) end
+      return {raw_name = raw, shown = path, error = ("%s: the submission holds several .lua files (%s) and none " ..
+        "is named %s; name the one to grade %s"):format(path, table.concat(names, ", "), table.concat(wanted, " or "),
+        wanted[1])}
+    end
+  end
+  return {dir = M.dirname(pick), script = M.basename(pick), shown = pick:sub(#real + 2), raw_name = raw}
+end
+
+-- mkdir -p.
+function M.make_dirs(path)
+  local sofar = path:sub(1, 1) == "/" and "" or "."
+  for part in path:gmatch("[^/]+") do
+    sofar = sofar .. "/" .. part
+    local mode = lfs.attributes(sofar, "mode")
+    if mode == nil then
+      local ok, err = lfs.mkdir(sofar)
+      if not ok and lfs.attributes(sofar, "mode") ~= "directory" then
+        return nil, ("cannot create %s: %s"):format(sofar, err)
+      end
+    elseif mode ~= "directory" then
+      return nil, ("%s exists and is not a folder"):format(sofar)
+    end
+  end
+  return true
+end
+
+-- Removes what an earlier run wrote into a submission's folder.
+function M.clear_results(dir)
+  local ok, iter, state = pcall(lfs.dir, dir)
+  if not ok then return end
+  for entry in iter, state do
+    if entry == "results.json" or entry:match("%.png$") then os.remove(dir .. "/" .. entry) end
+  end
+end
+
+return M

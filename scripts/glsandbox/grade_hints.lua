@@ -1,0 +1,297 @@
+-- Trace rules for planar reflection through the stencil buffer, each turned
+-- into a message a student can act on: what their code asked GL to do, what
+-- that does to the picture, and the call that fixes it.
+--
+-- A rule is {id, applies = function(ref), check = function(s, r, ctx)}:
+--   applies(r)  is the technique there in the reference's trace at all (a
+--               rule about the stencil pass means nothing for a lab without
+--               one);
+--   check(s, r, ctx) -> true | false, message  over the student's trace s
+--               and the reference's r (both from grade_trace.wrap, rendered
+--               from the same view); ctx.words names the lab's things.
+-- The default spec keeps the rules that apply to the reference and that the
+-- reference itself passes, so a rule can never fail every submission.
+
+local T = require "glsandbox.grade_trace"
+
+local M = {}
+
+M.WORDS = {reflection = "reflection", floor = "floor"}
+
+local function fill(text, ctx, extra)
+  local words = setmetatable(extra or {}, {__index = function(_, k)
+    return (ctx.words or {})[k] or M.WORDS[k] or k
+  end})
+  return (text:gsub("{(%w+)}", function(k) return tostring(words[k]) end))
+end
+
+local function all(list, pred)
+  for _, d in ipairs(list) do
+    if not pred(d) then return false, d end
+  end
+  return true
+end
+
+local function confined(d, marked)
+  return T.stencil_passes(d.state, marked) and not T.stencil_passes(d.state, 0)
+end
+
+local function everywhere(d, marked)
+  return T.stencil_passes(d.state, 0) and T.stencil_passes(d.state, marked)
+end
+
+local AXES = {"x", "y", "z"}
+
+M.rules = {}
+
+local function rule(r)
+  M.rules[#M.rules + 1] = r
+  M[r.id] = r
+  return r
+end
+
+rule {
+  id = "has_reflection",
+  applies = function(r) return #r:mirrored() > 0 end,
+  check = function(s, _, ctx)
+    if #s:mirrored() > 0 then return true end
+    return false, fill("your scene has no mirrored draw, so there is no {reflection}: draw it a second time " ..
+      "between glPushMatrix() and glPopMatrix(), after glScalef(1, -1, 1)", ctx)
+  end,
+}
+
+rule {
+  id = "reflection_placed",
+  applies = function(r)
+    for _, d in ipairs(r:mirrored()) do
+      if r:box(d) then return true end
+    end
+    return false
+  end,
+  check = function(s, r, ctx)
+    local mine = s:mirrored()
+    if #mine == 0 then return true end
+    for _, d in ipairs(mine) do
+      if not s:box(d) then return true end  -- a display list: its vertices are not traced
+    end
+    for _, want in ipairs(r:mirrored()) do
+      local wb = r:box(want)
+      if wb then
+        local tolerance = 0.02 * math.max(T.box_size(wb), 1e-6)
+        local best, best_d
+        for _, d in ipairs(mine) do
+          local dist = T.box_distance(s:box(d), wb)
+          if not best or dist < best then best, best_d = dist, d end
+        end
+        if best > tolerance then
+          local got = s:box(best_d)
+          local axis, worst = 1, -1
+          for k = 1, 3 do
+            local e = math.max(math.abs(got[k] - wb[k]), math.abs(got[k + 3] - wb[k + 3]))
+            if e > worst then axis, worst = k, e end
+          end
+          local a = AXES[axis]
+          return false, fill(("your {reflection} (%s) is not where the mirror image belongs: it spans " ..
+            "%s = %.2f..%.2f, the mirror image through the {floor} spans %s = %.2f..%.2f. Mirror through the " ..
+            "{floor}'s plane: with the {floor} at y = 0 that is glScalef(1, -1, 1)"):format(s:where(best_d), a,
+            got[axis], got[axis + 3], a, wb[axis], wb[axis + 3]), ctx)
+        end
+      end
+    end
+    return true
+  end,
+}
+
+rule {
+  id = "reflection_confined",
+  applies = function(r)
+    local marked = r:marked_value()
+    if not marked or #r:mirrored() == 0 then return false end
+    return (all(r:mirrored(), function(d) return confined(d, marked) end))
+  end,
+  check = function(s, _, ctx)
+    local marked = s:marked_value()
+    for _, d in ipairs(s:mirrored()) do
+      if T.writes_color(d) then
+        local where = s:where(d)
+        if not marked then
+          return false, fill(("nothing marks the stencil buffer before your {reflection} (%s), so no stencil " ..
+            "test can keep it on the {floor}: draw the {floor} first with the stencil test on and " ..
+            "glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)"):format(where), ctx)
+        elseif not d.state.GL_STENCIL_TEST then
+          return false, fill(("your {reflection} (%s) is drawn without the stencil test, so it shows outside " ..
+            "the {floor} and from below: call glEnable(GL_STENCIL_TEST) and glStencilFunc(GL_EQUAL, %d, 3) " ..
+            "before it"):format(where, marked), ctx)
+        elseif T.stencil_passes(d.state, 0) then
+          return false, fill(("the stencil test of your {reflection} (%s, %s) also passes where the {floor} " ..
+            "is not marked, so it shows outside the {floor}: let it pass only where the stencil holds %d, " ..
+            "glStencilFunc(GL_EQUAL, %d, 3)"):format(where, T.describe_stencil_func(d.state), marked, marked), ctx)
+        elseif not T.stencil_passes(d.state, marked) then
+          return false, fill(("the stencil test of your {reflection} (%s, %s) fails on the {floor}'s marked " ..
+            "pixels, which hold %d, so the {reflection} is never drawn: glStencilFunc(GL_EQUAL, %d, 3)")
+            :format(where, T.describe_stencil_func(d.state), marked, marked), ctx)
+        end
+      end
+    end
+    return true
+  end,
+}
+
+rule {
+  id = "marking_culls",
+  applies = function(r)
+    local pass = r:stencil_pass()
+    return #pass > 0 and (all(pass, function(d) return T.culling(d) == "bottom" end))
+  end,
+  check = function(s, _, ctx)
+    for _, d in ipairs(s:stencil_pass()) do
+      local c = T.culling(d)
+      local where = s:where(d)
+      if c == "off" then
+        return false, fill(("your stencil pass (%s) draws the {floor} with culling off, so the {floor} seen " ..
+          "from below is marked too and the {reflection} shows through it from below: call " ..
+          "glEnable(GL_CULL_FACE) and glCullFace(GL_BACK) before it"):format(where), ctx)
+      elseif c == "top" then
+        return false, fill(("your stencil pass (%s) culls the {floor}'s top instead of its underside, so the " ..
+          "{floor} is marked only when seen from below: glCullFace(GL_BACK) with glFrontFace(GL_CCW)")
+          :format(where), ctx)
+      elseif c == "all" then
+        return false, fill(("your stencil pass (%s) culls both sides (GL_FRONT_AND_BACK), so nothing is " ..
+          "marked and the {reflection} never shows: glCullFace(GL_BACK)"):format(where), ctx)
+      end
+    end
+    return true
+  end,
+}
+
+rule {
+  id = "marking_writes_no_color",
+  applies = function(r)
+    local pass = r:stencil_pass()
+    return #pass > 0 and (all(pass, function(d) return not T.writes_color(d) end))
+  end,
+  check = function(s, _, ctx)
+    for _, d in ipairs(s:stencil_pass()) do
+      if T.writes_color(d) then
+        return false, fill(("your stencil pass (%s) also draws into the colour buffer, so the {floor} is " ..
+          "painted before the {reflection}: call glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE) " ..
+          "before it"):format(s:where(d)), ctx)
+      end
+    end
+    return true
+  end,
+}
+
+rule {
+  id = "color_mask_restored",
+  applies = function(r)
+    local after = r:after_stencil_pass()
+    return #after > 0 and (all(after, T.writes_color))
+  end,
+  check = function(s, _, ctx)
+    local ok, d = all(s:after_stencil_pass(), T.writes_color)
+    if ok then return true end
+    return false, fill(("glColorMask is still off after your stencil pass, so %s and everything after it " ..
+      "never reach the screen: call glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE) after the stencil pass")
+      :format(s:where(d)), ctx)
+  end,
+}
+
+rule {
+  id = "depth_test_restored",
+  applies = function(r)
+    local after = r:after_stencil_pass()
+    return #after > 0 and (all(after, function(d) return d.state.GL_DEPTH_TEST end))
+  end,
+  check = function(s, _, ctx)
+    local ok, d = all(s:after_stencil_pass(), function(x) return x.state.GL_DEPTH_TEST end)
+    if ok then return true end
+    return false, fill(("the depth test is off when %s is drawn after your stencil pass, so faces that " ..
+      "should be hidden are drawn over nearer ones: call glEnable(GL_DEPTH_TEST) after the stencil pass")
+      :format(s:where(d)), ctx)
+  end,
+}
+
+rule {
+  id = "stencil_off_after_reflection",
+  applies = function(r)
+    local after, marked = r:after_reflection(), r:marked_value() or 1
+    return #after > 0 and (all(after, function(d) return everywhere(d, marked) end))
+  end,
+  check = function(s, _, ctx)
+    local marked = s:marked_value() or 1
+    local ok, d = all(s:after_reflection(), function(x) return everywhere(x, marked) end)
+    if ok then return true end
+    return false, fill(("the stencil test is still on when %s is drawn after your {reflection}, so it shows " ..
+      "only where the {floor} was marked: call glDisable(GL_STENCIL_TEST) after the {reflection}")
+      :format(s:where(d)), ctx)
+  end,
+}
+
+-- The student's draw that plays the part of the reference's draw `want`
+-- among `candidates`: the one nearest in space when the trace saw both
+-- draws' vertices, else the one at the same position.
+local function counterpart(s, r, want, wanted_list, candidates)
+  local wb = r:box(want)
+  if wb then
+    local best, best_d
+    for _, d in ipairs(candidates) do
+      local b = s:box(d)
+      if b then
+        local dist = T.box_distance(b, wb)
+        if not best or dist < best then best, best_d = dist, d end
+      end
+    end
+    if best_d then return best_d end
+  end
+  for i, d in ipairs(wanted_list) do
+    if d == want then return candidates[i] end
+  end
+end
+
+rule {
+  id = "blend_over_reflection",
+  applies = function(r)
+    for _, d in ipairs(r:after_reflection()) do
+      if d.state.GL_BLEND then return true end
+    end
+    return false
+  end,
+  check = function(s, r, ctx)
+    if #s:mirrored() == 0 then return true end
+    local theirs, mine = r:after_reflection(), s:after_reflection()
+    for _, want in ipairs(theirs) do
+      if want.state.GL_BLEND then
+        local d = counterpart(s, r, want, theirs, mine)
+        local func = T.describe_blend(want.state)
+        if not d then
+          return false, fill(("nothing is drawn over your {reflection} after it: draw the {floor} again " ..
+            "with blending, glEnable(GL_BLEND) and %s"):format(func), ctx)
+        elseif not d.state.GL_BLEND then
+          return false, fill(("%s is drawn over your {reflection} without blending, so it hides the " ..
+            "{reflection}: call glEnable(GL_BLEND) and %s before it"):format(s:where(d), func), ctx)
+        elseif d.state.GL_BLEND_SRC ~= want.state.GL_BLEND_SRC or d.state.GL_BLEND_DST ~= want.state.GL_BLEND_DST then
+          return false, fill(("%s blends with %s, so the {floor} and the {reflection} mix in the wrong " ..
+            "proportions: blend with %s, which weighs the {floor} by its alpha")
+            :format(s:where(d), T.describe_blend(d.state), func), ctx)
+        end
+      end
+    end
+    return true
+  end,
+}
+
+-- The rules worth running for this reference: those whose technique it
+-- uses and that it passes itself.
+function M.for_reference(r, ctx)
+  local kept = {}
+  for _, x in ipairs(M.rules) do
+    if x.applies(r) then
+      local ok = x.check(r, r, ctx)
+      if ok then kept[#kept + 1] = x end
+    end
+  end
+  return kept
+end
+
+return M

@@ -1,0 +1,301 @@
+-- Grading one submission: runs in a forked worker (see grade.lua), so what
+-- the student's script does, a crash inside Mesa included, ends here.
+--
+-- Every view is rendered in one kept GL context (reset to GL's defaults
+-- between renders), compared with the reference rendered before the fork,
+-- and the trace of one view is judged by the spec's rules. A failing
+-- compare leaves a triptych PNG beside results.json. The answer is the
+-- richest form of the result (the json format); grade_formats.lua turns it
+-- into Gradescope's or PrairieLearn's.
+
+local gs = require "glsandbox"
+local lfs = require "lfs"
+local T = require "glsandbox.grade_trace"
+
+local M = {}
+
+local RED = {255, 0, 0}
+
+local function copy(t)
+  local out = {}
+  for k, v in pairs(t) do out[k] = v end
+  return out
+end
+
+local function read_file(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local text = f:read("a")
+  f:close()
+  return text
+end
+
+local function percent(x)
+  return ("%.2f %%"):format(100 * x)
+end
+
+local function box_words(box)
+  if not box then return "" end
+  return (" They lie in x %d..%d, y %d..%d (y = 0 is the bottom row)."):format(box[1], box[3], box[2], box[4])
+end
+
+local function in_any(rects, x, y)
+  for _, r in ipairs(rects) do
+    if x >= r[1] and x <= r[3] and y >= r[2] and y <= r[4] then return true end
+  end
+  return false
+end
+
+-- Area of the frame a test compares: its region less its ignored rectangles.
+local function compared_area(test, w, h)
+  local r = test.region or {0, 0, w - 1, h - 1}
+  local x0, y0, x1, y1 = math.max(r[1], 0), math.max(r[2], 0), math.min(r[3], w - 1), math.min(r[4], h - 1)
+  if x1 < x0 or y1 < y0 then return 0 end
+  if not test.ignore then return (x1 - x0 + 1) * (y1 - y0 + 1) end
+  local n = 0
+  for y = y0, y1 do
+    for x = x0, x1 do
+      if not in_any(test.ignore, x, y) then n = n + 1 end
+    end
+  end
+  return n
+end
+
+-- The ignored rectangles out of a gs.compare result: its counts and box
+-- come back from the diff's red pixels outside them.
+local function apply_ignore(test, cmp, w, h)
+  if not test.ignore then return cmp end
+  local n, box = cmp.diff:count{where = function(r, g, b, _, x, y)
+    return r == RED[1] and g == RED[2] and b == RED[3] and not in_any(test.ignore, x, y)
+  end, region = test.region}
+  local compared = compared_area(test, w, h)
+  cmp.mismatched, cmp.box, cmp.compared = n, box, compared
+  cmp.fraction = compared > 0 and n / compared or 0
+  cmp.passed = cmp.fraction <= (test.allowed or 0.001)
+  return cmp
+end
+
+-- Depth compared in Lua (opt-in, so its cost is paid only where asked):
+-- a pixel passes when some pixel within the slack of it in the other frame
+-- is within the tolerance, both ways.
+local function compare_depth(a, b, test)
+  local tol, slack = test.tolerance or 1e-3, test.slack or 1
+  local w, h = a.width, a.height
+  local r = test.region or {0, 0, w - 1, h - 1}
+  local function close(p, q, x, y)
+    local v = p:depth(x, y)
+    for dy = -slack, slack do
+      for dx = -slack, slack do
+        local nx, ny = x + dx, y + dy
+        if nx >= 0 and ny >= 0 and nx < w and ny < h and math.abs(q:depth(nx, ny) - v) <= tol then return true end
+      end
+    end
+    return false
+  end
+  local n, compared, box = 0, 0, nil
+  for y = math.max(r[2], 0), math.min(r[4], h - 1) do
+    for x = math.max(r[1], 0), math.min(r[3], w - 1) do
+      if not (test.ignore and in_any(test.ignore, x, y)) then
+        compared = compared + 1
+        if not (close(a, b, x, y) and close(b, a, x, y)) then
+          n = n + 1
+          if not box then box = {x, y, x, y} end
+          box = {math.min(box[1], x), math.min(box[2], y), math.max(box[3], x), math.max(box[4], y)}
+        end
+      end
+    end
+  end
+  local fraction = compared > 0 and n / compared or 0
+  return {mismatched = n, compared = compared, fraction = fraction, box = box, slack_saved = 0,
+          passed = fraction <= (test.allowed or 0.001)}
+end
+
+local WHAT = {
+  color = "differ from the reference's colour by more than %d levels",
+  stencil = "differ from the reference's stencil buffer (marked against unmarked)",
+  depth = "differ from the reference's depth by more than the tolerance",
+}
+
+local function image_test(test, view, mine, ref, ctx, out_dir)
+  local r = {passed = false}
+  local w, h = ref.width, ref.height
+  local cmp
+  if test.kind == "stencil" then
+    if mine.stencil_bits == 0 then
+      r.output = "Your scene has no stencil buffer: add GLUT_STENCIL to its glutInitDisplayMode."
+      return r
+    end
+    cmp = gs.compare(mine, ref, {buffer = "stencil", stencil = "mask", slack = test.slack, allowed = test.allowed,
+                                 region = test.region})
+    cmp = apply_ignore(test, cmp, w, h)
+  elseif test.kind == "depth" then
+    if mine.depth_bits == 0 then
+      r.output = "Your scene has no depth buffer: add GLUT_DEPTH to its glutInitDisplayMode."
+      return r
+    end
+    cmp = compare_depth(mine, ref, test)
+  else
+    cmp = gs.compare(mine, ref, {threshold = test.threshold, slack = test.slack, allowed = test.allowed,
+                                 region = test.region})
+    cmp = apply_ignore(test, cmp, w, h)
+  end
+  r.passed = cmp.passed
+  r.mismatched, r.compared, r.fraction, r.box = cmp.mismatched, cmp.compared, cmp.fraction, cmp.box
+  r.slack_saved, r.max_diff = cmp.slack_saved, cmp.max_diff
+  if r.passed then
+    r.output = ("Matches the reference %s."):format(view.label)
+    return r
+  end
+  local lines = {}
+  lines[#lines + 1] = ("%s: %d of %d pixels (%s) %s; at most %s may.%s"):format(
+    (view.label:gsub("^%l", string.upper)), cmp.mismatched, cmp.compared, percent(cmp.fraction),
+    WHAT[test.kind]:format(test.threshold or 3), percent(test.allowed or 0.001), box_words(cmp.box))
+  if (cmp.slack_saved or 0) > 0 then
+    lines[#lines] = lines[#lines] .. (" %d more match only within %d px."):format(cmp.slack_saved, test.slack or 1)
+  end
+  if test.message then lines[#lines + 1] = test.message end
+  if cmp.diff then
+    local ok, err = pcall(function()
+      local pic = gs.triptych(mine, ref, cmp.diff)
+      pic:save(out_dir .. "/" .. test.id .. ".png")
+    end)
+    if ok then
+      r.image = test.id .. ".png"
+      lines[#lines + 1] = ("Picture: %s (yours, the reference, the difference: red differs, yellow matches " ..
+        "only within the slack)."):format(r.image)
+    else
+      lines[#lines + 1] = "(The picture could not be written: " .. tostring(err) .. ")"
+    end
+  elseif test.kind == "depth" then
+    pcall(mine.save, mine, out_dir .. "/" .. test.id .. "-yours.png", "depth")
+    pcall(ref.save, ref, out_dir .. "/" .. test.id .. "-reference.png", "depth")
+  end
+  r.output = table.concat(lines, "\n\n")
+  return r
+end
+
+local function hint_block(hints)
+  if #hints == 0 then return nil end
+  local out = {"What your code does:"}
+  for _, h in ipairs(hints) do out[#out + 1] = "- " .. h.message end
+  return table.concat(out, "\n")
+end
+
+local function run_rule(rule, s, r, rctx)
+  local ok, passed, message = pcall(rule.check, s, r, rctx)
+  if not ok then return nil, tostring(passed) end
+  return passed and true or false, message
+end
+
+local function data_uri(path)
+  local bytes = read_file(path)
+  if not bytes then return nil end
+  return "data:image/png;base64," .. require("basexx").to_base64(bytes)
+end
+
+-- Grades job = {name, dir (absolute), script (file name in dir), shown
+-- (the path the student knows)}; ctx is what grade.lua prepared before the
+-- fork. Returns the result table.
+function M.grade(job, ctx)
+  local started = gs.clock()
+  local res = {name = job.name, submission = job.shown, script = job.script, graded = true,
+               tests = {}, hints = {}, warnings = {}, output = ""}
+  local out_dir = ctx.out_dir .. "/" .. job.name
+  local moved, why = lfs.chdir(job.dir)
+  if not moved then
+    res.graded, res.reason = false, ("cannot enter %s: %s"):format(job.shown, why)
+  end
+  local frames, err, seen = {}, nil, {}
+  for i, view in ipairs(moved and ctx.views or {}) do
+    local o = copy(ctx.render)
+    o.size, o.eye, o.target, o.time = view.size, view.eye, view.target, view.time
+    o.trace = view.name == ctx.spec.trace_view
+    local f, e, extras = gs.render(job.script, o)
+    for _, w in ipairs(extras and extras.warnings or {}) do
+      if not seen[w] then
+        seen[w] = true
+        res.warnings[#res.warnings + 1] = w
+      end
+    end
+    if i == 1 and extras then res.output = extras.output or "" end
+    if not f then
+      err = e
+      break
+    end
+    frames[view.name] = f
+  end
+  if err then
+    res.error = {message = err.message, kind = err.kind, source = err.source, line = err.line,
+                 traceback = err.traceback}
+    res.reason = err.message
+    if err.kind == "syntax" or err.kind == "file" then res.graded = false end
+  end
+  local s
+  if not res.reason then
+    local traced = frames[ctx.spec.trace_view]
+    s = T.wrap(traced:trace(), ctx.view_by_name[ctx.spec.trace_view], T.split_lines(read_file(job.script)))
+  end
+  local rctx = {words = ctx.spec.words, plane = ctx.plane}
+  -- Hints first: failing image tests carry them.
+  local as_tests = {}
+  for _, t in ipairs(ctx.spec.tests) do
+    if t.kind == "rule" then as_tests[t.rule] = true end
+  end
+  if s then
+    for _, rule in ipairs(ctx.hint_rules) do
+      if not as_tests[rule] then
+        local passed, message = run_rule(rule, s, ctx.reference.trace, rctx)
+        if passed == nil then
+          res.rule_errors = (res.rule_errors or 0) + 1
+          res.warnings[#res.warnings + 1] = "grader: the hint rule " .. tostring(rule.id) .. " raised: " .. message
+        elseif not passed then
+          res.hints[#res.hints + 1] = {id = rule.id, message = message or rule.id}
+        end
+      end
+    end
+  end
+  local score, max_score = 0, 0
+  local rule_failures = {}
+  for _, t in ipairs(ctx.spec.tests) do
+    if t.kind == "rule" and s then
+      local passed, message = run_rule(t.rule, s, ctx.reference.trace, rctx)
+      if passed == nil then
+        res.rule_errors = (res.rule_errors or 0) + 1
+        rule_failures[t] = {passed = false, output = "This check could not run on your submission: " .. message}
+      else
+        rule_failures[t] = {passed = passed, message = message}
+        if not passed then res.hints[#res.hints + 1] = {id = t.rule.id, message = message or t.message or t.name} end
+      end
+    end
+  end
+  local hints_md = hint_block(res.hints)
+  for _, t in ipairs(ctx.spec.tests) do
+    local r
+    if res.reason then
+      r = {passed = false, output = (res.graded and "Not graded: your script stopped with an error:\n\n    "
+        or "Not graded: ") .. res.reason}
+    elseif t.kind == "rule" then
+      r = rule_failures[t]
+      if r.output == nil then
+        r.output = r.passed and "Passed." or table.concat({r.message or t.message or "This check failed.",
+          r.message and t.message or nil}, "\n\n")
+      end
+    else
+      r = image_test(t, ctx.view_by_name[t.view], frames[t.view], ctx.reference.frames[t.view], ctx, out_dir)
+      if not r.passed and hints_md then r.output = r.output .. "\n\n" .. hints_md end
+    end
+    r.id, r.name, r.group, r.kind, r.view = t.id, t.name, t.group, t.kind, t.view
+    r.max_points, r.visibility = t.points, t.visibility
+    r.points = r.passed and t.points or 0
+    if r.image and ctx.format == "prairielearn" then r.image_data = data_uri(out_dir .. "/" .. r.image) end
+    score, max_score = score + r.points, max_score + t.points
+    res.tests[#res.tests + 1] = r
+  end
+  if res.reason then score = 0 end
+  res.score, res.max_score = score, max_score
+  res.passed = score == max_score and not res.reason
+  res.seconds = gs.clock() - started
+  return res
+end
+
+return M

@@ -1,0 +1,294 @@
+-- Grading specs: what is compared, from where, for how many points, and
+-- what a student reads when a test fails.
+--
+-- A spec is a Lua file an instructor writes (run trusted, with the helper
+-- table below as `...`) returning:
+--
+--   local grade = ...
+--   return {
+--     title = "Reflection lab",
+--     size = 256,                      -- views' default size (N or {w, h})
+--     words = {reflection = "reflected cube", floor = "floor"},  -- for hints
+--     visibility = "visible",          -- tests' default (Gradescope's values)
+--     views = {
+--       {name = "above", elevation = 35, azimuth = 30},  -- placed around the reference
+--       {name = "side", eye = {4, 1, 0}, target = {0, 0, 0}, size = 128, time = 0.5},
+--     },
+--     trace_view = "above",            -- the view whose trace rules read (default: the first)
+--     hints = "default",               -- grade.hints rules shown with failing tests; false for none
+--     groups = {
+--       {name = "Step 1", tests = {
+--         {name = "...", view = "above", compare = "color", points = 1,
+--          threshold = 3, slack = 1, allowed = 0.001,    -- gs.compare's defaults
+--          region = {x0, y0, x1, y1}, ignore = {{x0, y0, x1, y1}, ...},  -- pixels, y = 0 at the bottom
+--          message = "what to check", visibility = "after_published"},
+--         {name = "...", view = "below", compare = "stencil", points = 1},  -- as masks
+--         {name = "...", view = "above", compare = "depth", tolerance = 0.001, points = 1},
+--         {name = "...", rule = grade.hints.reflection_confined, points = 2},
+--         {name = "...", rule = function(s, r, ctx) return ok, message end, points = 1},
+--       }},
+--     },
+--   }
+--
+-- `tests = {...}` may stand in for `groups` when there is a single group.
+-- Rule functions see the student's and the reference's traces through
+-- glsandbox.grade_trace (s:mirrored(), s:stencil_pass(), s:where(d) ...).
+
+local hints = require "glsandbox.grade_hints"
+local views = require "glsandbox.grade_views"
+local trace = require "glsandbox.grade_trace"
+
+local M = {}
+
+M.VISIBILITY = {visible = true, hidden = true, after_due_date = true, after_published = true}
+M.COMPARE = {color = true, stencil = true, depth = true}
+M.DEFAULT_SIZE = 256
+
+-- What a spec file receives as `...`.
+M.helpers = {hints = hints, trace = trace, views = views}
+
+local SpecError = {}
+SpecError.__index = SpecError
+SpecError.__tostring = function(e) return e.message end
+
+local function fail(path, where, fmt, ...)
+  error(setmetatable({message = ("%s: %s%s"):format(path, where ~= "" and where .. ": " or "",
+    fmt:format(...))}, SpecError), 0)
+end
+
+function M.is_spec_error(e) return getmetatable(e) == SpecError end
+
+local KNOWN = {
+  spec = {title = 1, size = 1, words = 1, visibility = 1, views = 1, trace_view = 1, hints = 1, groups = 1, tests = 1},
+  view = {name = 1, label = 1, eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1, size = 1, time = 1},
+  group = {name = 1, tests = 1},
+  test = {name = 1, view = 1, compare = 1, points = 1, threshold = 1, slack = 1, allowed = 1, region = 1,
+          ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1},
+}
+
+local function check_keys(path, where, t, kind)
+  for k in pairs(t) do
+    if not KNOWN[kind][k] then
+      local best
+      for name in pairs(KNOWN[kind]) do
+        if type(k) == "string" and name:sub(1, 3) == k:sub(1, 3) then best = name end
+      end
+      fail(path, where, "unknown field '%s'%s", tostring(k), best and (" (did you mean " .. best .. "?)") or "")
+    end
+  end
+end
+
+local function finite(x) return type(x) == "number" and x == x and x ~= math.huge and x ~= -math.huge end
+
+local function vec3(path, where, v, key)
+  if v == nil then return nil end
+  if type(v) ~= "table" or #v ~= 3 or not (finite(v[1]) and finite(v[2]) and finite(v[3])) then
+    fail(path, where, "%s must be {x, y, z} of finite numbers", key)
+  end
+  return {v[1], v[2], v[3]}
+end
+
+function M.size(path, where, v, default)
+  if v == nil then return default end
+  local w, h
+  if type(v) == "number" then w, h = v, v
+  elseif type(v) == "table" then w, h = v[1], v[2] end
+  if math.type(w) ~= "integer" or math.type(h) ~= "integer" or w < 1 or h < 1 or w > 16384 or h > 16384 then
+    fail(path, where, "size must be N or {width, height}, whole numbers in 1..16384")
+  end
+  return {w, h}
+end
+
+local function rect(path, where, r, key)
+  if type(r) ~= "table" or #r ~= 4 then fail(path, where, "%s must be {x0, y0, x1, y1} in pixels", key) end
+  for i = 1, 4 do
+    if math.type(r[i]) ~= "integer" then fail(path, where, "%s must be {x0, y0, x1, y1} of whole pixels", key) end
+  end
+  if r[3] < r[1] or r[4] < r[2] then fail(path, where, "%s has x1 < x0 or y1 < y0", key) end
+  return {r[1], r[2], r[3], r[4]}
+end
+
+local function file_safe(s)
+  return (tostring(s):gsub("[^%w_.-]", "_"):gsub("^%.+", "_"))
+end
+
+local function check_view(path, where, v, spec_size)
+  if type(v) ~= "table" then fail(path, where, "a view is a table {name = ..., eye = ... or elevation = ...}") end
+  check_keys(path, where, v, "view")
+  if type(v.name) ~= "string" or v.name == "" then fail(path, where, "a view needs a name") end
+  local out = {name = v.name, label = v.label, size = M.size(path, where, v.size, spec_size), size_set = v.size ~= nil}
+  out.eye = vec3(path, where, v.eye, "eye")
+  out.target = vec3(path, where, v.target, "target")
+  for _, k in ipairs({"elevation", "azimuth", "distance", "time"}) do
+    if v[k] ~= nil and not finite(v[k]) then fail(path, where, "%s must be a finite number", k) end
+    out[k] = v[k]
+  end
+  if out.distance and out.distance <= 0 then fail(path, where, "distance must be > 0") end
+  if out.time and out.time < 0 then fail(path, where, "time must be >= 0") end
+  if out.eye and (out.elevation or out.azimuth) then
+    fail(path, where, "give either eye (and target) or elevation/azimuth, not both")
+  end
+  if not out.eye and not out.elevation and not out.azimuth then out.elevation, out.azimuth = 30, 0 end
+  if out.elevation and (out.elevation <= -90 or out.elevation >= 90) then
+    fail(path, where, "elevation must be between -90 and 90 degrees, exclusive")
+  end
+  out.label = out.label or (out.eye and ("from the view '%s'"):format(out.name)
+    or ("from the view '%s' (azimuth %g°, elevation %g°)"):format(out.name, out.azimuth or 0, out.elevation))
+  return out
+end
+
+local function check_rule(path, where, r)
+  if type(r) == "function" then return {id = "rule", check = r} end
+  if type(r) == "table" and type(r.check) == "function" then return r end
+  fail(path, where, "rule must be a function(s, r, ctx) returning ok[, message], or one of grade.hints")
+end
+
+local function check_test(path, where, t, spec, view_names, group)
+  if type(t) ~= "table" then fail(path, where, "a test is a table") end
+  check_keys(path, where, t, "test")
+  if type(t.name) ~= "string" or t.name == "" then fail(path, where, "a test needs a name") end
+  local out = {name = t.name, group = group, message = t.message,
+               visibility = t.visibility or spec.visibility or "visible"}
+  if not M.VISIBILITY[out.visibility] then
+    fail(path, where, "visibility must be visible, hidden, after_due_date or after_published, not '%s'",
+      tostring(out.visibility))
+  end
+  if t.message ~= nil and type(t.message) ~= "string" then fail(path, where, "message must be a string") end
+  out.points = t.points == nil and 1 or t.points
+  if not finite(out.points) or out.points < 0 then fail(path, where, "points must be a number >= 0") end
+  if t.rule ~= nil then
+    if t.compare or t.view then fail(path, where, "a test is either a rule or a compare (with a view), not both") end
+    out.kind = "rule"
+    out.rule = check_rule(path, where, t.rule)
+    return out
+  end
+  out.kind = t.compare or "color"
+  if not M.COMPARE[out.kind] then
+    fail(path, where, "compare must be 'color', 'stencil' or 'depth', not '%s'", tostring(t.compare))
+  end
+  if t.view == nil then fail(path, where, "a compare test needs a view (one of: %s)", table.concat(view_names, ", ")) end
+  local known = false
+  for _, n in ipairs(view_names) do known = known or n == t.view end
+  if not known then fail(path, where, "no view named '%s' (views: %s)", tostring(t.view), table.concat(view_names, ", ")) end
+  out.view = t.view
+  if t.threshold ~= nil and (math.type(t.threshold) ~= "integer" or t.threshold < 0 or t.threshold > 255) then
+    fail(path, where, "threshold must be a whole number in 0..255 (levels per channel)")
+  end
+  if t.slack ~= nil and (math.type(t.slack) ~= "integer" or t.slack < 0 or t.slack > 8) then
+    fail(path, where, "slack must be a whole number of pixels in 0..8")
+  end
+  if t.allowed ~= nil and (not finite(t.allowed) or t.allowed < 0 or t.allowed > 1) then
+    fail(path, where, "allowed must be a fraction of the pixels in 0..1")
+  end
+  if t.tolerance ~= nil and (not finite(t.tolerance) or t.tolerance < 0) then
+    fail(path, where, "tolerance must be a depth difference >= 0 (depth runs 0..1)")
+  end
+  if t.tolerance ~= nil and out.kind ~= "depth" then fail(path, where, "tolerance is for compare = 'depth'") end
+  out.threshold, out.slack, out.allowed, out.tolerance = t.threshold, t.slack, t.allowed, t.tolerance
+  if t.region ~= nil then out.region = rect(path, where, t.region, "region") end
+  if t.ignore ~= nil then
+    if type(t.ignore) ~= "table" then fail(path, where, "ignore must be a list of {x0, y0, x1, y1}") end
+    out.ignore = {}
+    for i, r in ipairs(t.ignore) do out.ignore[i] = rect(path, where, r, ("ignore[%d]"):format(i)) end
+  end
+  return out
+end
+
+-- Gives every test a unique file-safe id (its images' names).
+local function number_tests(tests)
+  local used = {}
+  for i, t in ipairs(tests) do
+    local base = file_safe(t.kind == "rule" and ("rule-" .. i) or (t.view .. "-" .. t.kind))
+    local id, n = base, 1
+    while used[id:lower()] do
+      n = n + 1
+      id = base .. "-" .. n
+    end
+    used[id:lower()] = true
+    t.id = id
+  end
+end
+
+-- Validates a spec table; path names it in errors.
+function M.normalize(path, s)
+  if type(s) ~= "table" then fail(path, "", "a spec returns a table (see 'glsandbox grade --help')") end
+  check_keys(path, "", s, "spec")
+  local spec = {title = s.title, words = s.words or {}, visibility = s.visibility}
+  if spec.title ~= nil and type(spec.title) ~= "string" then fail(path, "", "title must be a string") end
+  if type(spec.words) ~= "table" then fail(path, "", "words must be a table such as {reflection = \"reflected cube\"}") end
+  if spec.visibility and not M.VISIBILITY[spec.visibility] then
+    fail(path, "", "visibility must be visible, hidden, after_due_date or after_published")
+  end
+  spec.size = M.size(path, "", s.size, {M.DEFAULT_SIZE, M.DEFAULT_SIZE})
+  if type(s.views) ~= "table" or #s.views == 0 then fail(path, "", "views must be a list of at least one view") end
+  spec.views, spec.view_by_name = {}, {}
+  local names = {}
+  for i, v in ipairs(s.views) do
+    local view = check_view(path, ("views[%d]"):format(i), v, spec.size)
+    if spec.view_by_name[view.name] then fail(path, ("views[%d]"):format(i), "two views are named '%s'", view.name) end
+    spec.views[i], spec.view_by_name[view.name], names[i] = view, view, view.name
+  end
+  spec.trace_view = s.trace_view or spec.views[1].name
+  if not spec.view_by_name[spec.trace_view] then
+    fail(path, "", "trace_view: no view named '%s' (views: %s)", tostring(spec.trace_view), table.concat(names, ", "))
+  end
+  if s.hints == nil or s.hints == "default" then spec.hints = "default"
+  elseif s.hints == false then spec.hints = {}
+  elseif type(s.hints) == "table" then
+    spec.hints = {}
+    for i, r in ipairs(s.hints) do spec.hints[i] = check_rule(path, ("hints[%d]"):format(i), r) end
+  else
+    fail(path, "", "hints must be \"default\", false, or a list of rules")
+  end
+  local groups = s.groups
+  if groups == nil then
+    if s.tests == nil then fail(path, "", "give the tests as groups = {{name =, tests = {...}}} or tests = {...}") end
+    groups = {{name = spec.title or "Tests", tests = s.tests}}
+  elseif s.tests ~= nil then
+    fail(path, "", "give either groups or tests, not both")
+  end
+  if type(groups) ~= "table" or #groups == 0 then fail(path, "", "groups must be a list of at least one group") end
+  spec.tests, spec.groups = {}, {}
+  for gi, g in ipairs(groups) do
+    local where = ("groups[%d]"):format(gi)
+    if type(g) ~= "table" then fail(path, where, "a group is a table {name =, tests = {...}}") end
+    check_keys(path, where, g, "group")
+    if type(g.name) ~= "string" then fail(path, where, "a group needs a name") end
+    if type(g.tests) ~= "table" or #g.tests == 0 then fail(path, where, "a group needs a list of tests") end
+    spec.groups[gi] = g.name
+    for ti, t in ipairs(g.tests) do
+      spec.tests[#spec.tests + 1] = check_test(path, ("%s.tests[%d]"):format(where, ti), t, spec, names, g.name)
+    end
+  end
+  number_tests(spec.tests)
+  return spec
+end
+
+-- Loads SPEC.lua (trusted: the instructor wrote it).
+function M.load(path)
+  local chunk, err = loadfile(path, "t")
+  if not chunk then error(setmetatable({message = err}, SpecError), 0) end
+  local ok, value = xpcall(chunk, debug.traceback, M.helpers)
+  if not ok then
+    if M.is_spec_error(value) then error(value, 0) end
+    fail(path, "", "the spec raised an error: %s", tostring(value))
+  end
+  return M.normalize(path, value)
+end
+
+-- The spec used without --spec: the default views, a colour and a stencil
+-- compare of each worth a point (no stencil compare when the reference has
+-- no stencil buffer), the default hints.
+function M.default(with_stencil)
+  local s = {views = {}, tests = {}, hints = "default", title = "Default views"}
+  for _, v in ipairs(views.DEFAULT) do
+    s.views[#s.views + 1] = {name = v.name, label = v.label, elevation = v.elevation, azimuth = v.azimuth}
+    s.tests[#s.tests + 1] = {name = "Colour " .. v.label, view = v.name, compare = "color", points = 1}
+    if with_stencil then
+      s.tests[#s.tests + 1] = {name = "Stencil " .. v.label, view = v.name, compare = "stencil", points = 1}
+    end
+  end
+  return M.normalize("(default spec)", s)
+end
+
+return M

@@ -1,0 +1,191 @@
+-- Views placed around what the reference draws: the default spec's cameras,
+-- and any spec view given as {elevation =, azimuth =} instead of an eye.
+--
+-- The reference is rendered once from a known camera with the trace on; the
+-- trace holds each draw's object-space box and modelview, so the world box
+-- of every draw (the reflected geometry under the floor included) is known
+-- without reading a pixel. The mirror plane is the largest flat draw (the
+-- floor), "up" is the side of it holding the unmirrored geometry.
+--
+-- Assumes the scene leaves the camera to the host (camera{} with the
+-- default up of +y); a scene that loads its own modelview ignores --eye,
+-- which measure() reports.
+
+local gs = require "glsandbox"
+local T = require "glsandbox.grade_trace"
+
+local M = {}
+
+-- Above at two azimuths, one grazing the floor, one from below: degrees
+-- above the mirror plane and around its normal (0 = towards +z).
+M.DEFAULT = {
+  {name = "above-1", elevation = 35, azimuth = 30, label = "from above (azimuth 30°, elevation 35°)"},
+  {name = "above-2", elevation = 55, azimuth = 150, label = "from above (azimuth 150°, elevation 55°)"},
+  {name = "grazing", elevation = 4, azimuth = 270, label = "grazing the floor (elevation 4°)"},
+  {name = "below", elevation = -35, azimuth = 90, label = "from below the floor (elevation -35°)"},
+}
+
+-- The camera of the measuring render: its inverse view is a translation.
+local PROBE = {eye = {0, 0, 10}, target = {0, 0, 0}}
+local FALLBACK_RADIUS = 2
+local MARGIN = 1.1   -- room around the scene's box in a placed view
+
+local function union(a, b)
+  if not a then return {table.unpack(b)} end
+  return {math.min(a[1], b[1]), math.min(a[2], b[2]), math.min(a[3], b[3]),
+          math.max(a[4], b[4]), math.max(a[5], b[5]), math.max(a[6], b[6])}
+end
+
+-- The perspective in force: vertical field of view (degrees), near, far;
+-- nil for an orthographic projection.
+local function perspective(p)
+  if not p or math.abs(p[16]) > 1e-9 or p[6] == 0 then return nil end
+  local fovy = 2 * math.deg(math.atan(1 / p[6]))
+  local near = p[15] / (p[11] - 1)
+  local far = p[15] / (p[11] + 1)
+  return {fovy = fovy, aspect = p[6] / p[1], near = near, far = far}
+end
+
+-- Measures the reference: returns {target, radius, axis, up_sign, box,
+-- floor_box, lens, warnings} or nil, err.
+function M.measure(reference, render_opts)
+  local opts = {}
+  for k, v in pairs(render_opts) do opts[k] = v end
+  opts.eye, opts.target, opts.trace = PROBE.eye, PROBE.target, true
+  local frame, err = gs.render(reference, opts)
+  if not frame then return nil, err end
+  local t = T.wrap(frame:trace(), PROBE)
+  local info = {warnings = {}, stencil_bits = frame.stencil_bits, depth_bits = frame.depth_bits}
+  local scene, floor, floor_area, floor_axis
+  local boxes = {}
+  for _, d in ipairs(t.draws) do
+    local b = t:box(d)
+    if b then
+      boxes[#boxes + 1] = {draw = d, box = b}
+      scene = union(scene, b)
+    end
+  end
+  if scene then
+    local size = math.max(T.box_size(scene), 1e-9)
+    for _, e in ipairs(boxes) do
+      if not T.mirrored(e.draw) then
+        local b = e.box
+        local ext = {b[4] - b[1], b[5] - b[2], b[6] - b[3]}
+        for axis = 1, 3 do
+          local o1, o2 = ext[axis % 3 + 1], ext[(axis + 1) % 3 + 1]
+          if ext[axis] <= 1e-4 * size and o1 > 0 and o2 > 0 and (not floor_area or o1 * o2 > floor_area) then
+            floor, floor_area, floor_axis = b, o1 * o2, axis
+          end
+        end
+      end
+    end
+  end
+  if not scene then
+    info.warnings[#info.warnings + 1] = reference .. ": the reference's draws have no glVertex geometry the " ..
+      "trace can see (display lists or GLUT shapes), so the default views assume a scene of radius " ..
+      FALLBACK_RADIUS .. " around the origin; give views in a spec to place them yourself"
+    scene = {-FALLBACK_RADIUS, -FALLBACK_RADIUS, -FALLBACK_RADIUS, FALLBACK_RADIUS, FALLBACK_RADIUS, FALLBACK_RADIUS}
+  end
+  info.box = scene
+  info.axis = floor_axis or 2
+  local plane_box = floor or scene
+  info.floor_box = floor
+  info.target = {(plane_box[1] + plane_box[4]) / 2, (plane_box[2] + plane_box[5]) / 2, (plane_box[3] + plane_box[6]) / 2}
+  -- Up is the side of the plane with the unmirrored, non-flat geometry.
+  info.up_sign = 1
+  local a = info.axis
+  local above, below = 0, 0
+  for _, e in ipairs(boxes) do
+    if not T.mirrored(e.draw) and e.box ~= floor then
+      local c = (e.box[a] + e.box[a + 3]) / 2 - info.target[a]
+      if c > 0 then above = above + 1 elseif c < 0 then below = below + 1 end
+    end
+  end
+  if below > above then info.up_sign = -1 end
+  local r = 0
+  for i = 0, 7 do
+    local corner = {i & 1 == 0 and scene[1] or scene[4], i & 2 == 0 and scene[2] or scene[5], i & 4 == 0 and scene[3] or scene[6]}
+    local d2 = 0
+    for k = 1, 3 do d2 = d2 + (corner[k] - info.target[k]) ^ 2 end
+    r = math.max(r, math.sqrt(d2))
+  end
+  info.radius = r > 0 and r or FALLBACK_RADIUS
+  local first = t.draws[1]
+  info.lens = first and perspective(first.state.GL_PROJECTION_MATRIX)
+  info.probe_modelview = first and first.state.GL_MODELVIEW_MATRIX
+  return info
+end
+
+-- Warns when the reference ignores the host camera: its first draw has the
+-- same modelview from two different eyes.
+function M.check_camera(info, trace, reference)
+  local first = trace.draws[1]
+  if not (first and info.probe_modelview) then return end
+  local same = true
+  for i = 1, 16 do
+    if math.abs(first.state.GL_MODELVIEW_MATRIX[i] - info.probe_modelview[i]) > 1e-6 then same = false end
+  end
+  if same then
+    info.warnings[#info.warnings + 1] = reference .. ": the reference loads its own modelview, so the views' " ..
+      "eyes have no effect and every view shows the same picture; leave the camera to camera{}"
+  end
+end
+
+-- The distance from the target at which every corner of the scene's box
+-- is inside a view looking along -dir with half-angles tan_y, tan_x.
+local function fit_distance(info, dir, tan_y, tan_x)
+  local f = {-dir[1], -dir[2], -dir[3]}
+  local s = T.normalize(T.cross(f, {0, 1, 0}))
+  if not s then return nil end
+  local u = T.cross(s, f)
+  local b, c0 = info.box, info.target
+  local d = 0
+  for i = 0, 7 do
+    local c = {(i & 1 == 0 and b[1] or b[4]) - c0[1], (i & 2 == 0 and b[2] or b[5]) - c0[2],
+               (i & 4 == 0 and b[3] or b[6]) - c0[3]}
+    local along = c[1] * dir[1] + c[2] * dir[2] + c[3] * dir[3]
+    local x = math.abs(c[1] * s[1] + c[2] * s[2] + c[3] * s[3])
+    local y = math.abs(c[1] * u[1] + c[2] * u[2] + c[3] * u[3])
+    d = math.max(d, along + x / tan_x, along + y / tan_y)
+  end
+  return d
+end
+
+-- An eye for {elevation, azimuth[, distance]} around the measured scene:
+-- as near as keeps the whole box in view (with a margin), and between the
+-- near and far planes.
+function M.place(view, info, width, height)
+  local lens = info.lens
+  local a = info.axis
+  local u1, u2 = a % 3 + 1, (a + 1) % 3 + 1        -- the plane's two axes
+  if a == 2 then u1, u2 = 1, 3 end                 -- azimuth 0 is +z, 90 is +x for a floor
+  local el, az = math.rad(view.elevation or 30), math.rad(view.azimuth or 0)
+  local dir = {0, 0, 0}
+  dir[a] = math.sin(el) * info.up_sign
+  dir[u1] = math.cos(el) * math.sin(az)
+  dir[u2] = math.cos(el) * math.cos(az)
+  -- A view straight along the camera's up (+y) has no defined "up":
+  -- tip it a little.
+  if math.abs(dir[2]) > 0.999 then
+    dir = T.normalize({dir[1] + 0.05, dir[2], dir[3]})
+  end
+  local distance = view.distance
+  if not distance then
+    if lens then
+      local tan_y = math.tan(math.rad(lens.fovy) / 2)
+      distance = fit_distance(info, dir, tan_y, tan_y * width / height)
+    end
+    distance = (distance or 3 * info.radius) * MARGIN
+    if lens then
+      -- Keep the whole scene between the near and far planes.
+      local far_room = lens.far * 0.98 - info.radius
+      if distance > far_room and far_room > lens.near + info.radius then distance = far_room end
+      if distance < lens.near + info.radius then distance = lens.near * 1.02 + info.radius end
+    end
+  end
+  local eye = {}
+  for k = 1, 3 do eye[k] = info.target[k] + distance * dir[k] end
+  return eye, {table.unpack(info.target)}
+end
+
+return M

@@ -1,0 +1,438 @@
+-- The live window (glsandbox run) for real: freeglut on a private Xvfb
+-- server, driven with xdotool and seen through ImageMagick's import.
+--
+-- Each window is a real process started the way a student starts it, on a
+-- copy of the script in a temporary folder that the spec then edits the way
+-- an editor saves. Nothing sleeps for a fixed time: every check polls the
+-- screen (or the window's output) until it holds or its deadline passes.
+-- Colour against the headless render: threshold 6 levels and 1 px slack
+-- (llvmpipe through GLX and through OSMesa; they can differ by 2-3 levels).
+
+local gs = require "glsandbox"
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
+package.path = here .. "/?.lua;" .. package.path
+local scene = require "helpers.scene"
+
+local ROOT = scene.ROOT
+local BIN = ROOT .. "/build/glsandbox"
+local LAB = ROOT .. "/examples/reflection/solution.lua"
+local DEADLINE = 15          -- seconds for any one thing to show: a loaded CI machine is slow
+local COMPARE = {threshold = 6, slack = 1}
+local YELLOW = {255, 225, 25}  -- stencil value 1 in the stencil view (scripts/glsandbox/run_help.lua)
+
+local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
+local function sh(cmd) return os.execute(cmd) == true end
+local function have(cmd) return sh("command -v " .. cmd .. " >/dev/null 2>&1") end
+
+local function read(path) return scene.read(path) or "" end
+local function write(path, text)
+  local f = assert(io.open(path, "wb"))
+  f:write(text)
+  f:close()
+end
+
+local function pause(s) sh("sleep " .. s) end
+
+-- Calls fn until it returns a true first value or the deadline passes;
+-- returns fn's last results either way, so the assertion after it can
+-- say what was seen.
+local function poll(fn, timeout)
+  local deadline = gs.clock() + (timeout or DEADLINE)
+  while true do
+    local r = table.pack(fn())
+    if r[1] or gs.clock() > deadline then return table.unpack(r, 1, r.n) end
+    pause(0.05)
+  end
+end
+
+local function count(text, pattern)
+  local n = 0
+  for _ in text:gmatch(pattern) do n = n + 1 end
+  return n
+end
+
+local function escape(s) return (s:gsub("%p", "%%%0")) end
+
+local tmp, display, xvfb_pid
+
+-- One X server for the file. -displayfd makes Xvfb choose a free display
+-- number itself and report it, so parallel runs never race for one.
+local function start_xvfb()
+  tmp = os.tmpname()
+  os.remove(tmp)
+  assert(sh("mkdir -p " .. q(tmp)))
+  assert(sh(("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>%s 2>%s & echo $! >%s")
+    :format(q(tmp .. "/display"), q(tmp .. "/xvfb.log"), q(tmp .. "/xvfb.pid"))))
+  xvfb_pid = read(tmp .. "/xvfb.pid"):match("%d+")
+  display = poll(function() return read(tmp .. "/display"):match("^(%d+)\n") end, 10)
+  assert(display, "Xvfb did not start: " .. read(tmp .. "/xvfb.log"))
+end
+
+local function x(cmd) return "DISPLAY=:" .. display .. " " .. cmd end
+
+-- A window process on a copy of a script; returns its handle.
+local function open_window(name, text, args)
+  local dir = tmp .. "/" .. name
+  assert(sh("mkdir -p " .. q(dir)))
+  local w = {path = dir .. "/" .. name .. ".lua", out = dir .. "/out.txt", err = dir .. "/err.txt", name = name}
+  write(w.path, text)
+  assert(sh(x(("%s run %s --timing %s >%s 2>%s & echo $! >%s"):format(q(BIN), q(w.path), args or "", q(w.out),
+    q(w.err), q(dir .. "/pid")))))
+  w.pid = read(dir .. "/pid"):match("%d+")
+  w.id = poll(function()
+    local p = io.popen(x("xdotool search --name " .. q("^glsandbox: " .. name .. "[.]lua") .. " 2>/dev/null"))
+    local id = p:read("l")
+    p:close()
+    return id
+  end)
+  assert(w.id, "the window did not open; its stderr: " .. read(w.err))
+  return w
+end
+
+local function close_window(w)
+  if w and w.pid then sh("kill " .. w.pid .. " 2>/dev/null") end
+end
+
+local function alive(w) return sh("kill -0 " .. w.pid .. " 2>/dev/null") end
+
+local function screenshot(w)
+  local file = tmp .. "/shot.png"
+  os.remove(file)
+  if not sh(x(("import -window %s png:%s 2>/dev/null"):format(w.id, q(file)))) then return nil end
+  return gs.load_png(file)
+end
+
+local function title(w)
+  local p = io.popen(x("xdotool getwindowname " .. w.id .. " 2>/dev/null"))
+  local t = p:read("l") or ""
+  p:close()
+  return t
+end
+
+-- Keys go to the window under the pointer (no window manager: focus
+-- follows the pointer), so the pointer goes there first.
+local function keys(...)
+  assert(sh(x("xdotool mousemove 256 256 key " .. table.concat({...}, " "))))
+end
+
+local function headless(w, opts)
+  local o = {size = 512}
+  for k, v in pairs(opts or {}) do o[k] = v end
+  local frame, err = gs.render(w.path, o)
+  assert(frame, err and err.message)
+  return frame
+end
+
+-- Polls the window until it shows what the headless render of its current
+-- file shows.
+local function shows(w, ref)
+  local shot, result = poll(function()
+    local s = screenshot(w)
+    if not s or s.width ~= ref.width then return nil end
+    local r = gs.compare(ref, s, COMPARE)
+    return r.passed and s, r
+  end)
+  return shot, result
+end
+
+local function describe_result(r)
+  if not r then return "no screenshot" end
+  return ("%d of %d pixels differ by more than %d (max difference %d)"):format(r.mismatched, r.compared,
+    COMPARE.threshold, r.max_diff)
+end
+
+local function reloads(w) return count(read(w.err), "glsandbox: reload shown") end
+
+describe("glsandbox run under Xvfb", function()
+  if not have("Xvfb") then
+    pending("Xvfb is not installed, so the window can't be tested here: sudo apt-get install xvfb xdotool imagemagick")
+    return
+  end
+
+  lazy_setup(start_xvfb)
+  lazy_teardown(function()
+    if xvfb_pid then sh("kill " .. xvfb_pid .. " 2>/dev/null") end
+    if tmp then sh("rm -rf " .. q(tmp)) end
+  end)
+
+  describe("the lab's window", function()
+    local lab, text
+    local GOOD = read(LAB)
+
+    lazy_setup(function()
+      text = GOOD
+      -- A small budget, so the endless-loop test is stopped quickly; the
+      -- lab's display() runs a few thousand instructions.
+      lab = open_window("solution", text, "--max-instructions 20000000")
+    end)
+
+    lazy_teardown(function() close_window(lab) end)
+
+    it("shows the scene as the headless render of the same script does", function()
+      local ref = headless(lab)
+      local shot, r = shows(lab, ref)
+      assert.is_truthy(shot, "the window never matched the headless render: " .. describe_result(r))
+      assert.matches("^glsandbox: solution%.lua | colour view", title(lab))
+    end)
+
+    it("shows a saved edit in the same process and the same window", function()
+      local before = reloads(lab)
+      text = GOOD:gsub("glClearColor%(1%.0, 1%.0, 1%.0, 1%.0%)", "glClearColor(0.2, 0.4, 0.8, 1.0)", 1)
+      assert.are_not.equal(GOOD, text)
+      write(lab.path, text)
+      local shot = poll(function()
+        local s = screenshot(lab)
+        return s and s:count{color = {51, 102, 204}, tolerance = 2, region = {0, 0, 20, 20}} == 21 * 21 and s
+      end)
+      assert.is_truthy(shot, "the new clear colour never showed in the corner")
+      local r = gs.compare(headless(lab), shot, COMPARE)
+      assert.is_true(r.passed, describe_result(r))
+      assert.is_true(alive(lab), "the window process ended")
+      assert.are.equal(before + 1, reloads(lab))
+      local p = io.popen(x("xdotool search --name '^glsandbox: solution' 2>/dev/null"))
+      local ids = p:read("a")
+      p:close()
+      assert.are.equal(lab.id .. "\n", ids, "the reload made another top-level window")
+    end)
+
+    it("shows the stencil buffer in false colour, then depth, after Tab", function()
+      local ref = headless(lab)
+      keys("Tab")
+      -- Every pixel where the headless render holds stencil 1 (the floor's
+      -- top) is yellow, and every pixel holding 0 is black, outside the
+      -- legend in the bottom-left corner.
+      local function wrong(s)
+        return s:count{where = function(r, g, b, _, px, py)
+          if px < 220 and py < 60 then return false end
+          local v = ref:stencil(px, py)
+          if v == 1 then return r ~= YELLOW[1] or g ~= YELLOW[2] or b ~= YELLOW[3] end
+          return r ~= 0 or g ~= 0 or b ~= 0
+        end}
+      end
+      local shot, bad = poll(function()
+        local s = screenshot(lab)
+        if not s then return nil end
+        local n = wrong(s)
+        return n <= 8 and s, n
+      end)
+      assert.is_truthy(shot, ("%s pixels are not in the stencil view's colours"):format(tostring(bad)))
+      assert.is_true(ref:count{stencil = 1} > 10000, "the floor's top should tag many pixels")
+      assert.matches("| stencil view", title(lab), 1, true)
+
+      keys("Tab")
+      -- Depth: normalised, so the cube's top (near) is lighter than the
+      -- floor's far edge, and the background (cleared) is black.
+      local depth = poll(function()
+        local s = screenshot(lab)
+        return s and title(lab):find("| depth view", 1, true) and s
+      end)
+      assert.is_truthy(depth, "the title never said depth view")
+      local near = {depth:pixel(256, 180)}    -- the floor's near edge, below the cube
+      local far = {depth:pixel(256, 310)}     -- the floor behind the cube's foot
+      local bg = {depth:pixel(256, 480)}
+      assert.are.same({0, 0, 0}, {bg[1], bg[2], bg[3]})
+      assert.is_true(near[1] > far[1] + 40, ("near %d should be much lighter than far %d"):format(near[1], far[1]))
+      keys("Tab")
+      assert.is_truthy(shows(lab, ref), "Tab from depth should return to the colour view")
+    end)
+
+    it("lays a syntax error over the last good frame, prints it, stays open, and recovers on the fix", function()
+      local good_ref = headless(lab)
+      local good_shot = assert(shows(lab, good_ref))
+      local broken = text:gsub("function display%(%)", "function display(", 1)
+      write(lab.path, broken)
+      local _, err = gs.render(lab.path, {size = 512})
+      assert.are.equal("syntax", err.kind)
+      assert.matches("^" .. escape(lab.path) .. ":%d+: ", err.message)
+      -- The box: opaque dark red across the top rows, with white text in it;
+      -- the frame under it is the last good one.
+      local shot = poll(function()
+        local s = screenshot(lab)
+        if not s then return nil end
+        local box = s:count{color = {115, 0, 0}, tolerance = 3, region = {0, 482, 511, 511}}
+        local text_px = s:count{color = {255, 255, 255}, tolerance = 0, region = {0, 482, 511, 511}}
+        return box > 512 * 30 * 0.6 and text_px > 100 and s
+      end)
+      assert.is_truthy(shot, "no error box at the top of the window")
+      local under = gs.compare(good_shot, shot, {threshold = 0, slack = 0, region = {0, 0, 511, 440}})
+      assert.is_true(under.passed, "the last good frame should stay under the box: " .. under.mismatched .. " px differ")
+      assert.is_true(alive(lab), "the window process ended on a syntax error")
+      local log = poll(function()
+        local e = read(lab.err)
+        return e:find("\n" .. err.message .. "\n", 1, true) and e
+      end)
+      assert.is_truthy(log, "stderr should carry the message '" .. err.message .. "', got:\n" .. read(lab.err))
+
+      write(lab.path, text)
+      local back, r = shows(lab, good_ref)
+      assert.is_truthy(back, "saving the fix should bring the scene back: " .. describe_result(r))
+    end)
+
+    it("stops an endless loop in display() with the instruction budget, and recovers", function()
+      local ref = headless(lab)
+      local looping = text:gsub("function display%(%)\n", "function display()\n  while true do end\n", 1)
+      write(lab.path, looping)
+      local _, err = gs.render(lab.path, {size = 512, max_instructions = 20000000})
+      assert.matches("^" .. escape(lab.path) .. ":%d+: instruction budget exceeded: display%(%) ran more than "
+        .. "20000000 Lua instructions %(an endless loop%?%); raise it with %-%-max%-instructions$", err.message)
+      local log = poll(function() return read(lab.err):find("\n" .. err.message .. "\n", 1, true) end)
+      assert.is_truthy(log, "stderr should carry '" .. err.message .. "'")
+      local boxed = poll(function()
+        local s = screenshot(lab)
+        return s and s:count{color = {115, 0, 0}, tolerance = 3, region = {0, 482, 511, 511}} > 512 * 30 * 0.6
+      end)
+      assert.is_truthy(boxed, "no error box over the frame")
+      assert.is_true(alive(lab))
+      write(lab.path, text)
+      assert.is_truthy(shows(lab, ref), "the fix should bring the scene back")
+    end)
+
+    it("steps through the frame's draws with F2 and n, naming each draw's line", function()
+      keys("F2")
+      -- solution.lua's four draws are glBegin/glEnd pairs: the floor into
+      -- the stencil, the reflected cube, the blended floor, the cube. A
+      -- draw is named by the line of its glEnd, where it is issued.
+      local ends, n = {}, 1
+      for l in GOOD:gmatch("([^\n]*)\n") do
+        if l:find("^  glEnd%(%)$") then ends[#ends + 1] = n end
+        n = n + 1
+      end
+      assert.are.equal(2, #ends, "drawFloor and drawCube each end one glBegin")
+      local t1 = poll(function()
+        local t = title(lab)
+        return t:find("| step 1 of 4 at solution.lua:" .. ends[1], 1, true) and t
+      end)
+      assert.is_truthy(t1, "title after F2: " .. title(lab))
+      keys("n")
+      local t2 = poll(function()
+        return title(lab):find("| step 2 of 4 at solution.lua:" .. ends[2], 1, true)
+      end)
+      assert.is_truthy(t2, "title after n: " .. title(lab))
+      -- After the first draw only the stencil was written: the colour view
+      -- shows the cleared frame.
+      keys("p")
+      local cleared = poll(function()
+        local s = screenshot(lab)
+        return s and title(lab):find("step 1 of 4", 1, true)
+          and s:count{color = {51, 102, 204}, tolerance = 2, region = {0, 0, 511, 400}} == 512 * 401
+      end)
+      assert.is_truthy(cleared, "step 1 should show only the clear colour below the step box")
+      keys("F2")
+      assert.is_truthy(shows(lab, headless(lab)), "F2 again should leave step mode")
+    end)
+
+    it("orbits on a drag, prints the camera on c, keeps it across a reload, and resets on F3", function()
+      assert(sh(x("xdotool mousemove 256 256 mousedown 1 mousemove 270 250 mousemove 300 240 "
+        .. "mousemove 330 230 mouseup 1")))
+      keys("c")
+      local eye, target = poll(function()
+        return read(lab.out):match("%-%-eye (%S+) %-%-target (%S+)\n")
+      end)
+      assert.is_truthy(eye, "c printed no camera: " .. read(lab.out))
+      local function vec(s)
+        local v = {}
+        for n in s:gmatch("[^,]+") do v[#v + 1] = tonumber(n) end
+        return v
+      end
+      assert.are_not.same({0, 2.5, 5}, vec(eye), "the drag did not move the camera")
+      local orbit = headless(lab, {eye = vec(eye), target = vec(target)})
+      local shot, r = shows(lab, orbit)
+      assert.is_truthy(shot, "the orbited view should match a render with the printed camera: " .. describe_result(r))
+
+      local before = reloads(lab)
+      text = text .. "\n-- a saved comment still reloads\n"
+      write(lab.path, text)
+      assert.is_truthy(poll(function() return reloads(lab) == before + 1 end), "no reload")
+      assert.is_truthy(shows(lab, orbit), "the camera should survive the reload")
+
+      keys("F3")
+      assert.is_truthy(shows(lab, headless(lab)), "F3 should return to the script's camera")
+    end)
+  end)
+
+
+  describe("a reload", function()
+    local function dump_blocks(out)
+      local blocks, current = {}, {}
+      for line in out:gmatch("[^\n]*\n") do
+        current[#current + 1] = line
+        if line:match("^lists\t") then
+          blocks[#blocks + 1] = table.concat(current)
+          current = {}
+        end
+      end
+      return blocks
+    end
+
+    it("start the script from OpenGL's default state, as a fresh window did", function()
+      local dump = read(ROOT .. "/tests/data/state_dump.lua")
+      local w = open_window("state", dump)
+      local ok, e = pcall(function()
+        assert.is_truthy(poll(function() return #dump_blocks(read(w.out)) == 1 end), "no state dump printed")
+        -- A script that changes every piece of state and leaves it so, then
+        -- the dump again: the same buffers, so the reload reuses the context.
+        write(w.path, read(ROOT .. "/tests/data/state_dirty.lua"))
+        assert.is_truthy(poll(function() return reloads(w) == 1 end), "the dirty script never ran")
+        write(w.path, dump)
+        assert.is_truthy(poll(function() return #dump_blocks(read(w.out)) == 2 end), "no second dump")
+        local blocks = dump_blocks(read(w.out))
+        assert.is_true(count(blocks[1], "\n") > 150)
+        local fresh, reused = {}, {}
+        for l in blocks[1]:gmatch("[^\n]+") do fresh[#fresh + 1] = l end
+        for l in blocks[2]:gmatch("[^\n]+") do reused[#reused + 1] = l end
+        local differ = {}
+        for i = 1, math.max(#fresh, #reused) do
+          if fresh[i] ~= reused[i] then differ[#differ + 1] = ("fresh %s | reloaded %s"):format(fresh[i], reused[i]) end
+        end
+        assert.are.equal(0, #differ, table.concat(differ, "\n"))
+        assert.is_true(alive(w))
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+
+    it("gives each buffer request its own surface, with exactly the bits asked for", function()
+      local function source(mode)
+        return ("glutInitDisplayMode(%s)\nglutInitWindowSize(32, 32)\nfunction init()\n"
+          .. "  print('bits', glGetIntegerv(GL_STENCIL_BITS), glGetIntegerv(GL_DEPTH_BITS) > 0)\nend\n"
+          .. "function display() glClear(GL_COLOR_BUFFER_BIT) end\n"):format(mode)
+      end
+      local w = open_window("modes", source("GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL"))
+      local ok, e = pcall(function()
+        assert.is_truthy(poll(function() return read(w.out):find("bits\t8\ttrue\n", 1, true) end))
+        write(w.path, source("GLUT_RGBA | GLUT_DOUBLE"))
+        assert.is_truthy(poll(function() return read(w.out):find("bits\t0\tfalse\n", 1, true) end),
+          "without GLUT_STENCIL and GLUT_DEPTH the reloaded scene has neither: " .. read(w.out))
+        write(w.path, source("GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL") .. "-- again\n")
+        assert.is_truthy(poll(function() return count(read(w.out), "bits\t8\ttrue\n") == 2 end))
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+
+    it("carry keep's plain data into the new Lua state and say what was left behind", function()
+      local src = [[
+  glutInitWindowSize(32, 32)
+  keep.n = (keep.n or 0) + 1
+  keep.t = keep.t or {s = "x", list = {1, 2.5, true}}
+  keep.f = print
+  function init()
+    print("keep", keep.n, keep.t.s, keep.t.list[2], keep.t.list[3], type(keep.f))
+    keep.t.s = keep.t.s .. "+"
+  end
+  function display() end
+  ]]
+      local w = open_window("keeper", src)
+      local ok, e = pcall(function()
+        assert.is_truthy(poll(function() return read(w.out):find("keep\t1\tx\t2.5\ttrue\tfunction\n", 1, true) end))
+        write(w.path, src .. "-- saved again\n")
+        assert.is_truthy(poll(function() return read(w.out):find("keep\t2\tx+\t2.5\ttrue\tfunction\n", 1, true) end),
+          "keep.n should count the reloads: " .. read(w.out))
+        assert.is_truthy(read(w.err):find(w.path .. ": keep.f is a function: only numbers, strings, booleans "
+          .. "and tables of them survive a reload\n", 1, true), read(w.err))
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+  end)
+end)
