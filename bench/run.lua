@@ -29,7 +29,7 @@ local started = gs.clock()
 local fmt = measure.fmt
 
 local function say(...)
-  io.write(string.format(...), "\n")
+  io.write(("[%5.1f s] "):format(gs.clock() - started), string.format(...), "\n")
   io.flush()
 end
 
@@ -89,9 +89,10 @@ local SCENES = {
   {key = "lab", title = "reflection lab", lua = "examples/reflection/solution.lua",
    twin = {"build/bench/reflection"}, py = {"bench/pyopengl/reflection.py"}, frames = 100, warmup = 5},
   {key = "immediate", title = "10^5 points, immediate", lua = "bench/scenes/points_immediate.lua",
-   twin = {"build/bench/points"}, py = {"bench/pyopengl/points.py"}, frames = 10, warmup = 2},
+   twin = {"build/bench/points"}, py = {"bench/pyopengl/points.py"}, frames = 8, warmup = 2, py_frames = 6},
   {key = "list", title = "10^5 points, display list", lua = "bench/scenes/points_list.lua",
-   twin = {"build/bench/points", "--list"}, py = {"bench/pyopengl/points.py", "--list"}, frames = 10, warmup = 2},
+   twin = {"build/bench/points", "--list"}, py = {"bench/pyopengl/points.py", "--list"}, frames = 8, warmup = 2,
+   py_frames = 6},
 }
 
 local function concat(a, b)
@@ -114,7 +115,7 @@ local function programs(sc, size)
   }
   if size == 512 then
     list[#list + 1] = {key = "py", build = function(frames, out)
-      return PY_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", frames, "--out", out}))
+      return PY_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", sc.py_frames or frames, "--out", out}))
     end}
     if sc.key == "lab" then
       -- Single-threaded llvmpipe: all of a frame on the calling thread, so
@@ -126,9 +127,9 @@ local function programs(sc, size)
       list[#list + 1] = {key = "c_t0", build = function(frames, out)
         return t0, concat(sc.twin, {"--size", size, "--frames", frames})
       end}
-    else
+    elseif sc.key == "immediate" then
       list[#list + 1] = {key = "py_trim", build = function(frames, out)
-        return TRIM_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", frames}))
+        return TRIM_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", sc.py_frames or frames}))
       end}
       list[#list + 1] = {key = "c_default_malloc", build = function(frames, out)
         return nil, concat(sc.twin, {"--size", size, "--frames", frames, "--default-malloc"})
@@ -249,11 +250,11 @@ for round = 1, RUNS do
                    ERROR_SIZE, ERROR_FRAMES, out, st.ss}
     local ms, render_s = measure.parse_frames(measure.run(measure.line(st.env, words)))
     err_runs[st.key].frame[round] = measure.steady(ms, ERROR_WARMUP)
-    -- A one-frame render's whole cost: what one test or one graded view pays.
-    local one = {GLSANDBOX, "exec", "bench/frames.lua", "examples/reflection/solution.lua", ERROR_SIZE, 1, "", st.ss}
-    local _, one_s = measure.parse_frames(measure.run(measure.line(st.env, one)))
-    err_runs[st.key].render[round] = one_s * 1000
-    assert(render_s)
+    -- A one-frame render's whole cost (what one test or one graded view
+    -- pays): the run's gs.render less the frames after its first.
+    local later = 0
+    for i = 2, #ms do later = later + ms[i] end
+    err_runs[st.key].render[round] = render_s * 1000 - later
   end
 end
 local reference = assert(gs.load_png(reference_png))
@@ -342,19 +343,33 @@ local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = T
 
 -- {====== 6: reload latency (bench/reload.lua)
 
+-- inotify only: the polling fallback takes as long again, past the five
+-- minutes make bench may take; `build/glsandbox exec bench/reload.lua 100`
+-- measures both.
+local RELOAD_SAVES = 100
 local reload = {available = file_exists("bench/reload.lua")}
 if reload.available then
-  local ok, out = pcall(measure.run, GLSANDBOX .. " exec bench/reload.lua 100")
-  reload.ok, reload.output = ok, out
+  local ok, result = pcall(function()
+    local R = dofile("bench/reload.lua")
+    return {module = R, results = R.run{n = RELOAD_SAVES, modes = {"inotify"}}}
+  end)
+  reload.ok = ok
   if ok then
-    local worst
-    for p95 in out:gmatch("p95[%s=:]*([%d.]+)") do
-      local v = tonumber(p95)
-      if v and (not worst or v > worst) then worst = v end
+    reload.results, reload.goal_ms = result.results, result.module.GOAL_P95_MS
+    for _, per in ipairs(reload.results.modes) do
+      for _, r in ipairs(per) do
+        -- "unchanged" times a save that must not reload: not a reload latency.
+        if r.pattern ~= "unchanged" and r.summary.p95 and
+           (not reload.worst or r.summary.p95 > reload.worst.summary.p95) then
+          reload.worst = r
+        end
+      end
     end
-    reload.worst_p95 = worst
+    if reload.worst then reload.worst_p95 = reload.worst.summary.p95 * 1000 end
+  else
+    reload.error = tostring(result)
   end
-  say("reload: %s", ok and "measured" or ("failed: " .. tostring(out)))
+  say("reload: %s", ok and ("worst p95 %.1f ms"):format(reload.worst_p95 or -1) or ("failed: " .. reload.error))
 else
   say("reload: bench/reload.lua does not exist yet")
 end
@@ -437,10 +452,10 @@ local goal_rows = {
 }
 if reload.worst_p95 then
   goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", reload.worst_p95, 50, "le",
-                               ("worst p95 %.1f ms"):format(reload.worst_p95)}
+                               ("worst p95 %.1f ms (%s, inotify)"):format(reload.worst_p95, reload.worst.pattern)}
 else
   goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", nil, 50, "le",
-                               reload.available and "bench/reload.lua printed no p95" or "not measured: bench/reload.lua does not exist yet"}
+                               reload.available and ("bench/reload.lua failed: " .. tostring(reload.error)) or "not measured: bench/reload.lua does not exist yet"}
 end
 if grade.headline_s then
   goal_rows[#goal_rows + 1] = {"grading 300 submissions × 4 views at 256²", "≤ 10 s", grade.headline_s, 10, "le",
@@ -615,14 +630,30 @@ elseif not reload.ok then
   w("bench/reload.lua failed:")
   w("")
   w("```")
-  w("%s", tostring(reload.output))
+  w("%s", reload.error)
   w("```")
 else
-  w("`build/glsandbox exec bench/reload.lua 100` printed:")
+  local r = reload.results
+  w("From a save being complete to the new PNG written, through a real `glsandbox watch` at %s, over %d saves", r.size, r.n)
+  w("of each editor's save pattern (bench/reload.lua, run in this process). \"watch's own\" is the latency the")
+  w("watch measured itself, from the moment it saw the change. \"right\" counts PNGs showing the saved colour.")
+  w("The polling fallback is left out to keep `make bench` within five minutes;")
+  w("`build/glsandbox exec bench/reload.lua 100` measures it too.")
   w("")
-  w("```")
-  w("%s", (reload.output:gsub("%s+$", "")))
-  w("```")
+  w("| mode | pattern | n | p50 ms | p95 ms | max ms | watch's own p50 / p95 ms | right | extra | missed |")
+  w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+  local function ms(v) return v and ("%.1f"):format(v * 1000) or "—" end
+  for _, per in ipairs(r.modes) do
+    for _, x in ipairs(per) do
+      local unchanged = x.pattern == "unchanged"
+      w("| %s | %s | %d | %s | %s | %s | %s | %s | %d | %d |", per.mode, x.pattern, x.summary.n, ms(x.summary.p50),
+        ms(x.summary.p95), ms(x.summary.max),
+        unchanged and "(no reload)" or (ms(x.reported_seen_summary.p50) .. " / " .. ms(x.reported_seen_summary.p95)),
+        unchanged and "—" or (x.right .. "/" .. x.summary.n), x.extra, x.missed)
+    end
+  end
+  w("")
+  w("\"unchanged\" saves the same text: the time is to the watch's 'unchanged' line, and it must not reload.")
 end
 w("")
 

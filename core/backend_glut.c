@@ -53,6 +53,12 @@ void glut_surface_make_current(const Surface *s)
   if (s && glutGetWindow() != s->window) glutSetWindow(s->window);
 }
 
+void glut_backend_drop_kept(void)
+{
+  if (kept) destroy(kept);
+  kept = NULL;
+}
+
 const char *surface_backend_name(void)
 {
   return "freeglut";

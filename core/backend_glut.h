@@ -13,5 +13,8 @@ void glut_backend_set_parent(int window);
 int glut_surface_window(const Surface *s);
 /* Makes the surface's window, and so its context, current. */
 void glut_surface_make_current(const Surface *s);
+/* Destroys the surface kept for reuse, if any: when no scene took it, it
+ * would hide what the top-level window shows. */
+void glut_backend_drop_kept(void);
 
 #endif

@@ -95,6 +95,7 @@ static void on_motion(int x, int y)
     } else if (drag_button == GLUT_RIGHT_BUTTON) {
       camera_zoom(c, exp(dy * ZOOM_PER_PIXEL));
     }
+    live_warn_owned_camera();
     live_redisplay();
   }
   if (!live.stepping && live_has_callback("motion")) {
@@ -124,6 +125,7 @@ static void on_wheel(int wheel, int direction, int x, int y)
   Camera *c = camera();
   if (!c) return;
   camera_zoom(c, direction > 0 ? ZOOM_PER_WHEEL_STEP : 1.0 / ZOOM_PER_WHEEL_STEP);
+  live_warn_owned_camera();
   live_redisplay();
 }
 
@@ -232,6 +234,7 @@ static void on_reshape(int w, int h)
   if (!s || !s->surface || glutGetWindow() != glut_surface_window(s->surface)) return;
   s->spec.width = s->bind.width = w;
   s->spec.height = s->bind.height = h;
+  live.frames_after_resize = 2;
   if (live_has_callback("reshape")) {
     lua_Integer a[2] = {w, h};
     live_callback("reshape", 2, a);

@@ -81,7 +81,7 @@ void host_draw_end(void);
 void host_draw_takeover(int width, int height);
 void draw_image(const Image *im, int width, int height);
 void draw_view(const ViewBuffer *v, int width, int height);
-void draw_error(const ScriptError *e, int width, int height);
+void draw_error(const ScriptError *e, int have_frame, int width, int height);
 /* Lines of text in a dark box, from the top-left (top != 0) or the
  * bottom-left corner. */
 void draw_text_box(const char *const *lines, int n, int top, int width, int height);
@@ -112,6 +112,7 @@ typedef struct {
   double change_seen;             /* monotonic time the watcher reported, or 0 */
   double loaded_at, started_at;   /* --timing: when the reload's load and start ended */
   int recovering;                 /* say so when the next frame succeeds */
+  int frames_after_resize;        /* frames still to draw at a new size */
   int warned_owned_camera;
   /* Step mode: the frame frozen at step_time, drawn up to `step` draws. */
   int stepping, step, step_total;
@@ -139,6 +140,8 @@ int live_has_callback(const char *name);
 void live_redisplay(void);
 void live_update_title(void);
 void live_enter_step(int on);
+/* Said once per scene when the mouse moves a camera the script overrides. */
+void live_warn_owned_camera(void);
 double live_elapsed_ms(void);
 /* Defined in window.c: registers the input callbacks on a new window. */
 void window_register_callbacks(int window);

@@ -85,8 +85,13 @@ void live_set_broken(const ScriptError *e)
   live.broken = 1;
   live.err = *e;
   close_open_gl(live.scene);
-  char lines[32][160];
-  int n = error_lines(e, lines, 32, 159);
+  /* The terminal gets the message whole (it wraps lines itself), then the
+   * traceback lines the overlay shows. */
+  fprintf(stderr, "%s\n", e->message);
+  ScriptError rest = *e;
+  rest.message[0] = '\0';
+  char lines[16][160];
+  int n = error_lines(&rest, lines, 16, 159);
   for (int i = 0; i < n; i++) fprintf(stderr, "%s\n", lines[i]);
   fprintf(stderr, "glsandbox: the window keeps the last good frame; save a fix to reload\n");
   update_idle();
@@ -230,9 +235,23 @@ void live_reload(void)
 
   int rw = live.args.width ? live.args.width : n->bind.req_width ? n->bind.req_width : DEFAULT_SIZE;
   int rh = live.args.height ? live.args.height : n->bind.req_height ? n->bind.req_height : DEFAULT_SIZE;
+  int asked_again = rw == live.req_w && rh == live.req_h;
+  live.req_w = rw;
+  live.req_h = rh;
+  /* A window larger than the screen can't be seen, and its buffers could
+   * take gigabytes: a typo in glutInitWindowSize must not cost that. */
+  int sw = glutGet(GLUT_SCREEN_WIDTH), shh = glutGet(GLUT_SCREEN_HEIGHT);
+  if (sw > 0 && shh > 0 && (rw > sw || rh > shh)) {
+    int cw = rw < sw ? rw : sw, ch = rh < shh ? rh : shh;
+    if (!asked_again)
+      fprintf(stderr, "glsandbox: %dx%d is larger than the screen (%dx%d); the window is %dx%d "
+              "(render headless for the full size)\n", rw, rh, sw, shh, cw, ch);
+    rw = cw;
+    rh = ch;
+  }
   if (!live.top) {
     create_top(rw, rh);
-  } else if (rw != live.req_w || rh != live.req_h) {
+  } else if (!asked_again) {
     /* The script asks for another size: follow it. A size the student
      * dragged the window to stays otherwise. */
     glutSetWindow(live.top);
@@ -240,8 +259,6 @@ void live_reload(void)
     live.win_w = rw;
     live.win_h = rh;
   }
-  live.req_w = rw;
-  live.req_h = rh;
   n->opt.width = live.win_w;
   n->opt.height = live.win_h;
   /* The old scene's surface is handed on: scene_start takes it back when
@@ -256,6 +273,9 @@ void live_reload(void)
   int started = scene_start(n) == 0;
   live.started_at = monotonic_seconds();
   if (!n->surface) {
+    /* The old surface was handed on and not taken: without it the error
+     * shows in the top-level window, over the last good frame. */
+    glut_backend_drop_kept();
     fail_before_surface(n);
     return;
   }
@@ -426,10 +446,11 @@ static void report_timing(void)
   live.change_seen = 0;
 }
 
-static void warn_owned_camera(Scene *s)
+void live_warn_owned_camera(void)
 {
+  Scene *s = live.scene;
   unsigned both = (1u << STACK_PROJECTION) | (1u << STACK_MODELVIEW);
-  if (live.warned_owned_camera || (s->bind.owned_stacks & both) != both) return;
+  if (!s || live.warned_owned_camera || (s->bind.owned_stacks & both) != both) return;
   live.warned_owned_camera = 1;
   fprintf(stderr, "glsandbox: %s loads its own projection and modelview at the base of their stacks, so the mouse "
           "camera can't move it; set the view with camera{...} to orbit it\n", live.args.path);
@@ -440,7 +461,7 @@ static void draw_broken(int w, int h)
   glClearColor(0.15f, 0.15f, 0.15f, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   draw_image(&live.last_good, w, h);
-  draw_error(&live.err, w, h);
+  draw_error(&live.err, live.last_good.rgba != NULL, w, h);
 }
 
 void live_display(void)
@@ -471,7 +492,6 @@ void live_display(void)
       }
       host_draw_end();
     }
-    warn_owned_camera(s);
     if (live.recovering) {
       fprintf(stderr, "glsandbox: %s runs again\n", live.args.path);
       live.recovering = 0;
@@ -487,6 +507,9 @@ void live_display(void)
   surface_present(s->surface);
   report_timing();
   live_update_title();
+  /* Mesa's window-system buffers take a new window size at the swap, so the
+   * first frame after a resize is drawn at the old size: draw one more. */
+  if (live.frames_after_resize > 0 && --live.frames_after_resize > 0) glutPostRedisplay();
 }
 
 void live_display_top(void)

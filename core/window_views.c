@@ -474,12 +474,13 @@ static const GLfloat ERROR_BG[4] = {0.45f, 0, 0, 1};
 
 #define MAX_ERROR_LINES 16
 
-void draw_error(const ScriptError *e, int width, int height)
+void draw_error(const ScriptError *e, int have_frame, int width, int height)
 {
   char lines[MAX_ERROR_LINES + 1][160];
   int columns = (width - 2 * PAD) / CHAR_W;
-  int n = error_lines(e, lines, MAX_ERROR_LINES, columns < 20 ? 20 : columns);
-  snprintf(lines[n++], 160, "%s", "save the file to reload; the last good frame is below");
+  int n = error_lines(e, lines, MAX_ERROR_LINES, columns < 8 ? 8 : columns);
+  snprintf(lines[n++], 160, "%s", have_frame ? "save the file to reload; the last good frame is below"
+                                             : "save the file to reload");
   int bh = n * LINE_H + PAD;
   box(0, height - bh, width, height, ERROR_BG);
   glColor4fv(TEXT_FG);

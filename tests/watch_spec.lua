@@ -270,6 +270,25 @@ describe("glsandbox watch", function()
     end)
   end)
 
+  describe("a save during a reload", function()
+    for _, mode in ipairs({"inotify", "polling"}) do
+      it("is reloaded after the reload it interrupted (" .. mode .. ")", function()
+        local w = ready(mode)
+        -- The first save prints when its render starts and then renders for
+        -- 0.3 s; the second save lands inside that render.
+        local slow = scene(0.2, 0.4, 0.6, "\nprint('slow render starts')\n"):gsub("function display%(%)\n",
+          "function display()\n  local t0 = os.clock()\n  while os.clock() - t0 < 0.3 do end\n")
+        saves.inplace(script, slow)
+        w:wait_for(function(log) return log:match("slow render starts") end, "the slow render to start")
+        saves.vscode(script, scene(table.unpack(SENTINEL)))
+        local log = wait_reloads(w, 2)
+        assert.are.equal(1, W.count(log, ok_line(1)), log)
+        assert.are.equal(1, W.count(log, ok_line(2)), log)
+        assert_corner(png, bytes(SENTINEL))
+      end)
+    end
+  end)
+
   describe("the PNG", function()
     it("is never seen half-written by a reader polling it through 10 reloads", function()
       local w = ready("inotify")

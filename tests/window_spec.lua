@@ -5,8 +5,9 @@
 -- copy of the script in a temporary folder that the spec then edits the way
 -- an editor saves. Nothing sleeps for a fixed time: every check polls the
 -- screen (or the window's output) until it holds or its deadline passes.
--- Colour against the headless render: threshold 6 levels and 1 px slack
--- (llvmpipe through GLX and through OSMesa; they can differ by 2-3 levels).
+-- Colour against the headless render: threshold 6 levels and 1 px slack.
+-- Both are llvmpipe (through GLX here, OSMesa headless) and were measured
+-- identical, but llvmpipe's colour can move 2-3 levels between CPUs.
 
 local gs = require "glsandbox"
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
@@ -61,7 +62,7 @@ local function start_xvfb()
   tmp = os.tmpname()
   os.remove(tmp)
   assert(sh("mkdir -p " .. q(tmp)))
-  assert(sh(("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>%s 2>%s & echo $! >%s")
+  assert(sh(("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>%s 2>%s & echo $! >%s")
     :format(q(tmp .. "/display"), q(tmp .. "/xvfb.log"), q(tmp .. "/xvfb.pid"))))
   xvfb_pid = read(tmp .. "/xvfb.pid"):match("%d+")
   display = poll(function() return read(tmp .. "/display"):match("^(%d+)\n") end, 10)
@@ -115,6 +116,18 @@ local function keys(...)
   assert(sh(x("xdotool mousemove 256 256 key " .. table.concat({...}, " "))))
 end
 
+local function view(w) return title(w):match("| (%a+) view") end
+
+-- Tests share the lab's window; each starts from the colour view.
+local function colour_view(w)
+  for _ = 1, 3 do
+    local was = view(w)
+    if was == "colour" then return end
+    keys("Tab")
+    poll(function() return view(w) ~= was end, 5)
+  end
+end
+
 local function headless(w, opts)
   local o = {size = 512}
   for k, v in pairs(opts or {}) do o[k] = v end
@@ -149,7 +162,13 @@ describe("glsandbox run under Xvfb", function()
     return
   end
 
-  lazy_setup(start_xvfb)
+  lazy_setup(function()
+    -- With Xvfb there must be the rest: .ci/run installs them together.
+    for _, tool in ipairs{"xdotool", "import"} do
+      assert(have(tool), tool .. " is missing: sudo apt-get install xdotool imagemagick")
+    end
+    start_xvfb()
+  end)
   lazy_teardown(function()
     if xvfb_pid then sh("kill " .. xvfb_pid .. " 2>/dev/null") end
     if tmp then sh("rm -rf " .. q(tmp)) end
@@ -176,6 +195,7 @@ describe("glsandbox run under Xvfb", function()
     end)
 
     it("shows a saved edit in the same process and the same window", function()
+      colour_view(lab)
       local before = reloads(lab)
       text = GOOD:gsub("glClearColor%(1%.0, 1%.0, 1%.0, 1%.0%)", "glClearColor(0.2, 0.4, 0.8, 1.0)", 1)
       assert.are_not.equal(GOOD, text)
@@ -196,6 +216,7 @@ describe("glsandbox run under Xvfb", function()
     end)
 
     it("shows the stencil buffer in false colour, then depth, after Tab", function()
+      colour_view(lab)
       local ref = headless(lab)
       keys("Tab")
       -- Every pixel where the headless render holds stencil 1 (the floor's
@@ -220,23 +241,28 @@ describe("glsandbox run under Xvfb", function()
       assert.matches("| stencil view", title(lab), 1, true)
 
       keys("Tab")
-      -- Depth: normalised, so the cube's top (near) is lighter than the
-      -- floor's far edge, and the background (cleared) is black.
       local depth = poll(function()
         local s = screenshot(lab)
         return s and title(lab):find("| depth view", 1, true) and s
       end)
       assert.is_truthy(depth, "the title never said depth view")
-      local near = {depth:pixel(256, 180)}    -- the floor's near edge, below the cube
-      local far = {depth:pixel(256, 310)}     -- the floor behind the cube's foot
+      -- The drawn pixels span the whole grey ramp, nearest white to farthest
+      -- dark grey; the background, where nothing was drawn, is black.
+      local function grey(lo, hi)
+        return depth:count{where = function(r, g, b, _, px, py)
+          return r == g and g == b and r >= lo and r <= hi and not (px <= 330 and py <= 50)  -- the legend
+        end}
+      end
+      assert.is_true(grey(250, 255) > 50, "no pixels at the near end of the ramp")
+      assert.is_true(grey(55, 70) > 50, "no pixels at the far end of the ramp")
       local bg = {depth:pixel(256, 480)}
       assert.are.same({0, 0, 0}, {bg[1], bg[2], bg[3]})
-      assert.is_true(near[1] > far[1] + 40, ("near %d should be much lighter than far %d"):format(near[1], far[1]))
       keys("Tab")
       assert.is_truthy(shows(lab, ref), "Tab from depth should return to the colour view")
     end)
 
     it("lays a syntax error over the last good frame, prints it, stays open, and recovers on the fix", function()
+      colour_view(lab)
       local good_ref = headless(lab)
       local good_shot = assert(shows(lab, good_ref))
       local broken = text:gsub("function display%(%)", "function display(", 1)
@@ -269,6 +295,7 @@ describe("glsandbox run under Xvfb", function()
     end)
 
     it("stops an endless loop in display() with the instruction budget, and recovers", function()
+      colour_view(lab)
       local ref = headless(lab)
       local looping = text:gsub("function display%(%)\n", "function display()\n  while true do end\n", 1)
       write(lab.path, looping)
@@ -276,7 +303,7 @@ describe("glsandbox run under Xvfb", function()
       assert.matches("^" .. escape(lab.path) .. ":%d+: instruction budget exceeded: display%(%) ran more than "
         .. "20000000 Lua instructions %(an endless loop%?%); raise it with %-%-max%-instructions$", err.message)
       local log = poll(function() return read(lab.err):find("\n" .. err.message .. "\n", 1, true) end)
-      assert.is_truthy(log, "stderr should carry '" .. err.message .. "'")
+      assert.is_truthy(log, "stderr should carry '" .. err.message .. "', got:\n" .. read(lab.err))
       local boxed = poll(function()
         local s = screenshot(lab)
         return s and s:count{color = {115, 0, 0}, tolerance = 3, region = {0, 482, 511, 511}} > 512 * 30 * 0.6
@@ -288,6 +315,7 @@ describe("glsandbox run under Xvfb", function()
     end)
 
     it("steps through the frame's draws with F2 and n, naming each draw's line", function()
+      colour_view(lab)
       keys("F2")
       -- solution.lua's four draws are glBegin/glEnd pairs: the floor into
       -- the stencil, the reflected cube, the blended floor, the cube. A
@@ -322,6 +350,7 @@ describe("glsandbox run under Xvfb", function()
     end)
 
     it("orbits on a drag, prints the camera on c, keeps it across a reload, and resets on F3", function()
+      colour_view(lab)
       assert(sh(x("xdotool mousemove 256 256 mousedown 1 mousemove 270 250 mousemove 300 240 "
         .. "mousemove 330 230 mouseup 1")))
       keys("c")
@@ -350,7 +379,6 @@ describe("glsandbox run under Xvfb", function()
     end)
   end)
 
-
   describe("a reload", function()
     local function dump_blocks(out)
       local blocks, current = {}, {}
@@ -364,7 +392,7 @@ describe("glsandbox run under Xvfb", function()
       return blocks
     end
 
-    it("start the script from OpenGL's default state, as a fresh window did", function()
+    it("starts the script from OpenGL's default state, as a fresh window did", function()
       local dump = read(ROOT .. "/tests/data/state_dump.lua")
       local w = open_window("state", dump)
       local ok, e = pcall(function()
@@ -410,18 +438,18 @@ describe("glsandbox run under Xvfb", function()
       assert(ok, e)
     end)
 
-    it("carry keep's plain data into the new Lua state and say what was left behind", function()
+    it("carries keep's plain data into the new Lua state and says what it left behind", function()
       local src = [[
-  glutInitWindowSize(32, 32)
-  keep.n = (keep.n or 0) + 1
-  keep.t = keep.t or {s = "x", list = {1, 2.5, true}}
-  keep.f = print
-  function init()
-    print("keep", keep.n, keep.t.s, keep.t.list[2], keep.t.list[3], type(keep.f))
-    keep.t.s = keep.t.s .. "+"
-  end
-  function display() end
-  ]]
+glutInitWindowSize(32, 32)
+keep.n = (keep.n or 0) + 1
+keep.t = keep.t or {s = "x", list = {1, 2.5, true}}
+keep.f = print
+function init()
+  print("keep", keep.n, keep.t.s, keep.t.list[2], keep.t.list[3], type(keep.f))
+  keep.t.s = keep.t.s .. "+"
+end
+function display() end
+      ]]
       local w = open_window("keeper", src)
       local ok, e = pcall(function()
         assert.is_truthy(poll(function() return read(w.out):find("keep\t1\tx\t2.5\ttrue\tfunction\n", 1, true) end))

@@ -1,10 +1,12 @@
 -- glsandbox grade --reference REF.lua [--spec SPEC.lua] SUBMISSION... --out DIR
 --
 -- The parent renders the reference once, from every view, before any fork;
--- each submission is then graded in its own forked worker (gs.parallel),
--- which inherits the reference's frames and the warm GL context through
--- fork's copy. A crash or hang costs only that worker: the parent still
--- writes the submission's results.json, with score 0 and the reason.
+-- submissions are then graded in forked workers (gs.parallel), which
+-- inherit the reference's frames and the warm GL context through fork's
+-- copy. A worker grades a small batch, writing each answer as it goes; when
+-- a worker crashes or hangs, what it left unfinished is graded again, one
+-- submission per worker, so the fault costs only the submission that made
+-- it: the parent still writes its results.json, with score 0 and the reason.
 
 local gs = require "glsandbox"
 local json = require "dkjson"
@@ -21,6 +23,14 @@ local views = require "glsandbox.grade_views"
 local M = {}
 
 M.DEFAULT_TIMEOUT = 10
+-- A lab's script needs a few MiB; a low cap stops a memory bomb in about a
+-- second instead of letting it page the machine.
+M.DEFAULT_MAX_MEMORY = 64
+-- Submissions per worker: a fork and the first render in a fresh worker
+-- cost more than grading one more submission in a warm one.
+local MAX_BATCH = 8
+local BATCHES_PER_WORKER = 4   -- so the last batches still spread over the workers
+local PARTIAL = ".grade-answer.json"
 
 M.HELP = [[
 usage: glsandbox grade --reference REF.lua [--spec SPEC.lua] SUBMISSION... --out DIR
@@ -46,7 +56,7 @@ in its own sandboxed worker against REF.lua rendered in the same run.
   --timeout S              wall time per submission, all views (default 10)
   --size WxH               size of the views that don't set one (default 256)
   --max-instructions N     Lua instructions per callback (default 200000000)
-  --max-memory MIB         memory cap of a submission's script (default 256)
+  --max-memory MIB         memory cap of a submission's script (default 64)
   --max-seconds S          wall time per callback (default: half the timeout)
   --quiet                  don't print the table
 
@@ -192,7 +202,8 @@ function M.main(args)
 
   -- The reference renders under the students' sandbox and budgets, so both
   -- run alike; every render keeps its GL context for the next.
-  local render = {reuse_context = true, max_instructions = opts.max_instructions, max_memory = opts.max_memory,
+  local render = {reuse_context = true, max_instructions = opts.max_instructions,
+                  max_memory = opts.max_memory or M.DEFAULT_MAX_MEMORY,
                   max_seconds = opts.max_seconds or math.min(timeout / 2, 10)}
   local size = opts.size or {specs.DEFAULT_SIZE, specs.DEFAULT_SIZE}
   local probe_opts = {}
@@ -288,28 +299,63 @@ function M.main(args)
   end
   for i, res in pairs(results) do finish({index = i}, res) end
 
-  gs.parallel(#queue, math.min(jobs, math.max(#queue, 1)), function(i)
-    local done, res = xpcall(run.grade, debug.traceback, queue[i], ctx)
-    if not done then return json.encode({internal_error = tostring(res)}) end
-    return report.encode(res)
-  end, {timeout = timeout, on_done = function(i, answer)
-    local job = queue[i]
-    local res
-    if answer.ok then
-      res = json.decode(answer.value)
-      if type(res) ~= "table" or res.internal_error then
-        local why = type(res) == "table" and res.internal_error or "its answer was not JSON"
-        io.stderr:write(("glsandbox grade: internal error grading %s: %s\n"):format(job.shown, why))
-        broken = broken + 1
-        res = failed_result(job, "the grader failed on this submission; the instructor has been told", true, spec)
-      end
-    else
-      local reason, status = worker_reason(answer.reason, timeout)
-      res = failed_result(job, reason, true, spec, status == "timeout" and timeout or 0)
-      res.status = status
+  -- A worker grades a batch of submissions, leaving each one's answer in
+  -- its folder as soon as it has it. Whatever a dead worker (crash, hang)
+  -- did not finish is graded again alone, so the submission at fault gets
+  -- score 0 with the reason and the others their true grade.
+  local function partial_path(job) return out_dir .. "/" .. job.name .. "/" .. PARTIAL end
+  local function take_partial(job)
+    local f = io.open(partial_path(job), "rb")
+    if not f then return nil end
+    local text = f:read("a")
+    f:close()
+    os.remove(partial_path(job))
+    local res = json.decode(text)
+    if type(res) ~= "table" or res.internal_error then
+      local why = type(res) == "table" and res.internal_error or "its answer was not JSON"
+      io.stderr:write(("glsandbox grade: internal error grading %s: %s\n"):format(job.shown, why))
+      broken = broken + 1
+      res = failed_result(job, "the grader failed on this submission; the instructor has been told", true, spec)
     end
-    finish(job, res)
-  end})
+    return res
+  end
+  local function grade_batches(batches, alone)
+    local retry = {}
+    gs.parallel(#batches, math.min(jobs, math.max(#batches, 1)), function(b)
+      for _, job in ipairs(batches[b]) do
+        local done, res = xpcall(run.grade, debug.traceback, job, ctx)
+        local text = done and report.encode(res) or json.encode({internal_error = tostring(res)})
+        local written, werr = report.write_file(partial_path(job), text)
+        if not written then error(werr, 0) end
+        collectgarbage()
+      end
+      return "done"
+    end, {timeout = timeout, on_done = function(b, answer)
+      for _, job in ipairs(batches[b]) do
+        local res = take_partial(job)
+        if res then
+          finish(job, res)
+        elseif not alone then
+          retry[#retry + 1] = {job}
+        else
+          local reason, status = worker_reason(answer.ok and "the worker ended without an answer" or answer.reason,
+            timeout)
+          res = failed_result(job, reason, true, spec, status == "timeout" and timeout or 0)
+          res.status = status
+          finish(job, res)
+        end
+      end
+    end})
+    return retry
+  end
+  local size_of_batch = math.max(1, math.min(MAX_BATCH, math.ceil(#queue / (jobs * BATCHES_PER_WORKER))))
+  local batches = {}
+  for i, job in ipairs(queue) do
+    if (i - 1) % size_of_batch == 0 then batches[#batches + 1] = {} end
+    table.insert(batches[#batches], job)
+  end
+  local retry = grade_batches(batches, size_of_batch == 1)
+  if #retry > 0 then grade_batches(retry, true) end
 
   local csv = {formats.csv_line(formats.HEADER)}
   local ungradable = 0

@@ -8,7 +8,12 @@
 --               one);
 --   check(s, r, ctx) -> true | false, message  over the student's trace s
 --               and the reference's r (both from grade_trace.wrap, rendered
---               from the same view); ctx.words names the lab's things.
+--               from the same view); ctx.words names the lab's things;
+--   requires(s, r, ctx) -> true | false, message  (optional) what the check
+--               needs to mean anything, e.g. a stencil pass. As a graded
+--               test, a rule whose requirement is missing fails with that
+--               message (no points for a pass that isn't there); as a hint
+--               it stays quiet, since another hint names what is missing.
 -- The default spec keeps the rules that apply to the reference and that the
 -- reference itself passes, so a rule can never fail every submission.
 
@@ -42,6 +47,23 @@ end
 
 local AXES = {"x", "y", "z"}
 
+local function needs_reflection(s, _, ctx)
+  if #s:mirrored() > 0 then return true end
+  return false, fill("there is no mirrored draw, so there is no {reflection} to check yet", ctx)
+end
+
+local function needs_stencil_pass(s, _, ctx)
+  if #s:stencil_pass() > 0 then return true end
+  return false, fill("nothing marks the stencil buffer, so there is no stencil pass to check yet: draw the " ..
+    "{floor} with the stencil test on and glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)", ctx)
+end
+
+local function needs_both(s, r, ctx)
+  local ok, message = needs_reflection(s, r, ctx)
+  if not ok then return ok, message end
+  return needs_stencil_pass(s, r, ctx)
+end
+
 M.rules = {}
 
 local function rule(r)
@@ -62,6 +84,7 @@ rule {
 
 rule {
   id = "reflection_placed",
+  requires = needs_reflection,
   applies = function(r)
     for _, d in ipairs(r:mirrored()) do
       if r:box(d) then return true end
@@ -104,6 +127,7 @@ rule {
 
 rule {
   id = "reflection_confined",
+  requires = needs_reflection,
   applies = function(r)
     local marked = r:marked_value()
     if not marked or #r:mirrored() == 0 then return false end
@@ -139,6 +163,7 @@ rule {
 
 rule {
   id = "marking_culls",
+  requires = needs_stencil_pass,
   applies = function(r)
     local pass = r:stencil_pass()
     return #pass > 0 and (all(pass, function(d) return T.culling(d) == "bottom" end))
@@ -166,6 +191,7 @@ rule {
 
 rule {
   id = "marking_writes_no_color",
+  requires = needs_stencil_pass,
   applies = function(r)
     local pass = r:stencil_pass()
     return #pass > 0 and (all(pass, function(d) return not T.writes_color(d) end))
@@ -184,6 +210,7 @@ rule {
 
 rule {
   id = "color_mask_restored",
+  requires = needs_stencil_pass,
   applies = function(r)
     local after = r:after_stencil_pass()
     return #after > 0 and (all(after, T.writes_color))
@@ -199,6 +226,7 @@ rule {
 
 rule {
   id = "depth_test_restored",
+  requires = needs_stencil_pass,
   applies = function(r)
     local after = r:after_stencil_pass()
     return #after > 0 and (all(after, function(d) return d.state.GL_DEPTH_TEST end))
@@ -214,6 +242,7 @@ rule {
 
 rule {
   id = "stencil_off_after_reflection",
+  requires = needs_both,
   applies = function(r)
     local after, marked = r:after_reflection(), r:marked_value() or 1
     return #after > 0 and (all(after, function(d) return everywhere(d, marked) end))
@@ -229,20 +258,20 @@ rule {
 }
 
 -- The student's draw that plays the part of the reference's draw `want`
--- among `candidates`: the one nearest in space when the trace saw both
--- draws' vertices, else the one at the same position.
+-- among `candidates`: the one in the same place when the trace saw the
+-- draws' vertices (nil when none is), else the one at the same position.
 local function counterpart(s, r, want, wanted_list, candidates)
   local wb = r:box(want)
   if wb then
-    local best, best_d
+    local seen = false
     for _, d in ipairs(candidates) do
       local b = s:box(d)
       if b then
-        local dist = T.box_distance(b, wb)
-        if not best or dist < best then best, best_d = dist, d end
+        seen = true
+        if T.box_distance(b, wb) <= 0.05 * T.box_size(wb) then return d end
       end
     end
-    if best_d then return best_d end
+    if seen then return nil end
   end
   for i, d in ipairs(wanted_list) do
     if d == want then return candidates[i] end
@@ -251,6 +280,7 @@ end
 
 rule {
   id = "blend_over_reflection",
+  requires = needs_reflection,
   applies = function(r)
     for _, d in ipairs(r:after_reflection()) do
       if d.state.GL_BLEND then return true end
@@ -265,8 +295,9 @@ rule {
         local d = counterpart(s, r, want, theirs, mine)
         local func = T.describe_blend(want.state)
         if not d then
-          return false, fill(("nothing is drawn over your {reflection} after it: draw the {floor} again " ..
-            "with blending, glEnable(GL_BLEND) and %s"):format(func), ctx)
+          return false, fill(("the {floor} is not drawn over your {reflection} after it, so the {reflection} " ..
+            "is not seen through the {floor}: draw the {floor} after the {reflection}, with glEnable(GL_BLEND) " ..
+            "and %s"):format(func), ctx)
         elseif not d.state.GL_BLEND then
           return false, fill(("%s is drawn over your {reflection} without blending, so it hides the " ..
             "{reflection}: call glEnable(GL_BLEND) and %s before it"):format(s:where(d), func), ctx)

@@ -30,6 +30,13 @@ local function read_file(path)
   return text
 end
 
+-- A rule's message as a sentence: capital first, full stop last.
+local function sentence(text)
+  text = tostring(text):gsub("^%l", string.upper)
+  if not text:match("[.!?]$") then text = text .. "." end
+  return text
+end
+
 local function percent(x)
   return ("%.2f %%"):format(100 * x)
 end
@@ -161,8 +168,9 @@ local function image_test(test, view, mine, ref, ctx, out_dir)
     end)
     if ok then
       r.image = test.id .. ".png"
-      lines[#lines + 1] = ("Picture: %s (yours, the reference, the difference: red differs, yellow matches " ..
-        "only within the slack)."):format(r.image)
+      -- Gradescope shows students no files: the picture is for the instructor there.
+      if ctx.format ~= "gradescope" then lines[#lines + 1] = ("Picture: %s (yours, the reference, the difference: red differs, yellow matches " ..
+        "only within the slack)."):format(r.image) end
     else
       lines[#lines + 1] = "(The picture could not be written: " .. tostring(err) .. ")"
     end
@@ -181,7 +189,17 @@ local function hint_block(hints)
   return table.concat(out, "\n")
 end
 
-local function run_rule(rule, s, r, rctx)
+-- true | false, message | nil, error. A missing requirement fails a graded
+-- rule and silences a hint (quiet = true).
+local function run_rule(rule, s, r, rctx, quiet)
+  if rule.requires then
+    local ok, met, why = pcall(rule.requires, s, r, rctx)
+    if not ok then return nil, tostring(met) end
+    if not met then
+      if quiet then return true end
+      return false, why, true
+    end
+  end
   local ok, passed, message = pcall(rule.check, s, r, rctx)
   if not ok then return nil, tostring(passed) end
   return passed and true or false, message
@@ -244,12 +262,12 @@ function M.grade(job, ctx)
   if s then
     for _, rule in ipairs(ctx.hint_rules) do
       if not as_tests[rule] then
-        local passed, message = run_rule(rule, s, ctx.reference.trace, rctx)
+        local passed, message = run_rule(rule, s, ctx.reference.trace, rctx, true)
         if passed == nil then
           res.rule_errors = (res.rule_errors or 0) + 1
           res.warnings[#res.warnings + 1] = "grader: the hint rule " .. tostring(rule.id) .. " raised: " .. message
         elseif not passed then
-          res.hints[#res.hints + 1] = {id = rule.id, message = message or rule.id}
+          res.hints[#res.hints + 1] = {id = rule.id, message = sentence(message or rule.id)}
         end
       end
     end
@@ -258,13 +276,16 @@ function M.grade(job, ctx)
   local rule_failures = {}
   for _, t in ipairs(ctx.spec.tests) do
     if t.kind == "rule" and s then
-      local passed, message = run_rule(t.rule, s, ctx.reference.trace, rctx)
+      local passed, message, unmet = run_rule(t.rule, s, ctx.reference.trace, rctx)
       if passed == nil then
         res.rule_errors = (res.rule_errors or 0) + 1
         rule_failures[t] = {passed = false, output = "This check could not run on your submission: " .. message}
       else
-        rule_failures[t] = {passed = passed, message = message}
-        if not passed then res.hints[#res.hints + 1] = {id = t.rule.id, message = message or t.message or t.name} end
+        rule_failures[t] = {passed = passed, message = message and sentence(message)}
+        -- An unmet requirement is named by the rule that checks it.
+        if not passed and not unmet then
+          res.hints[#res.hints + 1] = {id = t.rule.id, message = sentence(message or t.message or t.name)}
+        end
       end
     end
   end

@@ -16,6 +16,9 @@ Mouse
   right-drag, wheel zoom
   middle-drag, shift+left-drag
                     pan
+  A script's mouse(button, state, x, y) and motion(x, y) get the events too.
+  The camera moves the projection and modelview stacks the script leaves to
+  the host (camera{...}); a script that loads its own matrices is not moved.
 
 Keys that are always the window's (never passed to the script):
   Tab               cycle the view: colour, stencil, depth
@@ -24,8 +27,8 @@ Keys that are always the window's (never passed to the script):
   F3                reset the camera to the script's (and --eye/--target)
   F4                print the camera as --eye X,Y,Z --target X,Y,Z, ready
                     to paste into render, watch or a grading spec
-Keys that are the window's only when the script defines no keyboard()
-(a script's own keys come first):
+Keys that are the window's only when the script defines no keyboard(), or
+while it is broken (a script's own keys come first):
   r  reset the camera (as F3)   c  print the camera (as F4)   Esc  quit
 In step mode the script is frozen and these keys are the window's:
   n or Right        next draw         p or Left   previous draw

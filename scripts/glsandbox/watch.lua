@@ -127,6 +127,10 @@ function M.main(args)
   ropts.trace = opts.trace ~= nil
   ropts.draws = opts.draws
   ropts.echo = true
+  -- One GL context for every reload, reset to GL's defaults each time, as
+  -- the window does: a fresh context would pay for llvmpipe compiling its
+  -- shaders again on every save.
+  ropts.reuse_context = true
 
   local started = gs.clock()
   -- Watching starts before the first render, so a save made during it is
@@ -139,7 +143,7 @@ function M.main(args)
   local function attempt()
     local frame, err, extras = gs.render(script, ropts)
     if not opts.quiet then report.warnings(extras and extras.warnings) end
-    -- x
+    watcher:set(watch_set(script, extras, err, good_files))
     if not frame then
       report.script_error(err)
       return false
@@ -178,7 +182,7 @@ function M.main(args)
       if event == "interrupted" then io.write("stopped\n") end
       break
     end
-    if false then
+    if not event.changed then
       io.write(("unchanged: %s saved with the same content; not reloaded\n"):format(path))
     else
       local seen = gs.clock()

@@ -1,0 +1,272 @@
+-- Hot-reload latency: from a save being complete to the new frame's PNG
+-- being written, through a real `glsandbox watch` process, for each of the
+-- editors' save patterns in tests/helpers/saves.lua, with inotify and with
+-- the polling fallback. The goal (issue: live lab) is p95 <= 50 ms.
+--
+--   build/glsandbox exec bench/reload.lua [N] [--patterns a,b,...] [--modes inotify,polling] [--size WxH]
+--
+-- N saves of each pattern (default 100). Each save changes the clear colour
+-- and is timed from the moment the save is complete (the last write or
+-- rename returned) to the moment the watch's log shows the reload, which it
+-- prints after the PNG is renamed into place. Beside each latency stand its
+-- accuracy figures: the log is read every POLL seconds (the resolution),
+-- the PNG is read back after every reload and must show the saved colour
+-- (right frames), and no save may reload more or less often than the
+-- pattern should (extra / missed). The watch's own figure, from the file's
+-- mtime, is printed too: it includes the time the save itself took.
+--
+-- From another Lua program: local reload = dofile("bench/reload.lua")
+--   local results = reload.run{n = 20, modes = {"inotify"}}; reload.print(results)
+
+local gs = require "glsandbox"
+local system = require "system"
+
+local here = debug.getinfo(1, "S").source:match("^@(.*/)") or "./"
+local saves = dofile(here .. "../tests/helpers/saves.lua")
+local W = dofile(here .. "../tests/helpers/watch_process.lua")
+
+local M = {}
+
+M.POLL = 0.0005             -- seconds between reads of the log
+M.GOAL_P95_MS = 50
+M.DELETE_PAUSE = 0.05       -- delete_recreate: seconds without the file
+M.WARMUP = 5                -- saves before the measured ones
+M.PATTERNS = saves.patterns
+M.MODES = {"inotify", "polling"}
+
+local function shell(cmd)
+  local p = assert(io.popen(cmd, "r"))
+  local out = p:read("a")
+  p:close()
+  return (out:gsub("\n$", ""))
+end
+
+local ROOT = shell("cd " .. W.quote(here .. "..") .. " && pwd")
+local SOLUTION = saves.read(ROOT .. "/examples/reflection/solution.lua")
+local CLEAR_LINE = "glClearColor(1.0, 1.0, 1.0, 1.0)"
+assert(SOLUTION:find(CLEAR_LINE, 1, true), "solution.lua no longer clears with " .. CLEAR_LINE)
+
+-- Save i gets its own clear colour: 8-bit exact steps, never repeating
+-- within 4096 saves, so every save is a change and its frame is checkable.
+local function colour(i)
+  local k = i % 4096
+  return {(k % 16) * 17, (k // 16 % 16) * 17, 255 - (k // 256) * 17}
+end
+
+local function scene(c)
+  local at = SOLUTION:find(CLEAR_LINE, 1, true)
+  return SOLUTION:sub(1, at - 1) .. ("glClearColor(%.4f, %.4f, %.4f, 1.0)"):format(c[1] / 255, c[2] / 255, c[3] / 255) ..
+         SOLUTION:sub(at + #CLEAR_LINE)
+end
+
+local function percentile(sorted, p)
+  if #sorted == 0 then return nil end
+  return sorted[math.max(1, math.ceil(p * #sorted))]
+end
+
+local function summary(values)
+  local s = {}
+  for i, v in ipairs(values) do s[i] = v end
+  table.sort(s)
+  return {n = #s, p50 = percentile(s, 0.5), p95 = percentile(s, 0.95), max = s[#s]}
+end
+
+-- The log read as it grows, with a count of reload and unchanged lines.
+local Log = {}
+Log.__index = Log
+
+local function open_log(path)
+  return setmetatable({path = path, text = "", reloads = 0, unchanged = 0, last_reload = nil}, Log)
+end
+
+function Log:update()
+  if not self.f then self.f = io.open(self.path, "rb") end
+  if not self.f then return end
+  local more = self.f:read("a")
+  if not more or more == "" then return end
+  local text = self.text .. more
+  local complete = text:match("^(.*\n)") or ""
+  self.text = text:sub(#complete + 1)
+  for line in complete:gmatch("([^\n]*)\n") do
+    if line:match("^reload %d+:") then
+      self.reloads = self.reloads + 1
+      self.last_reload = line
+    elseif line:match("^unchanged: ") then
+      self.unchanged = self.unchanged + 1
+    end
+  end
+end
+
+function Log:wait(pred, timeout)
+  local deadline = gs.clock() + (timeout or 10)
+  while true do
+    self:update()
+    if pred(self) then return gs.clock() end
+    if gs.clock() > deadline then return nil end
+    system.sleep(M.POLL)
+  end
+end
+
+local function corner_matches(png, want)
+  local ok, frame = pcall(gs.load_png, png)
+  if not ok or not frame then return false end
+  local r, g, b = frame:pixel(0, frame.height - 1)
+  return math.abs(r - want[1]) <= 3 and math.abs(g - want[2]) <= 3 and math.abs(b - want[3]) <= 3
+end
+
+-- One pattern, n saves, through the running watch w with its log.
+local function measure(w, log, script, png, pattern, n, counter)
+  local expect = saves.expected[pattern]
+  local r = {pattern = pattern, latency = {}, reported_seen = {}, reported_save = {}, right = 0, extra = 0,
+             missed = 0, saves = 0}
+  for _ = 1, n do
+    counter.i = counter.i + 1
+    local want = colour(counter.i)
+    local text = scene(want)
+    local before = log.reloads
+    local before_unchanged = log.unchanged
+    local opts = {pause = M.DELETE_PAUSE}
+    if pattern == "truncated" then
+      -- Cut inside the clear-colour call; complete the write once the watch
+      -- has reported the half-file.
+      opts.cut = text:find("glClearColor(", 1, true) + #"glClearColor("
+      opts.during = function() log:wait(function(l) return l.reloads > before end) end
+    end
+    saves.save(pattern, script, text, opts)
+    local done = gs.clock()
+    r.saves = r.saves + 1
+    if expect.reloads == 0 then
+      -- No frame to wait for: the watch says it saw a save of the same text.
+      local seen = log:wait(function(l) return l.unchanged > before_unchanged end)
+      if seen then r.latency[#r.latency + 1] = seen - done else r.missed = r.missed + 1 end
+    else
+      local seen = log:wait(function(l) return l.reloads >= before + expect.reloads end)
+      if not seen then
+        r.missed = r.missed + 1
+        if r.missed >= 3 then break end
+      else
+        r.latency[#r.latency + 1] = seen - done
+        local a, b = log.last_reload:match("written ([%d.]+) ms after the change was seen, ([%d.]+) ms after the save")
+        if a then
+          r.reported_seen[#r.reported_seen + 1] = tonumber(a) / 1000
+          r.reported_save[#r.reported_save + 1] = tonumber(b) / 1000
+        end
+        if corner_matches(png, want) then r.right = r.right + 1 end
+      end
+    end
+    -- A reload the pattern should not have caused shows before the next
+    -- save's: give it the watch's quiet time to appear.
+    system.sleep(0.02)
+    log:update()
+    r.extra = r.extra + math.max(0, log.reloads - before - expect.reloads)
+  end
+  r.summary = summary(r.latency)
+  r.reported_seen_summary = summary(r.reported_seen)
+  r.reported_save_summary = summary(r.reported_save)
+  return r
+end
+
+-- opts: n (saves per pattern), patterns, modes, size ("WxH"; default the
+-- lab's own 512x512). Returns {mode = {pattern results...}} in order.
+function M.run(opts)
+  opts = opts or {}
+  local n = opts.n or 100
+  local dir = shell("mktemp -d /tmp/glsandbox-bench-reload.XXXXXX")
+  local results = {n = n, size = opts.size or "512x512", modes = {}}
+  local ok, err = pcall(function()
+    for _, mode in ipairs(opts.modes or M.MODES) do
+      local script = dir .. "/lab-" .. mode .. ".lua"
+      local png = dir .. "/lab-" .. mode .. ".png"
+      saves.write(script, scene(colour(0)))
+      local args = {"--size", results.size, "--quiet", "--exit-after", "3600"}
+      if mode == "polling" then args[#args + 1] = "--polling" end
+      local w = W.start{exe = ROOT .. "/build/glsandbox", script = script, output = png, dir = dir, args = args,
+                        name = "watch-" .. mode}
+      local fine, why = pcall(function()
+        w:wait_ready()
+        local log = open_log(w.log_path)
+        log:update()
+        local counter = {i = 0}
+        -- Warm-up, not counted: the first frames after start compile
+        -- llvmpipe's shaders for the scene's state.
+        measure(w, log, script, png, "inplace", M.WARMUP, counter)
+        local per = {mode = mode}
+        for _, pattern in ipairs(opts.patterns or M.PATTERNS) do
+          per[#per + 1] = measure(w, log, script, png, pattern, n, counter)
+        end
+        results.modes[#results.modes + 1] = per
+      end)
+      w:stop()
+      if not fine then error(why, 0) end
+    end
+  end)
+  os.execute("rm -rf " .. W.quote(dir))
+  if not ok then error(err, 0) end
+  return results
+end
+
+local function fmt(s)
+  return s and ("%6.1f"):format(s * 1000) or "     -"
+end
+
+function M.print(results)
+  io.write(("reload latency: save complete -> new PNG written, %d saves per pattern, %s, examples/reflection/solution.lua\n")
+    :format(results.n, results.size))
+  io.write(("(log read every %.1f ms: latencies are +-%.1f ms; 'right' = PNG shows the saved colour; goal p95 <= %d ms)\n")
+    :format(M.POLL * 1000, M.POLL * 1000, M.GOAL_P95_MS))
+  io.write(("%-8s %-16s %5s %7s %7s %7s  %-17s %-17s %6s %5s %6s\n"):format("mode", "pattern", "n", "p50 ms",
+    "p95 ms", "max ms", "watch:seen p50/95", "watch:mtime p50/95", "right", "extra", "missed"))
+  for _, per in ipairs(results.modes) do
+    for _, r in ipairs(per) do
+      local s, a, b = r.summary, r.reported_seen_summary, r.reported_save_summary
+      local unchanged = saves.expected[r.pattern].reloads == 0
+      io.write(("%-8s %-16s %5d %7s %7s %7s  %-17s %-17s %6s %5d %6d\n"):format(per.mode, r.pattern, s.n,
+        fmt(s.p50), fmt(s.p95), fmt(s.max),
+        unchanged and "(no reload)" or (fmt(a.p50) .. "/" .. fmt(a.p95)),
+        unchanged and "" or (fmt(b.p50) .. "/" .. fmt(b.p95)),
+        unchanged and "-" or (r.right .. "/" .. s.n), r.extra, r.missed))
+    end
+  end
+  io.write("unchanged: time to the watch's 'unchanged' line; the save must not reload (extra = 0)\n")
+  io.write("truncated: from the write's completion (after the half-file's error) to the good frame\n")
+end
+
+local function main(argv)
+  local opts = {}
+  local i = 1
+  while i <= #argv do
+    local a = argv[i]
+    if a == "--patterns" then
+      i = i + 1
+      opts.patterns = {}
+      for p in (argv[i] or ""):gmatch("[^,]+") do
+        if not saves.expected[p] then
+          io.stderr:write("bench/reload.lua: no pattern '", p, "'; the patterns are ", table.concat(saves.patterns, ", "), "\n")
+          return 2
+        end
+        opts.patterns[#opts.patterns + 1] = p
+      end
+    elseif a == "--modes" then
+      i = i + 1
+      opts.modes = {}
+      for m in (argv[i] or ""):gmatch("[^,]+") do opts.modes[#opts.modes + 1] = m end
+    elseif a == "--size" then
+      i = i + 1
+      opts.size = argv[i]
+    elseif math.tointeger(tonumber(a)) and tonumber(a) >= 1 then
+      opts.n = math.tointeger(tonumber(a))
+    else
+      io.stderr:write("usage: glsandbox exec bench/reload.lua [N] [--patterns a,b] [--modes inotify,polling] [--size WxH]\n")
+      return 2
+    end
+    i = i + 1
+  end
+  M.print(M.run(opts))
+  return 0
+end
+
+-- Run as a program (glsandbox exec bench/reload.lua), or loaded for M.
+if arg and arg[0] and arg[0]:match("reload%.lua$") then
+  return main({...})
+end
+return M
