@@ -161,7 +161,7 @@ static void warn_writes_nothing(lua_State *L)
     glGetIntegerv(GL_STENCIL_FAIL, &op[0]);
     glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &op[1]);
     glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &op[2]);
-    unsigned bits = (1u << B->stencil_bits) - 1;
+    unsigned bits = B->stencil_bits >= 32 ? ~0u : (1u << B->stencil_bits) - 1;
     if (((unsigned long long)mask & bits) == 0) {
       stencil_why = "the stencil write mask is 0";
       hint = "restore it with glStencilMask(0xFF) before this draw";
@@ -234,6 +234,9 @@ static void draw_record(lua_State *L, const char *call, GLenum primitive)
   snprintf(d->call, sizeof d->call, "%s", call);
   d->primitive = primitive;
   trace_where(L, B->trace, d);
+  /* A glBegin/glEnd draw is named by its glBegin, where a student looks
+   * for it; the rest of the call chain is the same for both. */
+  if (strcmp(call, "glBegin") == 0 && d->nlines > 0 && B->begin_line > 0) d->lines[0] = B->begin_line;
 }
 
 void draw_end(lua_State *L, const char *call)

@@ -1,11 +1,12 @@
 /* Window backend: every surface is a freeglut subwindow filling the
  * top-level window.
  *
- * A subwindow has its own GLX context, so a reload that closes the old
- * surface and opens a new one starts from OpenGL's default state without
- * any reset code, and glutInitDisplayMode can ask for other buffers each
- * time. The top-level window stays put, so the student's window neither
- * moves nor flickers on reload.
+ * A subwindow has its own GLX context and its own visual, so glutInitDisplayMode
+ * can ask for other buffers at each reload and get exactly those (the
+ * GL_STENCIL_BITS a script reads are the new window's). The top-level window
+ * stays put, so the student's window neither moves nor flickers on reload.
+ * With SurfaceSpec.allow_reuse, a surface with the same buffers is kept and
+ * handed back instead (see `kept`).
  *
  * The window is always double-buffered, whatever the script asked for: the
  * host shows each frame with a swap, so a frame is never seen half-drawn. */

@@ -24,10 +24,10 @@ static Surface *kept;
 
 static void destroy(Surface *s)
 {
-  if (s->ctx) {
-    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(s->ctx);
-  }
+  /* No OSMesaMakeCurrent(NULL) first: OSMesaDestroyContext unbinds the
+   * context itself, and the unbinding call crashed inside Mesa when an
+   * allocation had failed just before (a render near the memory limit). */
+  if (s->ctx) OSMesaDestroyContext(s->ctx);
   free(s->pixels);
   free(s);
 }

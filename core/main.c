@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <lauxlib.h>
 #include <limits.h>
+#include <malloc.h>
 #include <lualib.h>
 #include <malloc.h>
 #include <stdio.h>
@@ -89,7 +90,16 @@ int main(int argc, char **argv)
   /* The grader forks workers after rendering the reference, and fork()
    * hangs while llvmpipe's rasterizer threads exist; single-threaded
    * children are also what --jobs wants. Must precede the first context. */
-  if (argc > 1 && strcmp(argv[1], "grade") == 0) setenv("LP_NUM_THREADS", "0", 0);
+  if (argc > 1 && strcmp(argv[1], "grade") == 0) {
+    setenv("LP_NUM_THREADS", "0", 0);
+    /* Every render allocates and frees frames of a few hundred KiB; with
+     * glibc's defaults each comes from a fresh mmap and page-faults anew,
+     * which in forked workers costs a quarter of grading. Keep them in a
+     * heap that is not handed back. */
+    mallopt(M_MMAP_THRESHOLD, 16 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_TOP_PAD, 16 << 20);
+  }
 
   lua_State *L = luaL_newstate();
   if (!L) {

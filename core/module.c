@@ -221,6 +221,12 @@ static int l_clock(lua_State *L)
   return 1;
 }
 
+static int l_watchdog(lua_State *L)
+{
+  sandbox_watchdog(lua_toboolean(L, 1));
+  return 0;
+}
+
 static int l_backend(lua_State *L)
 {
   lua_pushstring(L, surface_backend_name());
@@ -232,6 +238,7 @@ int luaopen_glsandbox(lua_State *L)
   static const luaL_Reg funcs[] = {
     {"render", l_render}, {"compare", l_compare}, {"triptych", l_triptych},
     {"load_png", l_load_png}, {"clock", l_clock}, {"backend", l_backend},
+    {"watchdog", l_watchdog},
     {NULL, NULL}
   };
   frame_open(L);

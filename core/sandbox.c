@@ -8,7 +8,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/time.h>
+#include <unistd.h>
 #include <time.h>
 
 double monotonic_seconds(void)
@@ -98,8 +101,65 @@ static void budget_hook(lua_State *L, lua_Debug *ar)
   lua_error(L);
 }
 
+/* {====== watchdog: the budgets' last line of defence
+ *
+ * The hook counts Lua instructions, so it never runs while a C function
+ * does: a backtracking string pattern (string.find(s, ".-.-.-b") on a long
+ * s) can run for hours inside one call. Where nothing else would stop it
+ * (render, watch, the window; the grader's workers are killed by their
+ * parent instead), a once-a-second timer ends the process when a callback
+ * has overrun its time budget by WATCHDOG_GRACE seconds. Only
+ * async-signal-safe calls in the handler. */
+
+#define WATCHDOG_GRACE 2.0
+
+static volatile sig_atomic_t watchdog_on;
+static Budget *volatile watched;
+
+static void write_str(const char *s)
+{
+  ssize_t r = write(2, s, strlen(s));
+  (void)r;
+}
+
+static void watchdog_tick(int sig)
+{
+  (void)sig;
+  Budget *b = watched;
+  if (!b || monotonic_seconds() < b->deadline + WATCHDOG_GRACE) return;
+  char line[16];
+  int n = b->last_line, i = (int)sizeof line - 1;
+  line[i] = '\0';
+  do { line[--i] = (char)('0' + n % 10); n /= 10; } while (n > 0 && i > 0);
+  if (b->last_line > 0) {
+    write_str(b->last_source);
+    write_str(":");
+    write_str(line + i);
+    write_str(": ");
+  }
+  write_str("time budget exceeded inside a C function (a string pattern that backtracks?); "
+            "glsandbox stopped it. Raise the budget with --max-seconds, or simplify the pattern\n");
+  _exit(1);
+}
+
+void sandbox_watchdog(int on)
+{
+  if (on == watchdog_on) return;
+  watchdog_on = on;
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on ? watchdog_tick : SIG_DFL;
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGALRM, &sa, NULL);
+  struct itimerval t = {{on ? 1 : 0, 0}, {on ? 1 : 0, 0}};
+  setitimer(ITIMER_REAL, &t, NULL);
+}
+
+/* }====== */
+
 void budget_arm(lua_State *L, Budget *b, const char *phase)
 {
+  watched = b;
   b->instructions = 0;
   b->killed = 0;
   b->phase = phase;
@@ -276,6 +336,7 @@ int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
   lua_pushcclosure(L, message_handler, 1);
   lua_insert(L, base);
   int status = lua_pcall(L, nargs, nresults, base);
+  watched = NULL;
   lua_remove(L, base);
   if (status == LUA_OK) return 0;
   Budget *b = budget_of(L);

@@ -39,6 +39,10 @@ void sandbox_close(lua_State *L);
 /* Resets the per-callback counters before a callback runs. */
 void budget_arm(lua_State *L, Budget *b, const char *phase);
 double monotonic_seconds(void);
+/* Ends the process when a callback overruns its time budget inside a C
+ * function, where the hook can't stop it. For commands that own their
+ * process (render, watch, the window), never for a library caller. */
+void sandbox_watchdog(int on);
 
 /* Calls the function under it with nargs arguments and a message handler
  * that records where the error happened. Returns 0, or fills err. */

@@ -1,9 +1,13 @@
 /* The live window's reload loop. One scene is on screen at a time; a save
- * loads the script into a fresh scene (fresh Lua state, fresh subwindow
- * with a fresh GL context), and only when that scene has loaded does it
- * replace the old one. Whatever fails, at load, init, display or in a
- * callback, the window keeps the last good frame and lays the error over
- * it; the next save tries again. */
+ * loads the script into a fresh scene, and only when that scene has loaded
+ * does it replace the old one. The new scene gets a fresh Lua state and GL
+ * at OpenGL's defaults: the old subwindow's context, reset by
+ * core/gl_defaults.c, when the script asks for the same buffers (that keeps
+ * llvmpipe's compiled shaders: a reload shows some 5 ms after the change is
+ * seen, against 40-100 ms for a new context's first frame), else a new
+ * subwindow with a new context. Whatever fails, at load, init, display or
+ * in a callback, the window keeps the last good frame and lays the error
+ * over it; the next save tries again. */
 #include "window.h"
 #include "backend_glut.h"
 #include "keep.h"
@@ -354,11 +358,12 @@ void live_enter_step(int on)
   live_redisplay();
 }
 
-/* "glBegin(GL_QUADS)..glEnd()", "glCallList", "glutSolidCube": a
- * glBegin draw is recorded at its glEnd, so the line shown is glEnd's. */
+/* "glBegin(GL_QUADS)..glEnd()", "glCallList", "glutSolidCube"; a glBegin
+ * draw is named by its glBegin's line. GL_POINTS is 0, so the call name,
+ * not the primitive, tells a glBegin draw. */
 static void draw_call_name(const TraceDraw *d, char *out, size_t n)
 {
-  const char *prim = d->primitive ? enum_name((lua_Integer)d->primitive, K_PRIMITIVE) : NULL;
+  const char *prim = strcmp(d->call, "glBegin") == 0 ? enum_name((lua_Integer)d->primitive, K_PRIMITIVE) : NULL;
   if (prim) snprintf(out, n, "%s(%s)..glEnd()", d->call, prim);
   else snprintf(out, n, "%s", d->call);
 }

@@ -242,7 +242,7 @@ end
     local draws = frame:trace().draws
     assert.equal(3, #draws)
     local d = draws[1]
-    assert.same({"draws.lua", 5, {5, 18}, "glBegin", "GL_QUADS"}, {d.source, d.line, d.lines, d.call, d.primitive})
+    assert.same({"draws.lua", 3, {3, 18}, "glBegin", "GL_QUADS"}, {d.source, d.line, d.lines, d.call, d.primitive})
     -- The left half of a 16x16 frame: 128 pixels, each changed in colour
     -- (white over black) and in stencil (0 to 1).
     assert.same({128, 128}, {d.changed_color, d.changed_stencil})

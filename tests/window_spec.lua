@@ -319,10 +319,10 @@ describe("glsandbox run under Xvfb", function()
       keys("F2")
       -- solution.lua's four draws are glBegin/glEnd pairs: the floor into
       -- the stencil, the reflected cube, the blended floor, the cube. A
-      -- draw is named by the line of its glEnd, where it is issued.
+      -- draw is named by the line of its glBegin.
       local ends, n = {}, 1
       for l in GOOD:gmatch("([^\n]*)\n") do
-        if l:find("^  glEnd%(%)$") then ends[#ends + 1] = n end
+        if l:find("^  glBegin%(") then ends[#ends + 1] = n end
         n = n + 1
       end
       assert.are.equal(2, #ends, "drawFloor and drawCube each end one glBegin")

@@ -102,20 +102,24 @@ function M.steady(ms, warmup)
   return M.median(rest)
 end
 
--- One timed process through build/bench/proc_stat: wall ms and peak RSS.
-function M.process(proc_stat, env, words, attempt)
-  attempt = attempt or 1
-  local out = M.run(M.line(env, {proc_stat, table.unpack(words)}))
-  local wall, rss, status = out:match("wall_ms=(%S+) maxrss_kb=(%S+) status=(%S+)")
-  if not wall then error("proc_stat printed: " .. out, 0) end
-  if (status == "126" or status == "127") and attempt < 5 then
-    sleep(2)
-    return M.process(proc_stat, env, words, attempt + 1)
+-- One timed process through build/bench/proc_stat: wall ms, peak RSS KiB
+-- and exit status. allowed: the statuses that are not a failure ({[0] =
+-- true} unless given).
+function M.process(proc_stat, env, words, allowed)
+  allowed = allowed or {[0] = true}
+  for attempt = 1, 5 do
+    local out = M.run(M.line(env, {proc_stat, table.unpack(words)}))
+    local wall, rss, status = out:match("wall_ms=(%S+) maxrss_kb=(%S+) status=(%S+)")
+    if not wall then error("proc_stat printed: " .. out, 0) end
+    status = tonumber(status)
+    if (status == 126 or status == 127) and attempt < 5 then
+      sleep(2)
+    elseif not allowed[status] then
+      error(("exit status %d from: %s"):format(status, M.command(words)), 0)
+    else
+      return tonumber(wall), tonumber(rss), status
+    end
   end
-  if tonumber(status) ~= 0 then
-    error(("exit status %s from: %s"):format(status, M.command(words)), 0)
-  end
-  return tonumber(wall), tonumber(rss)
 end
 
 -- Formats a summary as "median (min–max)".

@@ -47,6 +47,7 @@ function M.main(args)
   ropts.trace = opts.trace ~= nil
   ropts.draws = opts.draws
   ropts.echo = true
+  gs.watchdog(true)
   local frame, err, extras = gs.render(files[1], ropts)
   if not opts.quiet then report.warnings(extras and extras.warnings) end
   if not frame then
