@@ -312,32 +312,35 @@ if not plotted then say("plot failed: %s", plot_err) end
 
 -- {====== where the time goes: perf's share of samples per library
 
--- Single-threaded (LP_NUM_THREADS=0), so the shares are of one thread's time.
-local function profile(scene, frames)
+-- perf's share of samples by library and by symbol of one run of words.
+local function profile(env, words)
   local data = TMP .. "/perf.data"
-  local words = {"perf", "record", "-q", "-F", "2000", "-o", data, "--", GLSANDBOX, "exec", "bench/frames.lua",
-                 scene, 512, frames}
-  local ok = pcall(measure.run, measure.line({LP_NUM_THREADS = "0"}, words))
-  if not ok then return nil end
-  local ok2, out = pcall(measure.run, "perf report -i " .. data .. " --no-children --sort dso --stdio -q")
-  if not ok2 then return nil end
-  local rows = {}
-  for share, dso in out:gmatch("%s*([%d.]+)%%%s+(%S+)") do
-    if #rows < 7 then rows[#rows + 1] = {share = tonumber(share), dso = dso} end
+  local record = {"perf", "record", "-q", "-F", "2000", "-o", data, "--", table.unpack(words)}
+  if not pcall(measure.run, measure.line(env, record)) then return nil end
+  local function top(sort, n)
+    local ok, out = pcall(measure.run, "perf report -i " .. data .. " --no-children --sort " .. sort .. " --stdio -q")
+    if not ok then return nil end
+    local rows = {}
+    for share, name in out:gmatch("%s*([%d.]+)%%%s+([^\n]-)%s*\n") do
+      name = name:gsub("%s+%-%s+%-%s*$", ""):gsub("%s+$", "")
+      if #rows < n then rows[#rows + 1] = {share = tonumber(share), name = name} end
+    end
+    return rows
   end
-  return rows
+  local dsos, symbols = top("dso", 8), top("dso,symbol", 8)
+  if not dsos or not symbols then return nil end
+  for _, s in ipairs(symbols) do s.name = (s.name:gsub("%s+%[%.%]%s+", ": "):gsub("%s+%[k%]%s+", ": [kernel] ")) end
+  return {dsos = dsos, symbols = symbols}
+end
+-- Single-threaded (LP_NUM_THREADS=0), so the shares are of one thread's time.
+local function frame_profile(scene, frames)
+  return profile({LP_NUM_THREADS = "0"}, {GLSANDBOX, "exec", "bench/frames.lua", scene, 512, frames})
 end
 local profiles = {
-  lab = profile("examples/reflection/solution.lua", 1500),
-  immediate = profile("bench/scenes/points_immediate.lua", 60),
+  lab = frame_profile("examples/reflection/solution.lua", 1500),
+  immediate = frame_profile("bench/scenes/points_immediate.lua", 60),
 }
 say("profiled: %s", profiles.lab and "yes" or "perf unavailable")
-
--- }======
-
--- {====== 5: grading accuracy against run time
-
-local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = TMP, runs = RUNS, say = say})
 
 -- }======
 
@@ -422,6 +425,16 @@ for _, kind in ipairs({"zfight", "lab"}) do
   say("depth precision (%s): pixels differing at near/far 1e-9, near swept: %d", kind,
       depth[kind][#RATIOS].near.pixels)
 end
+
+-- }======
+
+-- {====== 5: grading accuracy against run time
+
+-- make bench must end within five minutes: the headline grading repeats
+-- only while there is time left before this.
+local DEADLINE = started + 285
+local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = TMP, runs = RUNS, say = say,
+                           clock = gs.clock, deadline = DEADLINE, profile = profile})
 
 -- }======
 
@@ -588,10 +601,20 @@ w("")
 if profiles.lab and profiles.immediate then
   w("| lab (1500 frames) | share | 10^5 points immediate (60 frames) | share |")
   w("| --- | --- | --- | --- |")
-  for i = 1, math.max(#profiles.lab, #profiles.immediate) do
-    local a, b = profiles.lab[i], profiles.immediate[i]
-    w("| %s | %s | %s | %s |", a and a.dso or "", a and ("%.1f %%"):format(a.share) or "",
-      b and b.dso or "", b and ("%.1f %%"):format(b.share) or "")
+  for i = 1, math.max(#profiles.lab.dsos, #profiles.immediate.dsos) do
+    local a, b = profiles.lab.dsos[i], profiles.immediate.dsos[i]
+    w("| %s | %s | %s | %s |", a and a.name or "", a and ("%.1f %%"):format(a.share) or "",
+      b and b.name or "", b and ("%.1f %%"):format(b.share) or "")
+  end
+  w("")
+  w("Largest symbols (liblua5.4 and libOSMesa ship without symbols here, so their samples show as addresses):")
+  w("")
+  w("| lab | share | 10^5 points immediate | share |")
+  w("| --- | --- | --- | --- |")
+  for i = 1, math.max(#profiles.lab.symbols, #profiles.immediate.symbols) do
+    local a, b = profiles.lab.symbols[i], profiles.immediate.symbols[i]
+    w("| %s | %s | %s | %s |", a and a.name or "", a and ("%.1f %%"):format(a.share) or "",
+      b and b.name or "", b and ("%.1f %%"):format(b.share) or "")
   end
 else
   w("perf was not available, so no profile was taken.")

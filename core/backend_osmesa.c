@@ -24,10 +24,11 @@ static Surface *kept;
 
 static void destroy(Surface *s)
 {
-  /* No OSMesaMakeCurrent(NULL) first: OSMesaDestroyContext unbinds the
-   * context itself, and the unbinding call crashed inside Mesa when an
-   * allocation had failed just before (a render near the memory limit). */
-  if (s->ctx) OSMesaDestroyContext(s->ctx);
+  /* Unbind first: Mesa 22 crashes destroying the current context. */
+  if (s->ctx) {
+    OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(s->ctx);
+  }
   free(s->pixels);
   free(s);
 }

@@ -156,9 +156,15 @@ function M.run(ctx)
               #normal, row.per_sub, pct(a.ok, a.ok_n), pct(a.caught, a.bug_n))
     end
   end
+  -- Cheapest by the median time a submission takes in its worker (over
+  -- the 21, robust to one slow moment), then by the run's wall time.
+  local function cost(row) return row.sub and row.sub.median or row.per_sub end
   local cheapest
   for _, row in ipairs(grid) do
-    if row.acc.exact and (not cheapest or row.per_sub < cheapest.per_sub) then cheapest = row end
+    if row.acc.exact and (not cheapest or cost(row) < cost(cheapest) or
+                          (cost(row) == cost(cheapest) and row.per_sub < cheapest.per_sub)) then
+      cheapest = row
+    end
   end
 
   -- err_*: once, at the default setting, with a short time limit.
@@ -174,10 +180,16 @@ function M.run(ctx)
   local hdir = dir .. "/class"
   measure.run("rm -rf " .. measure.quote(hdir) .. " && mkdir -p " .. measure.quote(hdir))
   local class = {}
+  local texts = {}
+  for i, src in ipairs(normal) do
+    local f = assert(io.open(src, "rb"))
+    texts[i] = f:read("a")
+    f:close()
+  end
   for i = 1, M.HEADLINE.submissions do
-    local src = normal[(i - 1) % #normal + 1]
-    local dst = ("%s/s%03d_%s"):format(hdir, i, src:match("([^/]+)$"))
-    measure.run("cp " .. measure.quote(src) .. " " .. measure.quote(dst))
+    local k = (i - 1) % #normal + 1
+    local dst = ("%s/s%03d_%s"):format(hdir, i, normal[k]:match("([^/]+)$"))
+    write(dst, texts[k])
     class[i] = dst
   end
   local head_walls, head_acc = {}, nil
@@ -189,6 +201,8 @@ function M.run(ctx)
     if ctx.deadline and ctx.clock() + g.wall / 1000 > ctx.deadline then break end
   end
   local headline = measure.summary(head_walls)
+  local profile = ctx.profile and ctx.profile(nil, {ctx.glsandbox, "grade", "--reference", "examples/reflection/solution.lua",
+    "--out", dir .. "/out_profile", "--quiet", "--size", "256x256", table.unpack(normal)})
 
   -- The report section.
   local L = {}
@@ -203,7 +217,9 @@ function M.run(ctx)
   end)())
   w("One grade run per setting (%d submissions, --jobs = the CPUs): \"s per submission\" is the run's wall time", #normal)
   w("over the submissions; \"in its worker\" is the median (min–max) over the submissions of the time each took in")
-  w("its worker (results.json `seconds`). Accuracy does not vary between runs: renders are deterministic.")
+  w("its worker (results.json `seconds`): the per-submission figure is a median over %d submissions rather than", #normal)
+  w("over 5 runs, which would not fit in make bench's five minutes. Renders are deterministic, so accuracy does not")
+  w("vary between runs.")
   w("")
   w("| size | views | s per submission | in its worker, s | correct given full marks | buggy caught | exact |")
   w("| --- | --- | --- | --- | --- | --- | --- |")
@@ -226,8 +242,9 @@ function M.run(ctx)
     w("")
   end
   if cheapest then
-    w("Cheapest setting that is still exact: **%d² with %d views, %.3f s per submission**.", cheapest.size,
-      cheapest.views, cheapest.per_sub)
+    w("Cheapest setting that is still exact (by the median time in a worker): **%d² with %d views, %.3f s in its",
+      cheapest.size, cheapest.views, cost(cheapest))
+    w("worker, %.3f s per submission of the run's wall time**.", cheapest.per_sub)
   else
     w("No setting in the grid grades the corpus exactly.")
   end
@@ -244,6 +261,19 @@ function M.run(ctx)
     measure.fmt(headline, 2), headline.n, headline.n == 1 and "" or "s",
     headline.n < ctx.runs and (" (fewer than %d: more would pass make bench's five minutes)"):format(ctx.runs) or "",
     pct(head_acc.ok, head_acc.ok_n), pct(head_acc.caught, head_acc.bug_n))
+  w("")
+  if profile then
+    w("Where grading's time goes: `perf record` of grading the %d ok_* and bug_* files at 256² × 4 views (the", #normal)
+    w("parent and its forked workers), share of samples by library, and the largest symbols:")
+    w("")
+    w("| library | share | | symbol | share |")
+    w("| --- | --- | --- | --- | --- |")
+    for i = 1, math.max(#profile.dsos, #profile.symbols) do
+      local d, s = profile.dsos[i], profile.symbols[i]
+      w("| %s | %s | | %s | %s |", d and d.name or "", d and ("%.1f %%"):format(d.share) or "",
+        s and s.name or "", s and ("%.1f %%"):format(s.share) or "")
+    end
+  end
   return {lines = L, headline = headline, headline_s = headline.median, cheapest = cheapest, grid = grid,
           class_dir = hdir, normal = normal}
 end

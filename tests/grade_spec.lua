@@ -1,0 +1,469 @@
+-- glsandbox grade, run as the instructor runs it, on the corpus of student
+-- variants in tests/corpus (see its README.md): correct variants get full
+-- marks, buggy ones lose points from the default views with the right hint,
+-- broken ones get score 0 with the reason, and every format's results.json
+-- has the keys and types its engine reads. Names from submissions never
+-- write outside --out.
+
+local json = require "dkjson"
+local lfs = require "lfs"
+
+local ROOT = (debug.getinfo(1, "S").source:match("^@(.*)/tests/[^/]*$") or ".")
+local EXE = ROOT .. "/build/glsandbox"
+local SOLUTION = ROOT .. "/examples/reflection/solution.lua"
+local LAB_SPEC = ROOT .. "/examples/reflection/grading.lua"
+local CORPUS = ROOT .. "/tests/corpus"
+local AUTOGRADER = ROOT .. "/examples/reflection/autograder"
+local TIMEOUT = 3   -- seconds per submission: the hang in C costs two of them
+
+local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
+
+local function read(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local text = f:read("a")
+  f:close()
+  return text
+end
+
+local function write(path, text)
+  local f = assert(io.open(path, "wb"))
+  assert(f:write(text))
+  assert(f:close())
+end
+
+-- Runs a shell command; returns its exit status, stdout and stderr.
+local function sh(cmd, dir)
+  local out, err = os.tmpname(), os.tmpname()
+  local _, _, code = os.execute(("cd %s && %s >%s 2>%s"):format(q(dir or ROOT), cmd, q(out), q(err)))
+  local o, e = read(out), read(err)
+  os.remove(out)
+  os.remove(err)
+  return code, o, e
+end
+
+local function grade(args, dir)
+  return sh(q(EXE) .. " grade " .. args, dir)
+end
+
+local function tmpdir()
+  local p = os.tmpname()
+  os.remove(p)
+  assert(lfs.mkdir(p))
+  return p
+end
+
+local function rm_rf(p) os.execute("rm -rf " .. q(p)) end
+
+local function results(dir, name)
+  local text = read(dir .. "/" .. name .. "/results.json")
+  assert(text, "no results.json for " .. name)
+  local r = json.decode(text)
+  assert(type(r) == "table", "results.json of " .. name .. " is not JSON")
+  return r
+end
+
+-- Every file under dir, relative.
+local function tree(dir, prefix, out)
+  out = out or {}
+  for e in lfs.dir(dir) do
+    if e ~= "." and e ~= ".." then
+      local p = dir .. "/" .. e
+      local rel = (prefix and prefix .. "/" or "") .. e
+      out[rel] = true
+      if lfs.symlinkattributes(p, "mode") == "directory" then tree(p, rel, out) end
+    end
+  end
+  return out
+end
+
+local function corpus_files()
+  local list = {}
+  for e in lfs.dir(CORPUS) do
+    if e:match("%.lua$") then list[#list + 1] = e:gsub("%.lua$", "") end
+  end
+  table.sort(list)
+  return list
+end
+
+-- What each corpus file must get. ok: full marks; a string: the text its
+-- hint holds; err: the reason's text.
+local EXPECT = {
+  ok_stencil_ref = "ok", ok_always = "ok", ok_multmatrix = "ok", ok_scaled = "ok", ok_reset_order = "ok",
+  ok_display_list = "ok", ok_triangles = "ok", ok_stencil_less = "ok", ok_front_face = "ok", ok_incr = "ok",
+  bug_no_stencil_on_reflection = {hint = "reflection_confined",
+    text = "Your reflection (drawCube() at line 89) is drawn without the stencil test, so it shows outside the " ..
+           "floor and from below: call glEnable(GL_STENCIL_TEST) and glStencilFunc(GL_EQUAL, 1, 3) before it."},
+  bug_no_cull = {hint = "marking_culls", text = "draws the floor with culling off"},
+  bug_color_mask = {hint = "color_mask_restored", text = "glColorMask is still off after your stencil pass"},
+  bug_depth_test = {hint = "depth_test_restored", text = "the depth test is off when drawCube() at line 89"},
+  bug_wrong_axis = {hint = "reflection_placed", text = "is not where the mirror image belongs: it spans y ="},
+  bug_stencil_left_on = {hint = "stencil_off_after_reflection", text = "the stencil test is still on when"},
+  bug_no_blend = {hint = "blend_over_reflection", text = "without blending, so it hides the reflection"},
+  bug_blend_factors = {hint = "blend_over_reflection",
+    text = "blends with glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)"},
+  bug_no_reflection = {hint = "has_reflection", text = "Your scene has no mirrored draw"},
+  bug_marking_draws_color = {hint = "marking_writes_no_color", text = "also draws into the colour buffer"},
+  bug_floor_before_reflection = {hint = "blend_over_reflection",
+    text = "the floor is not drawn over your reflection after it"},
+  err_syntax = {reason = "err_syntax.lua:62: ')' expected near ';'", graded = false, status = "ungradable"},
+  err_runtime = {reason = "err_runtime.lua:94: attempt to call a nil value (global 'drawFlor'); did you mean drawFloor?",
+                 status = "error"},
+  err_endless_loop = {reason = "err_endless_loop.lua:63: instruction budget exceeded", status = "error"},
+  err_memory_bomb = {reason = "err_memory_bomb.lua:63: memory budget exceeded", status = "error"},
+  err_os_exit = {reason = "err_os_exit.lua:63: attempt to call a nil value (field 'exit')", status = "error"},
+  err_hang_in_c = {reason = "it ran past the " .. TIMEOUT .. " s time limit (a hang, or an endless loop inside a GL call)",
+                   status = "timeout"},
+}
+
+local function find(s, text) return s:find(text, 1, true) ~= nil end
+
+describe("glsandbox grade on the corpus, default spec", function()
+  local out, code, stdout, stderr, names
+
+  setup(function()
+    out = tmpdir()
+    names = corpus_files()
+    local args = {"--reference", q(SOLUTION), "--out", q(out), "--jobs 2", "--timeout", TIMEOUT}
+    for _, n in ipairs(names) do args[#args + 1] = q(CORPUS .. "/" .. n .. ".lua") end
+    code, stdout, stderr = grade(table.concat(args, " "))
+  end)
+  teardown(function() rm_rf(out) end)
+
+  it("has an expectation for every corpus file", function()
+    for _, n in ipairs(names) do assert.is_not_nil(EXPECT[n], n .. " has no expectation in grade_spec.lua") end
+  end)
+
+  it("exits 1 because one submission could not be graded (the syntax error), nothing else", function()
+    assert.are.equal(1, code, stderr)
+    assert.are.equal("", stderr)
+  end)
+
+  it("gives every correct variant full marks", function()
+    for n, e in pairs(EXPECT) do
+      if e == "ok" then
+        local r = results(out, n)
+        assert.are.equal(8, r.max_score, n)
+        assert.are.equal(8, r.score, n .. ": " .. tostring(r.overview))
+        assert.are.equal("passed", r.status, n)
+        assert.are.same({}, r.hints, n)
+      end
+    end
+  end)
+
+  it("takes points from every buggy variant through at least one default view, with the right hint", function()
+    for n, e in pairs(EXPECT) do
+      if type(e) == "table" and e.hint then
+        local r = results(out, n)
+        assert.is_true(r.score < r.max_score, n .. " got full marks")
+        local image_failed = false
+        for _, t in ipairs(r.tests) do
+          if t.kind ~= "rule" and not t.passed then image_failed = true end
+        end
+        assert.is_true(image_failed, n .. ": no default view shows the bug")
+        assert.are.equal(1, #r.hints, n .. " hints: " .. json.encode(r.hints))
+        assert.are.equal(e.hint, r.hints[1].id, n)
+        assert.is_true(find(r.hints[1].message, e.text), n .. ": " .. r.hints[1].message)
+      end
+    end
+  end)
+
+  it("gives a failing compare its picture, counts, box and the hint in plain words", function()
+    local r = results(out, "bug_no_stencil_on_reflection")
+    local failing
+    for _, t in ipairs(r.tests) do
+      if t.id == "grazing-color" then failing = t end
+    end
+    assert.is_false(failing.passed)
+    assert.is_true(failing.mismatched > 0 and failing.mismatched <= failing.compared)
+    assert.are.equal(4, #failing.box)
+    assert.are.equal("grazing-color.png", failing.image)
+    local png = read(out .. "/bug_no_stencil_on_reflection/grazing-color.png")
+    assert.are.equal("\137PNG", png:sub(1, 4))
+    assert.is_true(find(failing.output, ("%d of %d pixels"):format(failing.mismatched, failing.compared)))
+    assert.is_true(find(failing.output, "is drawn without the stencil test, so it shows outside the floor and from below"))
+  end)
+
+  it("gives broken scripts score 0 with the reason, file:line in the student's file name", function()
+    for n, e in pairs(EXPECT) do
+      if type(e) == "table" and e.reason then
+        local r = results(out, n)
+        assert.are.equal(0, r.score, n)
+        assert.are.equal(8, r.max_score, n)
+        assert.are.equal(e.status, r.status, n)
+        assert.are.equal(e.graded ~= false, r.graded, n)
+        assert.is_true(find(r.reason, e.reason), n .. ": " .. tostring(r.reason))
+        for _, t in ipairs(r.tests) do assert.is_false(t.passed, n) end
+      end
+    end
+    assert.are.equal(EXPECT.err_runtime.reason, results(out, "err_runtime").reason)
+    assert.are.equal(EXPECT.err_syntax.reason, results(out, "err_syntax").reason)
+  end)
+
+  it("writes summary.csv with a row per submission, in the order given", function()
+    local lines = {}
+    for l in read(out .. "/summary.csv"):gmatch("[^\n]+") do lines[#lines + 1] = l end
+    assert.are.equal("name,submission,score,max_score,status,failed_tests,reason", lines[1])
+    assert.are.equal(#names + 1, #lines)
+    for i, n in ipairs(names) do
+      local r = results(out, n)
+      assert.is_true(lines[i + 1]:sub(1, #n + #n + 6) == n .. "," .. n .. ".lua,", lines[i + 1])
+      assert.is_true(find(lines[i + 1], (",%g,8,%s,"):format(r.score, r.status)), lines[i + 1])
+    end
+  end)
+
+  it("prints a table ending with the count and time", function()
+    assert.is_true(find(stdout, "ok_triangles"))
+    assert.is_truthy(stdout:match("\n27 submissions graded in [%d.]+ s %([%d.]+ s each%); "))
+  end)
+end)
+
+describe("glsandbox grade with the lab's spec", function()
+  local out, code, stderr
+  local subset = {}
+
+  setup(function()
+    out = tmpdir()
+    for n, e in pairs(EXPECT) do
+      if e == "ok" or e.hint then subset[#subset + 1] = n end
+    end
+    table.sort(subset)
+    local args = {"--reference", q(SOLUTION), "--spec", q(LAB_SPEC), "--out", q(out), "--jobs 2", "--format gradescope",
+                  "--quiet"}
+    for _, n in ipairs(subset) do args[#args + 1] = q(CORPUS .. "/" .. n .. ".lua") end
+    args[#args + 1] = q(ROOT .. "/examples/reflection/lab.lua")
+    args[#args + 1] = q(ROOT .. "/examples/reflection/step3_stencil.lua")
+    code, _, stderr = grade(table.concat(args, " "))
+  end)
+  teardown(function() rm_rf(out) end)
+
+  it("exits 0 when everything could be graded", function()
+    assert.are.equal(0, code, stderr)
+  end)
+
+  it("writes Gradescope's results.json: score, execution_time, output, tests with their keys", function()
+    local status_seen = {}
+    for _, n in ipairs(subset) do
+      local r = results(out, n)
+      assert.are.equal("number", type(r.score))
+      assert.are.equal(16, r.max_score)
+      assert.are.equal("number", type(r.execution_time))
+      assert.are.equal("string", type(r.output))
+      assert.are.equal(16, #r.tests)
+      for _, t in ipairs(r.tests) do
+        assert.are.equal("string", type(t.name))
+        assert.are.equal("number", type(t.score))
+        assert.are.equal("number", type(t.max_score))
+        assert.is_true(t.status == "passed" or t.status == "failed")
+        status_seen[t.status] = true
+        assert.are.equal("string", type(t.output))
+        assert.are.equal("md", t.output_format)
+        assert.are.equal("visible", t.visibility)
+        assert.are.equal(t.status == "passed" and t.max_score or 0, t.score)
+      end
+    end
+    assert.is_true(status_seen.passed and status_seen.failed)
+  end)
+
+  it("gives correct variants 16/16 and takes points from every buggy one, step by step", function()
+    for _, n in ipairs(subset) do
+      local r = results(out, n)
+      if EXPECT[n] == "ok" then
+        assert.are.equal(16, r.score, n .. ": " .. r.output)
+      else
+        assert.is_true(r.score < 16, n)
+        assert.is_true(find(r.output, EXPECT[n].text), n .. ": " .. r.output)
+      end
+    end
+    -- The lab as handed out scores least, the lab's step 3 more.
+    assert.is_true(results(out, "lab").score < results(out, "step3_stencil").score)
+    assert.is_true(results(out, "step3_stencil").score < 16)
+  end)
+
+  it("scores an unmet requirement as failed, not as a free pass", function()
+    local r = results(out, "lab")
+    for _, t in ipairs(r.tests) do
+      if t.name:match("The stencil pass culls") then
+        assert.are.equal("failed", t.status)
+        assert.is_true(find(t.output, "nothing marks the stencil buffer, so there is no stencil pass to check yet"))
+      end
+    end
+  end)
+end)
+
+describe("glsandbox grade --format prairielearn", function()
+  local out, code
+
+  setup(function()
+    out = tmpdir()
+    code = grade(("--reference %s --out %s --format prairielearn --quiet %s %s %s"):format(q(SOLUTION), q(out),
+      q(CORPUS .. "/bug_no_cull.lua"), q(CORPUS .. "/ok_scaled.lua"), q(CORPUS .. "/err_syntax.lua")))
+  end)
+  teardown(function() rm_rf(out) end)
+
+  it("writes score in [0, 1], tests with points, max_points, message, and pictures as data URIs", function()
+    assert.are.equal(1, code)
+    local r = results(out, "bug_no_cull")
+    assert.is_true(r.gradable)
+    assert.are.equal(0.75, r.score)
+    assert.are.equal("string", type(r.message))
+    local pictures = 0
+    for _, t in ipairs(r.tests) do
+      assert.are.equal("string", type(t.name))
+      assert.are.equal("number", type(t.points))
+      assert.are.equal(1, t.max_points)
+      assert.are.equal("string", type(t.message))
+      assert.are.equal("table", type(t.images))
+      for _, img in ipairs(t.images) do
+        pictures = pictures + 1
+        local b64 = img.url:match("^data:image/png;base64,([%w+/=]+)$")
+        assert.is_not_nil(b64, img.url:sub(1, 40))
+        assert.are.equal("\137PNG", require("basexx").from_base64(b64):sub(1, 4))
+        assert.are.equal(read(out .. "/bug_no_cull/" .. t.name:match("^(%a+)"):lower():gsub("colour", "below-color")
+          :gsub("stencil", "below-stencil") .. ".png"), require("basexx").from_base64(b64))
+      end
+    end
+    assert.are.equal(2, pictures)  -- the two compares from below
+    assert.are.equal(1.0, results(out, "ok_scaled").score)
+  end)
+
+  it("marks a syntax error gradable false, with the reason", function()
+    local r = results(out, "err_syntax")
+    assert.is_false(r.gradable)
+    assert.are.equal(0, r.score)
+    assert.are.same({"err_syntax.lua:62: ')' expected near ';'"}, r.format_errors)
+  end)
+end)
+
+describe("glsandbox grade on awkward submissions", function()
+  local root, out, code, stderr, before
+
+  setup(function()
+    root = tmpdir()
+    out = root .. "/out"
+    local solution = read(SOLUTION)
+    local function folder(path, files)
+      os.execute("mkdir -p " .. q(root .. "/" .. path))
+      for name, text in pairs(files) do write(root .. "/" .. path .. "/" .. name, text) end
+    end
+    folder("subs/evil", {["lab.lua"] = solution})
+    folder("subs/a/b", {["lab.lua"] = solution})
+    folder("subs/...", {["lab.lua"] = solution})
+    folder("subs/-rf", {["lab.lua"] = solution})
+    folder("subs/summary.csv", {["lab.lua"] = solution})
+    folder("subs/two/b", {["lab.lua"] = solution})
+    folder("subs/several", {["lab.lua"] = solution, ["helper.lua"] = "return 1\n"})
+    folder("subs/ambiguous", {["mine.lua"] = solution, ["other.lua"] = solution})
+    folder("subs/empty", {["notes.txt"] = "nothing\n"})
+    folder("subs/nested", {})
+    folder("subs/nested/inner", {["mine.lua"] = solution})
+    folder("subs/alice", {["lab.lua"] = "function display()\n  glClear(GL_COLOR_BUFFER_BIT)\n  nope()\nend\n"})
+    write(root .. "/subs/we ird;$(touch pwned).lua", solution)
+    before = tree(root)
+    code, _, stderr = grade(table.concat({"--reference", q(SOLUTION), "--out", q(out), "--quiet",
+      q(root .. "/subs/a/../evil"), q(root .. "/subs/a/b"), q(root .. "/subs/..."), q(root .. "/subs/-rf"),
+      q(root .. "/subs/summary.csv"), q(root .. "/subs/two/b"), q(root .. "/subs/several"),
+      q(root .. "/subs/ambiguous"), q(root .. "/subs/empty"), q(root .. "/subs/nested"), q(root .. "/subs/alice"),
+      q(root .. "/subs/we ird;$(touch pwned).lua"), q(root .. "/subs/missing.lua"), q(root .. "/subs/a/b/..")}, " "),
+      root .. "/subs")
+  end)
+  teardown(function() rm_rf(root) end)
+
+  it("writes nothing outside --out", function()
+    local after = tree(root)
+    for p in pairs(after) do
+      if not before[p] and p ~= "out" and p:sub(1, 4) ~= "out/" then error("written outside --out: " .. p) end
+    end
+  end)
+
+  it("names each submission by its file-safe basename, distinct, never the summary's name", function()
+    local made = {}
+    for e in lfs.dir(out) do
+      if e ~= "." and e ~= ".." then made[#made + 1] = e end
+    end
+    table.sort(made)
+    assert.are.same({"___", "_rf", "a", "alice", "ambiguous", "b", "b-2", "empty", "evil", "missing", "nested",
+                     "several", "summary.csv", "summary.csv-2", "we_ird__touch_pwned_"}, made)
+    assert.are.equal("file", lfs.attributes(out .. "/summary.csv", "mode"))
+    assert.are.equal(8, results(out, "summary.csv-2").score)
+    assert.are.equal(8, results(out, "evil").score)
+    assert.are.equal(8, results(out, "a").score)  -- subs/a/b/.. is the folder a
+  end)
+
+  it("picks lab.lua among several, a lone script one level down, and says why others can't be graded", function()
+    assert.are.equal("lab.lua", results(out, "several").script)
+    assert.are.equal(8, results(out, "nested").score)
+    assert.are.equal("inner/mine.lua", results(out, "nested").submission)
+    local amb = results(out, "ambiguous")
+    assert.is_false(amb.graded)
+    assert.are.equal(root .. "/subs/ambiguous: the submission holds several .lua files (mine.lua, other.lua) and " ..
+      "none is named solution.lua or lab.lua or solution.lua or main.lua; name the one to grade solution.lua", amb.reason)
+    assert.are.equal(root .. "/subs/empty: the submission holds no .lua file", results(out, "empty").reason)
+    assert.are.equal(root .. "/subs/missing.lua: no such file or folder", results(out, "missing").reason)
+    assert.are.equal(1, code, stderr)
+  end)
+
+  it("shows a script error at file:line of the student's own file", function()
+    assert.are.equal("lab.lua:3: attempt to call a nil value (global 'nope')", results(out, "alice").reason)
+  end)
+end)
+
+describe("glsandbox grade's usage errors", function()
+  local out
+  setup(function() out = tmpdir() end)
+  teardown(function() rm_rf(out) end)
+
+  it("refuses --trusted", function()
+    local code, _, err = grade(("--reference %s --out %s --trusted %s"):format(q(SOLUTION), q(out), q(SOLUTION)))
+    assert.are.equal(2, code)
+    assert.are.equal("glsandbox grade: --trusted is refused: submissions are student code and always run sandboxed\n", err)
+  end)
+
+  it("stops with status 2 when the reference fails", function()
+    local code, _, err = grade(("--reference %s --out %s %s"):format(q(CORPUS .. "/err_runtime.lua"), q(out), q(SOLUTION)))
+    assert.are.equal(2, code)
+    assert.is_true(find(err, CORPUS .. "/err_runtime.lua:94: attempt to call a nil value (global 'drawFlor')"))
+    assert.is_true(find(err, "glsandbox grade: the reference " .. CORPUS .. "/err_runtime.lua fails, so nothing can be " ..
+      "graded against it\n"))
+  end)
+
+  it("names the spec's file and the field in a bad spec", function()
+    local spec = out .. "/spec.lua"
+    write(spec, "return {views = {{name = 'v', elevation = 30}}, tests = {{name = 't', view = 'v', poinst = 2}}}\n")
+    local code, _, err = grade(("--reference %s --spec %s --out %s %s"):format(q(SOLUTION), q(spec), q(out), q(SOLUTION)))
+    assert.are.equal(2, code)
+    assert.are.equal("glsandbox grade: " .. spec .. ": groups[1].tests[1]: unknown field 'poinst' (did you mean points?)\n",
+      err)
+  end)
+end)
+
+describe("the Gradescope autograder folder", function()
+  local root
+  setup(function()
+    root = tmpdir()
+    os.execute("mkdir -p " .. q(root .. "/submission"))
+    write(root .. "/submission/lab.lua", read(CORPUS .. "/bug_no_cull.lua"))
+  end)
+  teardown(function() rm_rf(root) end)
+
+  it("reads the submission and writes results/results.json", function()
+    local code, _, err = sh(("AUTOGRADER_ROOT=%s AUTOGRADER_SOURCE=%s GLSANDBOX=%s sh %s"):format(q(root), q(AUTOGRADER),
+      q(EXE), q(AUTOGRADER .. "/run_autograder")))
+    assert.are.equal(0, code, err)
+    local r = json.decode(read(root .. "/results/results.json"))
+    assert.are.equal(13, r.score)
+    assert.are.equal(16, r.max_score)
+    assert.are.equal(16, #r.tests)
+    assert.is_true(find(r.output, "draws the floor with culling off"))
+  end)
+
+  it("still writes a results.json when glsandbox itself breaks", function()
+    local code = sh(("AUTOGRADER_ROOT=%s AUTOGRADER_SOURCE=%s GLSANDBOX=/bin/false sh %s"):format(q(root), q(AUTOGRADER),
+      q(AUTOGRADER .. "/run_autograder")))
+    assert.are.equal(1, code)
+    local r = json.decode(read(root .. "/results/results.json"))
+    assert.are.equal(0, r.score)
+    assert.are.equal("The autograder could not grade this submission (glsandbox exited with status 1). Your " ..
+      "instructor can see the log; please tell them.", r.output)
+  end)
+end)
