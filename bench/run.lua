@@ -447,6 +447,7 @@ local function w(fmtstr, ...) L[#L + 1] = select("#", ...) > 0 and fmtstr:format
 local function ratio(a, b) return a.median / b.median end
 
 local lab512, imm512, list512 = frames.lab[512], frames.immediate[512], frames.list[512]
+local lab512_t0_gap = lab512.lua_t0 and (lab512.lua_t0.median - lab512.c_t0.median)
 local st256 = startup.lab[256]
 local goal_rows = {
   {"Lua/C frame ratio, lab at 512²", "≤ 1.05", ratio(lab512.lua, lab512.c), 1.05, "le",
@@ -510,6 +511,74 @@ for _, g in ipairs(goal_rows) do
   w("| %s | %s | %s | %s |", g[1], g[2], g[6], verdict)
 end
 w("")
+
+-- What bounds each missed goal, from this run's figures and profiles.
+local function share(prof, name)
+  if not prof then return nil end
+  local total = 0
+  for _, d in ipairs(prof.dsos) do
+    if d.name:find(name, 1, true) then total = total + d.share end
+  end
+  return total
+end
+local misses = {}
+for _, g in ipairs(goal_rows) do
+  local met = g[3] and ((g[5] == "le" and g[3] <= g[4]) or (g[5] == "ge" and g[3] >= g[4]))
+  if g[3] and not met then misses[#misses + 1] = g[1] end
+end
+local function missed(prefix)
+  for _, m in ipairs(misses) do if m:sub(1, #prefix) == prefix then return true end end
+  return false
+end
+if #misses > 0 then
+  w("## What bounds the missed goals")
+  w("")
+  if missed("Lua/C frame ratio") then
+    local lua_p, bind_p = share(profiles.lab, "liblua"), share(profiles.lab, "glsandbox")
+    w("- **Lab frame ratio.** The host adds %.3f ms to a %.3f ms frame at 512² (%.3f ms single-threaded, ratio %.3f).",
+      lab512.lua.median - lab512.c.median, lab512.c.median, lab512_t0_gap or 0, lab512.lua_t0 and ratio(lab512.lua_t0, lab512.c_t0) or 0)
+    w("  display() makes about 630 calls into GL a frame (260 per floor, 42 per cube, the state calls) from")
+    w("  Lua loops; single-threaded, the interpreter (liblua5.4) takes %s of the samples and the bindings (glsandbox)",
+      lua_p and ("%.1f %%"):format(lua_p) or "?")
+    w("  %s. What bounds it is the Lua VM's call into C, not a slow path in the bindings; the per-round ratios",
+      bind_p and ("%.1f %%"):format(bind_p) or "?")
+    w("  (%.3f–%.3f) show how much of the gap is this shared machine's noise.", lab512.pair_ratio.min, lab512.pair_ratio.max)
+  end
+  if missed("call-heavy scene, immediate") then
+    w("- **Immediate mode.** Lua costs %.0f ns a vertex over C: the interpreter's loop, the global lookup of",
+      (imm512.lua.median - imm512.c.median) * 10)
+    w("  glVertex2f and its call into C (liblua5.4 %s of single-threaded samples, the bindings %s).",
+      ("%.1f %%"):format(share(profiles.immediate, "liblua") or 0), ("%.1f %%"):format(share(profiles.immediate, "glsandbox") or 0))
+  end
+  if missed("call-heavy scene, display list") then
+    w("- **Display list.** A frame is one glCallList: the host's part is a handful of calls, so the gap is the")
+    w("  machine's noise (rounds %.3f–%.3f).", list512.pair_ratio.min, list512.pair_ratio.max)
+  end
+  if missed("start-up") then
+    w("- **Start-up.** glsandbox starts Lua, loads its command scripts and reads back depth and stencil besides colour.")
+  end
+  if missed("against PyOpenGL") then
+    w("- **Against PyOpenGL.** glsandbox's immediate frame is %.1f ms of which Mesa's share is the C twin's %.1f ms;",
+      imm512.lua.median, imm512.c.median)
+    w("  PyOpenGL's is %.1f ms as Debian ships it. The ratio is bounded by Mesa's own cost: even at the C twin's speed", imm512.py.median)
+    w("  it would be %.2f×.", imm512.py.median / imm512.c.median)
+  end
+  if missed("reload") and reload.worst then
+    w("- **Reload latency.** Worst p95 %.1f ms (%s); the watch's own figure from seeing the change is %.1f ms p95, so",
+      reload.worst_p95, reload.worst.pattern, (reload.worst.reported_seen_summary.p95 or 0) * 1000)
+    w("  the rest is the time from the save's completion to the watch noticing it. Measured by bench/reload.lua;")
+    w("  the watch (core/watch.c, scripts/glsandbox/watch.lua) is where it would be fixed.")
+  end
+  if missed("grading") and grade.profile then
+    w("- **Grading.** See section 5's profile: rendering (libOSMesa, [JIT], libLLVM) is %.1f %% of the samples;",
+      (share(grade.profile, "libOSMesa") or 0) + (share(grade.profile, "JIT") or 0) + (share(grade.profile, "libLLVM") or 0))
+    w("  the kernel (page faults after fork and for fresh buffers) %.1f %%, glsandbox itself (compare, trace) %.1f %%,",
+      share(grade.profile, "kernel") or 0, share(grade.profile, "glsandbox") or 0)
+    w("  libpng and zlib (the pictures of failing tests) %.1f %%, Lua %.1f %%.",
+      (share(grade.profile, "libpng") or 0) + (share(grade.profile, "libz") or 0), share(grade.profile, "liblua") or 0)
+  end
+  w("")
+end
 
 w("## 1. Native C twins")
 w("")

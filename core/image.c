@@ -32,6 +32,10 @@ static int write_stream(FILE *f, int width, int height, ImageFormat format, cons
   png_init_io(png, f);
   /* Speed over size: these images are read once, by a test or a person. */
   png_set_compression_level(png, 1);
+  /* No row filters: libpng's adaptive filter choice took 2/3 of a 512x512
+   * save (9.2 ms against 2.6 ms) and, on these flat-shaded images, saved
+   * only a fifth of the file's size. Hot reload writes a PNG per save. */
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   int type = format == IMAGE_RGBA8 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_GRAY;
   int depth = format == IMAGE_GRAY16 ? 16 : 8;
   size_t bpp = format == IMAGE_RGBA8 ? 4 : format == IMAGE_GRAY16 ? 2 : 1;

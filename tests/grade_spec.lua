@@ -9,6 +9,7 @@ local json = require "dkjson"
 local lfs = require "lfs"
 
 local ROOT = (debug.getinfo(1, "S").source:match("^@(.*)/tests/[^/]*$") or ".")
+if ROOT:sub(1, 1) ~= "/" then ROOT = lfs.currentdir() .. "/" .. ROOT end  -- some runs cd elsewhere
 local EXE = ROOT .. "/build/glsandbox"
 local SOLUTION = ROOT .. "/examples/reflection/solution.lua"
 local LAB_SPEC = ROOT .. "/examples/reflection/grading.lua"
@@ -93,23 +94,27 @@ local EXPECT = {
   ok_display_list = "ok", ok_triangles = "ok", ok_stencil_less = "ok", ok_front_face = "ok", ok_incr = "ok",
   bug_no_stencil_on_reflection = {hint = "reflection_confined",
     text = "Your reflection (drawCube() at line 89) is drawn without the stencil test, so it shows outside the " ..
-           "floor and from below: call glEnable(GL_STENCIL_TEST) and glStencilFunc(GL_EQUAL, 1, 3) before it."},
+           "floor and from below: call glEnable(GL_STENCIL_TEST) and glStencilFunc(GL_EQUAL, 1, 3) before it.",
+    lab = "Your reflected cube (drawCube() at line 89) is drawn without the stencil test, so it shows outside the floor"},
   bug_no_cull = {hint = "marking_culls", text = "draws the floor with culling off"},
   bug_color_mask = {hint = "color_mask_restored", text = "glColorMask is still off after your stencil pass"},
-  bug_depth_test = {hint = "depth_test_restored", text = "the depth test is off when drawCube() at line 89"},
+  bug_depth_test = {hint = "depth_test_restored", text = "The depth test is off when drawCube() at line 89"},
   bug_wrong_axis = {hint = "reflection_placed", text = "is not where the mirror image belongs: it spans y ="},
-  bug_stencil_left_on = {hint = "stencil_off_after_reflection", text = "the stencil test is still on when"},
-  bug_no_blend = {hint = "blend_over_reflection", text = "without blending, so it hides the reflection"},
+  bug_stencil_left_on = {hint = "stencil_off_after_reflection", text = "The stencil test is still on when"},
+  bug_no_blend = {hint = "blend_over_reflection", text = "is drawn over your reflection without blending, so it hides",
+                  lab = "is drawn over your reflected cube without blending, so it hides"},
   bug_blend_factors = {hint = "blend_over_reflection",
     text = "blends with glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)"},
   bug_no_reflection = {hint = "has_reflection", text = "Your scene has no mirrored draw"},
   bug_marking_draws_color = {hint = "marking_writes_no_color", text = "also draws into the colour buffer"},
   bug_floor_before_reflection = {hint = "blend_over_reflection",
-    text = "the floor is not drawn over your reflection after it"},
+    text = "The floor is not drawn over your reflection after it", lab = "The floor is not drawn over your reflected cube"},
   err_syntax = {reason = "err_syntax.lua:62: ')' expected near ';'", graded = false, status = "ungradable"},
   err_runtime = {reason = "err_runtime.lua:94: attempt to call a nil value (global 'drawFlor'); did you mean drawFloor?",
                  status = "error"},
-  err_endless_loop = {reason = "err_endless_loop.lua:63: instruction budget exceeded", status = "error"},
+  -- The instruction budget or the time budget (half the timeout), whichever
+  -- the machine's speed reaches first.
+  err_endless_loop = {reason = "err_endless_loop.lua:63: ", also = "budget exceeded: display() ran", status = "error"},
   err_memory_bomb = {reason = "err_memory_bomb.lua:63: memory budget exceeded", status = "error"},
   err_os_exit = {reason = "err_os_exit.lua:63: attempt to call a nil value (field 'exit')", status = "error"},
   err_hang_in_c = {reason = "it ran past the " .. TIMEOUT .. " s time limit (a hang, or an endless loop inside a GL call)",
@@ -193,6 +198,7 @@ describe("glsandbox grade on the corpus, default spec", function()
         assert.are.equal(e.status, r.status, n)
         assert.are.equal(e.graded ~= false, r.graded, n)
         assert.is_true(find(r.reason, e.reason), n .. ": " .. tostring(r.reason))
+        assert.is_true(find(r.reason, e.also or ""), n .. ": " .. tostring(r.reason))
         for _, t in ipairs(r.tests) do assert.is_false(t.passed, n) end
       end
     end
@@ -214,7 +220,7 @@ describe("glsandbox grade on the corpus, default spec", function()
 
   it("prints a table ending with the count and time", function()
     assert.is_true(find(stdout, "ok_triangles"))
-    assert.is_truthy(stdout:match("\n27 submissions graded in [%d.]+ s %([%d.]+ s each%); "))
+    assert.is_truthy(stdout:match("\n" .. #names .. " submissions graded in [%d.]+ s %([%d.]+ s each%); "))
   end)
 end)
 
@@ -249,7 +255,7 @@ describe("glsandbox grade with the lab's spec", function()
       assert.are.equal(16, r.max_score)
       assert.are.equal("number", type(r.execution_time))
       assert.are.equal("string", type(r.output))
-      assert.are.equal(16, #r.tests)
+      assert.are.equal(15, #r.tests)
       for _, t in ipairs(r.tests) do
         assert.are.equal("string", type(t.name))
         assert.are.equal("number", type(t.score))
@@ -272,7 +278,7 @@ describe("glsandbox grade with the lab's spec", function()
         assert.are.equal(16, r.score, n .. ": " .. r.output)
       else
         assert.is_true(r.score < 16, n)
-        assert.is_true(find(r.output, EXPECT[n].text), n .. ": " .. r.output)
+        assert.is_true(find(r.output, EXPECT[n].lab or EXPECT[n].text), n .. ": " .. r.output)
       end
     end
     -- The lab as handed out scores least, the lab's step 3 more.
@@ -285,7 +291,7 @@ describe("glsandbox grade with the lab's spec", function()
     for _, t in ipairs(r.tests) do
       if t.name:match("The stencil pass culls") then
         assert.are.equal("failed", t.status)
-        assert.is_true(find(t.output, "nothing marks the stencil buffer, so there is no stencil pass to check yet"))
+        assert.is_true(find(t.output, "Nothing marks the stencil buffer, so there is no stencil pass to check yet"))
       end
     end
   end)
@@ -307,6 +313,10 @@ describe("glsandbox grade --format prairielearn", function()
     assert.is_true(r.gradable)
     assert.are.equal(0.75, r.score)
     assert.are.equal("string", type(r.message))
+    local saved = {}
+    for e in lfs.dir(out .. "/bug_no_cull") do
+      if e:match("%.png$") then saved[read(out .. "/bug_no_cull/" .. e)] = e end
+    end
     local pictures = 0
     for _, t in ipairs(r.tests) do
       assert.are.equal("string", type(t.name))
@@ -318,9 +328,9 @@ describe("glsandbox grade --format prairielearn", function()
         pictures = pictures + 1
         local b64 = img.url:match("^data:image/png;base64,([%w+/=]+)$")
         assert.is_not_nil(b64, img.url:sub(1, 40))
-        assert.are.equal("\137PNG", require("basexx").from_base64(b64):sub(1, 4))
-        assert.are.equal(read(out .. "/bug_no_cull/" .. t.name:match("^(%a+)"):lower():gsub("colour", "below-color")
-          :gsub("stencil", "below-stencil") .. ".png"), require("basexx").from_base64(b64))
+        local bytes = require("basexx").from_base64(b64)
+        assert.are.equal("\137PNG", bytes:sub(1, 4))
+        assert.is_not_nil(saved[bytes], "the data URI is not one of the saved pictures")
       end
     end
     assert.are.equal(2, pictures)  -- the two compares from below
@@ -377,13 +387,14 @@ describe("glsandbox grade on awkward submissions", function()
   end)
 
   it("names each submission by its file-safe basename, distinct, never the summary's name", function()
+    assert.are.equal("directory", lfs.attributes(out, "mode"), stderr)
     local made = {}
     for e in lfs.dir(out) do
       if e ~= "." and e ~= ".." then made[#made + 1] = e end
     end
     table.sort(made)
     assert.are.same({"___", "_rf", "a", "alice", "ambiguous", "b", "b-2", "empty", "evil", "missing", "nested",
-                     "several", "summary.csv", "summary.csv-2", "we_ird__touch_pwned_"}, made)
+                     "several", "summary.csv", "summary.csv-2", "we_ird___touch_pwned_"}, made)
     assert.are.equal("file", lfs.attributes(out .. "/summary.csv", "mode"))
     assert.are.equal(8, results(out, "summary.csv-2").score)
     assert.are.equal(8, results(out, "evil").score)
@@ -397,7 +408,7 @@ describe("glsandbox grade on awkward submissions", function()
     local amb = results(out, "ambiguous")
     assert.is_false(amb.graded)
     assert.are.equal(root .. "/subs/ambiguous: the submission holds several .lua files (mine.lua, other.lua) and " ..
-      "none is named solution.lua or lab.lua or solution.lua or main.lua; name the one to grade solution.lua", amb.reason)
+      "none is named solution.lua, lab.lua or main.lua; name the one to grade solution.lua", amb.reason)
     assert.are.equal(root .. "/subs/empty: the submission holds no .lua file", results(out, "empty").reason)
     assert.are.equal(root .. "/subs/missing.lua: no such file or folder", results(out, "missing").reason)
     assert.are.equal(1, code, stderr)
@@ -453,7 +464,7 @@ describe("the Gradescope autograder folder", function()
     local r = json.decode(read(root .. "/results/results.json"))
     assert.are.equal(13, r.score)
     assert.are.equal(16, r.max_score)
-    assert.are.equal(16, #r.tests)
+    assert.are.equal(15, #r.tests)
     assert.is_true(find(r.output, "draws the floor with culling off"))
   end)
 

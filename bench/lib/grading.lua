@@ -274,7 +274,7 @@ function M.run(ctx)
         s and s.name or "", s and ("%.1f %%"):format(s.share) or "")
     end
   end
-  return {lines = L, headline = headline, headline_s = headline.median, cheapest = cheapest, grid = grid,
+  return {lines = L, headline = headline, headline_s = headline.median, cheapest = cheapest, grid = grid, profile = profile,
           class_dir = hdir, normal = normal}
 end
 

@@ -125,7 +125,9 @@ function M.resolve(path, reference)
     pick = scripts[1]
   else
     local wanted = {M.basename(reference)}
-    for _, p in ipairs(M.PREFERRED) do wanted[#wanted + 1] = p end
+    for _, p in ipairs(M.PREFERRED) do
+      if p ~= wanted[1] then wanted[#wanted + 1] = p end
+    end
     for _, w in ipairs(wanted) do
       for _, s in ipairs(scripts) do
         if not pick and M.basename(s) == w then pick = s end
@@ -135,8 +137,8 @@ function M.resolve(path, reference)
       local names = {}
       for i, s in ipairs(scripts) do names[i] = s:sub(#real + 2) end
       return {raw_name = raw, shown = path, error = ("%s: the submission holds several .lua files (%s) and none " ..
-        "is named %s; name the one to grade %s"):format(path, table.concat(names, ", "), table.concat(wanted, " or "),
-        wanted[1])}
+        "is named %s or %s; name the one to grade %s"):format(path, table.concat(names, ", "),
+        table.concat(wanted, ", ", 1, #wanted - 1), wanted[#wanted], wanted[1])}
     end
   end
   return {dir = M.dirname(pick), script = M.basename(pick), shown = pick:sub(#real + 2), raw_name = raw}

@@ -32,7 +32,8 @@ end
 
 -- A rule's message as a sentence: capital first, full stop last.
 local function sentence(text)
-  text = tostring(text):gsub("^%l", string.upper)
+  -- "glColorMask is ..." keeps its case: only a plain lower-case word is capitalised.
+  text = tostring(text):gsub("^(%l)(%l*[%s,])", function(a, b) return a:upper() .. b end)
   if not text:match("[.!?]$") then text = text .. "." end
   return text
 end
