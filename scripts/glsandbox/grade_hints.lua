@@ -142,7 +142,7 @@ rule {
           return false, fill(("nothing marks the stencil buffer before your {reflection} (%s), so no stencil " ..
             "test can keep it on the {floor}: draw the {floor} first with the stencil test on and " ..
             "glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)"):format(where), ctx)
-        elseif false then
+        elseif not d.state.GL_STENCIL_TEST then
           return false, fill(("your {reflection} (%s) is drawn without the stencil test, so it shows outside " ..
             "the {floor} and from below: call glEnable(GL_STENCIL_TEST) and glStencilFunc(GL_EQUAL, %d, 3) " ..
             "before it"):format(where, marked), ctx)
