@@ -87,7 +87,8 @@ say("machine: %s, %s cores, %s, %s", M.cpu, M.cores, M.gl_version, M.renderer)
 
 local SCENES = {
   {key = "lab", title = "reflection lab", lua = "examples/reflection/solution.lua",
-   twin = {"build/bench/reflection"}, py = {"bench/pyopengl/reflection.py"}, frames = 100, warmup = 5},
+   twin = {"build/bench/reflection"}, py = {"bench/pyopengl/reflection.py"}, frames = 100, warmup = 5,
+   runs = 9},  -- a lab frame is short and this machine noisy: more rounds, cheaply
   {key = "immediate", title = "10^5 points, immediate", lua = "bench/scenes/points_immediate.lua",
    twin = {"build/bench/points"}, py = {"bench/pyopengl/points.py"}, frames = 8, warmup = 2, py_frames = 6},
   {key = "list", title = "10^5 points, display list", lua = "bench/scenes/points_list.lua",
@@ -152,6 +153,28 @@ local function png_diff(a_path, b_path)
   return {mismatched = r.mismatched, max_diff = r.max_diff, compared = r.compared}
 end
 
+-- The ratios reported: each the median of the per-round ratios, so the two
+-- programs of a ratio are always compared within one round.
+local PAIRS = {{"lua_c", "lua", "c"}, {"t0", "lua_t0", "c_t0"}, {"py_lua", "py", "lua"}, {"pytrim_lua", "py_trim", "lua"}}
+
+local function pair_ratios(runs)
+  local out = {}
+  for _, p in ipairs(PAIRS) do
+    local a, b = runs[p[2]], runs[p[3]]
+    if a and b then
+      local r = {}
+      for i = 1, math.min(#a, #b) do r[i] = a[i] / b[i] end
+      out[p[1]] = measure.summary(r)
+    end
+  end
+  return out
+end
+
+local function fmt_ratio(r, digits)
+  local f = "%." .. (digits or 3) .. "f"
+  return (f .. " (rounds " .. f .. "–" .. f .. ")"):format(r.median, r.min, r.max)
+end
+
 -- frames[scene][size][program] = summary of per-run steady frame ms
 local frames = {}
 local diffs = {}
@@ -159,9 +182,9 @@ for _, sc in ipairs(SCENES) do
   frames[sc.key], diffs[sc.key] = {}, {}
   for _, size in ipairs(SIZES) do
     local progs = programs(sc, size)
-    local runs, pair_ratio, pair_t0 = {}, {}, {}
+    local runs = {}
     for _, p in ipairs(progs) do runs[p.key] = {} end
-    for round = 1, RUNS do
+    for round = 1, sc.runs or RUNS do
       for k = 1, #progs do
         -- Alternate the order, so neither side always runs first.
         local p = progs[round % 2 == 1 and k or #progs + 1 - k]
@@ -170,19 +193,16 @@ for _, sc in ipairs(SCENES) do
         local ms = measure.parse_frames(measure.run(measure.line(env, words)))
         runs[p.key][round] = measure.steady(ms, sc.warmup)
       end
-      pair_ratio[round] = runs.lua[round] / runs.c[round]
-      if runs.lua_t0 then pair_t0[round] = runs.lua_t0[round] / runs.c_t0[round] end
     end
     local s = {}
     for key, list in pairs(runs) do s[key] = measure.summary(list) end
-    s.pair_ratio = measure.summary(pair_ratio)
-    if runs.lua_t0 then s.pair_t0 = measure.summary(pair_t0) end
+    s.pairs = pair_ratios(runs)
     frames[sc.key][size] = s
     local base = ("%s/%s_%d_"):format(TMP, sc.key, size)
     diffs[sc.key][size] = {c = png_diff(base .. "lua.png", base .. "c.png")}
     if runs.py then diffs[sc.key][size].py = png_diff(base .. "lua.png", base .. "py.png") end
-    say("%-28s %4d²  Lua %s ms  C %s ms  ratio %.3f%s  pixels differing %s", sc.title, size,
-        fmt(s.lua, 3), fmt(s.c, 3), s.lua.median / s.c.median,
+    say("%-28s %4d²  Lua %s ms  C %s ms  ratio %s%s  pixels differing %s", sc.title, size,
+        fmt(s.lua, 3), fmt(s.c, 3), fmt_ratio(s.pairs.lua_c),
         s.py and ("  PyOpenGL " .. fmt(s.py, 2) .. " ms") or "",
         tostring(diffs[sc.key][size].c.mismatched or diffs[sc.key][size].c.error))
   end
@@ -204,22 +224,21 @@ for _, sc in ipairs(SCENES) do
       progs[3] = {key = "py", env = PY_ENV,
                   words = concat({PYTHON}, concat(sc.py, {"--size", size, "--out", TMP .. "/startup_py.png"}))}
     end
-    local wall, rss, pair = {}, {}, {}
+    local wall, rss = {}, {}
     for _, p in ipairs(progs) do wall[p.key], rss[p.key] = {}, {} end
-    for round = 1, STARTUP_RUNS do
+    for round = 1, sc.runs or STARTUP_RUNS do
       for k = 1, #progs do
         local p = progs[round % 2 == 1 and k or #progs + 1 - k]
         wall[p.key][round], rss[p.key][round] = measure.process(PROC_STAT, p.env, p.words)
       end
-      pair[round] = wall.lua[round] / wall.c[round]
     end
-    local s = {pair_ratio = measure.summary(pair)}
+    local s = {pairs = pair_ratios(wall)}
     for key in pairs(wall) do
       s[key] = {wall = measure.summary(wall[key]), rss = measure.summary(rss[key])}
     end
     startup[sc.key][size] = s
-    say("start-up to PNG %-14s %4d²  glsandbox %s ms  C %s ms  ratio %.3f  peak RSS %d / %d KiB", sc.key, size,
-        fmt(s.lua.wall, 1), fmt(s.c.wall, 1), s.lua.wall.median / s.c.wall.median,
+    say("start-up to PNG %-14s %4d²  glsandbox %s ms  C %s ms  ratio %s  peak RSS %d / %d KiB", sc.key, size,
+        fmt(s.lua.wall, 1), fmt(s.c.wall, 1), fmt_ratio(s.pairs.lua_c),
         s.lua.rss.median, s.c.rss.median)
   end
 end
@@ -409,7 +428,7 @@ local RATIOS = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}
 local DEPTH_FAR, DEPTH_NEAR = 10, 1
 for _, kind in ipairs({"zfight", "lab"}) do
   local ref = render_planes(kind, DEPTH_NEAR, DEPTH_FAR)
-  depth[kind] = {}
+  depth[kind] = {scene_pixels = ref:count{where = function(r, g, b) return not (r == 255 and g == 255 and b == 255) end}}
   for i, ratio in ipairs(RATIOS) do
     local row = {ratio = ratio}
     for _, sweep in ipairs({"near", "far"}) do
@@ -444,25 +463,21 @@ local total_s = gs.clock() - started
 local L = {}
 local function w(fmtstr, ...) L[#L + 1] = select("#", ...) > 0 and fmtstr:format(...) or fmtstr end
 
-local function ratio(a, b) return a.median / b.median end
 
 local lab512, imm512, list512 = frames.lab[512], frames.immediate[512], frames.list[512]
 local lab512_t0_gap = lab512.lua_t0 and (lab512.lua_t0.median - lab512.c_t0.median)
 local st256 = startup.lab[256]
 local goal_rows = {
-  {"Lua/C frame ratio, lab at 512²", "≤ 1.05", ratio(lab512.lua, lab512.c), 1.05, "le",
-   ("%.3f (rounds %.3f–%.3f)"):format(ratio(lab512.lua, lab512.c), lab512.pair_ratio.min, lab512.pair_ratio.max)},
-  {"call-heavy scene, immediate mode (Lua/C, 512²)", "≤ 1.5", ratio(imm512.lua, imm512.c), 1.5, "le",
-   ("%.3f (rounds %.3f–%.3f)"):format(ratio(imm512.lua, imm512.c), imm512.pair_ratio.min, imm512.pair_ratio.max)},
-  {"call-heavy scene, display list (Lua/C, 512²)", "≤ 1.05", ratio(list512.lua, list512.c), 1.05, "le",
-   ("%.3f (rounds %.3f–%.3f)"):format(ratio(list512.lua, list512.c), list512.pair_ratio.min, list512.pair_ratio.max)},
-  {"start-up to PNG (lab, 256²)", "≤ 1.15× the C twin", ratio(st256.lua.wall, st256.c.wall), 1.15, "le",
-   ("%.3f× (%.0f ms against %.0f ms)"):format(ratio(st256.lua.wall, st256.c.wall), st256.lua.wall.median,
-                                               st256.c.wall.median)},
-  {"against PyOpenGL on the immediate call-heavy scene (512²)", "≥ 7× faster", ratio(imm512.py, imm512.lua), 7, "ge",
-   ("%.2f× (PyOpenGL %.1f ms, glsandbox %.1f ms; with glsandbox's allocator setting PyOpenGL takes %.1f ms: %.2f×)"):format(
-     ratio(imm512.py, imm512.lua), imm512.py.median, imm512.lua.median, imm512.py_trim.median,
-     ratio(imm512.py_trim, imm512.lua))},
+  {"Lua/C frame ratio, lab at 512²", "≤ 1.05", lab512.pairs.lua_c.median, 1.05, "le", fmt_ratio(lab512.pairs.lua_c)},
+  {"call-heavy scene, immediate mode (Lua/C, 512²)", "≤ 1.5", imm512.pairs.lua_c.median, 1.5, "le",
+   fmt_ratio(imm512.pairs.lua_c)},
+  {"call-heavy scene, display list (Lua/C, 512²)", "≤ 1.05", list512.pairs.lua_c.median, 1.05, "le",
+   fmt_ratio(list512.pairs.lua_c)},
+  {"start-up to PNG (lab, 256²)", "≤ 1.15× the C twin", st256.pairs.lua_c.median, 1.15, "le",
+   ("%s× (%.0f ms against %.0f ms)"):format(fmt_ratio(st256.pairs.lua_c), st256.lua.wall.median, st256.c.wall.median)},
+  {"against PyOpenGL on the immediate call-heavy scene (512²)", "≥ 7× faster", imm512.pairs.py_lua.median, 7, "ge",
+   ("%s× (PyOpenGL %.1f ms, glsandbox %.1f ms; PyOpenGL with glsandbox's allocator setting: %s×)"):format(
+     fmt_ratio(imm512.pairs.py_lua, 2), imm512.py.median, imm512.lua.median, fmt_ratio(imm512.pairs.pytrim_lua, 2))},
 }
 if reload.worst_p95 then
   goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", reload.worst_p95, 50, "le",
@@ -493,10 +508,13 @@ w("| C library | %s |", M.glibc)
 w("| Lua / Python / PyOpenGL | %s / %s / PyOpenGL %s |", M.lua, M.python, M.pyopengl)
 w("| date | %s |", M.date)
 w("")
-w("Each figure is the median of %d runs (start-up: %d runs) with the min–max over the runs in brackets.", RUNS, STARTUP_RUNS)
-w("A run is one process. Frame time is one frame from the camera load to glFinish, the median of a run's")
-w("frames after its first few (the first pays llvmpipe's shader compilation). The programs of a ratio run")
-w("interleaved in the same rounds of this one run; \"rounds\" gives the range of the per-round ratios.")
+w("Each figure is the median of %d runs (the reflection lab: %d, its frames being short) with the min–max over", RUNS,
+  SCENES[1].runs)
+w("the runs in brackets. A run is one process. Frame time is one frame from the camera load to glFinish, the")
+w("median of a run's frames after its first few (the first pays llvmpipe's shader compilation). The programs")
+w("of a ratio run in the same rounds of this one run, one after the other (the order alternating), and a")
+w("ratio is the median of the per-round ratios, \"rounds\" their min–max. The machine is shared: a round's")
+w("ratio moves with what else runs, so read a ratio with its range.")
 w("")
 w("## Goals")
 w("")
@@ -535,14 +553,14 @@ if #misses > 0 then
   w("")
   if missed("Lua/C frame ratio") then
     local lua_p, bind_p = share(profiles.lab, "liblua"), share(profiles.lab, "glsandbox")
-    w("- **Lab frame ratio.** The host adds %.3f ms to a %.3f ms frame at 512² (%.3f ms single-threaded, ratio %.3f).",
-      lab512.lua.median - lab512.c.median, lab512.c.median, lab512_t0_gap or 0, lab512.lua_t0 and ratio(lab512.lua_t0, lab512.c_t0) or 0)
+    w("- **Lab frame ratio.** The host adds %.3f ms to a %.3f ms frame at 512² (%.3f ms single-threaded, ratio %s).",
+      lab512.lua.median - lab512.c.median, lab512.c.median, lab512_t0_gap or 0, fmt_ratio(lab512.pairs.t0))
     w("  display() makes about 630 calls into GL a frame (260 per floor, 42 per cube, the state calls) from")
     w("  Lua loops; single-threaded, the interpreter (liblua5.4) takes %s of the samples and the bindings (glsandbox)",
       lua_p and ("%.1f %%"):format(lua_p) or "?")
     w("  %s. What bounds it is the Lua VM's call into C, not a slow path in the bindings; the per-round ratios",
       bind_p and ("%.1f %%"):format(bind_p) or "?")
-    w("  (%.3f–%.3f) show how much of the gap is this shared machine's noise.", lab512.pair_ratio.min, lab512.pair_ratio.max)
+    w("  (%.3f–%.3f) show how much of the gap is this shared machine's noise.", lab512.pairs.lua_c.min, lab512.pairs.lua_c.max)
   end
   if missed("call-heavy scene, immediate") then
     w("- **Immediate mode.** Lua costs %.0f ns a vertex over C: the interpreter's loop, the global lookup of",
@@ -552,7 +570,7 @@ if #misses > 0 then
   end
   if missed("call-heavy scene, display list") then
     w("- **Display list.** A frame is one glCallList: the host's part is a handful of calls, so the gap is the")
-    w("  machine's noise (rounds %.3f–%.3f).", list512.pair_ratio.min, list512.pair_ratio.max)
+    w("  machine's noise (rounds %.3f–%.3f).", list512.pairs.lua_c.min, list512.pairs.lua_c.max)
   end
   if missed("start-up") then
     w("- **Start-up.** glsandbox starts Lua, loads its command scripts and reads back depth and stencil besides colour.")
@@ -592,13 +610,12 @@ w("| --- | --- | --- | --- | --- | --- |")
 for _, sc in ipairs(SCENES) do
   for _, size in ipairs(SIZES) do
     local s, d = frames[sc.key][size], diffs[sc.key][size].c
-    w("| %s | %d² | %s | %s | %.3f (rounds %.3f–%.3f) | %s |", sc.title, size, fmt(s.lua, 3), fmt(s.c, 3),
-      ratio(s.lua, s.c), s.pair_ratio.min, s.pair_ratio.max,
+    w("| %s | %d² | %s | %s | %s | %s |", sc.title, size, fmt(s.lua, 3), fmt(s.c, 3), fmt_ratio(s.pairs.lua_c),
       d.error and ("error: " .. d.error) or ("%d of %d (%d)"):format(d.mismatched, d.compared, d.max_diff))
   end
 end
-w("| reflection lab, LP_NUM_THREADS=0 | 512² | %s | %s | %.3f (rounds %.3f–%.3f) | |", fmt(lab512.lua_t0, 3),
-  fmt(lab512.c_t0, 3), ratio(lab512.lua_t0, lab512.c_t0), lab512.pair_t0.min, lab512.pair_t0.max)
+w("| reflection lab, LP_NUM_THREADS=0 | 512² | %s | %s | %s | |", fmt(lab512.lua_t0, 3), fmt(lab512.c_t0, 3),
+  fmt_ratio(lab512.pairs.t0))
 w("")
 w("Whole process, start to PNG written (`glsandbox render SCENE -o OUT.png --size N`, against the twin")
 w("writing its PNG), and peak memory (ru_maxrss of the child, from wait4, in build/bench/proc_stat):")
@@ -608,8 +625,8 @@ w("| --- | --- | --- | --- | --- | --- | --- |")
 for _, sc in ipairs(SCENES) do
   for _, size in ipairs(SIZES) do
     local s = startup[sc.key][size]
-    w("| %s | %d² | %s | %s | %.3f (rounds %.3f–%.3f) | %.1f | %.1f |", sc.title, size, fmt(s.lua.wall, 1),
-      fmt(s.c.wall, 1), ratio(s.lua.wall, s.c.wall), s.pair_ratio.min, s.pair_ratio.max,
+    w("| %s | %d² | %s | %s | %s | %.1f | %.1f |", sc.title, size, fmt(s.lua.wall, 1),
+      fmt(s.c.wall, 1), fmt_ratio(s.pairs.lua_c),
       s.lua.rss.median / 1024, s.c.rss.median / 1024)
   end
 end
@@ -624,11 +641,11 @@ w("| | Lua ms/frame | C ms/frame | Lua/C | Lua cost per vertex |")
 w("| --- | --- | --- | --- | --- |")
 for _, key in ipairs({"immediate", "list"}) do
   local s = frames[key][512]
-  w("| %s | %s | %s | %.3f | %.0f ns |", key == "immediate" and "immediate mode" or "display list",
-    fmt(s.lua, 2), fmt(s.c, 2), ratio(s.lua, s.c), (s.lua.median - s.c.median) * 1e6 / 1e5)
+  w("| %s | %s | %s | %s | %s |", key == "immediate" and "immediate mode" or "display list",
+    fmt(s.lua, 2), fmt(s.c, 2), fmt_ratio(s.pairs.lua_c),
+    key == "immediate" and ("%.0f ns"):format((s.lua.median - s.c.median) * 1e6 / 1e5) or "— (no vertex calls a frame)")
 end
 w("| C twin, immediate, glibc's default malloc | | %s | | |", fmt(imm512.c_default_malloc, 2))
-w("| C twin, display list, glibc's default malloc | | %s | | |", fmt(list512.c_default_malloc, 2))
 w("")
 w("With glibc's default trim threshold, Mesa's immediate mode hands the top of the heap back to the kernel")
 w("and faults it in again many times a frame (strace: about 90 brk calls a frame for these 10^5 points, 6")
@@ -646,8 +663,8 @@ w("| scene | glsandbox ms/frame | PyOpenGL ms/frame | PyOpenGL / glsandbox | PyO
 w("| --- | --- | --- | --- | --- | --- |")
 for _, sc in ipairs(SCENES) do
   local s, d = frames[sc.key][512], diffs[sc.key][512].py
-  w("| %s | %s | %s | %.2f× | %s | %s |", sc.title, fmt(s.lua, 2), fmt(s.py, 2), ratio(s.py, s.lua),
-    s.py_trim and (fmt(s.py_trim, 2) .. (" (%.2f×)"):format(ratio(s.py_trim, s.lua))) or "—",
+  w("| %s | %s | %s | %s× | %s | %s |", sc.title, fmt(s.lua, 2), fmt(s.py, 2), fmt_ratio(s.pairs.py_lua, 2),
+    s.py_trim and (fmt(s.py_trim, 2) .. " (" .. fmt_ratio(s.pairs.pytrim_lua, 2) .. "×)") or "—",
     d and (d.error or ("%d (%d)"):format(d.mismatched, d.max_diff)) or "—")
 end
 w("")
@@ -762,6 +779,25 @@ for i, ratio_v in ipairs(RATIOS) do
   local z, l = depth.zfight[i], depth.lab[i]
   w("| %g | %d (near %g) | %d (far %g) | %d | %d |", ratio_v, z.near.pixels, z.near.near, z.far.pixels, z.far.far,
     l.near.pixels, l.far.pixels)
+end
+w("")
+for _, kind in ipairs({"zfight", "lab"}) do
+  for _, row in ipairs(depth[kind]) do
+    if row.near.pixels == depth[kind].scene_pixels then
+      w("%s: from near/far = %g (near %g) every one of the scene's %d non-background pixels is lost. Window depth",
+        kind, row.ratio, row.near.near, depth[kind].scene_pixels)
+      w("is about 1 − near/distance (distance ≈ 5 here), and once near/distance is below half a 24-bit step (2^-25)")
+      w("every fragment's depth rounds to 1.0, the cleared value, which GL_LESS rejects.")
+      break
+    end
+  end
+end
+local far_harmless = true
+for _, kind in ipairs({"zfight", "lab"}) do
+  for _, row in ipairs(depth[kind]) do far_harmless = far_harmless and row.far.pixels == 0 end
+end
+if far_harmless then
+  w("Growing far at a fixed near changes no pixel: the depth resolution near the camera is set by near.")
 end
 w("")
 

@@ -94,10 +94,9 @@ int main(int argc, char **argv)
     setenv("LP_NUM_THREADS", "0", 0);
     /* Every render allocates and frees frames of a few hundred KiB; with
      * glibc's defaults each comes from a fresh mmap and page-faults anew,
-     * which in forked workers costs a quarter of grading. Keep them in a
-     * heap that is not handed back. */
+     * which in forked workers costs a quarter of grading. Take them from
+     * the heap (kept, as above) instead. */
     mallopt(M_MMAP_THRESHOLD, 16 << 20);
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     mallopt(M_TOP_PAD, 16 << 20);
   }
 

@@ -123,6 +123,20 @@ local EXPECT = {
 
 local function find(s, text) return s:find(text, 1, true) ~= nil end
 
+describe("the trace's boxes, which place the default views", function()
+  it("gives each glBegin draw its vertex count and object-space box, and none to a display list", function()
+    local gs = require "glsandbox"
+    local frame = assert(gs.render(CORPUS .. "/ok_display_list.lua", {size = 32, trace = true}))
+    local draws = frame:trace().draws
+    assert.are.equal(4, #draws)
+    assert.are.equal(256, draws[1].vertices)   -- the floor: 64 quads
+    assert.are.same({-1.5, 0, -1.5, 1.5, 0, 1.5}, draws[1].bounds)
+    assert.are.equal("glCallList", draws[2].call)
+    assert.are.equal(0, draws[2].vertices)
+    assert.is_nil(draws[2].bounds)
+  end)
+end)
+
 describe("glsandbox grade on the corpus, default spec", function()
   local out, code, stdout, stderr, names
 
@@ -225,7 +239,7 @@ describe("glsandbox grade on the corpus, default spec", function()
 end)
 
 describe("glsandbox grade with the lab's spec", function()
-  local out, code, stderr
+  local out, code, stderr, _
   local subset = {}
 
   setup(function()
@@ -345,8 +359,82 @@ describe("glsandbox grade --format prairielearn", function()
   end)
 end)
 
+describe("glsandbox grade with a spec's regions, ignored rectangles, depth, visibility and a rule that raises", function()
+  local out, code, stderr, _
+  local SPEC = [[
+local grade = ...
+return {
+  size = 128,
+  views = {{name = "above", elevation = 35, azimuth = 30}},
+  hints = false,
+  tests = {
+    {name = "whole", view = "above", compare = "color"},
+    {name = "corner", view = "above", compare = "color", region = {0, 0, 9, 9}},
+    {name = "top half", view = "above", compare = "color", ignore = {{0, 0, 127, 63}},
+     visibility = "after_published"},
+    {name = "bottom half", view = "above", compare = "color", region = {0, 0, 127, 63}},
+    {name = "depth", view = "above", compare = "depth", tolerance = 0.001, points = 2},
+    {name = "raises", rule = function(s)
+      if #s:mirrored() == 0 then error("no mirrored draw to look at") end
+      return true
+    end},
+  },
+}
+]]
+
+  setup(function()
+    out = tmpdir()
+    write(out .. "/spec.lua", SPEC)
+    code, _, stderr = grade(("--reference %s --spec %s --out %s --quiet %s %s %s %s"):format(q(SOLUTION),
+      q(out .. "/spec.lua"), q(out .. "/results"), q(CORPUS .. "/ok_scaled.lua"), q(CORPUS .. "/bug_color_mask.lua"),
+      q(CORPUS .. "/bug_depth_test.lua"), q(CORPUS .. "/bug_no_reflection.lua")))
+  end)
+  teardown(function() rm_rf(out) end)
+
+  local function by_name(r)
+    local t = {}
+    for _, x in ipairs(r.tests) do t[x.name] = x end
+    return t
+  end
+
+  it("compares only inside a region, and leaves ignored rectangles out of the count", function()
+    local t = by_name(results(out .. "/results", "bug_color_mask"))
+    assert.is_false(t.whole.passed)
+    assert.is_true(t.corner.passed)           -- white in both
+    assert.are.equal(100, t.corner.compared)
+    assert.are.equal(128 * 64, t["top half"].compared)
+    assert.are.equal(128 * 64, t["bottom half"].compared)
+    assert.are.equal(t.whole.mismatched, t["top half"].mismatched + t["bottom half"].mismatched)
+    assert.is_true(t["top half"].mismatched > 0 and t["bottom half"].mismatched > 0)
+    assert.is_true(t["top half"].box[2] >= 64)
+    assert.are.equal("after_published", t["top half"].visibility)
+  end)
+
+  it("compares depth when asked: the depth test left off changes it, the colour mask does not", function()
+    assert.is_true(by_name(results(out .. "/results", "ok_scaled")).depth.passed)
+    assert.is_true(by_name(results(out .. "/results", "bug_color_mask")).depth.passed)
+    local d = by_name(results(out .. "/results", "bug_depth_test")).depth
+    assert.is_false(d.passed)
+    assert.are.equal(0, d.points)
+    assert.are.equal(2, d.max_points)
+  end)
+
+  it("fails a rule that raises on a submission and exits 3: the grader broke, not the student", function()
+    assert.are.equal(3, code)
+    local first = stderr:match("^[^\n]*")
+    assert.is_truthy(first:match("^glsandbox grade: bug_no_reflection: the rule of the test 'raises' raised: .*" ..
+      "spec%.lua:14: no mirrored draw to look at$"), first)
+    assert.is_true(find(stderr, "\nglsandbox grade: the grader failed on 1 submission (see above); their results " ..
+      "may be wrong\n"))
+    local t = by_name(results(out .. "/results", "bug_no_reflection")).raises
+    assert.is_false(t.passed)
+    assert.is_true(find(t.output, "This check could not run on your submission: "))
+    assert.is_true(find(t.output, "no mirrored draw to look at"))
+  end)
+end)
+
 describe("glsandbox grade on awkward submissions", function()
-  local root, out, code, stderr, before
+  local root, out, code, stderr, before, _
 
   setup(function()
     root = tmpdir()

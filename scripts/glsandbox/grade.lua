@@ -290,6 +290,9 @@ function M.main(args)
   local function finish(job, res)
     res.status = status_of(res)
     if (res.rule_errors or 0) > 0 then broken = broken + 1 end
+    for _, e in ipairs(res.grader_errors or {}) do
+      io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
+    end
     local written, werr = write_result(out_dir, res, format)
     if not written then
       io.stderr:write("glsandbox grade: ", werr, "\n")

@@ -45,7 +45,7 @@ function M.real_dir(path)
 end
 
 function M.sanitize(raw)
-  local s = tostring(raw or ""):gsub("^[.-]+", function(m) return ("_"):rep(#m) end)
+  local s = tostring(raw or ""):gsub("[^%w_.-]", "_"):gsub("^[.-]+", function(m) return ("_"):rep(#m) end)
   if #s > MAX_NAME then s = s:sub(1, MAX_NAME) end
   if s == "" then s = "submission" end
   return s

@@ -170,8 +170,10 @@ local function image_test(test, view, mine, ref, ctx, out_dir)
     if ok then
       r.image = test.id .. ".png"
       -- Gradescope shows students no files: the picture is for the instructor there.
-      if ctx.format ~= "gradescope" then lines[#lines + 1] = ("Picture: %s (yours, the reference, the difference: red differs, yellow matches " ..
-        "only within the slack)."):format(r.image) end
+      if ctx.format ~= "gradescope" then
+        lines[#lines + 1] = ("Picture: %s (yours, the reference, the difference: red differs, yellow " ..
+          "matches only within the slack)."):format(r.image)
+      end
     else
       lines[#lines + 1] = "(The picture could not be written: " .. tostring(err) .. ")"
     end
@@ -218,7 +220,7 @@ end
 function M.grade(job, ctx)
   local started = gs.clock()
   local res = {name = job.name, submission = job.shown, script = job.script, graded = true,
-               tests = {}, hints = {}, warnings = {}, output = ""}
+               tests = {}, hints = {}, warnings = {}, output = "", grader_errors = {}}
   local out_dir = ctx.out_dir .. "/" .. job.name
   local moved, why = lfs.chdir(job.dir)
   if not moved then
@@ -266,7 +268,7 @@ function M.grade(job, ctx)
         local passed, message = run_rule(rule, s, ctx.reference.trace, rctx, true)
         if passed == nil then
           res.rule_errors = (res.rule_errors or 0) + 1
-          res.warnings[#res.warnings + 1] = "grader: the hint rule " .. tostring(rule.id) .. " raised: " .. message
+          res.grader_errors[#res.grader_errors + 1] = ("the hint rule %s raised: %s"):format(tostring(rule.id), message)
         elseif not passed then
           res.hints[#res.hints + 1] = {id = rule.id, message = sentence(message or rule.id)}
         end
@@ -280,6 +282,7 @@ function M.grade(job, ctx)
       local passed, message, unmet = run_rule(t.rule, s, ctx.reference.trace, rctx)
       if passed == nil then
         res.rule_errors = (res.rule_errors or 0) + 1
+        res.grader_errors[#res.grader_errors + 1] = ("the rule of the test '%s' raised: %s"):format(t.name, message)
         rule_failures[t] = {passed = false, output = "This check could not run on your submission: " .. message}
       else
         rule_failures[t] = {passed = passed, message = message and sentence(message)}
