@@ -52,9 +52,7 @@ build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 # The lab in a window where there is a display, else rendered to a PNG.
 SCRIPT ?= examples/reflection/solution.lua
 run: all
-	@if [ -n "$$DISPLAY" ] && command -v xdpyinfo >/dev/null 2>&1 && xdpyinfo >/dev/null 2>&1; then \
-	  build/glsandbox run $(SCRIPT); \
-	else \
+	@if [ -n "$$DISPLAY" ] && build/glsandbox run $(SCRIPT); then :; else \
 	  build/glsandbox render $(SCRIPT) -o build/reflection.png && \
 	  echo "no display: rendered $(SCRIPT) to build/reflection.png"; \
 	fi
