@@ -49,16 +49,24 @@ static void scripts_dir(char *out, size_t n)
     snprintf(out, n, "%s", env);
     return;
   }
-  char probe[PATH_MAX + 64];
-  snprintf(probe, sizeof probe, "%s/../scripts/glsandbox/cli.lua", exe_dir);
-  if (exists(probe)) snprintf(out, n, "%s/../scripts", exe_dir);
-  else snprintf(out, n, "%s/scripts", GLSANDBOX_SHARE);
+  /* The build tree, then an install under any prefix (found from the
+   * executable, so `make install PREFIX=...` needs no rebuild), then the
+   * prefix compiled in. */
+  static const char *const beside[] = {"%s/../scripts", "%s/../share/glsandbox/scripts"};
+  char probe[PATH_MAX + 96];
+  for (size_t i = 0; i < sizeof beside / sizeof beside[0]; i++) {
+    snprintf(out, n, beside[i], exe_dir);
+    snprintf(probe, sizeof probe, "%s/glsandbox/cli.lua", out);
+    if (exists(probe)) return;
+  }
+  snprintf(out, n, "%s/scripts", GLSANDBOX_SHARE);
 }
 
 static int exec_window(int argc, char **argv)
 {
-  char path[PATH_MAX + 32];
+  char path[PATH_MAX + 64];
   snprintf(path, sizeof path, "%s/glsandbox-window", exe_dir);
+  if (!exists(path)) snprintf(path, sizeof path, "%s/../libexec/glsandbox/glsandbox-window", exe_dir);
   if (!exists(path)) snprintf(path, sizeof path, "%s/glsandbox-window", GLSANDBOX_LIBEXEC);
   (void)argc;
   argv[0] = path;
