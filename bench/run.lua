@@ -21,9 +21,10 @@ local TMP = "build/bench/tmp"
 local GLSANDBOX = "build/glsandbox"
 local PROC_STAT = "build/bench/proc_stat"
 local PYTHON = "/usr/bin/python3"
-local PY_ENV = {PYOPENGL_PLATFORM = "osmesa"}
+local PY_ENV = {PYOPENGL_PLATFORM = "osmesa", PYTHONDONTWRITEBYTECODE = "1"}
 -- glibc's trim threshold as core/main.c sets it, for Python's process.
-local TRIM_ENV = {PYOPENGL_PLATFORM = "osmesa", GLIBC_TUNABLES = "glibc.malloc.trim_threshold=268435456"}
+local TRIM_ENV = {PYOPENGL_PLATFORM = "osmesa", PYTHONDONTWRITEBYTECODE = "1",
+                  GLIBC_TUNABLES = "glibc.malloc.trim_threshold=268435456"}
 
 local started = gs.clock()
 local fmt = measure.fmt
@@ -90,10 +91,11 @@ local SCENES = {
    twin = {"build/bench/reflection"}, py = {"bench/pyopengl/reflection.py"}, frames = 100, warmup = 5,
    runs = 9},  -- a lab frame is short and this machine noisy: more rounds, cheaply
   {key = "immediate", title = "10^5 points, immediate", lua = "bench/scenes/points_immediate.lua",
-   twin = {"build/bench/points"}, py = {"bench/pyopengl/points.py"}, frames = 8, warmup = 2, py_frames = 6},
+   twin = {"build/bench/points"}, py = {"bench/pyopengl/points.py"}, frames = 16, warmup = 2, py_frames = 6,
+   runs_at = {[512] = 7}},
   {key = "list", title = "10^5 points, display list", lua = "bench/scenes/points_list.lua",
-   twin = {"build/bench/points", "--list"}, py = {"bench/pyopengl/points.py", "--list"}, frames = 8, warmup = 2,
-   py_frames = 6},
+   twin = {"build/bench/points", "--list"}, py = {"bench/pyopengl/points.py", "--list"}, frames = 16, warmup = 2,
+   py_frames = 6, runs_at = {[512] = 7}},
 }
 
 local function concat(a, b)
@@ -133,7 +135,7 @@ local function programs(sc, size)
         return TRIM_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", sc.py_frames or frames}))
       end}
       list[#list + 1] = {key = "c_default_malloc", build = function(frames, out)
-        return nil, concat(sc.twin, {"--size", size, "--frames", frames, "--default-malloc"})
+        return nil, concat(sc.twin, {"--size", size, "--frames", sc.py_frames or frames, "--default-malloc"})
       end}
     end
   end
@@ -184,7 +186,7 @@ for _, sc in ipairs(SCENES) do
     local progs = programs(sc, size)
     local runs = {}
     for _, p in ipairs(progs) do runs[p.key] = {} end
-    for round = 1, sc.runs or RUNS do
+    for round = 1, sc.runs or (sc.runs_at and sc.runs_at[size]) or RUNS do
       for k = 1, #progs do
         -- Alternate the order, so neither side always runs first.
         local p = progs[round % 2 == 1 and k or #progs + 1 - k]
@@ -226,7 +228,8 @@ for _, sc in ipairs(SCENES) do
     end
     local wall, rss = {}, {}
     for _, p in ipairs(progs) do wall[p.key], rss[p.key] = {}, {} end
-    for round = 1, sc.runs or STARTUP_RUNS do
+    -- More rounds where the start-up goal is read: the lab at 256².
+    for round = 1, (sc.key == "lab" and size == 256) and 9 or STARTUP_RUNS do
       for k = 1, #progs do
         local p = progs[round % 2 == 1 and k or #progs + 1 - k]
         wall[p.key][round], rss[p.key][round] = measure.process(PROC_STAT, p.env, p.words)
@@ -451,7 +454,7 @@ end
 
 -- make bench must end within five minutes: the headline grading repeats
 -- only while there is time left before this.
-local DEADLINE = started + 285
+local DEADLINE = started + 270
 local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = TMP, runs = RUNS, say = say,
                            clock = gs.clock, deadline = DEADLINE, profile = profile})
 
@@ -508,8 +511,9 @@ w("| C library | %s |", M.glibc)
 w("| Lua / Python / PyOpenGL | %s / %s / PyOpenGL %s |", M.lua, M.python, M.pyopengl)
 w("| date | %s |", M.date)
 w("")
-w("Each figure is the median of %d runs (the reflection lab: %d, its frames being short) with the min–max over", RUNS,
-  SCENES[1].runs)
+w("Each figure is the median of %d runs (more where a goal is read: the lab's frames %d, the points at 512² %d,", RUNS,
+  SCENES[1].runs, SCENES[2].runs_at[512])
+w("the lab's start-up at 256² 9) with the min–max over")
 w("the runs in brackets. A run is one process. Frame time is one frame from the camera load to glFinish, the")
 w("median of a run's frames after its first few (the first pays llvmpipe's shader compilation). The programs")
 w("of a ratio run in the same rounds of this one run, one after the other (the order alternating), and a")
@@ -558,15 +562,19 @@ if #misses > 0 then
     w("  display() makes about 630 calls into GL a frame (260 per floor, 42 per cube, the state calls) from")
     w("  Lua loops; single-threaded, the interpreter (liblua5.4) takes %s of the samples and the bindings (glsandbox)",
       lua_p and ("%.1f %%"):format(lua_p) or "?")
-    w("  %s. What bounds it is the Lua VM's call into C, not a slow path in the bindings; the per-round ratios",
+    w("  %s. What bounds it is the Lua VM (its calls into C, and the instruction budget's per-instruction trap,",
       bind_p and ("%.1f %%"):format(bind_p) or "?")
+    w("  see section 2), not a slow path in the bindings; the per-round ratios")
     w("  (%.3f–%.3f) show how much of the gap is this shared machine's noise.", lab512.pairs.lua_c.min, lab512.pairs.lua_c.max)
   end
   if missed("call-heavy scene, immediate") then
     w("- **Immediate mode.** Lua costs %.0f ns a vertex over C: the interpreter's loop, the global lookup of",
       (imm512.lua.median - imm512.c.median) * 10)
-    w("  glVertex2f and its call into C (liblua5.4 %s of single-threaded samples, the bindings %s).",
+    w("  glVertex2f and its call into C (liblua5.4 %s of single-threaded samples, the bindings %s); about a third",
       ("%.1f %%"):format(share(profiles.immediate, "liblua") or 0), ("%.1f %%"):format(share(profiles.immediate, "glsandbox") or 0))
+    w("  of it is the instruction budget's count hook, which makes Lua 5.4 trap on every instruction (section 2).")
+    w("  Bounding scripts another way (a timer that arms the hook from a signal, as lua.c does for Ctrl-C, which")
+    w("  bounds time rather than instructions) would be a change to core/sandbox.c, left to its owner.")
   end
   if missed("call-heavy scene, display list") then
     w("- **Display list.** A frame is one glCallList: the host's part is a handful of calls, so the gap is the")
@@ -646,6 +654,14 @@ for _, key in ipairs({"immediate", "list"}) do
     key == "immediate" and ("%.0f ns"):format((s.lua.median - s.c.median) * 1e6 / 1e5) or "— (no vertex calls a frame)")
 end
 w("| C twin, immediate, glibc's default malloc | | %s | | |", fmt(imm512.c_default_malloc, 2))
+w("")
+w("Lua's cost per vertex is the interpreter, not the bindings (section 3's profile: liblua5.4 against")
+w("glsandbox). About a third of it is the sandbox's instruction budget: core/sandbox.c arms a count hook")
+w("(LUA_MASKCOUNT, every 1000 instructions), and while any count hook is set Lua 5.4's VM calls luaG_traceexec")
+w("before every instruction, not only every 1000th. A one-off experiment, not rerun here (glsandbox rebuilt")
+w("with budget_arm's lua_sethook removed, LP_NUM_THREADS=0, 512², medians of 4 runs of 12 frames): 9.7–10.2 ms")
+w("a frame against 10.7–11.3 ms with the hook, the C twin 7.6–8.0 ms. Caching glVertex2f in a local saved")
+w("another 0.3 ms. The rest is Lua's call into a C function and the bindings' argument checks.")
 w("")
 w("With glibc's default trim threshold, Mesa's immediate mode hands the top of the heap back to the kernel")
 w("and faults it in again many times a frame (strace: about 90 brk calls a frame for these 10^5 points, 6")
@@ -781,16 +797,20 @@ for i, ratio_v in ipairs(RATIOS) do
     l.near.pixels, l.far.pixels)
 end
 w("")
+local vanished = {}
 for _, kind in ipairs({"zfight", "lab"}) do
   for _, row in ipairs(depth[kind]) do
     if row.near.pixels == depth[kind].scene_pixels then
-      w("%s: from near/far = %g (near %g) every one of the scene's %d non-background pixels is lost. Window depth",
+      vanished[#vanished + 1] = ("%s from near/far = %g (near %g), all its %d non-background pixels"):format(
         kind, row.ratio, row.near.near, depth[kind].scene_pixels)
-      w("is about 1 − near/distance (distance ≈ 5 here), and once near/distance is below half a 24-bit step (2^-25)")
-      w("every fragment's depth rounds to 1.0, the cleared value, which GL_LESS rejects.")
       break
     end
   end
+end
+if #vanished > 0 then
+  w("The whole scene is lost: %s. Window depth is about", table.concat(vanished, "; "))
+  w("1 − near/distance (distance ≈ 5 here); once near/distance is below half a 24-bit step (2^-25), every")
+  w("fragment's depth rounds to 1.0, the cleared value, which GL_LESS rejects.")
 end
 local far_harmless = true
 for _, kind in ipairs({"zfight", "lab"}) do

@@ -2,6 +2,7 @@
 #include "bindings.h"
 #include "names.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 void bind_state_init(BindState *B)
@@ -10,6 +11,12 @@ void bind_state_init(BindState *B)
   B->matrix_mode = GL_MODELVIEW;
   for (int s = 0; s < 3; s++) B->stacks[s].depth = 1;
   B->draw_limit = -1;
+}
+
+void bind_state_free(BindState *B)
+{
+  free(B->items_of_list);
+  B->items_of_list = NULL;
 }
 
 void bindings_open(lua_State *L)

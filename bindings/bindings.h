@@ -16,13 +16,28 @@
 
 #define MAX_TRACKED_PUSHES 64
 
+/* Display lists live in GL's memory, outside the script's memory cap, and
+ * outlive the frame: a list name costs Mesa about 120 bytes even empty, a
+ * compiled call or vertex about 20. Names are kept to 1..MAX_LIST_NAME
+ * (which also bounds what a reused context must delete) and the calls and
+ * vertices all lists of a scene hold to MAX_LIST_ITEMS, about 80 MiB. */
+#define MAX_LIST_NAME 65536
+#define MAX_LIST_ITEMS (1 << 22)
+
 typedef struct Trace Trace;
 
 typedef enum { PHASE_LOAD, PHASE_INIT, PHASE_DISPLAY, PHASE_CALLBACK } Phase;
 
+/* A script position kept after the call that made it. The name is copied:
+ * the chunk it belongs to (a load()ed string) may be collected by then. */
+typedef struct {
+  char source[256];
+  int line;                           /* 0: no position */
+} ScriptPos;
+
 typedef struct {
   int depth;                          /* as GL counts it: 1 when nothing is pushed */
-  int lines[MAX_TRACKED_PUSHES];      /* the line of each glPushMatrix still open */
+  ScriptPos pos[MAX_TRACKED_PUSHES];  /* where each glPushMatrix still open was made */
 } PushStack;
 
 typedef struct BindState {
@@ -34,10 +49,17 @@ typedef struct BindState {
   /* glBegin bookkeeping: GL forbids glGetError between glBegin and glEnd, and
    * an unclosed glBegin is reported at its own line. */
   int in_begin;
-  int begin_line;
+  ScriptPos begin_pos;
   GLenum begin_mode;
   int in_list;              /* between glNewList and glEndList */
   GLenum list_mode;
+  GLuint list_name;
+  GLuint list_max;          /* the highest list name this scene used */
+  ScriptPos list_pos;
+  /* What the lists hold, against MAX_LIST_ITEMS: the total, the open
+   * list's share, and each name's share (NULL until the first list). */
+  long list_items, compiling_items;
+  int *items_of_list;       /* MAX_LIST_NAME + 1 entries */
 
   GLenum matrix_mode;
   PushStack stacks[3];      /* modelview, projection, texture */
@@ -62,13 +84,11 @@ typedef struct BindState {
   int mode_set;
   int req_width, req_height;
   int redisplay;            /* glutPostRedisplay was called */
-  int color_mask_line, depth_mask_line;  /* where a mask was last turned off */
-  const char *begin_source;
+  ScriptPos color_mask_off, depth_mask_off;  /* where a mask was last turned off */
   /* What this frame's glClear calls cleared, and where the last one is:
    * a stencil test reading a buffer nobody cleared sees the last frame. */
   unsigned cleared_bits;
-  int clear_line;
-  const char *clear_source;
+  ScriptPos clear_pos;
 } BindState;
 
 enum { STACK_MODELVIEW, STACK_PROJECTION, STACK_TEXTURE };
@@ -81,6 +101,7 @@ static inline BindState *bind_state(lua_State *L)
 /* Registers every binding and constant as globals of L. */
 void bindings_open(lua_State *L);
 void bind_state_init(BindState *B);
+void bind_state_free(BindState *B);
 
 /* {====== checks (check.c) */
 /* A GL call needs a context: at the script's top level there is none yet. */
@@ -99,14 +120,23 @@ const char *gl_error_words(GLenum e);
 /* Reads n numbers from a table of n (glLoadMatrixf, glLightfv). */
 void check_number_table(lua_State *L, int arg, int n, GLdouble *out);
 void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, int *count);
-/* The caller's script position, for warnings and the trace. */
-int caller_line(lua_State *L, const char **source);
+/* The caller's script line, for warnings and the trace; with pos, also
+ * where, copied. */
+int caller_line(lua_State *L, ScriptPos *pos);
 void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...);
 /* }====== */
 
-/* {====== draws (draw.c): counted for step mode and the trace */
+/* {====== draws (gl_draw.c): counted for step mode and the trace */
 int draw_begin(lua_State *L, const char *call);  /* 0: skip this draw */
 void draw_end(lua_State *L, const char *call);
+/* A call that GL records into the open display list, if one is open,
+ * costing n items of MAX_LIST_ITEMS; raises the error when full. */
+void list_charge(lua_State *L, BindState *B, long n);
+/* glEndList, with the open list's items booked to its name. */
+void list_close(BindState *B);
+/* Reads back what glCallList or glPopAttrib may have changed behind the
+ * bindings: the matrix mode and the stack depths. */
+void resync_matrix_state(BindState *B);
 /* }====== */
 
 enum {

@@ -10,10 +10,12 @@
 
 void need_context(lua_State *L, const char *fn)
 {
-  if (!bind_state(L)->has_context)
+  BindState *B = bind_state(L);
+  if (!B->has_context)
     luaL_error(L, "%s called at the top level of the script: OpenGL calls belong in init() "
                "or display(), which run once the window and its buffers exist (the top level "
                "may only call glutInitDisplayMode, glutInitWindowSize and camera)", fn);
+  if (B->in_list) list_charge(L, B, 1);
 }
 
 lua_Number check_finite(lua_State *L, int arg)
@@ -78,7 +80,7 @@ void gl_check(lua_State *L, const char *fn)
     if (strncmp(fn, "glMaterial", 10) != 0)
       luaL_error(L, "%s: not allowed between glBegin and glEnd (the open glBegin is at line %d); "
                  "only glVertex, glColor, glNormal, glTexCoord and glMaterial go there: "
-                 "move this call before the glBegin or after the glEnd", fn, B->begin_line);
+                 "move this call before the glBegin or after the glEnd", fn, B->begin_pos.line);
     return;
   }
   GLenum e = glGetError();
@@ -132,17 +134,25 @@ void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, in
   *count = (int)n;
 }
 
-int caller_line(lua_State *L, const char **source)
+int caller_line(lua_State *L, ScriptPos *pos)
 {
   lua_Debug ar;
   for (int level = 1; lua_getstack(L, level, &ar); level++) {
     if (!lua_getinfo(L, "Sl", &ar)) break;
     if (ar.currentline > 0) {
-      if (source) *source = ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
+      if (pos) {
+        /* A file's chunk name is its whole path; short_src would cut a long one. */
+        const char *src = ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
+        snprintf(pos->source, sizeof pos->source, "%s", src);
+        pos->line = ar.currentline;
+      }
       return ar.currentline;
     }
   }
-  if (source) *source = "?";
+  if (pos) {
+    snprintf(pos->source, sizeof pos->source, "?");
+    pos->line = 0;
+  }
   return 0;
 }
 
@@ -156,7 +166,7 @@ void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
   va_start(ap, fmt);
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  const char *source;
-  int line = caller_line(L, &source);
-  if (B->warn) B->warn(B->warn_ud, source, line, msg);
+  ScriptPos pos;
+  caller_line(L, &pos);
+  if (B->warn) B->warn(B->warn_ud, pos.source, pos.line, msg);
 }

@@ -72,14 +72,14 @@ static int l_glPushMatrix(lua_State *L)
              : B->matrix_mode == GL_TEXTURE ? GL_MAX_TEXTURE_STACK_DEPTH : GL_MAX_MODELVIEW_STACK_DEPTH;
     glGetIntegerv(q, &max);
     if (st->depth >= max) {
-      int open = st->depth - 1 < MAX_TRACKED_PUSHES ? st->lines[st->depth - 1] : 0;
+      int open = st->depth - 1 < MAX_TRACKED_PUSHES ? st->pos[st->depth - 1].line : 0;
       return luaL_error(L, "glPushMatrix: GL_STACK_OVERFLOW: the %s stack is full (%d matrices); "
                         "every glPushMatrix needs a glPopMatrix (the newest open push is at line %d)",
                         stack_names[stack_index(B->matrix_mode)], (int)max, open);
     }
     glPushMatrix();
     gl_check(L, "glPushMatrix");
-    if (st->depth < MAX_TRACKED_PUSHES) st->lines[st->depth] = caller_line(L, NULL);
+    if (st->depth < MAX_TRACKED_PUSHES) caller_line(L, &st->pos[st->depth]);
     st->depth++;
     return 0;
   }

@@ -107,7 +107,9 @@ static int l_glColorMask(lua_State *L)
   GLboolean r = check_glbool(L, 1), g = check_glbool(L, 2), b = check_glbool(L, 3), a = check_glbool(L, 4);
   glColorMask(r, g, b, a);
   gl_check(L, "glColorMask");
-  bind_state(L)->color_mask_line = (r && g && b) ? 0 : caller_line(L, NULL);
+  BindState *B = bind_state(L);
+  if (r && g && b) B->color_mask_off.line = 0;
+  else caller_line(L, &B->color_mask_off);
   return 0;
 }
 
@@ -117,7 +119,9 @@ static int l_glDepthMask(lua_State *L)
   GLboolean on = check_glbool(L, 1);
   glDepthMask(on);
   gl_check(L, "glDepthMask");
-  bind_state(L)->depth_mask_line = on ? 0 : caller_line(L, NULL);
+  BindState *B = bind_state(L);
+  if (on) B->depth_mask_off.line = 0;
+  else caller_line(L, &B->depth_mask_off);
   return 0;
 }
 
@@ -216,7 +220,7 @@ static int l_glClear(lua_State *L)
   BindState *B = bind_state(L);
   if (!(B->in_list && B->list_mode == GL_COMPILE)) {  /* for the stencil-not-cleared warning */
     B->cleared_bits |= bits;
-    B->clear_line = caller_line(L, &B->clear_source);
+    caller_line(L, &B->clear_pos);
   }
   return 0;
 }
@@ -322,6 +326,9 @@ static int l_glPopAttrib(lua_State *L)
   CALL("glPopAttrib", 0);
   glPopAttrib();
   gl_check(L, "glPopAttrib");
+  /* GL_TRANSFORM_BIT brings back the matrix mode of the glPushAttrib. */
+  BindState *B = bind_state(L);
+  if (!(B->in_list && B->list_mode == GL_COMPILE)) resync_matrix_state(B);
   return 0;
 }
 

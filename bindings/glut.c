@@ -4,6 +4,7 @@
  * callbacks belong to the host: a script defines init(), display(),
  * keyboard() ... as globals instead of registering them. */
 #include "bindings.h"
+#include "../core/sandbox.h"
 #include "../core/shapes.h"
 
 /* freeglut's values, so code written against <GL/glut.h> means the same. */
@@ -102,10 +103,21 @@ static int shape_call(lua_State *L, const char *fn, int nargs)
 
 #define SHAPE_DONE(fn) gl_check(L, fn); draw_end(L, fn); return 0
 
+/* Compiled into a display list a shape is all its vertices: a 1024 x 1024
+ * sphere is two million of them, from one call. */
+#define TEAPOT_VERTICES 20000
+static void charge_vertices(lua_State *L, long vertices)
+{
+  BindState *B = bind_state(L);
+  if (B->in_list) list_charge(L, B, vertices);
+  sandbox_note_position(L);  /* a shape is one C call the budget hook can't see into */
+}
+
 static int l_glutSolidCube(lua_State *L)
 {
   shape_call(L, "glutSolidCube", 1);
   GLdouble s = size_arg(L, 1);
+  charge_vertices(L, 36);
   if (!draw_begin(L, "glutSolidCube")) return 0;
   shape_solid_cube(s);
   SHAPE_DONE("glutSolidCube");
@@ -115,6 +127,7 @@ static int l_glutWireCube(lua_State *L)
 {
   shape_call(L, "glutWireCube", 1);
   GLdouble s = size_arg(L, 1);
+  charge_vertices(L, 24);
   if (!draw_begin(L, "glutWireCube")) return 0;
   shape_wire_cube(s);
   SHAPE_DONE("glutWireCube");
@@ -125,6 +138,7 @@ static int l_glutSolidSphere(lua_State *L)
   shape_call(L, "glutSolidSphere", 3);
   GLdouble r = size_arg(L, 1);
   GLint sl = div_arg(L, 2, SHAPE_MIN_SPHERE_SLICES), st = div_arg(L, 3, SHAPE_MIN_SPHERE_STACKS);
+  charge_vertices(L, 2L * sl * (st + 1));
   if (!draw_begin(L, "glutSolidSphere")) return 0;
   shape_solid_sphere(r, sl, st);
   SHAPE_DONE("glutSolidSphere");
@@ -135,6 +149,7 @@ static int l_glutWireSphere(lua_State *L)
   shape_call(L, "glutWireSphere", 3);
   GLdouble r = size_arg(L, 1);
   GLint sl = div_arg(L, 2, SHAPE_MIN_SPHERE_SLICES), st = div_arg(L, 3, SHAPE_MIN_SPHERE_STACKS);
+  charge_vertices(L, 2L * sl * (st + 1));
   if (!draw_begin(L, "glutWireSphere")) return 0;
   shape_wire_sphere(r, sl, st);
   SHAPE_DONE("glutWireSphere");
@@ -145,6 +160,7 @@ static int l_glutSolidCone(lua_State *L)
   shape_call(L, "glutSolidCone", 4);
   GLdouble b = size_arg(L, 1), h = size_arg(L, 2);
   GLint sl = div_arg(L, 3, SHAPE_MIN_CONE_SLICES), st = div_arg(L, 4, SHAPE_MIN_CONE_STACKS);
+  charge_vertices(L, 2L * sl * (st + 2));
   if (!draw_begin(L, "glutSolidCone")) return 0;
   shape_solid_cone(b, h, sl, st);
   SHAPE_DONE("glutSolidCone");
@@ -155,6 +171,7 @@ static int l_glutWireCone(lua_State *L)
   shape_call(L, "glutWireCone", 4);
   GLdouble b = size_arg(L, 1), h = size_arg(L, 2);
   GLint sl = div_arg(L, 3, SHAPE_MIN_CONE_SLICES), st = div_arg(L, 4, SHAPE_MIN_CONE_STACKS);
+  charge_vertices(L, 2L * sl * (st + 2));
   if (!draw_begin(L, "glutWireCone")) return 0;
   shape_wire_cone(b, h, sl, st);
   SHAPE_DONE("glutWireCone");
@@ -165,6 +182,7 @@ static int l_glutSolidTorus(lua_State *L)
   shape_call(L, "glutSolidTorus", 4);
   GLdouble in = size_arg(L, 1), out = size_arg(L, 2);
   GLint sides = div_arg(L, 3, SHAPE_MIN_TORUS_SIDES), rings = div_arg(L, 4, SHAPE_MIN_TORUS_RINGS);
+  charge_vertices(L, 2L * sides * (rings + 1));
   if (!draw_begin(L, "glutSolidTorus")) return 0;
   shape_solid_torus(in, out, sides, rings);
   SHAPE_DONE("glutSolidTorus");
@@ -175,6 +193,7 @@ static int l_glutWireTorus(lua_State *L)
   shape_call(L, "glutWireTorus", 4);
   GLdouble in = size_arg(L, 1), out = size_arg(L, 2);
   GLint sides = div_arg(L, 3, SHAPE_MIN_TORUS_SIDES), rings = div_arg(L, 4, SHAPE_MIN_TORUS_RINGS);
+  charge_vertices(L, 2L * sides * (rings + 1));
   if (!draw_begin(L, "glutWireTorus")) return 0;
   shape_wire_torus(in, out, sides, rings);
   SHAPE_DONE("glutWireTorus");
@@ -184,6 +203,7 @@ static int l_glutSolidTeapot(lua_State *L)
 {
   shape_call(L, "glutSolidTeapot", 1);
   GLdouble s = size_arg(L, 1);
+  charge_vertices(L, TEAPOT_VERTICES);
   if (!draw_begin(L, "glutSolidTeapot")) return 0;
   shape_solid_teapot(s);
   SHAPE_DONE("glutSolidTeapot");
@@ -193,6 +213,7 @@ static int l_glutWireTeapot(lua_State *L)
 {
   shape_call(L, "glutWireTeapot", 1);
   GLdouble s = size_arg(L, 1);
+  charge_vertices(L, TEAPOT_VERTICES);
   if (!draw_begin(L, "glutWireTeapot")) return 0;
   shape_wire_teapot(s);
   SHAPE_DONE("glutWireTeapot");

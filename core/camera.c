@@ -90,18 +90,34 @@ const char *mat_perspective(Mat4 m, double fovy, double aspect, double znear, do
   return NULL;
 }
 
+/* Only a direction's direction matters, and its squares overflow past
+ * 1e154 and underflow below 1e-154: bring it near 1 by a power of two,
+ * which is exact. */
+static void scale_direction(double v[3])
+{
+  double big = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+  if (!(big > 0x1p60 || (big > 0 && big < 0x1p-60))) return;
+  int e;
+  frexp(big, &e);
+  for (int i = 0; i < 3; i++) v[i] = ldexp(v[i], -e);
+}
+
 const char *mat_look_at(Mat4 m, const double eye[3], const double target[3], const double up[3])
 {
   if (!all_finite(eye, 3) || !all_finite(target, 3) || !all_finite(up, 3))
     return "eye, target and up must be finite numbers";
   double fwd[3] = {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]};
+  if (!all_finite(fwd, 3)) return "eye and target are too far apart to subtract in floating point";
+  scale_direction(fwd);
   double len = sqrt(dot3(fwd, fwd));
   if (!(len > 0)) return "eye and target are the same point, so there is no view direction";
   for (int i = 0; i < 3; i++) fwd[i] /= len;
-  double ulen = sqrt(dot3(up, up));
+  double upn[3] = {up[0], up[1], up[2]};
+  scale_direction(upn);
+  double ulen = sqrt(dot3(upn, upn));
   if (!(ulen > 0)) return "the up vector has zero length";
   double side[3];
-  cross3(side, fwd, up);
+  cross3(side, fwd, upn);
   double slen = sqrt(dot3(side, side));
   /* |fwd x up| = |up| sin(angle): below 1e-9 of |up| the side vector is
    * rounding noise and the camera's roll is undefined. */
@@ -117,6 +133,7 @@ const char *mat_look_at(Mat4 m, const double eye[3], const double target[3], con
   m[13] = -dot3(u, eye);
   m[14] = dot3(fwd, eye);
   m[15] = 1;
+  if (!all_finite(m, 16)) return "the eye is too far from the origin to represent the view in floating point";
   return NULL;
 }
 

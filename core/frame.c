@@ -196,6 +196,8 @@ static int frame_count(lua_State *L)
         lua_call(L, 6, 1);
         hit = lua_toboolean(L, -1);
         lua_pop(L, 1);
+        /* The callback can reach the frame's __gc through getmetatable. */
+        f = frame_check(L, 1);
       }
       if (!hit) continue;
       n++;

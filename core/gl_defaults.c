@@ -60,8 +60,14 @@ static void reset_matrices(void)
 
 void gl_defaults_reset(int width, int height)
 {
-  if (glGetError() != GL_NO_ERROR)
-    while (glGetError() != GL_NO_ERROR) {}
+  /* A scene that failed may have left the context inside glBegin or
+   * compiling a list (scene.c closes both; this is the last guard): glEnd
+   * outside glBegin is only an error, and glGet works once it is closed. */
+  glEnd();
+  GLint open_list = 0;
+  glGetIntegerv(GL_LIST_INDEX, &open_list);
+  if (open_list) glEndList();
+  while (glGetError() != GL_NO_ERROR) {}
   GLint depth = 0;
   glGetIntegerv(GL_ATTRIB_STACK_DEPTH, &depth);
   while (depth-- > 0) glPopAttrib();

@@ -40,14 +40,32 @@ static void crossf(const float a[3], const float b[3], float out[3])
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* Only the direction of forward and up matters. One outside float's range
+ * (mat_look_at takes any finite double) would become inf or 0 and the
+ * basis NaN, so it is scaled by a power of two first, which is exact:
+ * inside the range the bits are GLU's. */
+static void direction_to_float(const double v[3], float out[3])
+{
+  double big = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+  double scale = 1;
+  if (big > 0x1p60 || (big > 0 && big < 0x1p-60)) {
+    int e;
+    frexp(big, &e);
+    scale = ldexp(1, -e);
+  }
+  for (int i = 0; i < 3; i++) out[i] = (float)(v[i] * scale);
+}
+
 const char *glu_look_at(const double eye[3], const double target[3], const double up_in[3])
 {
   Mat4 check;
   const char *err = mat_look_at(check, eye, target, up_in);
   if (err) return err;
   /* GLU computes the basis in float: so do we. */
-  float forward[3] = {(float)(target[0] - eye[0]), (float)(target[1] - eye[1]), (float)(target[2] - eye[2])};
-  float up[3] = {(float)up_in[0], (float)up_in[1], (float)up_in[2]};
+  const double d[3] = {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]};
+  float forward[3], up[3];
+  direction_to_float(d, forward);
+  direction_to_float(up_in, up);
   float side[3];
   normalizef(forward);
   crossf(forward, up, side);

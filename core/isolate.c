@@ -10,6 +10,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <lauxlib.h>
 #include <poll.h>
 #include <signal.h>
@@ -108,6 +109,18 @@ static void drain(Child *c)
   }
 }
 
+/* Ends the children still running when the parent stops early (on_done
+ * raised): killed and reaped, so none outlives the call as a zombie. */
+static void stop_all(Child *kids, int running)
+{
+  for (int i = 0; i < running; i++) {
+    kill(kids[i].pid, SIGKILL);
+    while (waitpid(kids[i].pid, NULL, 0) < 0 && errno == EINTR) {}
+    close(kids[i].fd);
+    free(kids[i].buf);
+  }
+}
+
 /* Pushes the result table of a finished child. */
 static void push_result(lua_State *L, Child *c, int status, double timeout)
 {
@@ -146,7 +159,7 @@ static int l_parallel(lua_State *L)
   lua_Integer n = luaL_checkinteger(L, 1);
   lua_Integer jobs = luaL_checkinteger(L, 2);
   luaL_checktype(L, 3, LUA_TFUNCTION);
-  luaL_argcheck(L, n >= 0, 1, "task count must be >= 0");
+  luaL_argcheck(L, n >= 0 && n <= INT_MAX, 1, "task count must be in 0..2^31-1");
   luaL_argcheck(L, jobs >= 1 && jobs <= ISOLATE_MAX_JOBS, 2, "jobs must be in 1..64");
   double timeout = 60;
   int on_done = 0;
@@ -194,21 +207,25 @@ static int l_parallel(lua_State *L)
       int status;
       pid_t r = waitpid(c->pid, &status, WNOHANG);
       if (r == 0) continue;
+      int index = c->index;
       drain(c);
       close(c->fd);
       push_result(L, c, status, timeout);
-      if (on_done) {
-        lua_pushvalue(L, on_done);
-        lua_pushinteger(L, c->index);
-        lua_pushvalue(L, -3);
-        lua_call(L, 2, 0);
-      }
-      lua_rawseti(L, results, c->index);
       free(c->buf);
       kids[i] = kids[--running];
       pfd[i] = pfd[running];
       i--;
       done++;
+      if (on_done) {
+        lua_pushvalue(L, on_done);
+        lua_pushinteger(L, index);
+        lua_pushvalue(L, -3);
+        if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
+          stop_all(kids, running);
+          return lua_error(L);
+        }
+      }
+      lua_rawseti(L, results, index);
     }
   }
   lua_pushvalue(L, results);

@@ -9,7 +9,6 @@
 #include <limits.h>
 #include <malloc.h>
 #include <lualib.h>
-#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

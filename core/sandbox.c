@@ -1,6 +1,7 @@
 #include "sandbox.h"
 #include "../bindings/names.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <lauxlib.h>
 #include <lualib.h>
@@ -137,8 +138,10 @@ static void watchdog_tick(int sig)
     write_str(line + i);
     write_str(": ");
   }
-  write_str("time budget exceeded inside a C function (a string pattern that backtracks?); "
-            "glsandbox stopped it. Raise the budget with --max-seconds, or simplify the pattern\n");
+  write_str("time budget exceeded: ");
+  write_str(b->phase);
+  write_str(" spent its time inside one C call (a glCallList of nested lists, or a string pattern that "
+            "backtracks?); glsandbox stopped it. Raise the budget with --max-seconds, or make the call cheaper\n");
   _exit(1);
 }
 
@@ -157,6 +160,19 @@ void sandbox_watchdog(int on)
 
 /* }====== */
 
+void sandbox_note_position(lua_State *L)
+{
+  Budget *b = budget_of(L);
+  lua_Debug ar;
+  for (int level = 1; lua_getstack(L, level, &ar); level++) {
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+      snprintf(b->last_source, sizeof b->last_source, "%s", ar.short_src);
+      b->last_line = ar.currentline;
+      return;
+    }
+  }
+}
+
 void budget_arm(lua_State *L, Budget *b, const char *phase)
 {
   watched = b;
@@ -172,10 +188,15 @@ void budget_arm(lua_State *L, Budget *b, const char *phase)
 
 /* {====== the allow-listed library */
 
-/* load() with text chunks only: hand-made bytecode can crash the VM. */
+/* load() with text chunks only: hand-made bytecode can crash the VM. The
+ * arguments are checked here, where an error names the script's line and
+ * 'load'; the real load, called from C, would report neither. */
 static int safe_load(lua_State *L)
 {
   int n = lua_gettop(L);
+  if (lua_type(L, 1) != LUA_TFUNCTION && !lua_isstring(L, 1)) luaL_typeerror(L, 1, "string or function");
+  luaL_optstring(L, 2, NULL);
+  luaL_optstring(L, 3, NULL);
   if (n > 4) lua_settop(L, n = 4);
   /* Pad chunkname and mode, but keep env absent if it was: load() treats
    * an absent env (use the globals) differently from a nil one. */
@@ -259,25 +280,23 @@ void script_error_set(ScriptError *err, const char *kind, const char *source, in
   err->traceback[0] = '\0';
 }
 
-/* "attempt to call a nil value (global 'drawFlor')" gets a suggestion. */
-static void suggest_for_nil_global(lua_State *L, luaL_Buffer *b, const char *msg)
+/* "attempt to call a nil value (global 'drawFlor')" gets a suggestion:
+ * the closest global's name, a key of the globals table (so it stays
+ * valid while that table holds it), or NULL. */
+static const char *suggest_for_nil_global(lua_State *L, const char *msg)
 {
   const char *p = strstr(msg, "(global '");
-  if (!p) return;
+  if (!p) return NULL;
   p += 9;
   const char *q = strchr(p, '\'');
-  if (!q || q - p >= 64) return;
+  if (!q || q - p >= 64) return NULL;
   char name[64];
   memcpy(name, p, (size_t)(q - p));
   name[q - p] = '\0';
   lua_pushglobaltable(L);
   const char *hint = names_suggest(L, -1, name);
-  if (hint) {
-    luaL_addstring(b, "; did you mean ");
-    luaL_addstring(b, hint);
-    luaL_addstring(b, "?");
-  }
   lua_pop(L, 1);
+  return hint;
 }
 
 /* coroutine.wrap adds its position to an error at each level it passes
@@ -294,23 +313,23 @@ static const char *skip_repeated_position(const char *msg)
   return msg;
 }
 
+/* "name:12: " somewhere in the first line: Lua's mark of a position. */
+static int has_position(const char *msg)
+{
+  for (const char *p = msg; *p && *p != '\n'; p++) {
+    if (p == msg || p[0] != ':' || !isdigit((unsigned char)p[1])) continue;
+    const char *q = p + 1;
+    while (isdigit((unsigned char)*q)) q++;
+    if (q[0] == ':' && q[1] == ' ') return 1;
+  }
+  return 0;
+}
+
 static int message_handler(lua_State *L)
 {
   ScriptError *err = lua_touserdata(L, lua_upvalueindex(1));
-  const char *msg = lua_tostring(L, 1);
-  if (!msg) {
-    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) msg = lua_tostring(L, -1);
-    else msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
-  }
-  luaL_Buffer b;
-  luaL_buffinit(L, &b);
-  msg = skip_repeated_position(msg);
-  luaL_addstring(&b, msg);
-  suggest_for_nil_global(L, &b, msg);
-  luaL_pushresult(&b);
-  const char *full = lua_tostring(L, -1);
-  snprintf(err->message, sizeof err->message, "%s", full);
-  /* Where: the first frame that has a line, which is the script's. */
+  /* Where: the first frame that has a line, which is the script's. Found
+   * first, so even an error object whose __tostring fails has a place. */
   lua_Debug ar;
   err->source[0] = '\0';
   err->line = 0;
@@ -321,6 +340,21 @@ static int message_handler(lua_State *L)
       break;
     }
   }
+  const char *msg = lua_tostring(L, 1);
+  if (!msg) {
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) msg = lua_tostring(L, -1);
+    else msg = lua_pushfstring(L, "the error object is a %s value, not a message: give error() a string",
+                               luaL_typename(L, 1));
+  }
+  msg = skip_repeated_position(msg);
+  const char *hint = suggest_for_nil_global(L, msg);
+  /* Errors raised inside a C function (math.max, table.concat, a yield
+   * across a binding) carry no position: give them the script's. */
+  char where[sizeof err->source + 16] = "";
+  if (err->line > 0 && !has_position(msg)) snprintf(where, sizeof where, "%s:%d: ", err->source, err->line);
+  const char *full = lua_pushfstring(L, "%s%s%s%s%s", where, msg, hint ? "; did you mean " : "", hint ? hint : "",
+                                     hint ? "?" : "");
+  snprintf(err->message, sizeof err->message, "%s", full);
   snprintf(err->kind, sizeof err->kind, "%s", strstr(full, "budget exceeded") ? "budget" : "runtime");
   if (strstr(full, "not enough memory")) snprintf(err->kind, sizeof err->kind, "budget");
   luaL_traceback(L, L, NULL, 1);
@@ -352,19 +386,19 @@ int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
     snprintf(err->message, sizeof err->message,
              "%smemory budget exceeded: the script asked for more than %zu MiB; raise it with --max-memory",
              where, b->max_memory >> 20);
+  } else if (status == LUA_ERRERR) {
+    /* The message handler itself failed: an error object whose __tostring
+     * raised errors, over and over. The handler found the place first. */
+    snprintf(err->kind, sizeof err->kind, "runtime");
+    err->traceback[0] = '\0';
+    if (err->line > 0)
+      snprintf(err->message, sizeof err->message, "%s:%d: the error could not be reported: its error object's "
+               "__tostring raised errors of its own", err->source, err->line);
+    else
+      snprintf(err->message, sizeof err->message, "the error could not be reported: its error object's "
+               "__tostring raised errors of its own");
   } else if (strstr(err->message, "stack overflow")) {
     snprintf(err->kind, sizeof err->kind, "budget");
-    /* Raised inside a C function (string.gsub, tostring) it has no position. */
-    size_t src_len = strlen(err->source);
-    if (err->line > 0 && !(strncmp(err->message, err->source, src_len) == 0 && err->message[src_len] == ':')) {
-      char where[600];
-      int k = snprintf(where, sizeof where, "%s:%d: ", err->source, err->line);
-      size_t len = strlen(err->message);
-      if (k > 0 && (size_t)k + len < sizeof err->message) {
-        memmove(err->message + k, err->message, len + 1);
-        memcpy(err->message, where, (size_t)k);
-      }
-    }
     size_t n = strlen(err->message);
     snprintf(err->message + n, sizeof err->message - n,
              " (the call-depth budget: Lua allows about 200 nested C calls and 1,000,000 stack slots; "
@@ -420,16 +454,30 @@ int sandbox_load_file(lua_State *L, const char *path, ScriptError *err)
     script_error_set(err, "file", path, 0, "cannot read the script: %s", strerror(errno));
     return -1;
   }
-  size_t cap = (size_t)st.st_size + 1;
+  /* Read to the end, not to the size stat gave: a pipe (bash's <(...))
+   * has size 0, and a file being saved may have grown since. */
+  size_t cap = (size_t)st.st_size + 1, len = 0;
+  if (cap < 4096) cap = 4096;
   char *buf = malloc(cap);
+  int read_error = 0;
+  while (buf) {
+    len += fread(buf + len, 1, cap - len, f);
+    if (len < cap || len > MAX_SCRIPT_BYTES) break;
+    char *grown = realloc(buf, cap * 2);
+    if (!grown) {
+      free(buf);
+      buf = NULL;
+      break;
+    }
+    buf = grown;
+    cap *= 2;
+  }
+  read_error = ferror(f);
+  fclose(f);
   if (!buf) {
-    fclose(f);
     script_error_set(err, "file", path, 0, "out of memory reading the script");
     return -1;
   }
-  size_t len = fread(buf, 1, cap, f);
-  int read_error = ferror(f);
-  fclose(f);
   if (read_error || len > MAX_SCRIPT_BYTES) {
     free(buf);
     script_error_set(err, "file", path, 0, read_error ? "cannot read the script" : "grew past the size limit while being read");

@@ -39,6 +39,9 @@ void sandbox_close(lua_State *L);
 /* Resets the per-callback counters before a callback runs. */
 void budget_arm(lua_State *L, Budget *b, const char *phase);
 double monotonic_seconds(void);
+/* Records the caller's line for the watchdog, before a C call that may
+ * run long (the hook, which records it otherwise, can't run inside one). */
+void sandbox_note_position(lua_State *L);
 /* Ends the process when a callback overruns its time budget inside a C
  * function, where the hook can't stop it. For commands that own their
  * process (render, watch, the window), never for a library caller. */

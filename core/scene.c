@@ -4,9 +4,11 @@
 
 #include <ctype.h>
 #include <lauxlib.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define GLUT_DEPTH_BIT 16u
 #define GLUT_STENCIL_BIT 32u
@@ -93,11 +95,11 @@ static int l_print(lua_State *L)
   luaL_Buffer b;
   luaL_buffinit(L, &b);
   for (int i = 1; i <= n; i++) {
-    size_t len;
-    const char *str = luaL_tolstring(L, i, &len);
+    /* The separator first: a luaL_Buffer may only grow while it is on
+     * top of the stack, and luaL_tolstring pushes above it. */
     if (i > 1) luaL_addchar(&b, '\t');
+    luaL_tolstring(L, i, NULL);
     luaL_addvalue(&b);
-    (void)str;
   }
   luaL_addchar(&b, '\n');
   luaL_pushresult(&b);
@@ -107,14 +109,30 @@ static int l_print(lua_State *L)
   return 0;
 }
 
-static int valid_module_name(const char *name)
+static int valid_module_name(const char *name, size_t len)
 {
-  if (!*name || *name == '.') return 0;
+  if (len == 0 || strlen(name) != len || name[0] == '.' || name[len - 1] == '.') return 0;
   for (const char *p = name; *p; p++) {
     if (!(isalnum((unsigned char)*p) || *p == '_' || *p == '.')) return 0;
     if (p[0] == '.' && p[1] == '.') return 0;
   }
   return 1;
+}
+
+/* The module's file must be a regular file inside the script's folder once
+ * links are followed: a link in a submission must not reach another
+ * student's work or the reference solution, and a FIFO would block. */
+static const char *module_outside(const char *dir, const char *path)
+{
+  char real_dir[PATH_MAX], real_path[PATH_MAX];
+  struct stat st;
+  if (stat(path, &st) != 0) return NULL;  /* missing: sandbox_load_file says so */
+  if (!S_ISREG(st.st_mode)) return "is not a regular file";
+  if (!realpath(dir, real_dir) || !realpath(path, real_path)) return "cannot be resolved";
+  size_t n = strlen(real_dir);
+  if (n == 1) n = 0;  /* the folder is / */
+  if (strncmp(real_path, real_dir, n) != 0 || real_path[n] != '/') return "is a link to a file outside the script's folder";
+  return NULL;
 }
 
 /* require "name" loads name.lua from the script's own folder (dots become
@@ -123,8 +141,9 @@ static int valid_module_name(const char *name)
 static int l_require(lua_State *L)
 {
   Scene *s = scene_of(L);
-  const char *name = luaL_checkstring(L, 1);
-  if (!valid_module_name(name))
+  size_t name_len;
+  const char *name = luaL_checklstring(L, 1, &name_len);
+  if (!valid_module_name(name, name_len))
     return luaL_argerror(L, 1, "a module name is letters, digits, '_' and '.', naming a .lua file beside the script");
   lua_getfield(L, LUA_REGISTRYINDEX, "glsandbox.modules");
   if (lua_getfield(L, -1, name) != LUA_TNIL) return 1;
@@ -134,6 +153,8 @@ static int l_require(lua_State *L)
   if (n + strlen(name) + 5 > sizeof path) return luaL_argerror(L, 1, "the module's path is too long");
   for (const char *p = name; *p; p++) path[n++] = *p == '.' ? '/' : *p;
   memcpy(path + n, ".lua", 5);
+  const char *outside = module_outside(s->dir, path);
+  if (outside) return luaL_error(L, "require '%s': %s %s; modules are .lua files in the script's folder", name, path, outside);
   ScriptError err;
   if (sandbox_load_file(L, path, &err) != 0) {
     if (strcmp(err.kind, "file") == 0)
@@ -207,6 +228,7 @@ void scene_free(Scene *s)
 {
   if (!s) return;
   sandbox_close(s->L);
+  bind_state_free(&s->bind);
   trace_free(s->trace);
   if (s->surface) surface_close(s->surface);
   free(s);
@@ -267,31 +289,50 @@ int scene_load(Scene *s, const char *path, const char *text, size_t len)
   return 0;
 }
 
+/* Ends a glBegin and a display list left open, so GL accepts the next call
+ * (and a context kept for the next scene isn't left compiling a list).
+ * Returns which were open: 1 glBegin, 2 a list. */
+static int close_open_draw(Scene *s)
+{
+  BindState *B = &s->bind;
+  int open = 0;
+  if (B->in_begin) {
+    if (!B->skipping) glEnd();
+    B->in_begin = B->skipping = 0;
+    open |= 1;
+  }
+  if (B->in_list) {
+    list_close(B);
+    open |= 2;
+  }
+  while (glGetError() != GL_NO_ERROR) {}
+  return open;
+}
+
 /* The state after init() or display(): what must be closed by then. */
 static int check_balanced(Scene *s, const char *callback)
 {
   BindState *B = &s->bind;
   static const char *const names[3] = {"GL_MODELVIEW", "GL_PROJECTION", "GL_TEXTURE"};
-  if (B->in_begin) {
-    B->in_begin = 0;
-    if (!B->skipping) glEnd();
-    B->skipping = 0;
-    glGetError();
-    script_error_set(&s->err, "runtime", B->begin_source ? B->begin_source : s->path, B->begin_line,
+  ScriptPos begin = B->begin_pos, list = B->list_pos;
+  int open = close_open_draw(s);
+  if (open & 1) {
+    script_error_set(&s->err, "runtime", begin.line ? begin.source : s->path, begin.line,
                      "glBegin without glEnd: %s returned with this glBegin still open; add glEnd() after its last vertex",
                      callback);
     return -1;
   }
-  if (B->in_list) {
-    glEndList();
-    B->in_list = 0;
-    script_error_set(&s->err, "runtime", s->path, 0, "glNewList without glEndList: %s returned with a display list still open", callback);
+  if (open & 2) {
+    script_error_set(&s->err, "runtime", list.line ? list.source : s->path, list.line,
+                     "glNewList without glEndList: %s returned with this display list still open; "
+                     "add glEndList() after its last call", callback);
     return -1;
   }
   for (int st = 0; st < 3; st++) {
     PushStack *p = &B->stacks[st];
     if (p->depth <= 1) continue;
-    int line = p->depth - 1 < MAX_TRACKED_PUSHES ? p->lines[p->depth - 1] : 0;
+    ScriptPos push = {"", 0};
+    if (p->depth - 1 < MAX_TRACKED_PUSHES) push = p->pos[p->depth - 1];
     int depth = p->depth;
     GLint mode;
     glGetIntegerv(GL_MATRIX_MODE, &mode);
@@ -301,7 +342,7 @@ static int check_balanced(Scene *s, const char *callback)
       p->depth--;
     }
     glMatrixMode((GLenum)mode);
-    script_error_set(&s->err, "runtime", s->path, line,
+    script_error_set(&s->err, "runtime", push.line ? push.source : s->path, push.line,
                      "glPushMatrix without glPopMatrix: the %s stack is %d deep when %s returns; "
                      "add glPopMatrix() after the draws this push was for",
                      names[st], depth, callback);
@@ -310,19 +351,24 @@ static int check_balanced(Scene *s, const char *callback)
   return 0;
 }
 
+/* Asked of GL, not of the last glColorMask call: a glPopAttrib may have
+ * turned the mask back on. */
 static void frame_end_warnings(Scene *s)
 {
   BindState *B = &s->bind;
   if (!B->warn) return;
-  if (B->color_mask_line && !(B->warned & WARN_COLOR_MASK_OFF)) {
+  GLboolean color[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE}, depth = GL_TRUE;
+  glGetBooleanv(GL_COLOR_WRITEMASK, color);
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth);
+  if (B->color_mask_off.line && !(color[0] && color[1] && color[2]) && !(B->warned & WARN_COLOR_MASK_OFF)) {
     B->warned |= WARN_COLOR_MASK_OFF;
-    B->warn(B->warn_ud, s->path, B->color_mask_line,
+    B->warn(B->warn_ud, B->color_mask_off.source, B->color_mask_off.line,
             "the colour mask set off here is still off when display() returns, so later frames draw no colour; "
             "restore it with glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)");
   }
-  if (B->depth_mask_line && !(B->warned & WARN_DEPTH_MASK_OFF)) {
+  if (B->depth_mask_off.line && !depth && !(B->warned & WARN_DEPTH_MASK_OFF)) {
     B->warned |= WARN_DEPTH_MASK_OFF;
-    B->warn(B->warn_ud, s->path, B->depth_mask_line,
+    B->warn(B->warn_ud, B->depth_mask_off.source, B->depth_mask_off.line,
             "the depth mask set off here is still off when display() returns, so glClear can't clear depth next frame; "
             "restore it with glDepthMask(GL_TRUE)");
   }
@@ -339,7 +385,10 @@ static int call_global(Scene *s, const char *name, Phase phase, const char *labe
   if (nargs) lua_insert(L, -1 - nargs);
   s->bind.phase = phase;
   budget_arm(L, &s->opt.budget, label);
-  if (sandbox_call(L, nargs, 0, &s->err)) return -1;
+  if (sandbox_call(L, nargs, 0, &s->err)) {
+    close_open_draw(s);
+    return -1;
+  }
   return 0;
 }
 
@@ -422,19 +471,11 @@ int scene_frame(Scene *s, double time_ms)
   B->time_ms = time_ms;
   B->draw_count = 0;
   B->cleared_bits = 0;
-  B->clear_line = 0;
+  B->clear_pos.line = 0;
   if (s->trace) trace_reset(s->trace);
   load_camera(s);
   s->frame_index++;
-  if (call_global(s, "display", PHASE_DISPLAY, "display()", 0)) {
-    BindState *b = &s->bind;
-    if (b->in_begin) {
-      if (!b->skipping) glEnd();
-      b->in_begin = b->skipping = 0;
-    }
-    while (glGetError() != GL_NO_ERROR) {}
-    return -1;
-  }
+  if (call_global(s, "display", PHASE_DISPLAY, "display()", 0)) return -1;
   if (check_balanced(s, "display()")) return -1;
   frame_end_warnings(s);
   B->phase = PHASE_CALLBACK;

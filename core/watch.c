@@ -367,10 +367,11 @@ static int set_from_table(lua_State *L, Watcher *w, int t)
   if (n > WATCH_MAX_FILES)
     return luaL_argerror(L, t, lua_pushfstring(L, "at most %d files can be watched", WATCH_MAX_FILES));
   for (int i = 0; i < (int)n; i++) {
-    lua_geti(L, t, i + 1);
+    /* Strings only: a number would be converted on the stack, and the
+     * converted copy dies with the pop below. */
+    if (lua_geti(L, t, i + 1) != LUA_TSTRING) return luaL_argerror(L, t, "paths must be strings");
     size_t len;
     paths[i] = lua_tolstring(L, -1, &len);
-    if (!paths[i]) return luaL_argerror(L, t, "paths must be strings");
     if (len == 0 || len >= sizeof ((Watched *)0)->path) return luaL_argerror(L, t, "a path is empty or too long");
     lua_pop(L, 1);  /* the string stays alive in the table */
   }

@@ -15,6 +15,7 @@
 #include <GL/freeglut.h>
 #include <math.h>
 #include <stdarg.h>
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -295,6 +296,10 @@ static void on_glut_warning(const char *fmt, va_list ap)
 
 int main(int argc, char **argv)
 {
+  /* As in core/main.c: Mesa's immediate mode frees and regrows its vertex
+   * storage every frame, and glibc's default trim makes each regrowth fault
+   * the pages in again. */
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   setvbuf(stdout, NULL, _IOLBF, 0);
   int status = window_args_parse(argc, argv, &live.args);
   if (status >= 0) return status;
