@@ -68,7 +68,9 @@ CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOption
     for (int x = x0; x <= x1; x++) {
       int d1 = 0, d2 = 0;
       int k1 = classify(&c, a, b, x, y, &d1);
-      int k2 = k1 == 2 ? 2 : classify(&c, b, a, x, y, &d2);
+      /* The direct test is symmetric: only a pixel saved by the slack one way
+       * needs the other way checked. */
+      int k2 = k1 == 1 ? classify(&c, b, a, x, y, &d2) : k1;
       int k = k1 > k2 ? k1 : k2;
       int d = d1 > d2 ? d1 : d2;
       if (d > r.max_diff) r.max_diff = d;
