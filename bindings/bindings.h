@@ -136,7 +136,7 @@ void list_charge(lua_State *L, BindState *B, long n);
 void list_close(BindState *B);
 /* Reads back what glCallList or glPopAttrib may have changed behind the
  * bindings: the matrix mode and the stack depths. */
-void resync_matrix_state(BindState *B);
+void resync_matrix_state(lua_State *L, BindState *B);
 /* }====== */
 
 enum {

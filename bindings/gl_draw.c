@@ -412,9 +412,9 @@ static int l_glRectf(lua_State *L)
 void list_charge(lua_State *L, BindState *B, long n)
 {
   if (B->list_items + B->compiling_items + n > MAX_LIST_ITEMS)
-    luaL_error(L, "display list %u is full: the scene's lists hold %d calls and vertices, the most glsandbox "
+    luaL_error(L, "display list %d is full: the scene's lists hold %d calls and vertices, the most glsandbox "
                "keeps (GL stores them outside the script's memory budget). Compile geometry once, in init(), "
-               "and free lists no longer called with glDeleteLists", (unsigned)B->list_name, MAX_LIST_ITEMS);
+               "and free lists no longer called with glDeleteLists", (int)B->list_name, MAX_LIST_ITEMS);
   B->compiling_items += n;
 }
 
@@ -518,16 +518,16 @@ static int l_glEndList(lua_State *L)
 
 /* A list may push or pop matrices, and glPopAttrib restores the matrix
  * mode: read them back afterwards. */
-void resync_matrix_state(BindState *B)
+void resync_matrix_state(lua_State *L, BindState *B)
 {
   static const GLenum q[3] = {GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH, GL_TEXTURE_STACK_DEPTH};
+  ScriptPos here;
+  caller_line(L, &here);
   for (int s = 0; s < 3; s++) {
     GLint d = 1;
     glGetIntegerv(q[s], &d);
-    for (int i = B->stacks[s].depth; i < d && i < MAX_TRACKED_PUSHES; i++) {
-      B->stacks[s].pos[i].source[0] = '\0';
-      B->stacks[s].pos[i].line = 0;
-    }
+    /* A push made inside a list is reported at the glCallList. */
+    for (int i = B->stacks[s].depth; i < d && i < MAX_TRACKED_PUSHES; i++) B->stacks[s].pos[i] = here;
     B->stacks[s].depth = d;
   }
   GLint mode = GL_MODELVIEW;
@@ -549,7 +549,7 @@ static int l_glCallList(lua_State *L)
   sandbox_note_position(L);  /* nested lists can run for minutes in this one call */
   glCallList(list);
   gl_check(L, "glCallList");
-  if (!(B->in_list && B->list_mode == GL_COMPILE)) resync_matrix_state(B);
+  if (!(B->in_list && B->list_mode == GL_COMPILE)) resync_matrix_state(L, B);
   draw_record(L, "glCallList", 0);
   return 0;
 }

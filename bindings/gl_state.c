@@ -328,7 +328,7 @@ static int l_glPopAttrib(lua_State *L)
   gl_check(L, "glPopAttrib");
   /* GL_TRANSFORM_BIT brings back the matrix mode of the glPushAttrib. */
   BindState *B = bind_state(L);
-  if (!(B->in_list && B->list_mode == GL_COMPILE)) resync_matrix_state(B);
+  if (!(B->in_list && B->list_mode == GL_COMPILE)) resync_matrix_state(L, B);
   return 0;
 }
 

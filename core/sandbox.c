@@ -209,6 +209,30 @@ static int safe_load(lua_State *L)
   return lua_gettop(L);
 }
 
+/* setmetatable, refusing a __gc field. Lua runs finalizers with hooks off
+ * (lgc.c, GCTM), so the budgets can't stop one that loops, and at
+ * lua_close, after the last callback, not even the watchdog is armed.
+ * Lua marks an object for finalization only if its metatable has __gc
+ * when it is set: refusing it here leaves the sandbox with no finalizers
+ * (its scripts can make no userdata). The rest is luaB_setmetatable. */
+static int safe_setmetatable(lua_State *L)
+{
+  int t = lua_type(L, 2);
+  luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_argexpected(L, t == LUA_TNIL || t == LUA_TTABLE, 2, "nil or table");
+  if (luaL_getmetafield(L, 1, "__metatable") != LUA_TNIL) return luaL_error(L, "cannot change a protected metatable");
+  if (t == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    if (lua_rawget(L, 2) != LUA_TNIL)
+      return luaL_argerror(L, 2, "a metatable with __gc: finalizers run outside the time and instruction "
+                           "budgets, so the sandbox has none");
+    lua_pop(L, 1);
+  }
+  lua_settop(L, 2);
+  lua_setmetatable(L, 1);
+  return 1;
+}
+
 static void open_sandboxed(lua_State *L)
 {
   static const luaL_Reg libs[] = {
@@ -228,6 +252,8 @@ static void open_sandboxed(lua_State *L)
   lua_getfield(L, -1, "load");
   lua_pushcclosure(L, safe_load, 1);
   lua_setfield(L, -2, "load");
+  lua_pushcfunction(L, safe_setmetatable);
+  lua_setfield(L, -2, "setmetatable");
   /* os is trimmed to its clocks; os.exit can't end the host. */
   luaL_requiref(L, "os", luaopen_os, 0);
   lua_createtable(L, 0, 2);
@@ -387,16 +413,15 @@ int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
              "%smemory budget exceeded: the script asked for more than %zu MiB; raise it with --max-memory",
              where, b->max_memory >> 20);
   } else if (status == LUA_ERRERR) {
-    /* The message handler itself failed: an error object whose __tostring
-     * raised errors, over and over. The handler found the place first. */
-    snprintf(err->kind, sizeof err->kind, "runtime");
+    /* Lua's "error in error handling": the stack ran out while the
+     * handler ran (an error object whose __tostring fails again and
+     * again). The handler finds the place before it calls __tostring. */
+    snprintf(err->kind, sizeof err->kind, "budget");
     err->traceback[0] = '\0';
-    if (err->line > 0)
-      snprintf(err->message, sizeof err->message, "%s:%d: the error could not be reported: its error object's "
-               "__tostring raised errors of its own", err->source, err->line);
-    else
-      snprintf(err->message, sizeof err->message, "the error could not be reported: its error object's "
-               "__tostring raised errors of its own");
+    char where[600] = "";
+    if (err->line > 0) snprintf(where, sizeof where, "%s:%d: ", err->source, err->line);
+    snprintf(err->message, sizeof err->message, "%sthe error could not be reported: the stack ran out while "
+             "describing it (does the error object's __tostring raise errors itself?)", where);
   } else if (strstr(err->message, "stack overflow")) {
     snprintf(err->kind, sizeof err->kind, "budget");
     size_t n = strlen(err->message);
