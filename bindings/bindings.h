@@ -127,7 +127,7 @@ void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...);
 /* }====== */
 
 /* {====== draws (gl_draw.c): counted for step mode and the trace */
-int draw_begin(lua_State *L, const char *call);  /* 0: skip this draw */
+int draw_begin(lua_State *L);  /* 0: skip this draw */
 void draw_end(lua_State *L, const char *call);
 /* A call that GL records into the open display list, if one is open,
  * costing n items of MAX_LIST_ITEMS; raises the error when full. */

@@ -8,6 +8,17 @@
 #include <stdio.h>
 #include <string.h>
 
+/* The calls that handle an open glBegin themselves: they are allowed
+ * there, or refuse it in words of their own. */
+static int handles_begin(const char *fn)
+{
+  static const char *const own[] = {"glBegin", "glEnd", "glRectf", "glNewList", "glEndList", "glCallList", NULL};
+  if (strncmp(fn, "glMaterial", 10) == 0 || strncmp(fn, "glGet", 5) == 0 || strncmp(fn, "glut", 4) == 0) return 1;
+  for (int i = 0; own[i]; i++)
+    if (strcmp(fn, own[i]) == 0) return 1;
+  return 0;
+}
+
 void need_context(lua_State *L, const char *fn)
 {
   BindState *B = bind_state(L);
@@ -15,6 +26,11 @@ void need_context(lua_State *L, const char *fn)
     luaL_error(L, "%s called at the top level of the script: OpenGL calls belong in init() "
                "or display(), which run once the window and its buffers exist (the top level "
                "may only call glutInitDisplayMode, glutInitWindowSize and camera)", fn);
+  /* Refused before GL sees the call: inside a glBegin that step mode
+   * skipped, GL is not in glBegin and would carry it out (a glPushMatrix
+   * the bindings then never counted), and inside a real one the error GL
+   * records would wait for the next gl_check, the glEnd's. */
+  if (B->in_begin && !handles_begin(fn)) gl_check(L, fn);
   if (B->in_list) list_charge(L, B, 1);
 }
 

@@ -77,9 +77,9 @@ _Static_assert(K_KIND_COUNT <= 31, "kinds are int enumerators: at most 31 bits")
  *   GET_INT    glGetIntegerv, pushed as integers
  *   GET_ENUM   glGetIntegerv, pushed as the enum's integer; enum_name() gives
  *              its name if the caller wants one
- *   GET_FLOAT  glGetFloatv (glGetDoublev for the matrices if precision matters)
- *   GET_MASK   glGetIntegerv, pushed as (GLuint) so an all-ones stencil mask
- *              reads 0xFFFFFFFF rather than -1 */
+ *   GET_FLOAT  glGetDoublev, pushed as numbers (a float state reads exactly)
+ *   GET_MASK   glGetDoublev, pushed as an integer: glGetIntegerv would clamp
+ *              an all-ones stencil mask to INT_MAX, a double holds 0xFFFFFFFF */
 typedef enum { GET_BOOL, GET_INT, GET_ENUM, GET_FLOAT, GET_MASK } GetType;
 
 /* The most values any entry of get_list.h returns (the 4x4 matrices).  A

@@ -214,7 +214,7 @@ static void warn_draw_state(lua_State *L)
 
 /* }====== */
 
-int draw_begin(lua_State *L, const char *call)
+int draw_begin(lua_State *L)
 {
   BindState *B = bind_state(L);
   if (B->in_list && B->list_mode == GL_COMPILE) return 1;  /* compiled, not drawn */
@@ -222,7 +222,6 @@ int draw_begin(lua_State *L, const char *call)
   if (B->draw_limit >= 0 && index >= B->draw_limit) return 0;
   warn_draw_state(L);
   if (B->trace) trace_before_draw(B->trace);
-  (void)call;
   return 1;
 }
 
@@ -259,7 +258,7 @@ static int l_glBegin(lua_State *L)
   if (B->in_begin)
     return luaL_error(L, "glBegin: called again before glEnd (the open glBegin is at line %d); "
                       "close each glBegin with glEnd", B->begin_pos.line);
-  B->skipping = !draw_begin(L, "glBegin");
+  B->skipping = !draw_begin(L);
   caller_line(L, &B->begin_pos);
   B->begin_mode = mode;
   if (!B->skipping) {
@@ -293,14 +292,13 @@ static int l_glEnd(lua_State *L)
 /* {====== per-vertex calls: the hot path, kept to a type test and a compare
  * (and, only while a trace is recorded, the draw's box for the grader) */
 
-static int bad_number(lua_State *L, int arg, int as_float)
+static int bad_number(lua_State *L, int arg)
 {
   int ok;
   lua_Number v = lua_tonumberx(L, arg, &ok);
   if (!ok) return (int)luaL_checknumber(L, arg);  /* Lua's own wording */
   if (isnan(v)) return luaL_argerror(L, arg, "number is NaN; pass a finite number");
   if (isinf(v)) return luaL_argerror(L, arg, "number is infinite; pass a finite number");
-  (void)as_float;
   return luaL_argerror(L, arg, lua_pushfstring(L, "%f overflows a GLfloat; use the 'd' form of the call", v));
 }
 
@@ -308,7 +306,7 @@ static inline GLfloat arg_f(lua_State *L, int arg)
 {
   int ok;
   lua_Number v = lua_tonumberx(L, arg, &ok);
-  if (!ok || !(fabs(v) <= FLT_MAX)) bad_number(L, arg, 1);
+  if (!ok || !(fabs(v) <= FLT_MAX)) bad_number(L, arg);
   return (GLfloat)v;
 }
 
@@ -316,7 +314,7 @@ static inline GLdouble arg_d(lua_State *L, int arg)
 {
   int ok;
   lua_Number v = lua_tonumberx(L, arg, &ok);
-  if (!ok || !(fabs(v) <= DBL_MAX)) bad_number(L, arg, 0);
+  if (!ok || !(fabs(v) <= DBL_MAX)) bad_number(L, arg);
   return v;
 }
 
@@ -394,7 +392,7 @@ static int l_glRectf(lua_State *L)
   check_nargs(L, 4, "glRectf");
   GLfloat x1 = A(f, 1), y1 = A(f, 2), x2 = A(f, 3), y2 = A(f, 4);
   if (B->in_begin) return luaL_error(L, "glRectf: not allowed between glBegin and glEnd");
-  if (!draw_begin(L, "glRectf")) return 0;
+  if (!draw_begin(L)) return 0;
   glRectf(x1, y1, x2, y2);
   if (B->trace) {
     trace_vertex(B->trace, x1, y1, 0, 1);
@@ -545,7 +543,7 @@ static int l_glCallList(lua_State *L)
   if (!glIsList(list))
     bind_warn(L, 0, "glCallList(%u): list %u was never compiled with glNewList/glEndList, so nothing is drawn",
               list, list);
-  if (!draw_begin(L, "glCallList")) return 0;
+  if (!draw_begin(L)) return 0;
   sandbox_note_position(L);  /* nested lists can run for minutes in this one call */
   glCallList(list);
   gl_check(L, "glCallList");

@@ -118,7 +118,7 @@ static int l_glutSolidCube(lua_State *L)
   shape_call(L, "glutSolidCube", 1);
   GLdouble s = size_arg(L, 1);
   charge_vertices(L, 36);
-  if (!draw_begin(L, "glutSolidCube")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_solid_cube(s);
   SHAPE_DONE("glutSolidCube");
 }
@@ -128,7 +128,7 @@ static int l_glutWireCube(lua_State *L)
   shape_call(L, "glutWireCube", 1);
   GLdouble s = size_arg(L, 1);
   charge_vertices(L, 24);
-  if (!draw_begin(L, "glutWireCube")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_wire_cube(s);
   SHAPE_DONE("glutWireCube");
 }
@@ -139,7 +139,7 @@ static int l_glutSolidSphere(lua_State *L)
   GLdouble r = size_arg(L, 1);
   GLint sl = div_arg(L, 2, SHAPE_MIN_SPHERE_SLICES), st = div_arg(L, 3, SHAPE_MIN_SPHERE_STACKS);
   charge_vertices(L, 2L * sl * (st + 1));
-  if (!draw_begin(L, "glutSolidSphere")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_solid_sphere(r, sl, st);
   SHAPE_DONE("glutSolidSphere");
 }
@@ -150,7 +150,7 @@ static int l_glutWireSphere(lua_State *L)
   GLdouble r = size_arg(L, 1);
   GLint sl = div_arg(L, 2, SHAPE_MIN_SPHERE_SLICES), st = div_arg(L, 3, SHAPE_MIN_SPHERE_STACKS);
   charge_vertices(L, 2L * sl * (st + 1));
-  if (!draw_begin(L, "glutWireSphere")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_wire_sphere(r, sl, st);
   SHAPE_DONE("glutWireSphere");
 }
@@ -161,7 +161,7 @@ static int l_glutSolidCone(lua_State *L)
   GLdouble b = size_arg(L, 1), h = size_arg(L, 2);
   GLint sl = div_arg(L, 3, SHAPE_MIN_CONE_SLICES), st = div_arg(L, 4, SHAPE_MIN_CONE_STACKS);
   charge_vertices(L, 2L * sl * (st + 2));
-  if (!draw_begin(L, "glutSolidCone")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_solid_cone(b, h, sl, st);
   SHAPE_DONE("glutSolidCone");
 }
@@ -172,7 +172,7 @@ static int l_glutWireCone(lua_State *L)
   GLdouble b = size_arg(L, 1), h = size_arg(L, 2);
   GLint sl = div_arg(L, 3, SHAPE_MIN_CONE_SLICES), st = div_arg(L, 4, SHAPE_MIN_CONE_STACKS);
   charge_vertices(L, 2L * sl * (st + 2));
-  if (!draw_begin(L, "glutWireCone")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_wire_cone(b, h, sl, st);
   SHAPE_DONE("glutWireCone");
 }
@@ -183,7 +183,7 @@ static int l_glutSolidTorus(lua_State *L)
   GLdouble in = size_arg(L, 1), out = size_arg(L, 2);
   GLint sides = div_arg(L, 3, SHAPE_MIN_TORUS_SIDES), rings = div_arg(L, 4, SHAPE_MIN_TORUS_RINGS);
   charge_vertices(L, 2L * sides * (rings + 1));
-  if (!draw_begin(L, "glutSolidTorus")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_solid_torus(in, out, sides, rings);
   SHAPE_DONE("glutSolidTorus");
 }
@@ -194,7 +194,7 @@ static int l_glutWireTorus(lua_State *L)
   GLdouble in = size_arg(L, 1), out = size_arg(L, 2);
   GLint sides = div_arg(L, 3, SHAPE_MIN_TORUS_SIDES), rings = div_arg(L, 4, SHAPE_MIN_TORUS_RINGS);
   charge_vertices(L, 2L * sides * (rings + 1));
-  if (!draw_begin(L, "glutWireTorus")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_wire_torus(in, out, sides, rings);
   SHAPE_DONE("glutWireTorus");
 }
@@ -204,7 +204,7 @@ static int l_glutSolidTeapot(lua_State *L)
   shape_call(L, "glutSolidTeapot", 1);
   GLdouble s = size_arg(L, 1);
   charge_vertices(L, TEAPOT_VERTICES);
-  if (!draw_begin(L, "glutSolidTeapot")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_solid_teapot(s);
   SHAPE_DONE("glutSolidTeapot");
 }
@@ -214,7 +214,7 @@ static int l_glutWireTeapot(lua_State *L)
   shape_call(L, "glutWireTeapot", 1);
   GLdouble s = size_arg(L, 1);
   charge_vertices(L, TEAPOT_VERTICES);
-  if (!draw_begin(L, "glutWireTeapot")) return 0;
+  if (!draw_begin(L)) return 0;
   shape_wire_teapot(s);
   SHAPE_DONE("glutWireTeapot");
 }

@@ -90,15 +90,16 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
 
 int surface_resize(Surface *s, int width, int height, char *err, size_t errlen)
 {
+  if (s->pixels && width == s->width && height == s->height) {
+    if (OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, width, height)) return 0;
+    snprintf(err, errlen, "OSMesaMakeCurrent refused %dx%d", width, height);
+    return -1;
+  }
   size_t bytes = (size_t)width * (size_t)height * 4;
   unsigned char *pixels = malloc(bytes);
   if (!pixels) {
     snprintf(err, errlen, "out of memory for a %dx%d colour buffer (%zu MiB)", width, height, bytes >> 20);
     return -1;
-  }
-  if (s->pixels && width == s->width && height == s->height) {
-    free(pixels);
-    return OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, width, height) ? 0 : -1;
   }
   if (!OSMesaMakeCurrent(s->ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
     snprintf(err, errlen, "OSMesaMakeCurrent refused %dx%d", width, height);

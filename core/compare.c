@@ -12,6 +12,7 @@
 #include "frame.h"
 
 #include <lauxlib.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -152,7 +153,8 @@ int l_compare(lua_State *L)
     if (lua_getfield(L, 3, "region") == LUA_TTABLE) {
       for (int i = 0; i < 4; i++) {
         lua_geti(L, -1, i + 1);
-        o.region[i] = (int)luaL_checkinteger(L, -1);
+        lua_Integer c = luaL_checkinteger(L, -1);
+        o.region[i] = c < INT_MIN ? INT_MIN : c > INT_MAX ? INT_MAX : (int)c;  /* clamped below, not wrapped */
         lua_pop(L, 1);
       }
       if (o.region[0] < 0) o.region[0] = 0;

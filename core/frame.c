@@ -5,6 +5,7 @@
 #include "../bindings/enums.h"
 
 #include <lauxlib.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -137,7 +138,8 @@ static int frame_count(lua_State *L)
     int *v[4] = {&x0, &y0, &x1, &y1};
     for (int i = 0; i < 4; i++) {
       lua_geti(L, -1, i + 1);
-      *v[i] = (int)luaL_checkinteger(L, -1);
+      lua_Integer c = luaL_checkinteger(L, -1);
+      *v[i] = c < INT_MIN ? INT_MIN : c > INT_MAX ? INT_MAX : (int)c;  /* clamped below, not wrapped */
       lua_pop(L, 1);
     }
     if (x0 < 0) x0 = 0;

@@ -24,20 +24,27 @@ double monotonic_seconds(void)
 
 /* {====== memory cap: a lua_Alloc that refuses past the limit */
 
+/* The script's position: the first frame from level up that has a line
+ * (C functions have none). Returns the line, or 0 leaving source as it was. */
+static int script_position(lua_State *L, int level, char *source, size_t size)
+{
+  lua_Debug ar;
+  for (; lua_getstack(L, level, &ar); level++) {
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+      snprintf(source, size, "%s", ar.short_src);
+      return ar.currentline;
+    }
+  }
+  return 0;
+}
+
 /* A refused allocation ends in a memory error, for which Lua runs no
  * message handler: note the script's line now. Reading the call stack
  * allocates nothing, and Lua saves the position before it allocates. */
 static void note_refusal(Budget *b)
 {
-  lua_Debug ar;
-  if (!b->L) return;
-  for (int level = 0; lua_getstack(b->L, level, &ar); level++) {
-    if (lua_getinfo(b->L, "Sl", &ar) && ar.currentline > 0) {
-      snprintf(b->last_source, sizeof b->last_source, "%s", ar.short_src);
-      b->last_line = ar.currentline;
-      return;
-    }
-  }
+  int line = b->L ? script_position(b->L, 0, b->last_source, sizeof b->last_source) : 0;
+  if (line) b->last_line = line;
 }
 
 static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
@@ -163,14 +170,8 @@ void sandbox_watchdog(int on)
 void sandbox_note_position(lua_State *L)
 {
   Budget *b = budget_of(L);
-  lua_Debug ar;
-  for (int level = 1; lua_getstack(L, level, &ar); level++) {
-    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
-      snprintf(b->last_source, sizeof b->last_source, "%s", ar.short_src);
-      b->last_line = ar.currentline;
-      return;
-    }
-  }
+  int line = script_position(L, 1, b->last_source, sizeof b->last_source);
+  if (line) b->last_line = line;
 }
 
 void budget_arm(lua_State *L, Budget *b, const char *phase)
@@ -233,6 +234,121 @@ static int safe_setmetatable(lua_State *L)
   return 1;
 }
 
+/* {====== table.move, insert, remove and sort, bounded
+ *
+ * Their loops run in C, where no hook can stop them, over ranges the script
+ * gives: table.move(t, 1, 2^40, 2) explicitly, and insert and remove over
+ * #t, which for a table with keys 1, 2, 4, 5, 8, 9, 16, 32 ... 2^55 is
+ * 2^55. Over sparse ranges they use no memory either, so only the watchdog
+ * would stop them, where it is armed. No table within the memory budget
+ * holds MAX_SHIFT elements (16 bytes each), so the bound costs nothing
+ * real. Otherwise as ltablib.c's tmove, tinsert and tremove. */
+#define MAX_SHIFT ((lua_Integer)1 << 24)
+#define SHIFT_WORDS "more than 16777216 elements to shift at once (a loop in C that the time budget can't interrupt)"
+
+/* A table, or something with the metamethods the call uses (ltablib's checktab). */
+static void check_table_like(lua_State *L, int arg, int writes, int length)
+{
+  if (lua_type(L, arg) == LUA_TTABLE) return;
+  int ok = luaL_getmetafield(L, arg, "__index") != LUA_TNIL;
+  if (ok) lua_pop(L, 1);
+  if (ok && writes) {
+    ok = luaL_getmetafield(L, arg, "__newindex") != LUA_TNIL;
+    if (ok) lua_pop(L, 1);
+  }
+  if (ok && length) {
+    ok = luaL_getmetafield(L, arg, "__len") != LUA_TNIL;
+    if (ok) lua_pop(L, 1);
+  }
+  if (!ok) luaL_typeerror(L, arg, "table");
+}
+
+static void shift(lua_State *L, int from, int to, lua_Integer src, lua_Integer dst)
+{
+  lua_geti(L, from, src);
+  lua_seti(L, to, dst);
+}
+
+static int safe_table_move(lua_State *L)
+{
+  lua_Integer f = luaL_checkinteger(L, 2);
+  lua_Integer e = luaL_checkinteger(L, 3);
+  lua_Integer t = luaL_checkinteger(L, 4);
+  int tt = !lua_isnoneornil(L, 5) ? 5 : 1;
+  check_table_like(L, 1, 0, 0);
+  check_table_like(L, tt, 1, 0);
+  if (e >= f) {
+    luaL_argcheck(L, f > 0 || e < LUA_MAXINTEGER + f, 3, "too many elements to move");
+    lua_Integer n = e - f + 1;
+    luaL_argcheck(L, n <= MAX_SHIFT, 3, SHIFT_WORDS);
+    luaL_argcheck(L, t <= LUA_MAXINTEGER - n + 1, 4, "destination wrap around");
+    if (t > e || t <= f || (tt != 1 && !lua_compare(L, 1, tt, LUA_OPEQ))) {
+      for (lua_Integer i = 0; i < n; i++) shift(L, 1, tt, f + i, t + i);
+    } else {
+      for (lua_Integer i = n - 1; i >= 0; i--) shift(L, 1, tt, f + i, t + i);
+    }
+  }
+  lua_pushvalue(L, tt);
+  return 1;
+}
+
+static int safe_table_insert(lua_State *L)
+{
+  check_table_like(L, 1, 1, 1);
+  lua_Integer e = luaL_intop(+, luaL_len(L, 1), 1);  /* the first empty slot */
+  lua_Integer pos = e;
+  switch (lua_gettop(L)) {
+  case 2:
+    break;
+  case 3:
+    pos = luaL_checkinteger(L, 2);
+    luaL_argcheck(L, (lua_Unsigned)pos - 1u < (lua_Unsigned)e, 2, "position out of bounds");
+    luaL_argcheck(L, e - pos <= MAX_SHIFT, 2, SHIFT_WORDS);
+    for (lua_Integer i = e; i > pos; i--) shift(L, 1, 1, i - 1, i);
+    break;
+  default:
+    return luaL_error(L, "wrong number of arguments to 'insert'");
+  }
+  lua_seti(L, 1, pos);
+  return 0;
+}
+
+static int safe_table_remove(lua_State *L)
+{
+  check_table_like(L, 1, 1, 1);
+  lua_Integer size = luaL_len(L, 1);
+  lua_Integer pos = luaL_optinteger(L, 2, size);
+  if (pos != size) luaL_argcheck(L, (lua_Unsigned)pos - 1u <= (lua_Unsigned)size, 2, "position out of bounds");
+  luaL_argcheck(L, size - pos <= MAX_SHIFT, 2, SHIFT_WORDS);
+  lua_geti(L, 1, pos);
+  for (; pos < size; pos++) shift(L, 1, 1, pos + 1, pos);
+  lua_pushnil(L);
+  lua_seti(L, 1, pos);
+  return 1;
+}
+
+/* table.sort, for at most MAX_SHIFT elements: its comparisons run in C
+ * (with a C comparator, or __index and __newindex that are C functions,
+ * no Lua runs at all), so sort(proxy) with a __len of 2^31 runs for hours.
+ * The length is read once, here, and must not come from __len: a __len
+ * could answer this check small and the real sort huge. */
+static int safe_table_sort(lua_State *L)
+{
+  check_table_like(L, 1, 1, 0);
+  if (luaL_getmetafield(L, 1, "__len") != LUA_TNIL)
+    return luaL_argerror(L, 1, "a table with __len: the sandbox sorts tables by their own length");
+  luaL_argcheck(L, (lua_Integer)lua_rawlen(L, 1) <= MAX_SHIFT, 1, "more than 16777216 elements to sort at once (a loop in "
+                "C that the time budget can't interrupt)");
+  if (!lua_isnoneornil(L, 2)) luaL_checktype(L, 2, LUA_TFUNCTION);
+  lua_settop(L, 2);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, 2, 0);
+  return 0;
+}
+
+/* }====== */
+
 static void open_sandboxed(lua_State *L)
 {
   static const luaL_Reg libs[] = {
@@ -254,6 +370,15 @@ static void open_sandboxed(lua_State *L)
   lua_setfield(L, -2, "load");
   lua_pushcfunction(L, safe_setmetatable);
   lua_setfield(L, -2, "setmetatable");
+  lua_getfield(L, -1, LUA_TABLIBNAME);
+  static const luaL_Reg bounded[] = {
+    {"move", safe_table_move}, {"insert", safe_table_insert}, {"remove", safe_table_remove}, {NULL, NULL}
+  };
+  luaL_setfuncs(L, bounded, 0);
+  lua_getfield(L, -1, "sort");
+  lua_pushcclosure(L, safe_table_sort, 1);
+  lua_setfield(L, -2, "sort");
+  lua_pop(L, 1);
   /* os is trimmed to its clocks; os.exit can't end the host. */
   luaL_requiref(L, "os", luaopen_os, 0);
   lua_createtable(L, 0, 2);
@@ -356,16 +481,8 @@ static int message_handler(lua_State *L)
   ScriptError *err = lua_touserdata(L, lua_upvalueindex(1));
   /* Where: the first frame that has a line, which is the script's. Found
    * first, so even an error object whose __tostring fails has a place. */
-  lua_Debug ar;
   err->source[0] = '\0';
-  err->line = 0;
-  for (int level = 1; lua_getstack(L, level, &ar); level++) {
-    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
-      snprintf(err->source, sizeof err->source, "%s", ar.short_src);
-      err->line = ar.currentline;
-      break;
-    }
-  }
+  err->line = script_position(L, 1, err->source, sizeof err->source);
   const char *msg = lua_tostring(L, 1);
   if (!msg) {
     if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) msg = lua_tostring(L, -1);

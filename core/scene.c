@@ -491,7 +491,7 @@ int scene_has_callback(Scene *s, const char *name)
 
 int scene_callback(Scene *s, const char *name, int nargs, const lua_Integer *args)
 {
-  static char label[64];
+  static char label[64];  /* the budget keeps a pointer to it for its messages */
   snprintf(label, sizeof label, "%s()", name);
   for (int i = 0; i < nargs; i++) {
     if (i == 0 && strcmp(name, "keyboard") == 0) {

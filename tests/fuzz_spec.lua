@@ -93,6 +93,9 @@ table.sort(enums)
 
 local deep = {} do local t = deep for i = 1, 200 do t[1] = {} t = t[1] end end
 local m16 = {} for i = 1, 16 do m16[i] = (i % 5 == 0) and 1 or 0 end
+local sparse = {} -- #sparse is 2^55
+for _, k in ipairs{1, 2, 4, 5, 8, 9} do sparse[k] = true end
+for k = 4, 55 do sparse[1 << k] = true end
 local function badmeta()
   local which = R(6)
   if which == 1 then return setmetatable({}, {__index = function() error("index err") end, __len = function() return 16 end}) end
@@ -112,6 +115,8 @@ local chaos = {
   function() return 1e-320 end, function() return 3.5e38 end, function() return "" end, function() return "1" end,
   function() return "m." end, function() return "..%" end, function() return ("ab"):rep(1000) end,
   function() return {} end, function() return {1, 2, 3, 4} end, function() return m16 end, function() return deep end,
+  function() return sparse end, function() return setmetatable({}, {__index = rawlen, __newindex = rawequal,
+    __len = function() return 2^31 - 2 end}) end,
   function() return {eye = {0, 0/0, 1}} end, function() return {eye = {1, 2, 3}, target = {1, 2, 3}} end,
   function() return {fovy = 1/0, near = -1} end, badmeta, badmeta,
   function() return function() end end, function() return function(...) glEnd() return ... end end,
@@ -137,9 +142,8 @@ local function fuzz(n, where)
     local ok, msg = pcall(via, e[2], table.unpack(args, 1, nargs))
     if not ok and e[1] ~= "coroutine.yield" and e[1] ~= "assert" then
       if type(msg) ~= "string" then
-        if not (type(msg) == "table" and getmetatable(msg) == nil) then
-          report[#report + 1] = ("NONSTRING %s in %s: a %s"):format(e[1], where, type(msg))
-        end
+        -- tables are the pool's own error objects; nothing else throws values
+        if type(msg) ~= "table" then report[#report + 1] = ("NONSTRING %s in %s: a %s"):format(e[1], where, type(msg)) end
       elseif e[1]:match("^gl") and not msg:match("^[^\n]-:%d+: ") and not msg:match("^attempt to yield") then
         report[#report + 1] = ("NOPOS %s in %s: %s"):format(e[1], where, msg:sub(1, 160))
       end
@@ -358,6 +362,29 @@ describe("hangs", function()
     os.execute("rm -rf " .. q(dir) .. " " .. q(other))
   end)
 
+  it("table.move, insert, remove and sort refuse ranges their C loops would take hours over", function()
+    local WORDS = "more than 16777216 elements to shift at once (a loop in C that the time budget can't interrupt))"
+    fails_with(in_display("table.move({}, 16, 4294967295, 0)"), "inline.lua:3: bad argument #3 to 'move' (" .. WORDS)
+    -- #t of this table is 2^55: insert and remove would shift that many
+    local SPARSE = "local t = {}\nfor _, k in ipairs{1, 2, 4, 5, 8, 9} do t[k] = true end\n"
+      .. "for k = 4, 55 do t[1 << k] = true end\n"
+    fails_with(in_display(SPARSE .. "table.insert(t, 1, 0)"), "inline.lua:6: bad argument #2 to 'insert' (" .. WORDS)
+    fails_with(in_display(SPARSE .. "table.remove(t, 1)"), "inline.lua:6: bad argument #2 to 'remove' (" .. WORDS)
+    -- a proxy whose __index and __newindex are C functions: sort would run in C only
+    fails_with(in_display("local p = setmetatable({}, {__index = rawlen, __newindex = rawequal, "
+      .. "__len = function() return 2^31 - 2 end})\ntable.sort(p)"),
+      "inline.lua:4: bad argument #1 to 'sort' (a table with __len: the sandbox sorts tables by their own length)")
+    fails_with(in_display(SPARSE .. "table.sort(t, rawequal)"), "inline.lua:6: bad argument #1 to 'sort' (more than "
+      .. "16777216 elements to sort at once (a loop in C that the time budget can't interrupt))")
+    local I = scene.state("local a = {1, 2, 3}\ntable.insert(a, 4)\ntable.insert(a, 1, 0)\nemit('inserted', a)\n"
+      .. "emit('removed', {table.remove(a, 1), table.remove(a)})\nemit('left', a)\n"
+      .. "table.sort(a, function(x, y) return x > y end)\nemit('sorted', a)")
+    assert.are.same({inserted = {0, 1, 2, 3, 4}, removed = {0, 4}, left = {1, 2, 3}, sorted = {3, 2, 1}}, I)
+    local R = scene.state("emit('moved', table.move({1, 2, 3, 4, 5}, 2, 4, 1))\n"
+      .. "emit('into', table.move(setmetatable({}, {__index = function(_, k) return k * 10 end}), 1, 3, 2, {}))")
+    assert.are.same({moved = {2, 3, 4, 4, 5}, into = {[2] = 10, [3] = 20, [4] = 30}}, R)
+  end)
+
   it("a module name ending in a dot is refused like the other malformed names", function()
     fails_with(in_display("require 'm.'"), "inline.lua:3: bad argument #1 to 'require' (a module name is letters, "
       .. "digits, '_' and '.', naming a .lua file beside the script)")
@@ -396,6 +423,16 @@ describe("GL state a failed scene leaves behind", function()
     end
     local R = scene.state("emit('leaked', glIsList(100))", {render = {reuse_context = true}})
     assert.is_false(R.leaked)
+  end)
+
+  it("a call refused inside a glBegin that step mode skipped is not carried out by GL", function()
+    for _, draws in ipairs({0, -1}) do
+      local R = scene.state("glBegin(GL_POINTS)\nemit('refused', select(2, pcall(glPushMatrix)))\nglEnd()\n"
+        .. "emit('depth', glGetIntegerv(GL_MODELVIEW_STACK_DEPTH))", {render = {draws = draws}})
+      assert.are.same({refused = "glPushMatrix: not allowed between glBegin and glEnd (the open glBegin is at line 3); "
+        .. "only glVertex, glColor, glNormal, glTexCoord and glMaterial go there: move this call before the glBegin "
+        .. "or after the glEnd", depth = 1}, R)
+    end
   end)
 
   it("glPopAttrib's restored matrix mode is the one the bindings track", function()
