@@ -19,13 +19,7 @@ local TIMEOUT = 3   -- seconds per submission: the hang in C costs two of them
 
 local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
 
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local text = f:read("a")
-  f:close()
-  return text
-end
+local read = require("glsandbox.report").read_file
 
 local function write(path, text)
   local f = assert(io.open(path, "wb"))

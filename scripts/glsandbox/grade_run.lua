@@ -22,13 +22,7 @@ local function copy(t)
   return out
 end
 
-local function read_file(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local text = f:read("a")
-  f:close()
-  return text
-end
+local read_file = require("glsandbox.report").read_file
 
 -- A rule's message as a sentence: capital first, full stop last.
 local function sentence(text)

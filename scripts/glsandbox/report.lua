@@ -1,4 +1,5 @@
--- How the commands print script errors and warnings, and write JSON.
+-- How the commands print script errors and warnings, read and write files,
+-- and write JSON.
 
 local json = require "dkjson"
 
@@ -38,6 +39,15 @@ end
 
 function M.encode(value)
   return json.encode(mark_arrays(value), {indent = true})
+end
+
+-- A whole file's bytes, or nil when it can't be read.
+function M.read_file(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local text = f:read("a")
+  f:close()
+  return text
 end
 
 -- Written through a temporary file and a rename: a reader never sees half.

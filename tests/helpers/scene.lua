@@ -104,13 +104,7 @@ end
 M.TESTS = (debug.getinfo(1, "S").source:match("^@(.*)/helpers/[^/]*$") or "tests")
 M.ROOT = M.TESTS:match("^(.*)/[^/]*$") or "."
 
-function M.read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local text = f:read("a")
-  f:close()
-  return text
-end
+M.read = require("glsandbox.report").read_file
 
 -- Matrices: column-major tables of 16, as GL stores them.
 M.mat = {}

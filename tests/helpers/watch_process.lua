@@ -23,13 +23,7 @@ local function quote(s)
 end
 M.quote = quote
 
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local text = f:read("a")
-  f:close()
-  return text
-end
+local read = require("glsandbox.report").read_file
 M.read = read
 
 -- Lines of text matching pattern.
