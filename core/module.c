@@ -72,23 +72,31 @@ static int get_bool(lua_State *L, int t, const char *key)
   return v;
 }
 
+/* size = N or {width, height}, each a whole number in 1..16384; checked
+ * as Lua integers before any cast, so 2^32 + 16 can't wrap to 16. */
 static void get_size(lua_State *L, int t, SceneOptions *o)
 {
   int type = lua_getfield(L, t, "size");
+  lua_Integer w = 0, h = 0;
   if (type == LUA_TNUMBER) {
-    o->width = o->height = (int)luaL_checkinteger(L, -1);
+    w = h = luaL_checkinteger(L, -1);
   } else if (type == LUA_TTABLE) {
     lua_geti(L, -1, 1);
     lua_geti(L, -2, 2);
-    o->width = (int)luaL_checkinteger(L, -2);
-    o->height = (int)luaL_checkinteger(L, -1);
+    if (!lua_isinteger(L, -2) || !lua_isinteger(L, -1))
+      luaL_error(L, "render: size is a number or {width, height} of whole numbers");
+    w = lua_tointeger(L, -2);
+    h = lua_tointeger(L, -1);
     lua_pop(L, 2);
   } else if (type != LUA_TNIL) {
     luaL_error(L, "render: size is a number or {width, height}");
   }
   lua_pop(L, 1);
-  if (type != LUA_TNIL && (o->width < 1 || o->height < 1 || o->width > 16384 || o->height > 16384))
-    luaL_error(L, "render: size %dx%d is outside 1x1..16384x16384", o->width, o->height);
+  if (type == LUA_TNIL) return;
+  if (w < 1 || h < 1 || w > 16384 || h > 16384)
+    luaL_error(L, "render: size %Ix%I is outside 1x1..16384x16384", w, h);
+  o->width = (int)w;
+  o->height = (int)h;
 }
 
 void push_script_error(lua_State *L, const ScriptError *e)

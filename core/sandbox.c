@@ -114,7 +114,7 @@ static void budget_hook(lua_State *L, lua_Debug *ar)
  * The hook counts Lua instructions, so it never runs while a C function
  * does: a backtracking string pattern (string.find(s, ".-.-.-b") on a long
  * s) can run for hours inside one call. Where nothing else would stop it
- * (render, watch, the window; the grader's workers are killed by their
+ * (the render command arms it; the grader's workers are killed by their
  * parent instead), a once-a-second timer ends the process when a callback
  * has overrun its time budget by WATCHDOG_GRACE seconds. Only
  * async-signal-safe calls in the handler. */
@@ -408,7 +408,12 @@ lua_State *sandbox_new(Budget *budget, int trusted)
 
 void sandbox_close(lua_State *L)
 {
-  if (L) lua_close(L);
+  if (!L) return;
+  /* sandbox_new arms the budget, and a script that fails to load never
+   * reaches the sandbox_call that disarms it: the watchdog's next tick
+   * must not read the budget once it is freed with its scene. */
+  if (watched == budget_of(L)) watched = NULL;
+  lua_close(L);
 }
 
 /* }====== */

@@ -43,8 +43,8 @@ double monotonic_seconds(void);
  * run long (the hook, which records it otherwise, can't run inside one). */
 void sandbox_note_position(lua_State *L);
 /* Ends the process when a callback overruns its time budget inside a C
- * function, where the hook can't stop it. For commands that own their
- * process (render, watch, the window), never for a library caller. */
+ * function, where the hook can't stop it. For a command that owns its
+ * process (render arms it), never for a library caller. */
 void sandbox_watchdog(int on);
 
 /* Calls the function under it with nargs arguments and a message handler

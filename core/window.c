@@ -10,6 +10,7 @@
  *        since a script's own keys come first.
  *   In step mode: n/Right, p/Left, Home, End, Esc; the script is frozen. */
 #include "window.h"
+#include "sandbox.h"
 #include "backend_glut.h"
 
 #include <GL/freeglut.h>
@@ -300,6 +301,9 @@ int main(int argc, char **argv)
    * storage every frame, and glibc's default trim makes each regrowth fault
    * the pages in again. */
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  /* A callback stuck inside a C function past its time budget (the hook
+   * can't stop it there) ends the window with the message, not a freeze. */
+  sandbox_watchdog(1);
   setvbuf(stdout, NULL, _IOLBF, 0);
   int status = window_args_parse(argc, argv, &live.args);
   if (status >= 0) return status;

@@ -301,6 +301,19 @@ describe("messages carry the script's file:line", function()
       .. "display() returns; add glPopMatrix() after the draws this push was for", err.message)
   end)
 
+  it("the watchdog forgets the budget of a scene that failed to load and was freed", function()
+    local dir = temp_dir()
+    local program = dir .. "/watchdog.lua"
+    -- Zeros over the freed scene make its budget's deadline 0: long past.
+    write(program, "local gs = require 'glsandbox'\ngs.watchdog(true)\n"
+      .. "local f, err = gs.render('broken.lua', {source = 'function display(\\n'})\n"
+      .. "local keep = {}\nfor i = 1, 3000 do keep[i] = string.rep('\\0', 4000 + i * 40) end\n"
+      .. "local t0 = gs.clock()\nwhile gs.clock() - t0 < 2.6 do end\nprint(err.message)\n")
+    local how, code, out, err = sh("timeout 30 " .. q(EXE) .. " exec " .. q(program))
+    os.execute("rm -rf " .. q(dir))
+    assert.are.same({"exit", 0, "broken.lua:2: <name> or '...' expected near <eof>\n"}, {how, code, out}, err)
+  end)
+
   it("the watchdog's message names the line of the C call that ran past the budget", function()
     local dir = temp_dir()
     local script = dir .. "/nested.lua"

@@ -131,6 +131,10 @@ function M.main(args)
   -- the window does: a fresh context would pay for llvmpipe compiling its
   -- shaders again on every save.
   ropts.reuse_context = true
+  -- A callback stuck inside a C function (a nested display list, a
+  -- backtracking pattern) past its time budget ends the watch with a
+  -- message instead of hanging it.
+  gs.watchdog(true)
 
   local started = gs.clock()
   -- Watching starts before the first render, so a save made during it is
