@@ -37,6 +37,7 @@ typedef struct {
 
 typedef struct {
   int depth;                          /* as GL counts it: 1 when nothing is pushed */
+  int max;                            /* GL_MAX_*_STACK_DEPTH, read once per context */
   ScriptPos pos[MAX_TRACKED_PUSHES];  /* where each glPushMatrix still open was made */
 } PushStack;
 
@@ -120,6 +121,10 @@ const char *gl_error_words(GLenum e);
 /* Reads n numbers from a table of n (glLoadMatrixf, glLightfv). */
 void check_number_table(lua_State *L, int arg, int n, GLdouble *out);
 void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, int *count);
+/* Reads t[key] = {x, y, z} into out if present; returns whether it was.
+ * Errors name `who` (the call) and the key; `finite` also refuses NaN and
+ * infinities here rather than later. */
+int opt_vec3_field(lua_State *L, int t, const char *key, double out[3], const char *who, int finite);
 /* The caller's script line, for warnings and the trace; with pos, also
  * where, copied. */
 int caller_line(lua_State *L, ScriptPos *pos);

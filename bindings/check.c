@@ -150,6 +150,26 @@ void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, in
   *count = (int)n;
 }
 
+int opt_vec3_field(lua_State *L, int t, const char *key, double out[3], const char *who, int finite)
+{
+  t = lua_absindex(L, t);
+  if (lua_getfield(L, t, key) == LUA_TNIL) {
+    lua_pop(L, 1);
+    return 0;
+  }
+  if (!lua_istable(L, -1)) luaL_error(L, "%s: %s must be {x, y, z}, like {0, 2, 5}", who, key);
+  for (int i = 0; i < 3; i++) {
+    lua_geti(L, -1, i + 1);
+    int ok;
+    out[i] = lua_tonumberx(L, -1, &ok);
+    if (!ok || (finite && !isfinite(out[i])))
+      luaL_error(L, "%s: %s[%d] must be a %snumber", who, key, i + 1, finite ? "finite " : "");
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  return 1;
+}
+
 int caller_line(lua_State *L, ScriptPos *pos)
 {
   lua_Debug ar;

@@ -67,15 +67,12 @@ static int l_glPushMatrix(lua_State *L)
   BindState *B = bind_state(L);
   if (!compiling_only(B)) {
     PushStack *st = &B->stacks[stack_index(B->matrix_mode)];
-    GLint max = 0;
-    GLenum q = B->matrix_mode == GL_PROJECTION ? GL_MAX_PROJECTION_STACK_DEPTH
-             : B->matrix_mode == GL_TEXTURE ? GL_MAX_TEXTURE_STACK_DEPTH : GL_MAX_MODELVIEW_STACK_DEPTH;
-    glGetIntegerv(q, &max);
+    int max = st->max;
     if (st->depth >= max) {
       int open = st->depth - 1 < MAX_TRACKED_PUSHES ? st->pos[st->depth - 1].line : 0;
       return luaL_error(L, "glPushMatrix: GL_STACK_OVERFLOW: the %s stack is full (%d matrices); "
                         "every glPushMatrix needs a glPopMatrix (the newest open push is at line %d)",
-                        stack_names[stack_index(B->matrix_mode)], (int)max, open);
+                        stack_names[stack_index(B->matrix_mode)], max, open);
     }
     glPushMatrix();
     gl_check(L, "glPushMatrix");

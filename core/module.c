@@ -24,22 +24,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void get_vec3(lua_State *L, int t, const char *key, double out[3], int *has)
-{
-  if (lua_getfield(L, t, key) != LUA_TNIL) {
-    if (!lua_istable(L, -1)) luaL_error(L, "render: %s must be {x, y, z}", key);
-    for (int i = 0; i < 3; i++) {
-      lua_geti(L, -1, i + 1);
-      int ok;
-      out[i] = lua_tonumberx(L, -1, &ok);
-      if (!ok || !isfinite(out[i])) luaL_error(L, "render: %s[%d] must be a finite number", key, i + 1);
-      lua_pop(L, 1);
-    }
-    *has = 1;
-  }
-  lua_pop(L, 1);
-}
-
 static lua_Integer get_int(lua_State *L, int t, const char *key, lua_Integer def, lua_Integer lo, lua_Integer hi)
 {
   lua_Integer v = def;
@@ -161,8 +145,8 @@ static int l_render(lua_State *L)
   if (!lua_isnoneornil(L, 2)) {
     luaL_checktype(L, 2, LUA_TTABLE);
     get_size(L, 2, &req.scene);
-    get_vec3(L, 2, "eye", req.scene.eye, &req.scene.has_eye);
-    get_vec3(L, 2, "target", req.scene.target, &req.scene.has_target);
+    req.scene.has_eye = opt_vec3_field(L, 2, "eye", req.scene.eye, "render", 1);
+    req.scene.has_target = opt_vec3_field(L, 2, "target", req.scene.target, "render", 1);
     req.frames = (int)get_int(L, 2, "frames", 1, 1, MAX_FRAMES);
     req.time = get_num(L, 2, "time", 0);
     req.scene.trace = get_bool(L, 2, "trace");

@@ -22,21 +22,6 @@ static Scene *scene_of(lua_State *L)
 
 /* {====== host globals a scene sees besides GL: camera, print, require */
 
-static void read_vec3(lua_State *L, int t, const char *key, double out[3])
-{
-  if (lua_getfield(L, t, key) != LUA_TNIL) {
-    if (!lua_istable(L, -1)) luaL_error(L, "camera: %s must be a table of 3 numbers, like {0, 2, 5}", key);
-    for (int i = 0; i < 3; i++) {
-      lua_geti(L, -1, i + 1);
-      int ok;
-      out[i] = lua_tonumberx(L, -1, &ok);
-      if (!ok) luaL_error(L, "camera: %s[%d] must be a number", key, i + 1);
-      lua_pop(L, 1);
-    }
-  }
-  lua_pop(L, 1);
-}
-
 static void read_num(lua_State *L, int t, const char *key, double *out)
 {
   if (lua_getfield(L, t, key) != LUA_TNIL) {
@@ -75,9 +60,9 @@ static int l_camera(lua_State *L)
   }
   luaL_checktype(L, 1, LUA_TTABLE);
   Camera c = s->camera;
-  read_vec3(L, 1, "eye", c.eye);
-  read_vec3(L, 1, "target", c.target);
-  read_vec3(L, 1, "up", c.up);
+  opt_vec3_field(L, 1, "eye", c.eye, "camera", 0);
+  opt_vec3_field(L, 1, "target", c.target, "camera", 0);
+  opt_vec3_field(L, 1, "up", c.up, "camera", 0);
   read_num(L, 1, "fovy", &c.fovy);
   read_num(L, 1, "near", &c.znear);
   read_num(L, 1, "far", &c.zfar);
@@ -431,6 +416,14 @@ int scene_start(Scene *s)
   B->depth_bits = bits;
   glGetIntegerv(GL_STENCIL_BITS, &bits);
   B->stencil_bits = bits;
+  /* The stacks' limits are the context's: read them once, not per push. */
+  static const GLenum limits[3] = {GL_MAX_MODELVIEW_STACK_DEPTH, GL_MAX_PROJECTION_STACK_DEPTH,
+                                   GL_MAX_TEXTURE_STACK_DEPTH};
+  for (int i = 0; i < 3; i++) {
+    GLint limit = 1;
+    glGetIntegerv(limits[i], &limit);
+    B->stacks[i].max = limit;
+  }
   while (glGetError() != GL_NO_ERROR) {}
   if (s->opt.trace) {
     s->trace = trace_new(s->spec.width, s->spec.height, B->stencil_bits > 0);
