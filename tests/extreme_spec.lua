@@ -104,7 +104,9 @@ describe("the camera", function()
   end)
 
   it("straight below from the command line: exit 2, and the message says to move --eye", function()
-    local status, out = run{EXE, "render", shell_quote(SOLUTION), "-o", "/dev/null", "--size", "16", "--eye", "0,-5,0"}
+    local png = os.tmpname()
+    local status, out = run{EXE, "render", shell_quote(SOLUTION), "-o", png, "--size", "16", "--eye", "0,-5,0"}
+    os.remove(png)
     assert.equal(2, status)
     assert.equal(SOLUTION .. ": the camera is degenerate: the up vector is parallel to the view direction, so the " ..
                  "camera's roll is undefined; pick another up (eye 0,-5,0 and target 0,0,0 from the command line, " ..

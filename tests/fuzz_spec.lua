@@ -404,8 +404,10 @@ describe("hangs", function()
   end)
 
   it("a script read from a pipe is read whole (a pipe's size is 0)", function()
+    local png = os.tmpname()
     local how, code, _, err = sh("LP_NUM_THREADS=0 bash -c " .. q(q(EXE) .. " render <(printf 'function display()\\n"
-      .. "  glClearColor(1, 0, 0, 1)\\n  glClear(GL_COLOR_BUFFER_BIT)\\nend\\n') -o /dev/null --size 4"))
+      .. "  glClearColor(1, 0, 0, 1)\\n  glClear(GL_COLOR_BUFFER_BIT)\\nend\\n') -o " .. q(png) .. " --size 4"))
+    os.remove(png)
     assert.are.same({"exit", 0}, {how, code}, err)
   end)
 end)
