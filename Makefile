@@ -5,8 +5,8 @@ include config.mk
 COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
   bindings/gl_state.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c \
-  core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
+  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
+  core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
@@ -23,7 +23,7 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps run test test-lua test-window bench install uninstall clean
+.PHONY: all deps run test test-lua test-window bench install uninstall clean freeglut-ref
 
 all: build/glsandbox build/glsandbox-window
 
@@ -57,7 +57,7 @@ run: all
 	  echo "no display: rendered $(SCRIPT) to build/reflection.png"; \
 	fi
 
-test: all build/.deps-test
+test: all build/.deps-test freeglut-ref
 	@build/glsandbox test tests examples/reflection/tests
 
 bench: all
@@ -77,3 +77,18 @@ uninstall:
 
 clean:
 	rm -rf build/obj build/glsandbox build/glsandbox-window
+
+# The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
+# a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*
+# calls bind to it).
+FREEGLUT_REF_SRC = tests/freeglut/shapes.c core/image.c
+build/tests/freeglut-shapes-glx: $(FREEGLUT_REF_SRC) core/image.h | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -o $@ $(FREEGLUT_REF_SRC) $(shell $(PKG_CONFIG) --libs glut gl libpng) -lm
+
+build/tests/freeglut-shapes-osmesa: $(FREEGLUT_REF_SRC) core/image.h | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -DSHAPES_OSMESA -o $@ $(FREEGLUT_REF_SRC) \
+	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng) -lm
+
+freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa

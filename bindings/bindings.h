@@ -163,5 +163,6 @@ void open_gl_draw(lua_State *L);
 void open_gl_get(lua_State *L);
 void open_gl_light(lua_State *L);
 void open_glut(lua_State *L);
+void open_glut_shapes(lua_State *L);
 
 #endif

@@ -1,11 +1,9 @@
 /* The GLUT calls a lab uses: display-mode and window-size requests at the
- * top level, glutGet, and the solid and wire shapes (drawn by core/shapes.c,
- * so they need no window system). The window, the main loop and the
+ * top level and glutGet (the shapes are in glut_shapes.c). The window, the main loop and the
  * callbacks belong to the host: a script defines init(), display(),
  * keyboard() ... as globals instead of registering them. */
 #include "bindings.h"
 #include "../core/sandbox.h"
-#include "../core/shapes.h"
 
 /* freeglut's values, so code written against <GL/glut.h> means the same. */
 #define GLUT_CONSTANTS(X) \
@@ -81,155 +79,11 @@ static int l_glutSwapBuffers(lua_State *L)
   return 0;
 }
 
-/* {====== shapes: each one draw */
-
-static GLdouble size_arg(lua_State *L, int arg)
-{
-  return check_finite(L, arg);
-}
-
-static GLint div_arg(lua_State *L, int arg, int min)
-{
-  return (GLint)check_range(L, arg, min, SHAPE_MAX_DIVISIONS);
-}
-
-static int shape_call(lua_State *L, const char *fn, int nargs)
-{
-  need_context(L, fn);
-  check_nargs(L, nargs, fn);
-  if (bind_state(L)->in_begin) return luaL_error(L, "%s: not allowed between glBegin and glEnd", fn);
-  return 1;
-}
-
-#define SHAPE_DONE(fn) gl_check(L, fn); draw_end(L, fn); return 0
-
-/* Compiled into a display list a shape is all its vertices: a 1024 x 1024
- * sphere is two million of them, from one call. */
-#define TEAPOT_VERTICES 20000
-static void charge_vertices(lua_State *L, long vertices)
-{
-  BindState *B = bind_state(L);
-  if (B->in_list) list_charge(L, B, vertices);
-  sandbox_note_position(L);  /* a shape is one C call the budget hook can't see into */
-}
-
-static int l_glutSolidCube(lua_State *L)
-{
-  shape_call(L, "glutSolidCube", 1);
-  GLdouble s = size_arg(L, 1);
-  charge_vertices(L, 36);
-  if (!draw_begin(L)) return 0;
-  shape_solid_cube(s);
-  SHAPE_DONE("glutSolidCube");
-}
-
-static int l_glutWireCube(lua_State *L)
-{
-  shape_call(L, "glutWireCube", 1);
-  GLdouble s = size_arg(L, 1);
-  charge_vertices(L, 24);
-  if (!draw_begin(L)) return 0;
-  shape_wire_cube(s);
-  SHAPE_DONE("glutWireCube");
-}
-
-static int l_glutSolidSphere(lua_State *L)
-{
-  shape_call(L, "glutSolidSphere", 3);
-  GLdouble r = size_arg(L, 1);
-  GLint sl = div_arg(L, 2, SHAPE_MIN_SPHERE_SLICES), st = div_arg(L, 3, SHAPE_MIN_SPHERE_STACKS);
-  charge_vertices(L, 2L * sl * (st + 1));
-  if (!draw_begin(L)) return 0;
-  shape_solid_sphere(r, sl, st);
-  SHAPE_DONE("glutSolidSphere");
-}
-
-static int l_glutWireSphere(lua_State *L)
-{
-  shape_call(L, "glutWireSphere", 3);
-  GLdouble r = size_arg(L, 1);
-  GLint sl = div_arg(L, 2, SHAPE_MIN_SPHERE_SLICES), st = div_arg(L, 3, SHAPE_MIN_SPHERE_STACKS);
-  charge_vertices(L, 2L * sl * (st + 1));
-  if (!draw_begin(L)) return 0;
-  shape_wire_sphere(r, sl, st);
-  SHAPE_DONE("glutWireSphere");
-}
-
-static int l_glutSolidCone(lua_State *L)
-{
-  shape_call(L, "glutSolidCone", 4);
-  GLdouble b = size_arg(L, 1), h = size_arg(L, 2);
-  GLint sl = div_arg(L, 3, SHAPE_MIN_CONE_SLICES), st = div_arg(L, 4, SHAPE_MIN_CONE_STACKS);
-  charge_vertices(L, 2L * sl * (st + 2));
-  if (!draw_begin(L)) return 0;
-  shape_solid_cone(b, h, sl, st);
-  SHAPE_DONE("glutSolidCone");
-}
-
-static int l_glutWireCone(lua_State *L)
-{
-  shape_call(L, "glutWireCone", 4);
-  GLdouble b = size_arg(L, 1), h = size_arg(L, 2);
-  GLint sl = div_arg(L, 3, SHAPE_MIN_CONE_SLICES), st = div_arg(L, 4, SHAPE_MIN_CONE_STACKS);
-  charge_vertices(L, 2L * sl * (st + 2));
-  if (!draw_begin(L)) return 0;
-  shape_wire_cone(b, h, sl, st);
-  SHAPE_DONE("glutWireCone");
-}
-
-static int l_glutSolidTorus(lua_State *L)
-{
-  shape_call(L, "glutSolidTorus", 4);
-  GLdouble in = size_arg(L, 1), out = size_arg(L, 2);
-  GLint sides = div_arg(L, 3, SHAPE_MIN_TORUS_SIDES), rings = div_arg(L, 4, SHAPE_MIN_TORUS_RINGS);
-  charge_vertices(L, 2L * sides * (rings + 1));
-  if (!draw_begin(L)) return 0;
-  shape_solid_torus(in, out, sides, rings);
-  SHAPE_DONE("glutSolidTorus");
-}
-
-static int l_glutWireTorus(lua_State *L)
-{
-  shape_call(L, "glutWireTorus", 4);
-  GLdouble in = size_arg(L, 1), out = size_arg(L, 2);
-  GLint sides = div_arg(L, 3, SHAPE_MIN_TORUS_SIDES), rings = div_arg(L, 4, SHAPE_MIN_TORUS_RINGS);
-  charge_vertices(L, 2L * sides * (rings + 1));
-  if (!draw_begin(L)) return 0;
-  shape_wire_torus(in, out, sides, rings);
-  SHAPE_DONE("glutWireTorus");
-}
-
-static int l_glutSolidTeapot(lua_State *L)
-{
-  shape_call(L, "glutSolidTeapot", 1);
-  GLdouble s = size_arg(L, 1);
-  charge_vertices(L, TEAPOT_VERTICES);
-  if (!draw_begin(L)) return 0;
-  shape_solid_teapot(s);
-  SHAPE_DONE("glutSolidTeapot");
-}
-
-static int l_glutWireTeapot(lua_State *L)
-{
-  shape_call(L, "glutWireTeapot", 1);
-  GLdouble s = size_arg(L, 1);
-  charge_vertices(L, TEAPOT_VERTICES);
-  if (!draw_begin(L)) return 0;
-  shape_wire_teapot(s);
-  SHAPE_DONE("glutWireTeapot");
-}
-
-/* }====== */
 
 static const luaL_Reg glut_funcs[] = {
   {"glutInitDisplayMode", l_glutInitDisplayMode}, {"glutInitWindowSize", l_glutInitWindowSize},
   {"glutGet", l_glutGet}, {"glutPostRedisplay", l_glutPostRedisplay},
   {"glutSwapBuffers", l_glutSwapBuffers},
-  {"glutSolidCube", l_glutSolidCube}, {"glutWireCube", l_glutWireCube},
-  {"glutSolidSphere", l_glutSolidSphere}, {"glutWireSphere", l_glutWireSphere},
-  {"glutSolidCone", l_glutSolidCone}, {"glutWireCone", l_glutWireCone},
-  {"glutSolidTorus", l_glutSolidTorus}, {"glutWireTorus", l_glutWireTorus},
-  {"glutSolidTeapot", l_glutSolidTeapot}, {"glutWireTeapot", l_glutWireTeapot},
   {NULL, NULL}
 };
 

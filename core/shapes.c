@@ -1,765 +1,894 @@
 /*
- * shapes.c - GLUT's solid and wire shapes in OpenGL 1.x immediate mode.
+ * shapes.c - GLUT's polyhedra and round shapes, as freeglut 3.x's
+ * fg_geometry.c computes and draws them.
  *
- * The vertex order of every primitive reproduces the triangles freeglut 3.x
- * hands to glDrawElements, down to the last vertex of each triangle, so
- * flat shading (which takes the last vertex's normal) matches too.  Where
- * freeglut pads its triangle strips with zero-area triangles (the caps of
- * the sphere and cone, the cone's apex) we emit the real triangles alone
- * with GL_TRIANGLES: the zero-area ones rasterise nothing anyway.
+ * The data tables and the arithmetic below are ported from freeglut's
+ * fg_geometry.c, which carries this notice:
  *
- * See shapes.h for conventions, minimum counts and the differences from
- * freeglut.
+ *   Copyright (c) 1999-2000 Pawel W. Olszta. All Rights Reserved.
+ *   Written by Pawel W. Olszta, <olszta@sourceforge.net>
+ *
+ *   Permission is hereby granted, free of charge, to any person obtaining a
+ *   copy of this software and associated documentation files (the "Software"),
+ *   to deal in the Software without restriction, including without limitation
+ *   the rights to use, copy, modify, merge, publish, distribute, sublicense,
+ *   and/or sell copies of the Software, and to permit persons to whom the
+ *   Software is furnished to do so, subject to the following conditions:
+ *
+ *   The above copyright notice and this permission notice shall be included
+ *   in all copies or substantial portions of the Software.
+ *
+ *   THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS
+ *   OR IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+ *   FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT.  IN NO EVENT SHALL
+ *   PAWEL W. OLSZTA BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER
+ *   IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN
+ *   CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE SOFTWARE.
+ *
+ * Why every GLfloat and every cast matters: a lit pixel's colour is a
+ * function of the vertex and normal values, and one float rounding step
+ * (float * float, or a sin taken in double and then rounded to float)
+ * moves some pixels by one colour level.  So each expression keeps
+ * freeglut's types and evaluation order: float operands stay float (C11
+ * with SSE evaluates float arithmetic in float, FLT_EVAL_METHOD 0), sin,
+ * cos and sqrt are the double functions freeglut calls, and the result is
+ * rounded to float where freeglut rounds it.  The index arrays and the
+ * primitive of each draw call are freeglut's too (see shape_emit.h).
  */
 #include "shapes.h"
+#include "shape_emit.h"
 
 #include <math.h>
+#include <stdlib.h>
 
-/* M_PI is POSIX, not C11. */
+/* M_PI is POSIX, not C11; freeglut rounds it to float before use. */
 #define SHAPE_PI 3.14159265358979323846
 
-/* Returns the count to use: 0 (draw nothing) below the documented minimum,
- * SHAPE_MAX_DIVISIONS above it, so no argument can make us loop for long
- * or overrun the fixed-size tables below. */
-static int clamp_divisions(GLint n, int min)
+/* ------------------------------------------------ polyhedra: the data */
+
+#define CUBE_NUM_VERT 8
+#define CUBE_NUM_FACES 6
+#define CUBE_NUM_EDGE_PER_FACE 4
+static const GLfloat cube_v[CUBE_NUM_VERT * 3] = {
+   .5f, .5f, .5f,   -.5f, .5f, .5f,   -.5f,-.5f, .5f,    .5f,-.5f, .5f,
+   .5f,-.5f,-.5f,    .5f, .5f,-.5f,   -.5f, .5f,-.5f,   -.5f,-.5f,-.5f
+};
+static const GLfloat cube_n[CUBE_NUM_FACES * 3] = {
+   0.0f, 0.0f, 1.0f,   1.0f, 0.0f, 0.0f,   0.0f, 1.0f, 0.0f,
+  -1.0f, 0.0f, 0.0f,   0.0f,-1.0f, 0.0f,   0.0f, 0.0f,-1.0f
+};
+static const GLubyte cube_vi[CUBE_NUM_FACES * CUBE_NUM_EDGE_PER_FACE] = {
+  0,1,2,3,  0,3,4,5,  0,5,6,1,  1,6,7,2,  7,4,3,2,  4,7,6,5
+};
+
+/* Two pentagons on each face of a cube: (+-x, 0, z), (+-1, 1, 1), (0, z, x)
+ * with x = (-1 + sqrt(5))/2 and z = (1 + sqrt(5))/2. */
+#define DODECAHEDRON_NUM_VERT 20
+#define DODECAHEDRON_NUM_FACES 12
+#define DODECAHEDRON_NUM_EDGE_PER_FACE 5
+static const GLfloat dodecahedron_v[DODECAHEDRON_NUM_VERT * 3] = {
+             0.0f,  1.61803398875f,  0.61803398875f,
+  -          1.0f,            1.0f,            1.0f,
+  -0.61803398875f,            0.0f,  1.61803398875f,
+   0.61803398875f,            0.0f,  1.61803398875f,
+             1.0f,            1.0f,            1.0f,
+             0.0f,  1.61803398875f, -0.61803398875f,
+             1.0f,            1.0f, -          1.0f,
+   0.61803398875f,            0.0f, -1.61803398875f,
+  -0.61803398875f,            0.0f, -1.61803398875f,
+  -          1.0f,            1.0f, -          1.0f,
+             0.0f, -1.61803398875f,  0.61803398875f,
+             1.0f, -          1.0f,            1.0f,
+  -          1.0f, -          1.0f,            1.0f,
+             0.0f, -1.61803398875f, -0.61803398875f,
+  -          1.0f, -          1.0f, -          1.0f,
+             1.0f, -          1.0f, -          1.0f,
+   1.61803398875f, -0.61803398875f,            0.0f,
+   1.61803398875f,  0.61803398875f,            0.0f,
+  -1.61803398875f,  0.61803398875f,            0.0f,
+  -1.61803398875f, -0.61803398875f,            0.0f
+};
+static const GLfloat dodecahedron_n[DODECAHEDRON_NUM_FACES * 3] = {
+              0.0f,  0.525731112119f,  0.850650808354f,
+              0.0f,  0.525731112119f, -0.850650808354f,
+              0.0f, -0.525731112119f,  0.850650808354f,
+              0.0f, -0.525731112119f, -0.850650808354f,
+   0.850650808354f,             0.0f,  0.525731112119f,
+  -0.850650808354f,             0.0f,  0.525731112119f,
+   0.850650808354f,             0.0f, -0.525731112119f,
+  -0.850650808354f,             0.0f, -0.525731112119f,
+   0.525731112119f,  0.850650808354f,             0.0f,
+   0.525731112119f, -0.850650808354f,             0.0f,
+  -0.525731112119f,  0.850650808354f,             0.0f,
+  -0.525731112119f, -0.850650808354f,             0.0f
+};
+static const GLubyte dodecahedron_vi[DODECAHEDRON_NUM_FACES * DODECAHEDRON_NUM_EDGE_PER_FACE] = {
+   0,  1,  2,  3,  4,     5,  6,  7,  8,  9,    10, 11,  3,  2, 12,    13, 14,  8,  7, 15,
+   3, 11, 16, 17,  4,     2,  1, 18, 19, 12,     7,  6, 17, 16, 15,     8, 14, 19, 18,  9,
+  17,  6,  5,  0,  4,    16, 11, 10, 13, 15,    18,  1,  0,  5,  9,    19, 14, 13, 10, 12
+};
+
+#define ICOSAHEDRON_NUM_VERT 12
+#define ICOSAHEDRON_NUM_FACES 20
+#define ICOSAHEDRON_NUM_EDGE_PER_FACE 3
+static const GLfloat icosahedron_v[ICOSAHEDRON_NUM_VERT * 3] = {
+              1.0f,             0.0f,             0.0f,
+   0.447213595500f,  0.894427191000f,             0.0f,
+   0.447213595500f,  0.276393202252f,  0.850650808354f,
+   0.447213595500f, -0.723606797748f,  0.525731112119f,
+   0.447213595500f, -0.723606797748f, -0.525731112119f,
+   0.447213595500f,  0.276393202252f, -0.850650808354f,
+  -0.447213595500f, -0.894427191000f,             0.0f,
+  -0.447213595500f, -0.276393202252f,  0.850650808354f,
+  -0.447213595500f,  0.723606797748f,  0.525731112119f,
+  -0.447213595500f,  0.723606797748f, -0.525731112119f,
+  -0.447213595500f, -0.276393202252f, -0.850650808354f,
+  -           1.0f,             0.0f,             0.0f
+};
+static const GLfloat icosahedron_n[ICOSAHEDRON_NUM_FACES * 3] = {
+   0.760845213037948f,  0.470228201835026f,  0.341640786498800f,
+   0.760845213036861f, -0.179611190632978f,  0.552786404500000f,
+   0.760845213033849f, -0.581234022404097f,                0.0f,
+   0.760845213036861f, -0.179611190632978f, -0.552786404500000f,
+   0.760845213037948f,  0.470228201835026f, -0.341640786498800f,
+   0.179611190628666f,  0.760845213037948f,  0.552786404498399f,
+   0.179611190634277f, -0.290617011204044f,  0.894427191000000f,
+   0.179611190633958f, -0.940456403667806f,                0.0f,
+   0.179611190634278f, -0.290617011204044f, -0.894427191000000f,
+   0.179611190628666f,  0.760845213037948f, -0.552786404498399f,
+  -0.179611190633958f,  0.940456403667806f,                0.0f,
+  -0.179611190634277f,  0.290617011204044f,  0.894427191000000f,
+  -0.179611190628666f, -0.760845213037948f,  0.552786404498399f,
+  -0.179611190628666f, -0.760845213037948f, -0.552786404498399f,
+  -0.179611190634277f,  0.290617011204044f, -0.894427191000000f,
+  -0.760845213036861f,  0.179611190632978f, -0.552786404500000f,
+  -0.760845213033849f,  0.581234022404097f,                0.0f,
+  -0.760845213036861f,  0.179611190632978f,  0.552786404500000f,
+  -0.760845213037948f, -0.470228201835026f,  0.341640786498800f,
+  -0.760845213037948f, -0.470228201835026f, -0.341640786498800f
+};
+static const GLubyte icosahedron_vi[ICOSAHEDRON_NUM_FACES * ICOSAHEDRON_NUM_EDGE_PER_FACE] = {
+   0,  1,  2,    0,  2,  3,    0,  3,  4,    0,  4,  5,    0,  5,  1,
+   1,  8,  2,    2,  7,  3,    3,  6,  4,    4, 10,  5,    5,  9,  1,
+   1,  9,  8,    2,  8,  7,    3,  7,  6,    4,  6, 10,    5, 10,  9,
+  11,  9, 10,   11,  8,  9,   11,  7,  8,   11,  6,  7,   11, 10,  6
+};
+
+#define OCTAHEDRON_NUM_VERT 6
+#define OCTAHEDRON_NUM_FACES 8
+#define OCTAHEDRON_NUM_EDGE_PER_FACE 3
+static const GLfloat octahedron_v[OCTAHEDRON_NUM_VERT * 3] = {
+   1.f,  0.f,  0.f,    0.f,  1.f,  0.f,    0.f,  0.f,  1.f,
+  -1.f,  0.f,  0.f,    0.f, -1.f,  0.f,    0.f,  0.f, -1.f
+};
+static const GLfloat octahedron_n[OCTAHEDRON_NUM_FACES * 3] = {
+   0.577350269189f, 0.577350269189f, 0.577350269189f,    /* sqrt(1/3) */
+   0.577350269189f, 0.577350269189f,-0.577350269189f,
+   0.577350269189f,-0.577350269189f, 0.577350269189f,
+   0.577350269189f,-0.577350269189f,-0.577350269189f,
+  -0.577350269189f, 0.577350269189f, 0.577350269189f,
+  -0.577350269189f, 0.577350269189f,-0.577350269189f,
+  -0.577350269189f,-0.577350269189f, 0.577350269189f,
+  -0.577350269189f,-0.577350269189f,-0.577350269189f
+};
+static const GLubyte octahedron_vi[OCTAHEDRON_NUM_FACES * OCTAHEDRON_NUM_EDGE_PER_FACE] = {
+  0, 1, 2,   0, 5, 1,   0, 2, 4,   0, 4, 5,   3, 2, 1,   3, 1, 5,   3, 4, 2,   3, 5, 4
+};
+
+#define RHOMBICDODECAHEDRON_NUM_VERT 14
+#define RHOMBICDODECAHEDRON_NUM_FACES 12
+#define RHOMBICDODECAHEDRON_NUM_EDGE_PER_FACE 4
+static const GLfloat rhombicdodecahedron_v[RHOMBICDODECAHEDRON_NUM_VERT * 3] = {
+              0.0f,             0.0f,  1.0f,
+   0.707106781187f,             0.0f,  0.5f,
+              0.0f,  0.707106781187f,  0.5f,
+  -0.707106781187f,             0.0f,  0.5f,
+              0.0f, -0.707106781187f,  0.5f,
+   0.707106781187f,  0.707106781187f,  0.0f,
+  -0.707106781187f,  0.707106781187f,  0.0f,
+  -0.707106781187f, -0.707106781187f,  0.0f,
+   0.707106781187f, -0.707106781187f,  0.0f,
+   0.707106781187f,             0.0f, -0.5f,
+              0.0f,  0.707106781187f, -0.5f,
+  -0.707106781187f,             0.0f, -0.5f,
+              0.0f, -0.707106781187f, -0.5f,
+              0.0f,             0.0f, -1.0f
+};
+static const GLfloat rhombicdodecahedron_n[RHOMBICDODECAHEDRON_NUM_FACES * 3] = {
+   0.353553390594f,  0.353553390594f,  0.5f,
+  -0.353553390594f,  0.353553390594f,  0.5f,
+  -0.353553390594f, -0.353553390594f,  0.5f,
+   0.353553390594f, -0.353553390594f,  0.5f,
+              0.0f,             1.0f,  0.0f,
+  -           1.0f,             0.0f,  0.0f,
+              0.0f, -           1.0f,  0.0f,
+              1.0f,             0.0f,  0.0f,
+   0.353553390594f,  0.353553390594f, -0.5f,
+  -0.353553390594f,  0.353553390594f, -0.5f,
+  -0.353553390594f, -0.353553390594f, -0.5f,
+   0.353553390594f, -0.353553390594f, -0.5f
+};
+static const GLubyte rhombicdodecahedron_vi[RHOMBICDODECAHEDRON_NUM_FACES * RHOMBICDODECAHEDRON_NUM_EDGE_PER_FACE] = {
+  0,  1,  5,  2,    0,  2,  6,  3,    0,  3,  7,  4,    0,  4,  8,  1,
+  5, 10,  6,  2,    6, 11,  7,  3,    7, 12,  8,  4,    8,  9,  5,  1,
+  5,  9, 13, 10,    6, 10, 13, 11,    7, 11, 13, 12,    8, 12, 13,  9
+};
+
+/* r0 = (1, 0, 0), r1 = (-1/3, 2 sqrt(2)/3, 0), r2 = (-1/3, -sqrt(2)/3, sqrt(6)/3),
+ * r3 = (-1/3, -sqrt(2)/3, -sqrt(6)/3); each face's normal is minus the
+ * vertex not on it. */
+#define TETRAHEDRON_NUM_VERT 4
+#define TETRAHEDRON_NUM_FACES 4
+#define TETRAHEDRON_NUM_EDGE_PER_FACE 3
+#define TETRAHEDRON_VERT_PER_OBJ (TETRAHEDRON_NUM_FACES * TETRAHEDRON_NUM_EDGE_PER_FACE)
+#define TETRAHEDRON_VERT_ELEM_PER_OBJ (TETRAHEDRON_VERT_PER_OBJ * 3)
+static const GLfloat tetrahedron_v[TETRAHEDRON_NUM_VERT * 3] = {
+              1.0f,             0.0f,             0.0f,
+  -0.333333333333f,  0.942809041582f,             0.0f,
+  -0.333333333333f, -0.471404520791f,  0.816496580928f,
+  -0.333333333333f, -0.471404520791f, -0.816496580928f
+};
+static const GLfloat tetrahedron_n[TETRAHEDRON_NUM_FACES * 3] = {
+  -           1.0f,             0.0f,             0.0f,
+   0.333333333333f, -0.942809041582f,             0.0f,
+   0.333333333333f,  0.471404520791f, -0.816496580928f,
+   0.333333333333f,  0.471404520791f,  0.816496580928f
+};
+static const GLubyte tetrahedron_vi[TETRAHEDRON_VERT_PER_OBJ] = {
+  1, 3, 2,   0, 2, 3,   0, 3, 1,   0, 1, 2
+};
+
+/* ------------------------------------------- polyhedra: the geometry */
+
+/* The largest polyhedron: the dodecahedron's 12 pentagons, 9 indices each
+ * once split into triangles. */
+#define POLY_MAX_VERTS (DODECAHEDRON_NUM_FACES * DODECAHEDRON_NUM_EDGE_PER_FACE)
+#define POLY_MAX_INDICES (DODECAHEDRON_NUM_FACES * 9)
+
+typedef struct {
+  GLfloat verts[POLY_MAX_VERTS * 3];
+  GLfloat norms[POLY_MAX_VERTS * 3];
+  GLushort idx[POLY_MAX_INDICES];
+  int faces, edges, nvert, nidx;
+} Polyhedron;
+
+typedef struct {
+  int faces, edges;
+  const GLfloat *v, *n;
+  const GLubyte *vi;
+} PolyData;
+
+/* freeglut's fghGenerateGeometryWithIndexArray: one vertex per face corner,
+ * with the face's normal, and quads and pentagons split into triangles in
+ * its order, which keeps each face's winding. */
+static void poly_build(const PolyData *d, Polyhedron *p)
 {
-  if (n < min)
-    return 0;
-  if (n > SHAPE_MAX_DIVISIONS)
-    return SHAPE_MAX_DIVISIONS;
-  return (int)n;
+  static const GLubyte quad[6] = { 0,1,2, 0,2,3 };
+  static const GLubyte pentagon[9] = { 0,1,2, 0,2,4, 4,2,3 };
+  const GLubyte *split = d->edges == 4 ? quad : d->edges == 5 ? pentagon : NULL;
+  int per_face = d->edges == 4 ? 6 : 9;
+  int i, j;
+
+  p->faces = d->faces;
+  p->edges = d->edges;
+  p->nvert = d->faces * d->edges;
+  p->nidx = split ? d->faces * per_face : 0;
+  for (i = 0; i < d->faces; i++) {
+    int first = i * d->edges;
+
+    for (j = 0; j < d->edges; j++) {
+      int out = (first + j) * 3, in = d->vi[first + j] * 3;
+
+      p->verts[out] = d->v[in];
+      p->verts[out + 1] = d->v[in + 1];
+      p->verts[out + 2] = d->v[in + 2];
+      p->norms[out] = d->n[i * 3];
+      p->norms[out + 1] = d->n[i * 3 + 1];
+      p->norms[out + 2] = d->n[i * 3 + 2];
+    }
+    if (split)
+      for (j = 0; j < per_face; j++)
+        p->idx[i * per_face + j] = (GLushort)(first + split[j]);
+  }
 }
 
-static void emit(double nx, double ny, double nz,
-                 double x, double y, double z)
-{
-  glNormal3d(nx, ny, nz);
-  glVertex3d(x, y, z);
-}
-
-/* Point i of a regular n-gon on the unit circle.  i == n gives exactly the
- * values of i == 0, so closing vertices land bit for bit on the first ones
- * and strips leave no crack.  sign -1 walks clockwise seen from +z, the
- * direction freeglut uses for slices and tube sides; keeping its direction
- * keeps its triangle order and winding. */
-static void circle_point(int i, int n, double sign, double *c, double *s)
-{
-  double a;
-
-  if (i >= n)
-    i -= n;
-  a = sign * 2.0 * SHAPE_PI * (double)i / (double)n;
-  *c = cos(a);
-  *s = sin(a);
-}
-
-/* The whole n-gon, entries 0..n, so per-vertex loops avoid trig calls
- * (a 1024 x 1024 sphere emits two million vertices). */
-static void circle_table(double *c, double *s, int n, double sign)
+static void poly_draw(const Polyhedron *p, int wire)
 {
   int i;
 
-  for (i = 0; i <= n; i++)
-    circle_point(i, n, sign, &c[i], &s[i]);
-}
-
-/* ---------------------------------------------------------------- cube */
-
-static const double cube_v[8][3] = {
-  {  .5,  .5,  .5 }, { -.5,  .5,  .5 }, { -.5, -.5,  .5 }, {  .5, -.5,  .5 },
-  {  .5, -.5, -.5 }, {  .5,  .5, -.5 }, { -.5,  .5, -.5 }, { -.5, -.5, -.5 }
-};
-
-static const double cube_n[6][3] = {
-  {  0,  0,  1 }, {  1,  0,  0 }, {  0,  1,  0 },
-  { -1,  0,  0 }, {  0, -1,  0 }, {  0,  0, -1 }
-};
-
-/* Corners of each face counter-clockwise seen from outside, in freeglut's
- * order so the wire loops start on the same corner. */
-static const unsigned char cube_faces[6][4] = {
-  { 0, 1, 2, 3 }, { 0, 3, 4, 5 }, { 0, 5, 6, 1 },
-  { 1, 6, 7, 2 }, { 7, 4, 3, 2 }, { 4, 7, 6, 5 }
-};
-
-static void cube_corner(int face, int corner, double size)
-{
-  const double *n = cube_n[face];
-  const double *v = cube_v[cube_faces[face][corner]];
-
-  emit(n[0], n[1], n[2], v[0] * size, v[1] * size, v[2] * size);
-}
-
-void shape_solid_cube(GLdouble size)
-{
-  /* freeglut splits each quad along its 0-2 diagonal. */
-  static const unsigned char split[6] = { 0, 1, 2, 0, 2, 3 };
-  int f, k;
-
-  glBegin(GL_TRIANGLES);
-  for (f = 0; f < 6; f++)
-    for (k = 0; k < 6; k++)
-      cube_corner(f, split[k], size);
-  glEnd();
-}
-
-void shape_wire_cube(GLdouble size)
-{
-  int f, k;
-
-  for (f = 0; f < 6; f++) {
-    glBegin(GL_LINE_LOOP);
-    for (k = 0; k < 4; k++)
-      cube_corner(f, k, size);
-    glEnd();
+  if (wire) {
+    for (i = 0; i < p->faces; i++)
+      shape_emit_arrays(GL_LINE_LOOP, p->verts, p->norms, NULL, i * p->edges, p->edges);
+  } else if (p->nidx == 0) {
+    shape_emit_arrays(GL_TRIANGLES, p->verts, p->norms, NULL, 0, p->nvert);
+  } else {
+    shape_emit_elements(GL_TRIANGLES, p->verts, p->norms, NULL, p->idx, p->nidx);
   }
 }
 
-/* -------------------------------------------------------------- sphere */
-
-/* A point on the unit sphere given the longitude's (c, s) and the
- * latitude ring's radius and height; the unit vector is also the normal. */
-static void sphere_vertex(double radius, double c, double s,
-                          double ring_r, double ring_z)
+static void poly_shape(int faces, int edges, const GLfloat *v, const GLfloat *n,
+                       const GLubyte *vi, int wire)
 {
-  double x = c * ring_r, y = s * ring_r;
+  PolyData d = { faces, edges, v, n, vi };
+  Polyhedron p;
 
-  emit(x, y, ring_z, x * radius, y * radius, ring_z * radius);
+  poly_build(&d, &p);
+  poly_draw(&p, wire);
 }
 
-void shape_solid_sphere(GLdouble radius, GLint slices, GLint stacks)
+/* freeglut builds the unit cube and, for any other size, multiplies each
+ * coordinate by the size in float. */
+static int cube(GLfloat size, int wire)
 {
-  int ns = clamp_divisions(slices, SHAPE_MIN_SPHERE_SLICES);
-  int nt = clamp_divisions(stacks, SHAPE_MIN_SPHERE_STACKS);
-  double c[SHAPE_MAX_DIVISIONS + 1], s[SHAPE_MAX_DIVISIONS + 1];
-  double ra, za, rb, zb;
-  int i, j;
+  PolyData d = { CUBE_NUM_FACES, CUBE_NUM_EDGE_PER_FACE, cube_v, cube_n, cube_vi };
+  Polyhedron p;
+  int i;
 
-  if (ns == 0 || nt == 0)
-    return;
-  circle_table(c, s, ns, -1.0);
-
-  /* Top cap: the real triangles of freeglut's pole strip. */
-  ra = sin(SHAPE_PI / nt);
-  za = cos(SHAPE_PI / nt);
-  glBegin(GL_TRIANGLES);
-  for (j = 0; j < ns; j++) {
-    sphere_vertex(radius, c[j], s[j], ra, za);
-    emit(0.0, 0.0, 1.0, 0.0, 0.0, radius);
-    sphere_vertex(radius, c[j + 1], s[j + 1], ra, za);
-  }
-  glEnd();
-
-  /* One strip per stack between ring i (upper) and ring i + 1. */
-  for (i = 1; i < nt - 1; i++) {
-    ra = sin(SHAPE_PI * i / nt);
-    za = cos(SHAPE_PI * i / nt);
-    rb = sin(SHAPE_PI * (i + 1) / nt);
-    zb = cos(SHAPE_PI * (i + 1) / nt);
-    glBegin(GL_TRIANGLE_STRIP);
-    for (j = 0; j <= ns; j++) {
-      sphere_vertex(radius, c[j], s[j], rb, zb);
-      sphere_vertex(radius, c[j], s[j], ra, za);
-    }
-    glEnd();
-  }
-
-  /* Bottom cap. */
-  rb = sin(SHAPE_PI * (nt - 1) / nt);
-  zb = cos(SHAPE_PI * (nt - 1) / nt);
-  glBegin(GL_TRIANGLES);
-  for (j = 0; j < ns; j++) {
-    emit(0.0, 0.0, -1.0, 0.0, 0.0, -radius);
-    sphere_vertex(radius, c[j], s[j], rb, zb);
-    sphere_vertex(radius, c[j + 1], s[j + 1], rb, zb);
-  }
-  glEnd();
-}
-
-void shape_wire_sphere(GLdouble radius, GLint slices, GLint stacks)
-{
-  int ns = clamp_divisions(slices, SHAPE_MIN_SPHERE_SLICES);
-  int nt = clamp_divisions(stacks, SHAPE_MIN_SPHERE_STACKS);
-  double c[SHAPE_MAX_DIVISIONS + 1], s[SHAPE_MAX_DIVISIONS + 1];
-  int i, j;
-
-  if (ns == 0 || nt == 0)
-    return;
-  circle_table(c, s, ns, -1.0);
-
-  /* Meridians pole to pole, then the latitude rings, as freeglut. */
-  for (j = 0; j < ns; j++) {
-    glBegin(GL_LINE_STRIP);
-    emit(0.0, 0.0, 1.0, 0.0, 0.0, radius);
-    for (i = 1; i < nt; i++)
-      sphere_vertex(radius, c[j], s[j],
-                    sin(SHAPE_PI * i / nt), cos(SHAPE_PI * i / nt));
-    emit(0.0, 0.0, -1.0, 0.0, 0.0, -radius);
-    glEnd();
-  }
-  for (i = 1; i < nt; i++) {
-    double r = sin(SHAPE_PI * i / nt), z = cos(SHAPE_PI * i / nt);
-
-    glBegin(GL_LINE_LOOP);
-    for (j = 0; j < ns; j++)
-      sphere_vertex(radius, c[j], s[j], r, z);
-    glEnd();
-  }
-}
-
-/* --------------------------------------------------------------- torus */
-
-static void torus_vertex(double inner, double outer,
-                         double cring, double sring,
-                         double cside, double sside)
-{
-  double d = outer + cside * inner;
-
-  emit(cring * cside, sring * cside, sside,
-       cring * d, sring * d, sside * inner);
-}
-
-void shape_solid_torus(GLdouble inner_radius, GLdouble outer_radius,
-                       GLint sides, GLint rings)
-{
-  int nsd = clamp_divisions(sides, SHAPE_MIN_TORUS_SIDES);
-  int nr = clamp_divisions(rings, SHAPE_MIN_TORUS_RINGS);
-  double c[SHAPE_MAX_DIVISIONS + 1], s[SHAPE_MAX_DIVISIONS + 1];
-  int i, j;
-
-  if (nsd == 0 || nr == 0)
-    return;
-  /* Rings go counter-clockwise around z, sides clockwise, as freeglut. */
-  circle_table(c, s, nr, 1.0);
-
-  /* One strip per side, running once around the ring. */
-  for (i = 0; i < nsd; i++) {
-    double ca, sa, cb, sb;
-
-    circle_point(i, nsd, -1.0, &ca, &sa);
-    circle_point(i + 1, nsd, -1.0, &cb, &sb);
-    glBegin(GL_TRIANGLE_STRIP);
-    for (j = 0; j <= nr; j++) {
-      torus_vertex(inner_radius, outer_radius, c[j], s[j], ca, sa);
-      torus_vertex(inner_radius, outer_radius, c[j], s[j], cb, sb);
-    }
-    glEnd();
-  }
-}
-
-void shape_wire_torus(GLdouble inner_radius, GLdouble outer_radius,
-                      GLint sides, GLint rings)
-{
-  int nsd = clamp_divisions(sides, SHAPE_MIN_TORUS_SIDES);
-  int nr = clamp_divisions(rings, SHAPE_MIN_TORUS_RINGS);
-  double c[SHAPE_MAX_DIVISIONS + 1], s[SHAPE_MAX_DIVISIONS + 1];
-  int i, j;
-
-  if (nsd == 0 || nr == 0)
-    return;
-  circle_table(c, s, nsd, -1.0);
-
-  /* Cross-section circles first, then the circles around z, as freeglut. */
-  for (j = 0; j < nr; j++) {
-    double cr, sr;
-
-    circle_point(j, nr, 1.0, &cr, &sr);
-    glBegin(GL_LINE_LOOP);
-    for (i = 0; i < nsd; i++)
-      torus_vertex(inner_radius, outer_radius, cr, sr, c[i], s[i]);
-    glEnd();
-  }
-  for (i = 0; i < nsd; i++) {
-    glBegin(GL_LINE_LOOP);
-    for (j = 0; j < nr; j++) {
-      double cr, sr;
-
-      circle_point(j, nr, 1.0, &cr, &sr);
-      torus_vertex(inner_radius, outer_radius, cr, sr, c[i], s[i]);
-    }
-    glEnd();
-  }
-}
-
-/* ---------------------------------------------------------------- cone */
-
-/* The side normal's radial and z components: the slope's perpendicular.
- * Dividing by the larger magnitude first keeps hypot finite for any finite
- * input, and a cone with neither base nor height still gets a unit
- * normal instead of 0/0. */
-static void cone_slope(double base, double height, double *cosn, double *sinn)
-{
-  double m = fmax(fabs(base), fabs(height));
-  double h, b, len;
-
-  if (!(m > 0.0)) {
-    *cosn = 0.0;
-    *sinn = 1.0;
-    return;
-  }
-  h = height / m;
-  b = base / m;
-  len = hypot(h, b);
-  *cosn = h / len;
-  *sinn = b / len;
-}
-
-/* Vertex on side ring i of nt (ring nt is the apex), slice (c, s). */
-static void cone_vertex(double base, double height, int i, int nt,
-                        double c, double s, double cosn, double sinn)
-{
-  double r = base * (double)(nt - i) / (double)nt;
-  double z = height * (double)i / (double)nt;
-
-  emit(c * cosn, s * cosn, sinn, c * r, s * r, z);
-}
-
-void shape_solid_cone(GLdouble base, GLdouble height, GLint slices,
-                      GLint stacks)
-{
-  int ns = clamp_divisions(slices, SHAPE_MIN_CONE_SLICES);
-  int nt = clamp_divisions(stacks, SHAPE_MIN_CONE_STACKS);
-  double c[SHAPE_MAX_DIVISIONS + 1], s[SHAPE_MAX_DIVISIONS + 1];
-  double cosn, sinn;
-  int i, j;
-
-  if (ns == 0 || nt == 0)
-    return;
-  circle_table(c, s, ns, -1.0);
-  cone_slope(base, height, &cosn, &sinn);
-
-  /* Base disc, facing -z. */
-  glBegin(GL_TRIANGLES);
-  for (j = 0; j < ns; j++) {
-    emit(0.0, 0.0, -1.0, 0.0, 0.0, 0.0);
-    emit(0.0, 0.0, -1.0, c[j] * base, s[j] * base, 0.0);
-    emit(0.0, 0.0, -1.0, c[j + 1] * base, s[j + 1] * base, 0.0);
-  }
-  glEnd();
-
-  /* Side stacks below the top one, one strip each. */
-  for (i = 0; i < nt - 1; i++) {
-    glBegin(GL_TRIANGLE_STRIP);
-    for (j = 0; j <= ns; j++) {
-      cone_vertex(base, height, i, nt, c[j], s[j], cosn, sinn);
-      cone_vertex(base, height, i + 1, nt, c[j], s[j], cosn, sinn);
-    }
-    glEnd();
-  }
-
-  /* Top stack: its upper ring is the apex, so half of freeglut's strip
-   * triangles have zero area; the others keep the per-slice apex normal. */
-  glBegin(GL_TRIANGLES);
-  for (j = 0; j < ns; j++) {
-    cone_vertex(base, height, nt - 1, nt, c[j], s[j], cosn, sinn);
-    cone_vertex(base, height, nt, nt, c[j], s[j], cosn, sinn);
-    cone_vertex(base, height, nt - 1, nt, c[j + 1], s[j + 1], cosn, sinn);
-  }
-  glEnd();
-}
-
-void shape_wire_cone(GLdouble base, GLdouble height, GLint slices,
-                     GLint stacks)
-{
-  int ns = clamp_divisions(slices, SHAPE_MIN_CONE_SLICES);
-  int nt = clamp_divisions(stacks, SHAPE_MIN_CONE_STACKS);
-  double c[SHAPE_MAX_DIVISIONS + 1], s[SHAPE_MAX_DIVISIONS + 1];
-  double cosn, sinn;
-  int i, j;
-
-  if (ns == 0 || nt == 0)
-    return;
-  circle_table(c, s, ns, -1.0);
-  cone_slope(base, height, &cosn, &sinn);
-
-  /* Base-to-apex lines, then one loop per ring from the base up (the apex
-   * ring is a point and gets none), as freeglut. */
-  glBegin(GL_LINES);
-  for (j = 0; j < ns; j++) {
-    cone_vertex(base, height, 0, nt, c[j], s[j], cosn, sinn);
-    cone_vertex(base, height, nt, nt, c[j], s[j], cosn, sinn);
-  }
-  glEnd();
-  for (i = 0; i < nt; i++) {
-    glBegin(GL_LINE_LOOP);
-    for (j = 0; j < ns; j++)
-      cone_vertex(base, height, i, nt, c[j], s[j], cosn, sinn);
-    glEnd();
-  }
-}
-
-/* -------------------------------------------------------------- teapot */
-
-/*
- * Martin Newell's teapot (public domain) in freeglut 3's compact form
- * (fg_teapot_data.h): 10 bicubic Bezier patches over 129 unique control
- * points, in the original z-up coordinates.  Patches 0-5 (rim, body, lid,
- * bottom) cover one quadrant and are rotated into the other three; patches
- * 6-9 (handle, spout) cover the y <= 0 half and are mirrored.  The bottom
- * (patch 5) is freeglut's addition to Newell's open-bottomed data.
- */
-#define TEAPOT_PATCHES 10
-#define TEAPOT_ROTATED_PATCHES 6
-
-static const unsigned char teapot_patch[TEAPOT_PATCHES][16] = {
-  /* rim */
-  { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15 },
-  /* body */
-  { 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27 },
-  { 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39 },
-  /* lid */
-  { 40, 41, 42, 40, 43, 44, 45, 46, 47, 47, 47, 47, 48, 49, 50, 51 },
-  { 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63 },
-  /* bottom */
-  { 64, 64, 64, 64, 65, 66, 67, 68, 69, 70, 71, 72, 39, 38, 37, 36 },
-  /* handle */
-  { 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88 },
-  { 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99, 100 },
-  /* spout */
-  { 101, 102, 103, 104, 105, 106, 107, 108,
-    109, 110, 111, 112, 113, 114, 115, 116 },
-  { 113, 114, 115, 116, 117, 118, 119, 120,
-    121, 122, 123, 124, 125, 126, 127, 128 }
-};
-
-static const double teapot_cp[129][3] = {
-  {  1.4,      0.0,     2.4     }, {  1.4,     -0.784,   2.4     },
-  {  0.784,   -1.4,     2.4     }, {  0.0,     -1.4,     2.4     },
-  {  1.3375,   0.0,     2.53125 }, {  1.3375,  -0.749,   2.53125 },
-  {  0.749,   -1.3375,  2.53125 }, {  0.0,     -1.3375,  2.53125 },
-  {  1.4375,   0.0,     2.53125 }, {  1.4375,  -0.805,   2.53125 },
-  {  0.805,   -1.4375,  2.53125 }, {  0.0,     -1.4375,  2.53125 },
-  {  1.5,      0.0,     2.4     }, {  1.5,     -0.84,    2.4     },
-  {  0.84,    -1.5,     2.4     }, {  0.0,     -1.5,     2.4     },
-  {  1.75,     0.0,     1.875   }, {  1.75,    -0.98,    1.875   },
-  {  0.98,    -1.75,    1.875   }, {  0.0,     -1.75,    1.875   },
-  {  2.0,      0.0,     1.35    }, {  2.0,     -1.12,    1.35    },
-  {  1.12,    -2.0,     1.35    }, {  0.0,     -2.0,     1.35    },
-  {  2.0,      0.0,     0.9     }, {  2.0,     -1.12,    0.9     },
-  {  1.12,    -2.0,     0.9     }, {  0.0,     -2.0,     0.9     },
-  {  2.0,      0.0,     0.45    }, {  2.0,     -1.12,    0.45    },
-  {  1.12,    -2.0,     0.45    }, {  0.0,     -2.0,     0.45    },
-  {  1.5,      0.0,     0.225   }, {  1.5,     -0.84,    0.225   },
-  {  0.84,    -1.5,     0.225   }, {  0.0,     -1.5,     0.225   },
-  {  1.5,      0.0,     0.15    }, {  1.5,     -0.84,    0.15    },
-  {  0.84,    -1.5,     0.15    }, {  0.0,     -1.5,     0.15    },
-  {  0.0,      0.0,     3.15    }, {  0.0,     -0.002,   3.15    },
-  {  0.002,    0.0,     3.15    }, {  0.8,      0.0,     3.15    },
-  {  0.8,     -0.45,    3.15    }, {  0.45,    -0.8,     3.15    },
-  {  0.0,     -0.8,     3.15    }, {  0.0,      0.0,     2.85    },
-  {  0.2,      0.0,     2.7     }, {  0.2,     -0.112,   2.7     },
-  {  0.112,   -0.2,     2.7     }, {  0.0,     -0.2,     2.7     },
-  {  0.4,      0.0,     2.55    }, {  0.4,     -0.224,   2.55    },
-  {  0.224,   -0.4,     2.55    }, {  0.0,     -0.4,     2.55    },
-  {  1.3,      0.0,     2.55    }, {  1.3,     -0.728,   2.55    },
-  {  0.728,   -1.3,     2.55    }, {  0.0,     -1.3,     2.55    },
-  {  1.3,      0.0,     2.4     }, {  1.3,     -0.728,   2.4     },
-  {  0.728,   -1.3,     2.4     }, {  0.0,     -1.3,     2.4     },
-  {  0.0,      0.0,     0.0     }, {  0.0,     -1.425,   0.0     },
-  {  0.798,   -1.425,   0.0     }, {  1.425,   -0.798,   0.0     },
-  {  1.425,    0.0,     0.0     }, {  0.0,     -1.5,     0.075   },
-  {  0.84,    -1.5,     0.075   }, {  1.5,     -0.84,    0.075   },
-  {  1.5,      0.0,     0.075   }, { -1.6,      0.0,     2.025   },
-  { -1.6,     -0.3,     2.025   }, { -1.5,     -0.3,     2.25    },
-  { -1.5,      0.0,     2.25    }, { -2.3,      0.0,     2.025   },
-  { -2.3,     -0.3,     2.025   }, { -2.5,     -0.3,     2.25    },
-  { -2.5,      0.0,     2.25    }, { -2.7,      0.0,     2.025   },
-  { -2.7,     -0.3,     2.025   }, { -3.0,     -0.3,     2.25    },
-  { -3.0,      0.0,     2.25    }, { -2.7,      0.0,     1.8     },
-  { -2.7,     -0.3,     1.8     }, { -3.0,     -0.3,     1.8     },
-  { -3.0,      0.0,     1.8     }, { -2.7,      0.0,     1.575   },
-  { -2.7,     -0.3,     1.575   }, { -3.0,     -0.3,     1.35    },
-  { -3.0,      0.0,     1.35    }, { -2.5,      0.0,     1.125   },
-  { -2.5,     -0.3,     1.125   }, { -2.65,    -0.3,     0.9375  },
-  { -2.65,     0.0,     0.9375  }, { -2.0,      0.0,     0.9     },
-  { -2.0,     -0.3,     0.9     }, { -1.9,     -0.3,     0.6     },
-  { -1.9,      0.0,     0.6     }, {  1.7,      0.0,     1.425   },
-  {  1.7,     -0.66,    1.425   }, {  1.7,     -0.66,    0.6     },
-  {  1.7,      0.0,     0.6     }, {  2.6,      0.0,     1.425   },
-  {  2.6,     -0.66,    1.425   }, {  3.1,     -0.66,    0.825   },
-  {  3.1,      0.0,     0.825   }, {  2.3,      0.0,     2.1     },
-  {  2.3,     -0.25,    2.1     }, {  2.4,     -0.25,    2.025   },
-  {  2.4,      0.0,     2.025   }, {  2.7,      0.0,     2.4     },
-  {  2.7,     -0.25,    2.4     }, {  3.3,     -0.25,    2.4     },
-  {  3.3,      0.0,     2.4     }, {  2.8,      0.0,     2.475   },
-  {  2.8,     -0.25,    2.475   }, {  3.525,   -0.25,    2.49375 },
-  {  3.525,    0.0,     2.49375 }, {  2.9,      0.0,     2.475   },
-  {  2.9,     -0.15,    2.475   }, {  3.45,    -0.15,    2.5125  },
-  {  3.45,     0.0,     2.5125  }, {  2.8,      0.0,     2.4     },
-  {  2.8,     -0.15,    2.4     }, {  3.2,     -0.15,    2.4     },
-  {  3.2,      0.0,     2.4     }
-};
-
-/* freeglut 3's samples per patch edge (GLUT_SOLID_N_SUBDIV and
- * GLUT_WIRE_N_SUBDIV). */
-#define TEAPOT_SOLID_GRID 8
-#define TEAPOT_WIRE_GRID 10
-#define TEAPOT_MAX_GRID 10
-
-/* freeglut 3 lowers the teapot by 1.575 (not GLUT's 1.5) so that it is
- * centred vertically on the origin. */
-#define TEAPOT_Z_OFFSET 1.575
-
-/* One evaluated patch at unit scale.  Everything is computed at size 1 and
- * scaled on output: the normals then don't depend on size (as in freeglut,
- * where both tangents scale alike) and stay defined for size 0. */
-typedef struct {
-  double pos[TEAPOT_MAX_GRID][TEAPOT_MAX_GRID][3];
-  double nrm[TEAPOT_MAX_GRID][TEAPOT_MAX_GRID][3];
-} teapot_grid;
-
-/* Cubic Bernstein basis and its derivative at t. */
-static void bernstein3(double t, double b[4], double d[4])
-{
-  double it = 1.0 - t;
-
-  b[0] = it * it * it;
-  b[1] = 3.0 * t * it * it;
-  b[2] = 3.0 * t * t * it;
-  b[3] = t * t * t;
-  d[0] = -3.0 * it * it;
-  d[1] = 3.0 * it * it - 6.0 * t * it;
-  d[2] = 6.0 * t * it - 3.0 * t * t;
-  d[3] = 3.0 * t * t;
-}
-
-/* A patch's 4 x 4 control points; a struct so that it can be passed as
- * const without C11's array-qualifier pitfall. */
-typedef struct {
-  double p[4][4][3];
-} teapot_hull;
-
-/* Control points of a patch turned to GL's y-up frame, as freeglut's
- * built-in rotation by 270 degrees about x: (x, y, z) -> (x, z, -y). */
-static void teapot_control_points(int patch, teapot_hull *h)
-{
-  int i, j;
-
-  for (i = 0; i < 4; i++) {
-    for (j = 0; j < 4; j++) {
-      const double *p = teapot_cp[teapot_patch[patch][i * 4 + j]];
-
-      h->p[i][j][0] = p[0];
-      h->p[i][j][1] = p[2] - TEAPOT_Z_OFFSET;
-      h->p[i][j][2] = -p[1];
-    }
-  }
-}
-
-/* Surface point and the normal dS/dv x dS/du, which points out of the
- * teapot with u running down the control rows and v along them.  Returns
- * 0 where the tangents are (nearly) parallel or vanish, as at a pole. */
-static int patch_eval(const teapot_hull *h, double u, double v,
-                      double pos[3], double nrm[3])
-{
-  double bu[4], du[4], bv[4], dv[4];
-  double su[3] = { 0, 0, 0 }, sv[3] = { 0, 0, 0 }, len;
-  int i, j, k;
-
-  bernstein3(u, bu, du);
-  bernstein3(v, bv, dv);
-  for (k = 0; k < 3; k++)
-    pos[k] = 0.0;
-  for (i = 0; i < 4; i++) {
-    for (j = 0; j < 4; j++) {
-      for (k = 0; k < 3; k++) {
-        pos[k] += bu[i] * bv[j] * h->p[i][j][k];
-        su[k] += du[i] * bv[j] * h->p[i][j][k];
-        sv[k] += bu[i] * dv[j] * h->p[i][j][k];
-      }
-    }
-  }
-  nrm[0] = sv[1] * su[2] - sv[2] * su[1];
-  nrm[1] = sv[2] * su[0] - sv[0] * su[2];
-  nrm[2] = sv[0] * su[1] - sv[1] * su[0];
-  len = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-  if (!(len > 1e-12))
-    return 0;
-  for (k = 0; k < 3; k++)
-    nrm[k] /= len;
+  poly_build(&d, &p);
+  if (size != 1.f)
+    for (i = 0; i < p.nvert * 3; i++)
+      p.verts[i] = size * p.verts[i];
+  poly_draw(&p, wire);
   return 1;
 }
 
-static void teapot_eval(int patch, int grid, teapot_grid *g)
+int shape_solid_cube(GLdouble size) { return cube((GLfloat)size, 0); }
+int shape_wire_cube(GLdouble size) { return cube((GLfloat)size, 1); }
+
+#define POLY_ARGS(NAME, CAPS) CAPS##_NUM_FACES, CAPS##_NUM_EDGE_PER_FACE, NAME##_v, NAME##_n, NAME##_vi
+void shape_solid_tetrahedron(void) { poly_shape(POLY_ARGS(tetrahedron, TETRAHEDRON), 0); }
+void shape_wire_tetrahedron(void) { poly_shape(POLY_ARGS(tetrahedron, TETRAHEDRON), 1); }
+void shape_solid_octahedron(void) { poly_shape(POLY_ARGS(octahedron, OCTAHEDRON), 0); }
+void shape_wire_octahedron(void) { poly_shape(POLY_ARGS(octahedron, OCTAHEDRON), 1); }
+void shape_solid_dodecahedron(void) { poly_shape(POLY_ARGS(dodecahedron, DODECAHEDRON), 0); }
+void shape_wire_dodecahedron(void) { poly_shape(POLY_ARGS(dodecahedron, DODECAHEDRON), 1); }
+void shape_solid_icosahedron(void) { poly_shape(POLY_ARGS(icosahedron, ICOSAHEDRON), 0); }
+void shape_wire_icosahedron(void) { poly_shape(POLY_ARGS(icosahedron, ICOSAHEDRON), 1); }
+void shape_solid_rhombic_dodecahedron(void) { poly_shape(POLY_ARGS(rhombicdodecahedron, RHOMBICDODECAHEDRON), 0); }
+void shape_wire_rhombic_dodecahedron(void) { poly_shape(POLY_ARGS(rhombicdodecahedron, RHOMBICDODECAHEDRON), 1); }
+
+/* ---------------------------------------------------- Sierpinski sponge */
+
+static unsigned int ipow4(int y)
 {
-  teapot_hull h;
-  int r, c;
+  unsigned int r = 1;
 
-  teapot_control_points(patch, &h);
-  for (r = 0; r < grid; r++) {
-    double u = (double)r / (grid - 1);
+  while (y-- > 0)
+    r *= 4;
+  return r;
+}
 
-    for (c = 0; c < grid; c++) {
-      double v = (double)c / (grid - 1);
-      double *n = g->nrm[r][c];
+/* freeglut's fghSierpinskiSpongeGenerate: the offsets recurse in double,
+ * "to avoid buildup of roundoff errors", the scale in float. */
+static void sponge_generate(int levels, const double offset[3], GLfloat scale,
+                            GLfloat *vertices, GLfloat *normals)
+{
+  int i, j;
 
-      if (!patch_eval(&h, u, v, g->pos[r][c], n)) {
-        /* A vanishing tangent: take the normal just inside the patch,
-         * which tends to the true one; the up vector is a last resort so
-         * that no NaN can ever reach glNormal. */
-        double pos[3];
-        double du = r < grid / 2 ? 1e-4 : -1e-4;
-        double dv = c < grid / 2 ? 1e-4 : -1e-4;
+  if (levels == 0) {
+    for (i = 0; i < TETRAHEDRON_NUM_FACES; i++) {
+      for (j = 0; j < TETRAHEDRON_NUM_EDGE_PER_FACE; j++) {
+        int out = i * TETRAHEDRON_NUM_EDGE_PER_FACE * 3 + j * 3;
+        int in = tetrahedron_vi[i * TETRAHEDRON_NUM_EDGE_PER_FACE + j] * 3;
 
-        if (!patch_eval(&h, u + du, v, pos, n) &&
-            !patch_eval(&h, u, v + dv, pos, n) &&
-            !patch_eval(&h, u + du, v + dv, pos, n)) {
-          n[0] = 0.0;
-          n[1] = 1.0;
-          n[2] = 0.0;
-        }
+        vertices[out] = (GLfloat)offset[0] + scale * tetrahedron_v[in];
+        vertices[out + 1] = (GLfloat)offset[1] + scale * tetrahedron_v[in + 1];
+        vertices[out + 2] = (GLfloat)offset[2] + scale * tetrahedron_v[in + 2];
+        normals[out] = tetrahedron_n[i * 3];
+        normals[out + 1] = tetrahedron_n[i * 3 + 1];
+        normals[out + 2] = tetrahedron_n[i * 3 + 2];
       }
-      /* The first rows of the lid and of the bottom are poles of
-       * revolution: the axis is the exact normal there, and it is what
-       * freeglut forces.  The bottom's row is one point already; the
-       * lid's is a loop 0.002 wide in Newell's data that runs the wrong
-       * way round, so the slivers touching it would face inwards.
-       * Snapping it onto the knob's tip (control point 40, where the loop
-       * starts and ends) makes those slivers zero-area, and they are
-       * skipped like the bottom's. */
-      if (r == 0 && (patch == 3 || patch == 5)) {
-        if (patch == 3) {
-          g->pos[r][c][0] = h.p[0][0][0];
-          g->pos[r][c][1] = h.p[0][0][1];
-          g->pos[r][c][2] = h.p[0][0][2];
-        }
-        n[0] = 0.0;
-        n[1] = patch == 3 ? 1.0 : -1.0;
-        n[2] = 0.0;
-      }
+    }
+  } else if (levels > 0) {
+    double local[3];
+    unsigned int stride = ipow4(--levels) * TETRAHEDRON_VERT_ELEM_PER_OBJ;
+
+    scale /= 2.0;
+    for (i = 0; i < TETRAHEDRON_NUM_FACES; i++) {
+      local[0] = offset[0] + scale * tetrahedron_v[i * 3];
+      local[1] = offset[1] + scale * tetrahedron_v[i * 3 + 1];
+      local[2] = offset[2] + scale * tetrahedron_v[i * 3 + 2];
+      sponge_generate(levels, local, scale, vertices + i * stride, normals + i * stride);
     }
   }
 }
 
-static int teapot_copies(int patch)
+static int sponge(int levels, const GLdouble offset[3], GLfloat scale, int wire)
 {
-  return patch < TEAPOT_ROTATED_PATCHES ? 4 : 2;
+  int tetrahedra, nvert, i;
+  GLfloat *vertices, *normals;
+
+  if (levels < 0)
+    return 1;
+  if (levels > SHAPE_MAX_SPONGE_LEVELS)
+    levels = SHAPE_MAX_SPONGE_LEVELS;
+  tetrahedra = (int)ipow4(levels);
+  nvert = tetrahedra * TETRAHEDRON_VERT_PER_OBJ;
+  vertices = malloc((size_t)nvert * 3 * sizeof(GLfloat));
+  normals = malloc((size_t)nvert * 3 * sizeof(GLfloat));
+  if (!vertices || !normals) {
+    free(vertices);
+    free(normals);
+    return 0;
+  }
+  sponge_generate(levels, offset, scale, vertices, normals);
+  if (wire)
+    for (i = 0; i < tetrahedra * TETRAHEDRON_NUM_FACES; i++)
+      shape_emit_arrays(GL_LINE_LOOP, vertices, normals, NULL,
+                        i * TETRAHEDRON_NUM_EDGE_PER_FACE, TETRAHEDRON_NUM_EDGE_PER_FACE);
+  else
+    shape_emit_arrays(GL_TRIANGLES, vertices, normals, NULL, 0, nvert);
+  free(vertices);
+  free(normals);
+  return 1;
 }
 
-/* Sample (r, c) of copy `copy` of an evaluated patch: rotations by 0, 90,
- * 180 and 270 degrees about y for the rotated patches; for the mirrored
- * ones copy 1 negates z and reads the rows in reverse, so that the mirror
- * image keeps the original's winding.  Same transforms as freeglut. */
-static void teapot_sample(const teapot_grid *g, int grid, int patch,
-                          int copy, int r, int c, double p[3], double n[3])
+int shape_solid_sierpinski_sponge(int levels, const GLdouble offset[3], GLdouble scale)
 {
-  int mirrored = patch >= TEAPOT_ROTATED_PATCHES;
-  int row = mirrored && copy == 1 ? grid - 1 - r : r;
-  const double *sp = g->pos[row][c];
-  const double *sn = g->nrm[row][c];
-  int k;
+  return sponge(levels, offset, (GLfloat)scale, 0);
+}
 
-  if (mirrored) {
-    double zs = copy == 1 ? -1.0 : 1.0;
+int shape_wire_sierpinski_sponge(int levels, const GLdouble offset[3], GLdouble scale)
+{
+  return sponge(levels, offset, (GLfloat)scale, 1);
+}
 
-    p[0] = sp[0]; p[1] = sp[1]; p[2] = zs * sp[2];
-    n[0] = sn[0]; n[1] = sn[1]; n[2] = zs * sn[2];
-    return;
+/* ------------------------------------------------- round shapes: data */
+
+/* The vertices, normals and index runs of one round shape, as freeglut's
+ * fgh* functions hand them to fghDrawGeometrySolid/Wire. */
+typedef struct {
+  GLfloat *v, *n;
+  int nvert;
+  GLushort *idx, *idx2;
+  GLfloat *sint, *cost, *sint2, *cost2;
+} Mesh;
+
+static void mesh_free(Mesh *m)
+{
+  free(m->v);
+  free(m->n);
+  free(m->idx);
+  free(m->idx2);
+  free(m->sint);
+  free(m->cost);
+  free(m->sint2);
+  free(m->cost2);
+}
+
+/* freeglut's fghCircleTable: n + 1 samples of a circle (or half circle),
+ * the last equal to the first; a negative n walks it backwards.  The angle
+ * is a float; each sample is sin/cos in double of angle * i in float,
+ * rounded to float. */
+static int circle_table(GLfloat **sint, GLfloat **cost, const int n, const int half)
+{
+  const int size = abs(n);
+  const GLfloat angle = (half ? 1 : 2) * (GLfloat)SHAPE_PI / (GLfloat)((n == 0) ? 1 : n);
+  int i;
+
+  *sint = malloc(sizeof(GLfloat) * (size_t)(size + 1));
+  *cost = malloc(sizeof(GLfloat) * (size_t)(size + 1));
+  if (!*sint || !*cost)
+    return 0;
+  (*sint)[0] = 0.0;
+  (*cost)[0] = 1.0;
+  for (i = 1; i < size; i++) {
+    (*sint)[i] = (GLfloat)sin(angle * i);
+    (*cost)[i] = (GLfloat)cos(angle * i);
   }
-  for (k = 0; k < 2; k++) {
-    const double *s = k == 0 ? sp : sn;
-    double *d = k == 0 ? p : n;
+  if (half) {
+    (*sint)[size] = 0.0f;
+    (*cost)[size] = -1.0f;
+  } else {
+    (*sint)[size] = (*sint)[0];
+    (*cost)[size] = (*cost)[0];
+  }
+  return 1;
+}
 
-    switch (copy) {
-    case 0: d[0] =  s[0]; d[1] = s[1]; d[2] =  s[2]; break;
-    case 1: d[0] =  s[2]; d[1] = s[1]; d[2] = -s[0]; break;
-    case 2: d[0] = -s[0]; d[1] = s[1]; d[2] = -s[2]; break;
-    default: d[0] = -s[2]; d[1] = s[1]; d[2] =  s[0]; break;
+static int mesh_alloc(Mesh *m, int nvert, long nidx, long nidx2)
+{
+  m->nvert = nvert;
+  m->v = malloc((size_t)nvert * 3 * sizeof(GLfloat));
+  m->n = malloc((size_t)nvert * 3 * sizeof(GLfloat));
+  m->idx = malloc((size_t)(nidx > 0 ? nidx : 1) * sizeof(GLushort));
+  m->idx2 = malloc((size_t)(nidx2 > 0 ? nidx2 : 1) * sizeof(GLushort));
+  return m->v && m->n && m->idx && m->idx2;
+}
+
+static void put3(GLfloat *a, int idx, GLfloat x, GLfloat y, GLfloat z)
+{
+  a[idx] = x;
+  a[idx + 1] = y;
+  a[idx + 2] = z;
+}
+
+/* Solid: numParts strips of per_part indices (freeglut draws a single part
+ * as GL_TRIANGLES, which none of these shapes has).  Wire: parts of mode,
+ * then parts2 line loops. */
+static void mesh_draw_solid(const Mesh *m, int parts, int per_part)
+{
+  int i;
+
+  for (i = 0; i < parts; i++)
+    shape_emit_elements(GL_TRIANGLE_STRIP, m->v, m->n, NULL, m->idx + i * per_part, per_part);
+}
+
+static void mesh_draw_wire(const Mesh *m, GLenum mode, int parts, int per_part,
+                           int parts2, int per_part2)
+{
+  int i;
+
+  for (i = 0; i < parts; i++)
+    shape_emit_elements(mode, m->v, m->n, NULL, m->idx + i * per_part, per_part);
+  for (i = 0; i < parts2; i++)
+    shape_emit_elements(GL_LINE_LOOP, m->v, m->n, NULL, m->idx2 + i * per_part2, per_part2);
+}
+
+/* ---------------------------------------------------------------- sphere */
+
+static int sphere(GLfloat radius, GLint slices, GLint stacks, int wire)
+{
+  Mesh m = { 0 };
+  GLfloat x, y, z;
+  int i, j, idx, nvert, ok = 0;
+
+  if (slices == 0 || stacks < 2)
+    return 1;
+  nvert = slices * (stacks - 1) + 2;
+  if (!circle_table(&m.sint, &m.cost, -slices, 0) ||
+      !circle_table(&m.sint2, &m.cost2, stacks, 1) ||
+      !mesh_alloc(&m, nvert, wire ? (long)slices * (stacks + 1) : (long)(slices + 1) * 2 * stacks,
+                  wire ? (long)slices * (stacks - 1) : 0))
+    goto done;
+
+  put3(m.v, 0, 0.f, 0.f, radius);
+  put3(m.n, 0, 0.f, 0.f, 1.f);
+  idx = 3;
+  for (i = 1; i < stacks; i++) {
+    for (j = 0; j < slices; j++, idx += 3) {
+      x = m.cost[j] * m.sint2[i];
+      y = m.sint[j] * m.sint2[i];
+      z = m.cost2[i];
+      put3(m.v, idx, x * radius, y * radius, z * radius);
+      put3(m.n, idx, x, y, z);
     }
   }
-}
+  put3(m.v, idx, 0.f, 0.f, -radius);
+  put3(m.n, idx, 0.f, 0.f, -1.f);
 
-/* Emits one triangle of the solid teapot, skipping those collapsed to a
- * line at the lid's and bottom's poles: they rasterise nothing and have no
- * facing. */
-static void teapot_triangle(const teapot_grid *g, int grid, int patch,
-                            int copy, const int rc[3][2], double scale)
-{
-  double p[3][3], n[3][3], e1[3], e2[3], x[3];
-  int k;
+  if (wire) {
+    GLushort *slice_idx = m.idx, *stack_idx = m.idx2;
 
-  for (k = 0; k < 3; k++)
-    teapot_sample(g, grid, patch, copy, rc[k][0], rc[k][1], p[k], n[k]);
-  for (k = 0; k < 3; k++) {
-    e1[k] = p[1][k] - p[0][k];
-    e2[k] = p[2][k] - p[0][k];
-  }
-  x[0] = e1[1] * e2[2] - e1[2] * e2[1];
-  x[1] = e1[2] * e2[0] - e1[0] * e2[2];
-  x[2] = e1[0] * e2[1] - e1[1] * e2[0];
-  if (x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < 1e-24)
-    return;
-  for (k = 0; k < 3; k++) {
-    glTexCoord2d((double)rc[k][0] / (grid - 1), (double)rc[k][1] / (grid - 1));
-    emit(n[k][0], n[k][1], n[k][2],
-         p[k][0] * scale, p[k][1] * scale, p[k][2] * scale);
-  }
-}
+    for (i = 0, idx = 0; i < stacks - 1; i++) {
+      GLushort offset = (GLushort)(1 + i * slices);
+      for (j = 0; j < slices; j++, idx++)
+        stack_idx[idx] = (GLushort)(offset + j);
+    }
+    for (i = 0, idx = 0; i < slices; i++) {
+      GLushort offset = (GLushort)(1 + i);
+      slice_idx[idx++] = 0;
+      for (j = 0; j < stacks - 1; j++, idx++)
+        slice_idx[idx] = (GLushort)(offset + j * slices);
+      slice_idx[idx++] = (GLushort)(nvert - 1);
+    }
+    mesh_draw_wire(&m, GL_LINE_STRIP, slices, stacks + 1, stacks - 1, slices);
+  } else {
+    GLushort *strip = m.idx, offset;
 
-void shape_solid_teapot(GLdouble size)
-{
-  const int grid = TEAPOT_SOLID_GRID;
-  /* The patch data is 2 units across the body; GLUT scales by size / 2. */
-  const double scale = 0.5 * size;
-  teapot_grid g;
-  int patch, copy, r, c;
-
-  glBegin(GL_TRIANGLES);
-  for (patch = 0; patch < TEAPOT_PATCHES; patch++) {
-    teapot_eval(patch, grid, &g);
-    for (copy = 0; copy < teapot_copies(patch); copy++) {
-      for (r = 0; r < grid - 1; r++) {
-        for (c = 0; c < grid - 1; c++) {
-          /* Quad A (r,c), B (r+1,c), C (r+1,c+1), D (r,c+1), drawn as
-           * ABC and ACD in freeglut's order: clockwise seen from outside,
-           * as GLUT's teapot has always been, so a course program that
-           * culls or lights it renders the same pixels here. */
-          const int t1[3][2] = { { r, c }, { r + 1, c }, { r + 1, c + 1 } };
-          const int t2[3][2] = { { r, c }, { r + 1, c + 1 }, { r, c + 1 } };
-
-          teapot_triangle(&g, grid, patch, copy, t1, scale);
-          teapot_triangle(&g, grid, patch, copy, t2, scale);
-        }
+    for (j = 0, idx = 0; j < slices; j++, idx += 2) {
+      strip[idx] = (GLushort)(j + 1);
+      strip[idx + 1] = 0;
+    }
+    strip[idx] = 1;
+    strip[idx + 1] = 0;
+    idx += 2;
+    for (i = 0; i < stacks - 2; i++, idx += 2) {
+      offset = (GLushort)(1 + i * slices);
+      for (j = 0; j < slices; j++, idx += 2) {
+        strip[idx] = (GLushort)(offset + j + slices);
+        strip[idx + 1] = (GLushort)(offset + j);
       }
+      strip[idx] = (GLushort)(offset + slices);
+      strip[idx + 1] = offset;
     }
+    offset = (GLushort)(1 + (stacks - 2) * slices);
+    for (j = 0; j < slices; j++, idx += 2) {
+      strip[idx] = (GLushort)(nvert - 1);
+      strip[idx + 1] = (GLushort)(offset + j);
+    }
+    strip[idx] = (GLushort)(nvert - 1);
+    strip[idx + 1] = offset;
+    mesh_draw_solid(&m, stacks, (slices + 1) * 2);
   }
-  glEnd();
+  ok = 1;
+done:
+  mesh_free(&m);
+  return ok;
 }
 
-static void teapot_wire_vertex(const teapot_grid *g, int grid, int patch,
-                               int copy, int r, int c, double scale)
+int shape_solid_sphere(GLdouble radius, GLint slices, GLint stacks)
 {
-  double p[3], n[3];
-
-  teapot_sample(g, grid, patch, copy, r, c, p, n);
-  emit(n[0], n[1], n[2], p[0] * scale, p[1] * scale, p[2] * scale);
+  return sphere((GLfloat)radius, slices, stacks, 0);
 }
 
-void shape_wire_teapot(GLdouble size)
+int shape_wire_sphere(GLdouble radius, GLint slices, GLint stacks)
 {
-  const int grid = TEAPOT_WIRE_GRID;
-  const double scale = 0.5 * size;
-  teapot_grid g;
-  int pass, patch, copy, a, b;
+  return sphere((GLfloat)radius, slices, stacks, 1);
+}
 
-  /* freeglut draws every patch's lines of constant v first, then every
-   * patch's lines of constant u; re-evaluating the patches for the second
-   * pass is cheaper than keeping 32 grids around. */
-  for (pass = 0; pass < 2; pass++) {
-    for (patch = 0; patch < TEAPOT_PATCHES; patch++) {
-      teapot_eval(patch, grid, &g);
-      for (copy = 0; copy < teapot_copies(patch); copy++) {
-        for (a = 0; a < grid; a++) {
-          glBegin(GL_LINE_STRIP);
-          for (b = 0; b < grid; b++) {
-            if (pass == 0)
-              teapot_wire_vertex(&g, grid, patch, copy, b, a, scale);
-            else
-              teapot_wire_vertex(&g, grid, patch, copy, a, b, scale);
-          }
-          glEnd();
-        }
+/* ------------------------------------------------------------------ cone */
+
+/* freeglut's fghGenerateCone: z and r step in float; the normal's slope is
+ * computed with float squares under a double sqrt. */
+static void cone_vertices(Mesh *m, GLfloat base, GLfloat height, GLint slices, GLint stacks)
+{
+  GLfloat z = 0;
+  GLfloat r = (GLfloat)base;
+  const GLfloat zStep = (GLfloat)height / ((stacks > 0) ? stacks : 1);
+  const GLfloat rStep = (GLfloat)base / ((stacks > 0) ? stacks : 1);
+  const GLfloat cosn = (GLfloat)(height / sqrt(height * height + base * base));
+  const GLfloat sinn = (GLfloat)(base / sqrt(height * height + base * base));
+  int i, j, idx;
+
+  put3(m->v, 0, 0.f, 0.f, z);
+  put3(m->n, 0, 0.f, 0.f, -1.f);
+  idx = 3;
+  for (j = 0; j < slices; j++, idx += 3) {
+    put3(m->v, idx, m->cost[j] * r, m->sint[j] * r, z);
+    put3(m->n, idx, 0.f, 0.f, -1.f);
+  }
+  for (i = 0; i < stacks + 1; i++) {
+    for (j = 0; j < slices; j++, idx += 3) {
+      put3(m->v, idx, m->cost[j] * r, m->sint[j] * r, z);
+      put3(m->n, idx, m->cost[j] * cosn, m->sint[j] * cosn, sinn);
+    }
+    z += zStep;
+    r -= rStep;
+  }
+}
+
+static int cone(GLfloat base, GLfloat height, GLint slices, GLint stacks, int wire)
+{
+  Mesh m = { 0 };
+  int i, j, idx, ok = 0;
+
+  if (slices == 0 || stacks < 1)
+    return 1;
+  if (!circle_table(&m.sint, &m.cost, -slices, 0) ||
+      !mesh_alloc(&m, slices * (stacks + 2) + 1,
+                  wire ? (long)slices * 2 : (long)(slices + 1) * 2 * (stacks + 1),
+                  wire ? (long)slices * stacks : 0))
+    goto done;
+  cone_vertices(&m, base, height, slices, stacks);
+
+  if (wire) {
+    GLushort *slice_idx = m.idx, *stack_idx = m.idx2;
+
+    for (i = 0, idx = 0; i < stacks; i++) {
+      GLushort offset = (GLushort)(1 + (i + 1) * slices);
+      for (j = 0; j < slices; j++, idx++)
+        stack_idx[idx] = (GLushort)(offset + j);
+    }
+    for (i = 0, idx = 0; i < slices; i++) {
+      GLushort offset = (GLushort)(1 + i);
+      slice_idx[idx++] = (GLushort)(offset + slices);
+      slice_idx[idx++] = (GLushort)(offset + (stacks + 1) * slices);
+    }
+    mesh_draw_wire(&m, GL_LINES, 1, slices * 2, stacks, slices);
+  } else {
+    GLushort *strip = m.idx, offset;
+
+    for (j = 0, idx = 0; j < slices; j++, idx += 2) {
+      strip[idx] = 0;
+      strip[idx + 1] = (GLushort)(j + 1);
+    }
+    strip[idx] = 0;
+    strip[idx + 1] = 1;
+    idx += 2;
+    for (i = 0; i < stacks; i++, idx += 2) {
+      offset = (GLushort)(1 + (i + 1) * slices);
+      for (j = 0; j < slices; j++, idx += 2) {
+        strip[idx] = (GLushort)(offset + j);
+        strip[idx + 1] = (GLushort)(offset + j + slices);
       }
+      strip[idx] = offset;
+      strip[idx + 1] = (GLushort)(offset + slices);
+    }
+    mesh_draw_solid(&m, stacks + 1, (slices + 1) * 2);
+  }
+  ok = 1;
+done:
+  mesh_free(&m);
+  return ok;
+}
+
+int shape_solid_cone(GLdouble base, GLdouble height, GLint slices, GLint stacks)
+{
+  return cone((GLfloat)base, (GLfloat)height, slices, stacks, 0);
+}
+
+int shape_wire_cone(GLdouble base, GLdouble height, GLint slices, GLint stacks)
+{
+  return cone((GLfloat)base, (GLfloat)height, slices, stacks, 1);
+}
+
+/* -------------------------------------------------------------- cylinder */
+
+static void cylinder_vertices(Mesh *m, GLfloat radius, GLfloat height, GLint slices, GLint stacks)
+{
+  GLfloat radf = (GLfloat)radius;
+  GLfloat z;
+  const GLfloat zStep = (GLfloat)height / ((stacks > 0) ? stacks : 1);
+  int i, j, idx;
+
+  z = 0;
+  put3(m->v, 0, 0.f, 0.f, 0.f);
+  put3(m->n, 0, 0.f, 0.f, -1.f);
+  idx = 3;
+  for (j = 0; j < slices; j++, idx += 3) {
+    put3(m->v, idx, m->cost[j] * radf, m->sint[j] * radf, z);
+    put3(m->n, idx, 0.f, 0.f, -1.f);
+  }
+  for (i = 0; i < stacks + 1; i++) {
+    for (j = 0; j < slices; j++, idx += 3) {
+      put3(m->v, idx, m->cost[j] * radf, m->sint[j] * radf, z);
+      put3(m->n, idx, m->cost[j], m->sint[j], 0.f);
+    }
+    z += zStep;
+  }
+  z -= zStep;
+  for (j = 0; j < slices; j++, idx += 3) {
+    put3(m->v, idx, m->cost[j] * radf, m->sint[j] * radf, z);
+    put3(m->n, idx, 0.f, 0.f, 1.f);
+  }
+  put3(m->v, idx, 0.f, 0.f, height);
+  put3(m->n, idx, 0.f, 0.f, 1.f);
+}
+
+static int cylinder(GLfloat radius, GLfloat height, GLint slices, GLint stacks, int wire)
+{
+  Mesh m = { 0 };
+  int i, j, idx, nvert, ok = 0;
+
+  if (slices == 0 || stacks < 1)
+    return 1;
+  nvert = slices * (stacks + 3) + 2;
+  if (!circle_table(&m.sint, &m.cost, -slices, 0) ||
+      !mesh_alloc(&m, nvert, wire ? (long)slices * 2 : (long)(slices + 1) * 2 * (stacks + 2),
+                  wire ? (long)slices * (stacks + 1) : 0))
+    goto done;
+  cylinder_vertices(&m, radius, height, slices, stacks);
+
+  if (wire) {
+    GLushort *slice_idx = m.idx, *stack_idx = m.idx2;
+
+    for (i = 0, idx = 0; i < stacks + 1; i++) {
+      GLushort offset = (GLushort)(1 + (i + 1) * slices);
+      for (j = 0; j < slices; j++, idx++)
+        stack_idx[idx] = (GLushort)(offset + j);
+    }
+    for (i = 0, idx = 0; i < slices; i++) {
+      GLushort offset = (GLushort)(1 + i);
+      slice_idx[idx++] = (GLushort)(offset + slices);
+      slice_idx[idx++] = (GLushort)(offset + (stacks + 1) * slices);
+    }
+    mesh_draw_wire(&m, GL_LINES, 1, slices * 2, stacks + 1, slices);
+  } else {
+    GLushort *strip = m.idx, offset;
+
+    for (j = 0, idx = 0; j < slices; j++, idx += 2) {
+      strip[idx] = 0;
+      strip[idx + 1] = (GLushort)(j + 1);
+    }
+    strip[idx] = 0;
+    strip[idx + 1] = 1;
+    idx += 2;
+    for (i = 0; i < stacks; i++, idx += 2) {
+      offset = (GLushort)(1 + (i + 1) * slices);
+      for (j = 0; j < slices; j++, idx += 2) {
+        strip[idx] = (GLushort)(offset + j);
+        strip[idx + 1] = (GLushort)(offset + j + slices);
+      }
+      strip[idx] = offset;
+      strip[idx + 1] = (GLushort)(offset + slices);
+    }
+    offset = (GLushort)(1 + (stacks + 2) * slices);
+    for (j = 0; j < slices; j++, idx += 2) {
+      strip[idx] = (GLushort)(offset + j);
+      strip[idx + 1] = (GLushort)(nvert - 1);
+    }
+    strip[idx] = offset;
+    strip[idx + 1] = (GLushort)(nvert - 1);
+    mesh_draw_solid(&m, stacks + 2, (slices + 1) * 2);
+  }
+  ok = 1;
+done:
+  mesh_free(&m);
+  return ok;
+}
+
+int shape_solid_cylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks)
+{
+  return cylinder((GLfloat)radius, (GLfloat)height, slices, stacks, 0);
+}
+
+int shape_wire_cylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks)
+{
+  return cylinder((GLfloat)radius, (GLfloat)height, slices, stacks, 1);
+}
+
+/* ----------------------------------------------------------------- torus */
+
+/* freeglut's fghGenerateTorus: rings run counter-clockwise around z, the
+ * tube's sides clockwise. */
+static int torus(GLfloat iradius, GLfloat oradius, GLint sides, GLint rings, int wire)
+{
+  Mesh m = { 0 };
+  GLfloat *spsi, *cpsi, *sphi, *cphi;
+  int i, j, idx, ok = 0;
+
+  if (sides < 2 || rings < 2)
+    return 1;
+  if (!circle_table(&m.sint, &m.cost, rings, 0) ||
+      !circle_table(&m.sint2, &m.cost2, -sides, 0) ||
+      !mesh_alloc(&m, sides * rings, wire ? (long)rings * sides : (long)(rings + 1) * 2 * sides,
+                  wire ? (long)sides * rings : 0))
+    goto done;
+  spsi = m.sint;
+  cpsi = m.cost;
+  sphi = m.sint2;
+  cphi = m.cost2;
+  for (j = 0; j < rings; j++) {
+    for (i = 0; i < sides; i++) {
+      int offset = 3 * (j * sides + i);
+
+      put3(m.v, offset, cpsi[j] * (oradius + cphi[i] * iradius),
+           spsi[j] * (oradius + cphi[i] * iradius), sphi[i] * iradius);
+      put3(m.n, offset, cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]);
     }
   }
+
+  if (wire) {
+    GLushort *ring_idx = m.idx, *side_idx = m.idx2;
+
+    for (j = 0, idx = 0; j < rings; j++)
+      for (i = 0; i < sides; i++, idx++)
+        ring_idx[idx] = (GLushort)(j * sides + i);
+    for (i = 0, idx = 0; i < sides; i++)
+      for (j = 0; j < rings; j++, idx++)
+        side_idx[idx] = (GLushort)(j * sides + i);
+    mesh_draw_wire(&m, GL_LINE_LOOP, rings, sides, sides, rings);
+  } else {
+    GLushort *strip = m.idx;
+
+    for (i = 0, idx = 0; i < sides; i++) {
+      int ioff = 1;
+      if (i == sides - 1)
+        ioff = -i;
+      for (j = 0; j < rings; j++, idx += 2) {
+        int offset = j * sides + i;
+        strip[idx] = (GLushort)offset;
+        strip[idx + 1] = (GLushort)(offset + ioff);
+      }
+      strip[idx] = (GLushort)i;
+      strip[idx + 1] = (GLushort)(i + ioff);
+      idx += 2;
+    }
+    mesh_draw_solid(&m, sides, (rings + 1) * 2);
+  }
+  ok = 1;
+done:
+  mesh_free(&m);
+  return ok;
+}
+
+int shape_solid_torus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings)
+{
+  return torus((GLfloat)inner_radius, (GLfloat)outer_radius, sides, rings, 0);
+}
+
+int shape_wire_torus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings)
+{
+  return torus((GLfloat)inner_radius, (GLfloat)outer_radius, sides, rings, 1);
 }

@@ -1,0 +1,195 @@
+-- GLUT's shapes against freeglut itself: every solid and wire shape, lit
+-- and unlit, rendered by glsandbox headless and by libglut (Debian's
+-- freeglut 3.4) from the C program tests/freeglut/shapes.c, with the same
+-- GL state. The C program draws through OSMesa, as glsandbox does, and in a
+-- freeglut window under a private Xvfb (GLX); both must match glsandbox's
+-- pixels exactly: threshold 0, no slack, no pixel allowed to differ.
+-- Both sides render on this machine in the same run, so llvmpipe's
+-- CPU-dependent colour can't come between them.
+
+local gs = require "glsandbox"
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
+package.path = here .. "/?.lua;" .. package.path
+local scene = require "helpers.scene"
+
+local ROOT = scene.ROOT
+local REF_GLX = ROOT .. "/build/tests/freeglut-shapes-glx"
+local REF_OSMESA = ROOT .. "/build/tests/freeglut-shapes-osmesa"
+local SIZE = 256
+local EXACT = {threshold = 0, slack = 0, allowed = 0}
+local BACKGROUND = {32, 32, 32}   -- glClearColor(0.125, ...) in both scenes
+
+local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
+local function sh(cmd) return os.execute(cmd) == true end
+local function read(path) return scene.read(path) or "" end
+local function write(path, text)
+  local f = assert(io.open(path, "wb"))
+  f:write(text)
+  f:close()
+end
+
+-- name, call, C arguments. The sizes are not 1 where the shape takes one,
+-- so freeglut's float scaling is exercised, and the counts are uneven.
+local SHAPES = {
+  {"cube", "Cube", {1.3}},
+  {"sphere", "Sphere", {1.2, 24, 16}},
+  {"cone", "Cone", {1.0, 2.0, 20, 5}},
+  {"cylinder", "Cylinder", {0.8, 1.7, 18, 4}},
+  {"torus", "Torus", {0.4, 1.1, 14, 26}},
+  {"teapot", "Teapot", {1.1}},
+  {"teacup", "Teacup", {1.4}},
+  {"teaspoon", "Teaspoon", {1.6}},
+  {"tetrahedron", "Tetrahedron", {}},
+  {"octahedron", "Octahedron", {}},
+  {"dodecahedron", "Dodecahedron", {}},
+  {"icosahedron", "Icosahedron", {}},
+  {"rhombic_dodecahedron", "RhombicDodecahedron", {}},
+  {"sierpinski_sponge", "SierpinskiSponge", {3, 0.25, -0.125, 0.5, 1.7}},
+}
+
+-- The Lua form of a call: the sponge's offset is a table, as C's double[3].
+local function lua_call(fn, args)
+  if fn:match("SierpinskiSponge$") then
+    return ("%s(%d, {%.17g, %.17g, %.17g}, %.17g)"):format(fn, args[1], args[2], args[3], args[4], args[5])
+  end
+  local parts = {}
+  for i, a in ipairs(args) do parts[i] = ("%.17g"):format(a) end
+  return fn .. "(" .. table.concat(parts, ", ") .. ")"
+end
+
+-- tests/freeglut/shapes.c set_state, call for call. init() takes both
+-- matrix stacks, so the host never loads its camera into them: Mesa keeps
+-- a matrix's classification across glLoadIdentity, and a camera loaded
+-- before display() would change how it inverts the modelview for the
+-- normals, moving a lit pixel or two by one level.
+local function scene_text(lit, call)
+  return table.concat({
+    "glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH)",
+    "function init()",
+    "  glMatrixMode(GL_PROJECTION)",
+    "  glLoadIdentity()",
+    "  glMatrixMode(GL_MODELVIEW)",
+    "  glLoadIdentity()",
+    "end",
+    "function display()",
+    "  glViewport(0, 0, " .. SIZE .. ", " .. SIZE .. ")",
+    "  glClearColor(0.125, 0.125, 0.125, 1.0)",
+    "  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)",
+    "  glEnable(GL_DEPTH_TEST)",
+    "  glMatrixMode(GL_PROJECTION)",
+    "  glLoadIdentity()",
+    "  glFrustum(-1, 1, -1, 1, 2, 20)",
+    "  glMatrixMode(GL_MODELVIEW)",
+    "  glLoadIdentity()",
+    "  glTranslatef(0, 0, -6)",
+    "  glRotatef(30, 1, 0, 0)",
+    "  glRotatef(40, 0, 1, 0)",
+    lit and table.concat({
+      "  glEnable(GL_LIGHTING)",
+      "  glEnable(GL_LIGHT0)",
+      "  glLightfv(GL_LIGHT0, GL_POSITION, {1.0, 2.0, 3.0, 0.0})",
+      "  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, {0.75, 0.5, 0.25, 1.0})",
+      "  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {1.0, 1.0, 1.0, 1.0})",
+      "  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40)",
+    }, "\n") or table.concat({
+      "  glDisable(GL_LIGHTING)",
+      "  glColor3f(0.75, 0.5, 0.25)",
+    }, "\n"),
+    "  " .. call,
+    "end",
+  }, "\n") .. "\n"
+end
+
+local CASES = {}
+for _, s in ipairs(SHAPES) do
+  for _, kind in ipairs({"Solid", "Wire"}) do
+    for _, lit in ipairs({true, false}) do
+      local fn = "glut" .. kind .. s[2]
+      CASES[#CASES + 1] = {
+        name = kind:lower() .. "_" .. s[1] .. (lit and "_lit" or "_unlit"),
+        fn = fn, lit = lit, args = s[3], lua = lua_call(fn, s[3]),
+      }
+    end
+  end
+end
+
+local function cases_file(path)
+  local lines = {}
+  for i, c in ipairs(CASES) do
+    local args = {}
+    for k, a in ipairs(c.args) do args[k] = ("%.17g"):format(a) end
+    lines[i] = ("%s %d %s %s"):format(c.name, c.lit and 1 or 0, c.fn, table.concat(args, " "))
+  end
+  write(path, table.concat(lines, "\n") .. "\n")
+end
+
+local function shape_pixels(frame)
+  return frame:count({where = function(r, g, b)
+    return r ~= BACKGROUND[1] or g ~= BACKGROUND[2] or b ~= BACKGROUND[3]
+  end})
+end
+
+local tmp, display, xvfb_pid
+
+local function start_xvfb()
+  assert(sh(("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>%s 2>%s & echo $! >%s")
+    :format(q(tmp .. "/display"), q(tmp .. "/xvfb.log"), q(tmp .. "/xvfb.pid"))))
+  xvfb_pid = read(tmp .. "/xvfb.pid"):match("%d+")
+  local deadline = gs.clock() + 10
+  repeat
+    display = read(tmp .. "/display"):match("^(%d+)\n")
+    if not display then sh("sleep 0.05") end
+  until display or gs.clock() > deadline
+  assert(display, "Xvfb did not start: " .. read(tmp .. "/xvfb.log"))
+end
+
+-- Runs one reference program on every case; its PNGs go to tmp/DIR.
+local function reference(bin, dir)
+  assert(sh("mkdir -p " .. q(tmp .. "/" .. dir)))
+  local ok = sh(("DISPLAY=:%s %s --size %d --out %s <%s 2>%s"):format(display, q(bin), SIZE,
+    q(tmp .. "/" .. dir), q(tmp .. "/cases.txt"), q(tmp .. "/" .. dir .. ".err")))
+  assert(ok, bin .. " failed: " .. read(tmp .. "/" .. dir .. ".err"))
+end
+
+local function load(dir, c)
+  local frame, err = gs.load_png(tmp .. "/" .. dir .. "/" .. c.name .. ".png")
+  assert(frame, err)
+  return frame
+end
+
+local function differ(a, b)
+  local r = gs.compare(a, b, EXACT)
+  return r.mismatched, r
+end
+
+describe("GLUT shapes are freeglut's to the bit", function()
+  setup(function()
+    for _, bin in ipairs({REF_GLX, REF_OSMESA}) do
+      assert(io.open(bin), bin .. " is missing: `make freeglut-ref` builds it (make test does)"):close()
+    end
+    tmp = os.tmpname()
+    os.remove(tmp)
+    assert(sh("mkdir -p " .. q(tmp)))
+    cases_file(tmp .. "/cases.txt")
+    start_xvfb()
+    reference(REF_OSMESA, "osmesa")
+    reference(REF_GLX, "glx")
+  end)
+
+  teardown(function()
+    if xvfb_pid then sh("kill " .. xvfb_pid .. " 2>/dev/null") end
+    if tmp then sh("rm -rf " .. q(tmp)) end
+  end)
+
+  for _, c in ipairs(CASES) do
+    it(c.lua .. (c.lit and " lit" or " unlit") .. " matches libglut through OSMesa and GLX in every pixel", function()
+      local mine, err = gs.render(c.name .. ".lua", {source = scene_text(c.lit, c.lua), size = SIZE})
+      assert(mine, err and err.message)
+      -- A shape that drew nothing would match trivially.
+      assert.is_true(shape_pixels(mine) > 150, c.name .. " drew " .. shape_pixels(mine) .. " pixels")
+      local osmesa_px = differ(mine, load("osmesa", c))
+      local glx_px = differ(mine, load("glx", c))
+      assert.are.same({osmesa = 0, glx = 0}, {osmesa = osmesa_px, glx = glx_px})
+    end)
+  end
+end)
