@@ -385,23 +385,103 @@ static int l_glColor3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glColor3
 static int l_glColor4fv(lua_State *L) { GLfloat v[4]; vector_arg(L, 4, "glColor4fv", v); glColor4fv(v); return 0; }
 static int l_glNormal3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glNormal3fv", v); glNormal3fv(v); return 0; }
 
-static int l_glRectf(lua_State *L)
+/* glRect{s,i,f,d}(x1, y1, x2, y2) and glRect{s,i,f,d}v(v1, v2), where
+ * C's two-element arrays are tables of two numbers. Each form converts as
+ * C does at its own type, and calls its own GL entry point. */
+typedef enum { RECT_S, RECT_I, RECT_F, RECT_D } RectType;
+
+static double rect_number(lua_State *L, int arg, RectType type)
+{
+  switch (type) {
+  case RECT_S: return (double)check_range(L, arg, INT16_MIN, INT16_MAX);
+  case RECT_I: return (double)arg_i(L, arg);
+  case RECT_F: return (double)arg_f(L, arg);
+  default: return arg_d(L, arg);
+  }
+}
+
+/* One corner {x, y} of a "v" form, read into c[0..1]. */
+static void rect_corner(lua_State *L, int arg, RectType type, double c[2])
+{
+  luaL_checktype(L, arg, LUA_TTABLE);
+  lua_Integer len = luaL_len(L, arg);
+  if (len != 2) luaL_argerror(L, arg, lua_pushfstring(L, "table of 2 numbers {x, y} expected, got %I", len));
+  for (int i = 0; i < 2; i++) {
+    lua_geti(L, arg, i + 1);
+    int top = lua_gettop(L);
+    if (lua_type(L, top) != LUA_TNUMBER)
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s, number expected", i + 1, luaL_typename(L, top)));
+    lua_Number v = lua_tonumber(L, top);
+    lua_Integer n;
+    if (!isfinite(v))
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s; pass finite numbers", i + 1, isnan(v) ? "NaN" : "infinite"));
+    if (type == RECT_S || type == RECT_I) {
+      lua_Integer lo = type == RECT_S ? INT16_MIN : INT32_MIN, hi = type == RECT_S ? INT16_MAX : INT32_MAX;
+      if (!lua_isinteger(L, top) && !(lua_numbertointeger(v, &n) && (lua_Number)n == v))
+        luaL_argerror(L, arg, lua_pushfstring(L, "element %d (%f) is not an integer", i + 1, v));
+      n = lua_tointeger(L, top);
+      if (n < lo || n > hi)
+        luaL_argerror(L, arg, lua_pushfstring(L, "element %d (%I) is out of range [%I, %I]", i + 1, n, lo, hi));
+      c[i] = (double)n;
+    } else {
+      if (type == RECT_F && !(fabs(v) <= FLT_MAX))
+        luaL_argerror(L, arg, lua_pushfstring(L, "element %d (%f) overflows a GLfloat; use glRectdv", i + 1, v));
+      c[i] = v;
+    }
+    lua_pop(L, 1);
+  }
+}
+
+static int rect_call(lua_State *L, const char *fn, RectType type, int vector)
 {
   BindState *B = bind_state(L);
-  need_context(L, "glRectf");
-  check_nargs(L, 4, "glRectf");
-  GLfloat x1 = A(f, 1), y1 = A(f, 2), x2 = A(f, 3), y2 = A(f, 4);
-  if (B->in_begin) return luaL_error(L, "glRectf: not allowed between glBegin and glEnd");
-  if (!draw_begin(L)) return 0;
-  glRectf(x1, y1, x2, y2);
-  if (B->trace) {
-    trace_vertex(B->trace, x1, y1, 0, 1);
-    trace_vertex(B->trace, x2, y2, 0, 1);
+  double c[4];
+  need_context(L, fn);
+  check_nargs(L, vector ? 2 : 4, fn);
+  if (vector) {
+    rect_corner(L, 1, type, c);
+    rect_corner(L, 2, type, c + 2);
+  } else {
+    for (int i = 0; i < 4; i++) c[i] = rect_number(L, i + 1, type);
   }
-  gl_check(L, "glRectf");
-  draw_record(L, "glRectf", GL_POLYGON);
+  if (B->in_begin) return luaL_error(L, "%s: not allowed between glBegin and glEnd", fn);
+  if (!draw_begin(L)) return 0;
+  if (vector) {
+    GLshort s[4];
+    GLint i4[4];
+    GLfloat f[4];
+    for (int k = 0; k < 4; k++) { s[k] = (GLshort)c[k]; i4[k] = (GLint)c[k]; f[k] = (GLfloat)c[k]; }
+    switch (type) {
+    case RECT_S: glRectsv(s, s + 2); break;
+    case RECT_I: glRectiv(i4, i4 + 2); break;
+    case RECT_F: glRectfv(f, f + 2); break;
+    default: glRectdv(c, c + 2); break;
+    }
+  } else {
+    switch (type) {
+    case RECT_S: glRects((GLshort)c[0], (GLshort)c[1], (GLshort)c[2], (GLshort)c[3]); break;
+    case RECT_I: glRecti((GLint)c[0], (GLint)c[1], (GLint)c[2], (GLint)c[3]); break;
+    case RECT_F: glRectf((GLfloat)c[0], (GLfloat)c[1], (GLfloat)c[2], (GLfloat)c[3]); break;
+    default: glRectd(c[0], c[1], c[2], c[3]); break;
+    }
+  }
+  if (B->trace) {
+    trace_vertex(B->trace, c[0], c[1], 0, 1);
+    trace_vertex(B->trace, c[2], c[3], 0, 1);
+  }
+  gl_check(L, fn);
+  draw_record(L, fn, GL_POLYGON);
   return 0;
 }
+
+static int l_glRects(lua_State *L) { return rect_call(L, "glRects", RECT_S, 0); }
+static int l_glRecti(lua_State *L) { return rect_call(L, "glRecti", RECT_I, 0); }
+static int l_glRectf(lua_State *L) { return rect_call(L, "glRectf", RECT_F, 0); }
+static int l_glRectd(lua_State *L) { return rect_call(L, "glRectd", RECT_D, 0); }
+static int l_glRectsv(lua_State *L) { return rect_call(L, "glRectsv", RECT_S, 1); }
+static int l_glRectiv(lua_State *L) { return rect_call(L, "glRectiv", RECT_I, 1); }
+static int l_glRectfv(lua_State *L) { return rect_call(L, "glRectfv", RECT_F, 1); }
+static int l_glRectdv(lua_State *L) { return rect_call(L, "glRectdv", RECT_D, 1); }
 
 /* }====== */
 
@@ -592,7 +672,8 @@ static const luaL_Reg draw_funcs[] = {
   {"glNormal3f", l_glNormal3f}, {"glNormal3d", l_glNormal3d}, {"glNormal3fv", l_glNormal3fv},
   {"glTexCoord1f", l_glTexCoord1f}, {"glTexCoord2f", l_glTexCoord2f},
   {"glTexCoord3f", l_glTexCoord3f}, {"glTexCoord4f", l_glTexCoord4f}, {"glTexCoord2d", l_glTexCoord2d},
-  {"glRectf", l_glRectf},
+  {"glRects", l_glRects}, {"glRecti", l_glRecti}, {"glRectf", l_glRectf}, {"glRectd", l_glRectd},
+  {"glRectsv", l_glRectsv}, {"glRectiv", l_glRectiv}, {"glRectfv", l_glRectfv}, {"glRectdv", l_glRectdv},
   {"glGenLists", l_glGenLists}, {"glNewList", l_glNewList}, {"glEndList", l_glEndList},
   {"glCallList", l_glCallList}, {"glDeleteLists", l_glDeleteLists}, {"glIsList", l_glIsList},
   {NULL, NULL}

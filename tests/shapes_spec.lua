@@ -113,6 +113,23 @@ for _, s in ipairs(SHAPES) do
   end
 end
 
+-- glRect in each form, tilted by the scene's rotations; the "v" forms
+-- against C's scalar form of the same type, which GL defines them by.
+for _, r in ipairs({
+  {"rectf", "glRectf", "glRectf(-1.25, -0.5, 1.5, 1)", {-1.25, -0.5, 1.5, 1}},
+  {"rectd", "glRectd", "glRectd(-1.25, -0.5, 1.5, 1)", {-1.25, -0.5, 1.5, 1}},
+  {"recti", "glRecti", "glRecti(-1, -2, 2, 1)", {-1, -2, 2, 1}},
+  {"rects", "glRects", "glRects(-2, -1, 1, 2)", {-2, -1, 1, 2}},
+  {"rectfv", "glRectf", "glRectfv({-1.25, -0.5}, {1.5, 1})", {-1.25, -0.5, 1.5, 1}},
+  {"rectdv", "glRectd", "glRectdv({-1.25, -0.5}, {1.5, 1})", {-1.25, -0.5, 1.5, 1}},
+  {"rectiv", "glRecti", "glRectiv({-1, -2}, {2, 1})", {-1, -2, 2, 1}},
+  {"rectsv", "glRects", "glRectsv({-2, -1}, {1, 2})", {-2, -1, 1, 2}},
+}) do
+  for _, lit in ipairs({true, false}) do
+    CASES[#CASES + 1] = {name = r[1] .. (lit and "_lit" or "_unlit"), fn = r[2], lit = lit, args = r[4], lua = r[3]}
+  end
+end
+
 local function cases_file(path)
   local lines = {}
   for i, c in ipairs(CASES) do
@@ -192,4 +209,70 @@ describe("GLUT shapes are freeglut's to the bit", function()
       assert.are.same({osmesa = 0, glx = 0}, {osmesa = osmesa_px, glx = glx_px})
     end)
   end
+end)
+
+local function scene_error(body)
+  local frame, err = gs.render("shapes.lua", {source = "function display()\n" .. body .. "\nend\n", size = 32})
+  assert.is_nil(frame)
+  return err.message
+end
+
+describe("GLUT shape arguments", function()
+  it("refuses counts below a shape's minimum, naming the argument, the range and the line", function()
+    assert.are.equal("shapes.lua:2: bad argument #2 to 'glutSolidSphere' (2 is out of range [3, 1024])",
+      scene_error("glutSolidSphere(1, 2, 8)"))
+    assert.are.equal("shapes.lua:2: bad argument #4 to 'glutWireCylinder' (0 is out of range [1, 1024])",
+      scene_error("glutWireCylinder(1, 2, 8, 0)"))
+  end)
+
+  it("bounds the Sierpinski sponge's levels, whose work grows fourfold per level", function()
+    assert.are.equal("shapes.lua:2: bad argument #1 to 'glutSolidSierpinskiSponge' (9 is out of range [0, 8])",
+      scene_error("glutSolidSierpinskiSponge(9, {0, 0, 0}, 1)"))
+  end)
+
+  it("takes the sponge's offset as a table of three numbers, as C's double offset[3]", function()
+    assert.are.equal("shapes.lua:2: bad argument #2 to 'glutWireSierpinskiSponge' (table of 3 numbers expected, got 2)",
+      scene_error("glutWireSierpinskiSponge(2, {0, 0}, 1)"))
+  end)
+
+  it("refuses a size that overflows the float freeglut computes in", function()
+    assert.are.equal("shapes.lua:2: bad argument #1 to 'glutSolidTeacup' (1e+39 overflows the float GLUT computes its shapes in)",
+      scene_error("glutSolidTeacup(1e39)"))
+  end)
+
+  it("refuses arguments to a polyhedron, which takes none", function()
+    assert.are.equal("shapes.lua:2: glutSolidDodecahedron takes 0 arguments, got 1",
+      scene_error("glutSolidDodecahedron(1)"))
+  end)
+
+  it("refuses a shape between glBegin and glEnd", function()
+    assert.matches("^shapes.lua:2: glutWireTeaspoon: not allowed between glBegin and glEnd",
+      scene_error("glBegin(GL_LINES) glutWireTeaspoon(1) glEnd()"))
+  end)
+
+  it("refuses a glRect*v corner that is not a table of two numbers of the form's type", function()
+    assert.are.equal("shapes.lua:2: bad argument #2 to 'glRectfv' (table of 2 numbers {x, y} expected, got 3)",
+      scene_error("glRectfv({0, 0}, {1, 1, 1})"))
+    assert.are.equal("shapes.lua:2: bad argument #1 to 'glRectiv' (element 2 (0.5) is not an integer)",
+      scene_error("glRectiv({0, 0.5}, {1, 1})"))
+    assert.are.equal("shapes.lua:2: bad argument #2 to 'glRectsv' (element 1 (40000) is out of range [-32768, 32767])",
+      scene_error("glRectsv({0, 0}, {40000, 1})"))
+  end)
+end)
+
+describe("GLUT shapes in display lists", function()
+  it("a shape compiled into a list and called draws the pixels the shape draws directly", function()
+    local function render(body)
+      local text = scene_text(true, body):gsub("^", "")
+      local frame, err = gs.render("list.lua", {source = text, size = 128})
+      assert(frame, err and err.message)
+      return frame
+    end
+    for _, call in ipairs({"glutSolidTeapot(1.1)", "glutSolidSierpinskiSponge(4, {0, 0, 0}, 1.5)", "glutWireTorus(0.4, 1.1, 14, 26)"}) do
+      local direct = render(call)
+      local listed = render("local l = glGenLists(1) glNewList(l, GL_COMPILE) " .. call .. " glEndList() glCallList(l)")
+      assert.is_true(shape_pixels(direct) > 100)
+      assert.are.equal(0, (differ(direct, listed)))
+    end
+  end)
 end)
