@@ -526,6 +526,47 @@ function glTexCoord2d(s, t) end
 ---@param y2 number
 function glRectf(x1, y1, x2, y2) end
 
+--- glRectf in double precision.
+---@param x1 number
+---@param y1 number
+---@param x2 number
+---@param y2 number
+function glRectd(x1, y1, x2, y2) end
+
+--- glRectf with integer corners.
+---@param x1 integer
+---@param y1 integer
+---@param x2 integer
+---@param y2 integer
+function glRecti(x1, y1, x2, y2) end
+
+--- glRectf with short integer corners (-32768..32767).
+---@param x1 integer
+---@param y1 integer
+---@param x2 integer
+---@param y2 integer
+function glRects(x1, y1, x2, y2) end
+
+--- glRectf with the corners as tables {x1, y1} and {x2, y2}.
+---@param v1 number[]
+---@param v2 number[]
+function glRectfv(v1, v2) end
+
+--- glRectd with the corners as tables {x1, y1} and {x2, y2}.
+---@param v1 number[]
+---@param v2 number[]
+function glRectdv(v1, v2) end
+
+--- glRecti with the corners as tables {x1, y1} and {x2, y2}.
+---@param v1 integer[]
+---@param v2 integer[]
+function glRectiv(v1, v2) end
+
+--- glRects with the corners as tables {x1, y1} and {x2, y2}.
+---@param v1 integer[]
+---@param v2 integer[]
+function glRectsv(v1, v2) end
+
 -- }======
 
 -- {====== Display lists
@@ -717,13 +758,85 @@ function glutSolidTorus(innerRadius, outerRadius, sides, rings) end
 ---@param rings integer
 function glutWireTorus(innerRadius, outerRadius, sides, rings) end
 
---- The solid Utah teapot, wound as freeglut's: one draw.
+--- A solid cylinder along +z from the origin, closed at both ends: one draw.
+---@param radius number
+---@param height number
+---@param slices integer
+---@param stacks integer
+function glutSolidCylinder(radius, height, slices, stacks) end
+
+--- A wire cylinder along +z from the origin: one draw.
+---@param radius number
+---@param height number
+---@param slices integer
+---@param stacks integer
+function glutWireCylinder(radius, height, slices, stacks) end
+
+--- The solid Utah teapot, wound clockwise as freeglut's: one draw.
 ---@param size number
 function glutSolidTeapot(size) end
 
 --- The wire Utah teapot: one draw.
 ---@param size number
 function glutWireTeapot(size) end
+
+--- The solid Utah teacup, wound clockwise as freeglut's: one draw.
+---@param size number
+function glutSolidTeacup(size) end
+
+--- The wire Utah teacup: one draw.
+---@param size number
+function glutWireTeacup(size) end
+
+--- The solid Utah teaspoon: one draw.
+---@param size number
+function glutSolidTeaspoon(size) end
+
+--- The wire Utah teaspoon: one draw.
+---@param size number
+function glutWireTeaspoon(size) end
+
+--- A solid regular tetrahedron with its vertices on the unit sphere: one draw.
+function glutSolidTetrahedron() end
+
+--- A wire regular tetrahedron with its vertices on the unit sphere: one draw.
+function glutWireTetrahedron() end
+
+--- A solid regular octahedron with its vertices on the unit sphere: one draw.
+function glutSolidOctahedron() end
+
+--- A wire regular octahedron with its vertices on the unit sphere: one draw.
+function glutWireOctahedron() end
+
+--- A solid regular dodecahedron of radius sqrt(3): one draw.
+function glutSolidDodecahedron() end
+
+--- A wire regular dodecahedron of radius sqrt(3): one draw.
+function glutWireDodecahedron() end
+
+--- A solid regular icosahedron with its vertices on the unit sphere: one draw.
+function glutSolidIcosahedron() end
+
+--- A wire regular icosahedron with its vertices on the unit sphere: one draw.
+function glutWireIcosahedron() end
+
+--- A solid rhombic dodecahedron centred on the origin: one draw.
+function glutSolidRhombicDodecahedron() end
+
+--- A wire rhombic dodecahedron centred on the origin: one draw.
+function glutWireRhombicDodecahedron() end
+
+--- A solid Sierpinski sponge of 4^num_levels tetrahedra (levels 0..8), moved by offset {x, y, z}: one draw.
+---@param num_levels integer
+---@param offset number[]
+---@param scale number
+function glutSolidSierpinskiSponge(num_levels, offset, scale) end
+
+--- A wire Sierpinski sponge of 4^num_levels tetrahedra (levels 0..8), moved by offset {x, y, z}: one draw.
+---@param num_levels integer
+---@param offset number[]
+---@param scale number
+function glutWireSierpinskiSponge(num_levels, offset, scale) end
 
 -- }======
 
