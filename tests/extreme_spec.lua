@@ -448,6 +448,13 @@ local NUMERIC = {
   {"glPolygonOffset", {"f", "1.0"}, {"f", "1.0"}},
   {"glPushAttrib", {"i", "GL_COLOR_BUFFER_BIT"}},
   {"glRectf", {"f", "-1.0"}, {"f", "-1.0"}, {"f", "1.0"}, {"f", "1.0"}},
+  {"glRectd", {"f", "-1.0"}, {"f", "-1.0"}, {"f", "1.0"}, {"f", "1.0"}},
+  {"glRecti", {"i", "-1"}, {"i", "-1"}, {"i", "1"}, {"i", "1"}},
+  {"glRects", {"i", "-1"}, {"i", "-1"}, {"i", "1"}, {"i", "1"}},
+  {"glRectfv", {"t", "{-1.0, -1.0}"}, {"t", "{1.0, 1.0}"}},
+  {"glRectdv", {"t", "{-1.0, -1.0}"}, {"t", "{1.0, 1.0}"}},
+  {"glRectiv", {"t", "{-1, -1}"}, {"t", "{1, 1}"}},
+  {"glRectsv", {"t", "{-1, -1}"}, {"t", "{1, 1}"}},
   {"glRotated", {"f", "30.0"}, {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
   {"glRotatef", {"f", "30.0"}, {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
   {"glScaled", {"f", "1.0"}, {"f", "1.0"}, {"f", "1.0"}},
@@ -490,6 +497,14 @@ local NUMERIC = {
   {"glutWireSphere", {"f", "1.0"}, {"i", "8"}, {"i", "8"}},
   {"glutWireTeapot", {"f", "1.0"}},
   {"glutWireTorus", {"f", "0.5"}, {"f", "1.0"}, {"i", "8"}, {"i", "8"}},
+  {"glutSolidCylinder", {"f", "1.0"}, {"f", "1.0"}, {"i", "8"}, {"i", "8"}},
+  {"glutWireCylinder", {"f", "1.0"}, {"f", "1.0"}, {"i", "8"}, {"i", "8"}},
+  {"glutSolidTeacup", {"f", "1.0"}},
+  {"glutWireTeacup", {"f", "1.0"}},
+  {"glutSolidTeaspoon", {"f", "1.0"}},
+  {"glutWireTeaspoon", {"f", "1.0"}},
+  {"glutSolidSierpinskiSponge", {"i", "1"}, {"t", "{0.0, 0.0, 0.0}"}, {"f", "1.0"}},
+  {"glutWireSierpinskiSponge", {"i", "1"}, {"t", "{0.0, 0.0, 0.0}"}, {"f", "1.0"}},
   -- Top level only: they ask for the window before it exists.
   {"glutInitDisplayMode", {"i", "GLUT_RGBA"}, top = true},
   {"glutInitWindowSize", {"i", "16"}, {"i", "16"}, top = true},
@@ -500,6 +515,9 @@ local NOT_NUMERIC = {
   glEnd = true, glEndList = true, glFinish = true, glFlush = true, glGetError = true, glLoadIdentity = true,
   glPopAttrib = true, glPopMatrix = true, glPushMatrix = true, glutPostRedisplay = true, glutSwapBuffers = true,
   glColorMask = "booleans", glDepthMask = "a boolean",
+  glutSolidTetrahedron = true, glutWireTetrahedron = true, glutSolidOctahedron = true, glutWireOctahedron = true,
+  glutSolidDodecahedron = true, glutWireDodecahedron = true, glutSolidIcosahedron = true, glutWireIcosahedron = true,
+  glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
 }
 
 local POISONS = {{"0/0", "NaN"}, {"1/0", "infinite"}, {"-1/0", "infinite"}}
