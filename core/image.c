@@ -1,11 +1,11 @@
 #include "image.h"
 
-#include <errno.h>
+#include "output_file.h"
+
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 static void png_error_fn(png_structp png, png_const_charp msg)
 {
@@ -20,7 +20,20 @@ static void png_warning_fn(png_structp png, png_const_charp msg)
   (void)msg;
 }
 
-static int write_stream(FILE *f, int width, int height, ImageFormat format, const void *pixels, char *msg)
+/* libpng's own writer reports a failed fwrite as "Write Error"; this one
+ * keeps the system's reason (a full disk, a closed pipe) for the message. */
+static void png_write_fn(png_structp png, png_bytep data, size_t len)
+{
+  OutputFile *out = png_get_io_ptr(png);
+  if (output_file_write(out, data, len) != 0) png_error(png, strerror(out->failed_errno));
+}
+
+static void png_flush_fn(png_structp png)
+{
+  (void)png;
+}
+
+static int write_stream(OutputFile *out, int width, int height, ImageFormat format, const void *pixels, char *msg)
 {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, msg, png_error_fn, png_warning_fn);
   if (!png) return -1;
@@ -29,7 +42,7 @@ static int write_stream(FILE *f, int width, int height, ImageFormat format, cons
     png_destroy_write_struct(&png, &info);
     return -1;
   }
-  png_init_io(png, f);
+  png_set_write_fn(png, out, png_write_fn, png_flush_fn);
   /* Speed over size: these images are read once, by a test or a person. */
   png_set_compression_level(png, 1);
   /* No row filters: libpng's adaptive filter choice took 2/3 of a 512x512
@@ -54,31 +67,17 @@ static int write_stream(FILE *f, int width, int height, ImageFormat format, cons
 int image_write_png(const char *path, int width, int height, ImageFormat format,
                     const void *pixels, char *err, size_t errlen)
 {
-  char tmp[4096];
-  if (snprintf(tmp, sizeof tmp, "%s.tmp-%ld", path, (long)getpid()) >= (int)sizeof tmp) {
-    snprintf(err, errlen, "%s: path too long", path);
-    return -1;
-  }
-  FILE *f = fopen(tmp, "wb");
-  if (!f) {
-    snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-    return -1;
-  }
+  OutputFile out;
+  if (output_file_open(&out, path, err, errlen) != 0) return -1;
   char msg[256] = "";
-  int r = write_stream(f, width, height, format, pixels, msg);
-  if (fclose(f) != 0 && r == 0) {
-    snprintf(msg, sizeof msg, "%s", strerror(errno));
-    r = -1;
-  }
-  if (r == 0 && rename(tmp, path) != 0) {
-    snprintf(msg, sizeof msg, "%s", strerror(errno));
-    r = -1;
-  }
-  if (r != 0) {
-    unlink(tmp);
+  if (write_stream(&out, width, height, format, pixels, msg) != 0) {
+    /* A failed write is the commit's to report, with its errno. */
+    if (out.failed_errno) return output_file_commit(&out, err, errlen);
+    output_file_discard(&out);
     snprintf(err, errlen, "cannot write %s: %s", path, msg[0] ? msg : "libpng failed");
+    return -1;
   }
-  return r;
+  return output_file_commit(&out, err, errlen);
 }
 
 int image_read_png(const char *path, int *width, int *height, unsigned char **pixels,

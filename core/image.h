@@ -7,8 +7,9 @@
 
 typedef enum { IMAGE_RGBA8, IMAGE_GRAY8, IMAGE_GRAY16 } ImageFormat;
 
-/* Writes to a temporary file beside path, then renames it over path, so no
- * reader ever sees half a PNG. Returns 0, or -1 with a sentence in err. */
+/* Writes path as output_file.h describes (a regular file atomically, a
+ * link's target, a FIFO or device written through, "-" standard output).
+ * Returns 0, or -1 with a sentence in err. */
 int image_write_png(const char *path, int width, int height, ImageFormat format,
                     const void *pixels, char *err, size_t errlen);
 

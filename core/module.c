@@ -18,6 +18,7 @@
 #include "render.h"
 #include "watch.h"
 #include "isolate.h"
+#include "output_file.h"
 
 #include <lauxlib.h>
 #include <math.h>
@@ -158,6 +159,7 @@ static int l_render(lua_State *L)
     req.scene.budget.max_memory = (size_t)get_int(L, 2, "max_memory", 0, 0, 1 << 16) << 20;
     req.scene.budget.max_seconds = get_num(L, 2, "max_seconds", 0);
     req.echo = get_bool(L, 2, "echo");
+    req.echo_to_stderr = get_bool(L, 2, "echo_to_stderr");
     req.timing = get_bool(L, 2, "timing");
     if (lua_getfield(L, 2, "source") == LUA_TSTRING) req.text = lua_tolstring(L, -1, &req.text_len);
     lua_pop(L, 1);
@@ -242,6 +244,7 @@ int luaopen_glsandbox(lua_State *L)
   luaL_newlib(L, funcs);
   watch_open(L);
   isolate_open(L);
+  output_file_lua_open(L);
   lua_pushinteger(L, DEFAULT_SIZE);
   lua_setfield(L, -2, "DEFAULT_SIZE");
   return 1;

@@ -30,14 +30,14 @@ static void collect_warning(void *ud, const char *source, int line, const char *
 
 typedef struct {
   RenderResult *result;
-  int echo;
+  FILE *echo;
 } PrintSink;
 
 static void capture_print(void *ud, const char *text, size_t len)
 {
   PrintSink *sink = ud;
   RenderResult *r = sink->result;
-  if (sink->echo) fwrite(text, 1, len, stdout);
+  if (sink->echo) fwrite(text, 1, len, sink->echo);
   if (r->output_len >= MAX_CAPTURED_OUTPUT) return;
   size_t room = MAX_CAPTURED_OUTPUT - r->output_len;
   if (len > room) len = room;
@@ -78,7 +78,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
 {
   memset(result, 0, sizeof *result);
   double t0 = monotonic_seconds();
-  PrintSink sink = {result, req->echo};
+  PrintSink sink = {result, req->echo ? (req->echo_to_stderr ? stderr : stdout) : NULL};
   SceneOptions o = req->scene;
   o.warn = collect_warning;
   o.warn_ud = result;

@@ -17,6 +17,7 @@ typedef struct {
   int frames;                /* >= 1, at a fixed step of 1/60 s */
   double time;               /* seconds at the first frame */
   int echo;                  /* print() goes to stdout as well */
+  int echo_to_stderr;        /* ... to stderr instead: stdout carries the PNG (-o -) */
   int timing;                /* time each frame, glFinish included, into frame_ms */
 } RenderRequest;
 

@@ -10,6 +10,7 @@
 
 local gs = require "glsandbox"
 local json = require "dkjson"
+local utf8_text = require "glsandbox.utf8_text"
 local options = require "glsandbox.options"
 local report = require "glsandbox.report"
 local files = require "glsandbox.grade_files"
@@ -31,6 +32,9 @@ M.DEFAULT_MAX_MEMORY = 64
 local MAX_BATCH = 8
 local BATCHES_PER_WORKER = 4   -- so the last batches still spread over the workers
 local PARTIAL = ".grade-answer.json"
+-- A worker's answer when it could not save a submission's result: the disk
+-- is at fault, not the submission, so nothing is graded again.
+local UNSAVED = "unsaved: "
 
 M.HELP = [[
 usage: glsandbox grade --reference REF.lua [--spec SPEC.lua] SUBMISSION... --out DIR
@@ -286,17 +290,18 @@ function M.main(args)
                reference = {frames = ref_frames, trace = ref_trace}, hint_rules = hint_rules,
                render = render, format = format, out_dir = out_dir}
 
-  local broken = 0
+  -- The submissions the grader itself failed on, by index.
+  local broken = {}
   local function finish(job, res)
     res.status = status_of(res)
-    if (res.rule_errors or 0) > 0 then broken = broken + 1 end
+    if (res.rule_errors or 0) > 0 then broken[job.index] = true end
     for _, e in ipairs(res.grader_errors or {}) do
       io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
     end
     local written, werr = write_result(out_dir, res, format)
     if not written then
       io.stderr:write("glsandbox grade: ", werr, "\n")
-      broken = broken + 1
+      broken[job.index] = true
     end
     results[job.index] = res
   end
@@ -317,7 +322,7 @@ function M.main(args)
     if type(res) ~= "table" or res.internal_error then
       local why = type(res) == "table" and res.internal_error or "its answer was not JSON"
       io.stderr:write(("glsandbox grade: internal error grading %s: %s\n"):format(job.shown, why))
-      broken = broken + 1
+      broken[job.index] = true
       res = failed_result(job, "the grader failed on this submission; the instructor has been told", true, spec)
     end
     return res
@@ -327,17 +332,23 @@ function M.main(args)
     gs.parallel(#batches, math.min(jobs, math.max(#batches, 1)), function(b)
       for _, job in ipairs(batches[b]) do
         local done, res = xpcall(run.grade, debug.traceback, job, ctx)
-        local text = done and report.encode(res) or json.encode({internal_error = tostring(res)})
+        local text = report.encode(done and res or {internal_error = tostring(res)})
         local written, werr = report.write_file(partial_path(job), text)
-        if not written then error(werr, 0) end
+        if not written then return UNSAVED .. werr end
         collectgarbage()
       end
       return "done"
     end, {timeout = timeout, on_done = function(b, answer)
+      local unsaved = answer.ok and answer.value:sub(1, #UNSAVED) == UNSAVED and answer.value:sub(#UNSAVED + 1)
+      if unsaved then io.stderr:write("glsandbox grade: ", unsaved, "\n") end
       for _, job in ipairs(batches[b]) do
         local res = take_partial(job)
         if res then
           finish(job, res)
+        elseif unsaved then
+          broken[job.index] = true
+          finish(job, failed_result(job, "the grader failed on this submission; the instructor has been told", true,
+            spec))
         elseif not alone then
           retry[#retry + 1] = {job}
         else
@@ -367,15 +378,17 @@ function M.main(args)
     csv[#csv + 1] = formats.csv_row(res)
     if not res.graded then ungradable = ungradable + 1 end
   end
-  local written, werr = report.write_file(out_dir .. "/summary.csv", table.concat(csv))
+  local written, werr = report.write_file(out_dir .. "/summary.csv", utf8_text.repair(table.concat(csv)))
   if not written then
     io.stderr:write("glsandbox grade: ", werr, "\n")
     return 3
   end
   if not opts.quiet then print_table(results, gs.clock() - started, out_dir) end
-  if broken > 0 then
+  local failures = 0
+  for _ in pairs(broken) do failures = failures + 1 end
+  if failures > 0 then
     io.stderr:write(("glsandbox grade: the grader failed on %d submission%s (see above); their results may be wrong\n")
-      :format(broken, broken == 1 and "" or "s"))
+      :format(failures, failures == 1 and "" or "s"))
     return 3
   end
   return ungradable > 0 and 1 or 0

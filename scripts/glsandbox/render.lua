@@ -9,6 +9,10 @@ local M = {}
 M.HELP = [[
 usage: glsandbox render SCRIPT -o OUT.png [options]
 
+OUT.png may be "-" (the PNG on standard output; the script's print() then
+goes to standard error), a FIFO or a device (written through), or a link
+(its target is written). A regular file is replaced atomically.
+
   --size WxH               image size (default: the script's glutInitWindowSize, else 512x512)
   --eye X,Y,Z              camera position (default: the script's camera{})
   --target X,Y,Z           point the camera looks at
@@ -17,7 +21,7 @@ usage: glsandbox render SCRIPT -o OUT.png [options]
   --buffer color|depth|stencil
                            which buffer to write: stencil as its raw 8-bit values,
                            depth as 16-bit grey (0 near, 65535 far)
-  --trace OUT.json         write the per-draw GL state trace
+  --trace OUT.json         write the per-draw GL state trace ("-": standard output)
   --draws N                draw only the first N draws (what step mode shows)
   --supersample N          render at N x the size and box-filter down
   --trusted                lift the sandbox (an instructor's own script)
@@ -43,10 +47,15 @@ function M.main(args)
   if opts.help then io.write(M.HELP) return 0 end
   if #files ~= 1 then options.usage_error("render: give exactly one SCRIPT (got %d); see 'glsandbox render --help'", #files) end
   if not opts.output then options.usage_error("render: give the output file with -o OUT.png") end
+  if opts.output == "-" and opts.trace == "-" then
+    options.usage_error("render: -o - and --trace - would both write to standard output; send one of them to a file")
+  end
   local ropts = options.render_options(opts)
   ropts.trace = opts.trace ~= nil
   ropts.draws = opts.draws
   ropts.echo = true
+  -- Standard output then carries only the PNG or the JSON.
+  ropts.echo_to_stderr = opts.output == "-" or opts.trace == "-"
   gs.watchdog(true)
   local frame, err, extras = gs.render(files[1], ropts)
   if not opts.quiet then report.warnings(extras and extras.warnings) end

@@ -1,7 +1,9 @@
 -- How the commands print script errors and warnings, read and write files,
 -- and write JSON.
 
+local gs = require "glsandbox"
 local json = require "dkjson"
+local utf8_text = require "glsandbox.utf8_text"
 
 local M = {}
 
@@ -27,18 +29,27 @@ local function is_sequence(t)
   return n > 0 and count == n
 end
 
--- Tables that are sequences become arrays; an empty one stays an object
--- unless made with M.array.
-local function mark_arrays(v)
+-- Ready for dkjson: tables that are sequences become arrays (an empty one
+-- stays an object unless made with M.array), and every string, keys too,
+-- becomes valid UTF-8 (dkjson copies bytes as they are).
+local function prepare(v)
+  if type(v) == "string" then return utf8_text.repair(v) end
   if type(v) ~= "table" then return v end
   local is_array = is_sequence(v)
-  for k, x in pairs(v) do v[k] = mark_arrays(x) end
+  local renamed = {}
+  for k, x in pairs(v) do
+    v[k] = prepare(x)
+    if type(k) == "string" and utf8_text.repair(k) ~= k then renamed[#renamed + 1] = k end
+  end
+  for _, k in ipairs(renamed) do
+    v[utf8_text.repair(k)], v[k] = v[k], nil
+  end
   if is_array and not getmetatable(v) then setmetatable(v, {__jsontype = "array"}) end
   return v
 end
 
 function M.encode(value)
-  return json.encode(mark_arrays(value), {indent = true})
+  return json.encode(prepare(value), {indent = true})
 end
 
 -- A whole file's bytes, or nil when it can't be read.
@@ -50,17 +61,11 @@ function M.read_file(path)
   return text
 end
 
--- Written through a temporary file and a rename: a reader never sees half.
+-- Written as every output path is (core/output_file.h): a regular file
+-- atomically, a link's target, a FIFO or device through, "-" to stdout.
+-- true, or nil and "cannot write PATH: reason".
 function M.write_file(path, text)
-  local tmp = path .. ".tmp"
-  local f, err = io.open(tmp, "wb")
-  if not f then return nil, ("cannot write %s: %s"):format(path, err) end
-  local ok, werr = f:write(text)
-  f:close()
-  if not ok then os.remove(tmp) return nil, ("cannot write %s: %s"):format(path, werr) end
-  local renamed, rerr = os.rename(tmp, path)
-  if not renamed then os.remove(tmp) return nil, ("cannot write %s: %s"):format(path, rerr) end
-  return true
+  return gs.write_file(path, text)
 end
 
 function M.write_json(path, value)

@@ -116,6 +116,9 @@ function M.main(args)
   if opts.help then io.write(M.HELP) return 0 end
   if #files ~= 1 then options.usage_error("watch: give exactly one SCRIPT (got %d); see 'glsandbox watch --help'", #files) end
   if not opts.output then options.usage_error("watch: give the output file with -o OUT.png") end
+  if opts.output == "-" or opts.trace == "-" then
+    options.usage_error("watch: it writes anew on every save, so '-' (standard output) can't be its output; give a file or a FIFO")
+  end
   local script = files[1]
   local probe, why = io.open(script, "r")
   if not probe then options.usage_error("watch: cannot read the script: %s", why) end
