@@ -8,7 +8,10 @@
 -- scripts/glsandbox/editor_defs.lua and run
 --   build/glsandbox exec scripts/glsandbox/editor_defs.lua
 
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
 local gs = require "glsandbox"
+local temp = require "helpers.temp"
 
 local here = debug.getinfo(1, "S").source:match("^@(.*/)") or "./"
 local ROOT = here .. ".."
@@ -231,8 +234,7 @@ describe("editor support", function()
     end)
 
     it("reports a misspelled GL name, a call outside the sandbox and a stray global at their lines", function()
-      local path = os.tmpname()
-      finally(function() os.remove(path) end)
+      local path = temp.path("stray.lua")
       local f = assert(io.open(path, "wb"))
       f:write("glutInitDisplayMode(GLUT_RGBA | GLUT_STENCIL)\n",
               "function display()\n",

@@ -6,6 +6,7 @@
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 
 local HEADER = scene.ALL_BUFFERS           -- line 1
 local function in_display(lines)           -- the body starts at line 3
@@ -261,7 +262,7 @@ describe("the command line", function()
 
   -- Runs glsandbox with args; returns the exit code, stdout and stderr.
   local function run(args)
-    local out, errf = os.tmpname(), os.tmpname()
+    local out, errf = temp.path("stdout"), temp.path("stderr")
     local parts = {q(exe)}
     for _, a in ipairs(args) do parts[#parts + 1] = q(a) end
     local _, _, code = os.execute(table.concat(parts, " ") .. " >" .. q(out) .. " 2>" .. q(errf))
@@ -272,7 +273,7 @@ describe("the command line", function()
   end
 
   local function temp_script(text)
-    local path = os.tmpname()
+    local path = temp.path("script.lua")
     local f = assert(io.open(path, "w"))
     f:write(text)
     f:close()
@@ -280,8 +281,7 @@ describe("the command line", function()
   end
 
   local png
-  before_each(function() png = os.tmpname() .. ".png" end)
-  after_each(function() os.remove(png) os.remove(png:sub(1, -5)) end)
+  before_each(function() png = temp.path("out.png") end)
 
   it("render exits 0 and writes the PNG", function()
     local code, _, err = run({"render", solution, "-o", png, "--size", "32x24"})

@@ -3,7 +3,10 @@
 -- does is written down in docs/extreme-cases.md; the depth-precision test
 -- checks the document's table against what it measures.
 
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
 local gs = require "glsandbox"
+local temp = require "helpers.temp"
 
 local ROOT = (debug.getinfo(1, "S").source:match("^@(.*)/tests/[^/]*$") or ".")
 local EXE = ROOT .. "/build/glsandbox"
@@ -104,7 +107,7 @@ describe("the camera", function()
   end)
 
   it("straight below from the command line: exit 2, and the message says to move --eye", function()
-    local png = os.tmpname()
+    local png = temp.path("out.png")
     local status, out = run{EXE, "render", shell_quote(SOLUTION), "-o", png, "--size", "16", "--eye", "0,-5,0"}
     os.remove(png)
     assert.equal(2, status)
@@ -627,7 +630,7 @@ end)
 
 describe("sizes", function()
   local function render_cli(...)
-    local png = os.tmpname() .. ".png"
+    local png = temp.path("out.png")
     local status, out = run{EXE, "render", shell_quote(SOLUTION), "-o", shell_quote(png), ...}
     local frame = status == 0 and gs.load_png(png) or nil
     os.remove(png)

@@ -9,6 +9,7 @@ local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
 local gs = require "glsandbox"
+local temp = require "helpers.temp"
 
 local EXE = scene.ROOT .. "/build/glsandbox"
 local HEADER = scene.ALL_BUFFERS           -- line 1
@@ -30,17 +31,12 @@ local function write(path, text)
   f:close()
 end
 
-local function temp_dir()
-  local base = os.tmpname()
-  os.remove(base)
-  assert(os.execute("mkdir -p " .. q(base)))
-  return base
-end
+local temp_dir = temp.dir
 
 -- Runs a shell command line; returns how it ended ("exit" or "signal"),
 -- its code, stdout and stderr.
 local function sh(cmd)
-  local out, errf = os.tmpname(), os.tmpname()
+  local out, errf = temp.path("stdout"), temp.path("stderr")
   local _, how, code = os.execute(cmd .. " >" .. q(out) .. " 2>" .. q(errf))
   local o, e = scene.read(out), scene.read(errf)
   os.remove(out)
@@ -404,7 +400,7 @@ describe("hangs", function()
   end)
 
   it("a script read from a pipe is read whole (a pipe's size is 0)", function()
-    local png = os.tmpname()
+    local png = temp.path("out.png")
     local how, code, _, err = sh("LP_NUM_THREADS=0 bash -c " .. q(q(EXE) .. " render <(printf 'function display()\\n"
       .. "  glClearColor(1, 0, 0, 1)\\n  glClear(GL_COLOR_BUFFER_BIT)\\nend\\n') -o " .. q(png) .. " --size 4"))
     os.remove(png)

@@ -5,8 +5,11 @@
 -- has the keys and types its engine reads. Names from submissions never
 -- write outside --out.
 
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
 local json = require "dkjson"
 local lfs = require "lfs"
+local temp = require "helpers.temp"
 
 local ROOT = (debug.getinfo(1, "S").source:match("^@(.*)/tests/[^/]*$") or ".")
 if ROOT:sub(1, 1) ~= "/" then ROOT = lfs.currentdir() .. "/" .. ROOT end  -- some runs cd elsewhere
@@ -29,7 +32,7 @@ end
 
 -- Runs a shell command; returns its exit status, stdout and stderr.
 local function sh(cmd, dir)
-  local out, err = os.tmpname(), os.tmpname()
+  local out, err = temp.path("stdout"), temp.path("stderr")
   local _, _, code = os.execute(("cd %s && %s >%s 2>%s"):format(q(dir or ROOT), cmd, q(out), q(err)))
   local o, e = read(out), read(err)
   os.remove(out)
@@ -41,12 +44,7 @@ local function grade(args, dir)
   return sh(q(EXE) .. " grade " .. args, dir)
 end
 
-local function tmpdir()
-  local p = os.tmpname()
-  os.remove(p)
-  assert(lfs.mkdir(p))
-  return p
-end
+local tmpdir = temp.dir
 
 local function rm_rf(p) os.execute("rm -rf " .. q(p)) end
 

@@ -3,7 +3,10 @@
 -- of step mode, buffer PNGs, compare and triptych, structured errors, and
 -- the test runner's TAP output.
 
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
 local gs = require "glsandbox"
+local temp = require "helpers.temp"
 
 local SOLUTION = "examples/reflection/solution.lua"
 
@@ -14,7 +17,7 @@ local function scene(body, opts)
 end
 
 local function tmpname(suffix)
-  return os.tmpname() .. suffix
+  return temp.path("out" .. suffix)
 end
 
 describe("gs.render", function()
@@ -132,9 +135,7 @@ end)
 
 describe("glsandbox test --tap", function()
   it("prints TAP lines and the plan, then the passed/failed line", function()
-    local dir = os.tmpname()
-    os.remove(dir)
-    assert(os.execute("mkdir -p " .. dir))
+    local dir = temp.dir()
     local f = assert(io.open(dir .. "/tiny_spec.lua", "w"))
     f:write('describe("tiny", function() it("passes", function() assert.equal(2, 1 + 1) end) end)\n')
     f:close()

@@ -2,7 +2,10 @@
 -- each draw records, `glsandbox render --trace OUT.json`, and every
 -- warning's whole text with the line it names.
 
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
 local gs = require "glsandbox"
+local temp = require "helpers.temp"
 local json = require "dkjson"
 
 local ROOT = (debug.getinfo(1, "S").source:match("^@(.*)/tests/[^/]*$") or ".")
@@ -31,7 +34,7 @@ local function run(args)
 end
 
 local function tmpname(ext)
-  return os.tmpname() .. ext
+  return temp.path("out" .. ext)
 end
 
 describe("teaching warnings", function()

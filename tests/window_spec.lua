@@ -13,6 +13,7 @@ local gs = require "glsandbox"
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 
 local ROOT = scene.ROOT
 local BIN = ROOT .. "/build/glsandbox"
@@ -59,9 +60,7 @@ local tmp, display, xvfb_pid
 -- One X server for the file. -displayfd makes Xvfb choose a free display
 -- number itself and report it, so parallel runs never race for one.
 local function start_xvfb()
-  tmp = os.tmpname()
-  os.remove(tmp)
-  assert(sh("mkdir -p " .. q(tmp)))
+  tmp = temp.dir()
   assert(sh(("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>%s 2>%s & echo $! >%s")
     :format(q(tmp .. "/display"), q(tmp .. "/xvfb.log"), q(tmp .. "/xvfb.pid"))))
   xvfb_pid = read(tmp .. "/xvfb.pid"):match("%d+")

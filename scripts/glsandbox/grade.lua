@@ -62,6 +62,11 @@ in its own sandboxed worker against REF.lua rendered in the same run.
   --max-instructions N     Lua instructions per callback (default 200000000)
   --max-memory MIB         memory cap of a submission's script (default 64)
   --max-seconds S          wall time per callback (default: half the timeout)
+  --follow-links           grade a SUBMISSION that is a symbolic link, and
+                           scripts and folders inside a submission that are
+                           links (by default they are refused with the reason:
+                           a link can point at any file on this machine, whose
+                           text the results would then show the student)
   --quiet                  don't print the table
 
 Submissions always run sandboxed: grade has no --trusted.
@@ -85,6 +90,7 @@ M.spec = {
   ["--max-memory"] = options.int(1, 65536),
   ["--max-seconds"] = options.number(0.001, 86400),
   ["--trusted"] = options.flag,
+  ["--follow-links"] = options.flag,
   ["--quiet"] = options.flag,
   ["--help"] = options.flag,
 }
@@ -272,7 +278,7 @@ function M.main(args)
   -- The submissions and their names.
   local used, queue, results = {}, {}, {}
   for i, path in ipairs(subs) do
-    local job = files.resolve(path, opts.reference)
+    local job = files.resolve(path, opts.reference, opts.follow_links)
     job.index = i
     job.name = files.unique(files.sanitize(job.raw_name), used)
     local dir = out_dir .. "/" .. job.name

@@ -8,14 +8,13 @@ local lfs = require "lfs"
 local M = {}
 
 -- Names the grader writes beside the submissions' folders.
-M.RESERVED = {["summary.csv"] = true, ["summary.csv.tmp"] = true}
+M.RESERVED = {["summary.csv"] = true}
 
 -- Preferred scripts when a folder holds several, after the reference's own
 -- file name.
 M.PREFERRED = {"lab.lua", "solution.lua", "main.lua"}
 
 local MAX_NAME = 100
-local MAX_DEPTH = 3
 
 function M.basename(path)
   local p = path:gsub("/+$", "")
@@ -66,11 +65,26 @@ local function is_hidden(entry)
   return entry:sub(1, 1) == "." or entry == "__MACOSX"
 end
 
--- .lua files of a folder at the shallowest depth holding any.
-local function find_scripts(dir)
-  local level = {dir}
-  for _ = 0, MAX_DEPTH do
-    local found, next_level = {}, {}
+-- The .lua files of a folder at the shallowest depth holding any, however
+-- deep, and which of them are symbolic links. A folder is entered once,
+-- known by its device and inode, so a link or a bind mount that leads back
+-- up the tree ends the search instead of looping. Links are followed only
+-- with follow_links; without it a folder link is not entered (the third
+-- result lists them) and a .lua link is returned marked, to be refused.
+local function find_scripts(dir, follow_links)
+  local seen = {}
+  local function first_visit(d)
+    local a = lfs.attributes(d)
+    if not a or a.mode ~= "directory" then return false end
+    local key = a.dev .. ":" .. a.ino
+    if seen[key] then return false end
+    seen[key] = true
+    return true
+  end
+  local level = first_visit(dir) and {dir} or {}
+  local folder_links = {}
+  while #level > 0 do
+    local found, links, next_level = {}, {}, {}
     for _, d in ipairs(level) do
       local ok, iter, state = pcall(lfs.dir, d)
       if ok then
@@ -78,27 +92,52 @@ local function find_scripts(dir)
           if not is_hidden(entry) then
             local full = d .. "/" .. entry
             local mode = lfs.symlinkattributes(full, "mode")
-            if mode == "file" and entry:match("%.lua$") then found[#found + 1] = full
-            elseif mode == "directory" then next_level[#next_level + 1] = full end
+            local is_link = mode == "link"
+            if is_link and follow_links then mode = lfs.attributes(full, "mode") end
+            if is_link and not follow_links then
+              if entry:match("%.lua$") then
+                found[#found + 1] = full
+                links[full] = true
+              elseif lfs.attributes(full, "mode") == "directory" then
+                folder_links[#folder_links + 1] = full:sub(#dir + 2)
+              end
+            elseif mode == "file" and entry:match("%.lua$") then
+              found[#found + 1] = full
+            elseif mode == "directory" and first_visit(full) then
+              next_level[#next_level + 1] = full
+            end
           end
         end
       end
     end
     if #found > 0 then
       table.sort(found)
-      return found
+      return found, links
     end
     level = next_level
     table.sort(level)
   end
-  return {}
+  table.sort(folder_links)
+  return {}, {}, folder_links
+end
+
+local function link_refused(shown, target)
+  return ("%s is a symbolic link (to %s): links are not graded, since one can point at any file on the " ..
+    "grader's machine; submit the file itself (the instructor can grade links with --follow-links)"):format(shown,
+    target or "?")
 end
 
 -- What to grade for one SUBMISSION argument: {dir, script, shown, raw_name}
--- or {raw_name, error = "why it can't be graded"}.
-function M.resolve(path, reference)
+-- or {raw_name, error = "why it can't be graded"}. A SUBMISSION that is a
+-- symbolic link, or a script in it that is one, is refused unless
+-- follow_links.
+function M.resolve(path, reference, follow_links)
   local mode = lfs.attributes(path, "mode")
   local raw = M.basename(path):gsub("%.lua$", "")
+  local bare = path:gsub("(.)/+$", "%1")
+  if not follow_links and lfs.symlinkattributes(bare, "mode") == "link" then
+    return {raw_name = raw, shown = path, error = link_refused(path, lfs.symlinkattributes(bare, "target"))}
+  end
   if mode == nil then
     return {raw_name = raw, shown = path, error = ("%s: no such file or folder"):format(path)}
   end
@@ -116,9 +155,14 @@ function M.resolve(path, reference)
   local real = M.real_dir(path)
   if not real then return {raw_name = raw, shown = path, error = ("%s: the folder cannot be entered"):format(path)} end
   raw = M.basename(real)
-  local scripts = find_scripts(real)
+  local scripts, links, folder_links = find_scripts(real, follow_links)
   if #scripts == 0 then
-    return {raw_name = raw, shown = path, error = ("%s: the submission holds no .lua file"):format(path)}
+    local why = ("%s: the submission holds no .lua file"):format(path)
+    if folder_links and #folder_links > 0 then
+      why = why .. (" (the symbolic links to folders in it were not followed: %s; the instructor can follow them " ..
+        "with --follow-links)"):format(table.concat(folder_links, ", "))
+    end
+    return {raw_name = raw, shown = path, error = why}
   end
   local pick
   if #scripts == 1 then
@@ -141,7 +185,11 @@ function M.resolve(path, reference)
         table.concat(wanted, ", ", 1, #wanted - 1), wanted[#wanted], wanted[1])}
     end
   end
-  return {dir = M.dirname(pick), script = M.basename(pick), shown = pick:sub(#real + 2), raw_name = raw}
+  local shown = pick:sub(#real + 2)
+  if links[pick] then
+    return {raw_name = raw, shown = path, error = link_refused(path .. "/" .. shown, lfs.symlinkattributes(pick, "target"))}
+  end
+  return {dir = M.dirname(pick), script = M.basename(pick), shown = shown, raw_name = raw}
 end
 
 -- mkdir -p.
