@@ -395,6 +395,6 @@ describe("glsandbox render --trace OUT.json", function()
                         "--trace", bad}
     os.remove(png)
     assert.equal(2, st)
-    assert.equal("glsandbox render: cannot write " .. bad .. ": " .. bad .. ".tmp: No such file or directory\n", out)
+    assert.equal("glsandbox render: cannot write " .. bad .. ": No such file or directory\n", out)
   end)
 end)
