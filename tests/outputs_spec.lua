@@ -4,6 +4,8 @@
 -- "-" is standard output; a failed write (a closed pipe, a file-size limit,
 -- a full disk) is reported with the system's reason and a non-zero exit.
 -- No test names a device as a path: a FIFO made here is the device-like case.
+-- Each FIFO's reader runs under `timeout`, so a writer that never opens the
+-- FIFO (the old rename over it) fails the test instead of hanging it.
 
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
 package.path = here .. "/?.lua;" .. package.path
@@ -101,7 +103,7 @@ describe("render -o and --trace write through to what the path names", function(
     assert.are.same({"link.png", "real.png"}, entries(dir))
   end)
 
-  it("a link whose target doesn't exist yet creates the target, beside the link's target folder", function()
+  it("a link whose target doesn't exist yet gets its target created, and stays a link", function()
     local dir = temp.dir()
     assert(lfs.mkdir(dir .. "/frames"))
     assert(lfs.link("frames/latest.png", dir .. "/view.png", true))
@@ -115,7 +117,7 @@ describe("render -o and --trace write through to what the path names", function(
     local dir = temp.dir()
     local fifo, got = dir .. "/live.png", dir .. "/got.png"
     assert.are.equal(0, (sh("mkfifo " .. q(fifo))))
-    local code, _, err = sh("cat " .. q(fifo) .. " > " .. q(got) .. " & reader=$!; " ..
+    local code, _, err = sh("timeout 30 cat " .. q(fifo) .. " > " .. q(got) .. " & reader=$!; " ..
       render{SOLUTION, "-o", fifo, "--size", "40x30"} .. "; status=$?; wait $reader; exit $status")
     assert.are.same({0, ""}, {code, err})
     assert.are.equal("named pipe", mode(fifo))
@@ -189,7 +191,7 @@ describe("watch -o", function()
     local fifo, got = dir .. "/live.png", dir .. "/got.png"
     local script = temp.file("lab.lua", "function display() glClear(GL_COLOR_BUFFER_BIT) end\n")
     assert.are.equal(0, (sh("mkfifo " .. q(fifo))))
-    local code, _, err = sh("cat " .. q(fifo) .. " > " .. q(got) .. " & reader=$!; LP_NUM_THREADS=0 " .. q(EXE) ..
+    local code, _, err = sh("timeout 30 cat " .. q(fifo) .. " > " .. q(got) .. " & reader=$!; LP_NUM_THREADS=0 " .. q(EXE) ..
       " watch " .. q(script) .. " -o " .. q(fifo) .. " --size 24x12 --max-reloads 0; status=$?; wait $reader; " ..
       "exit $status")
     assert.are.same({0, ""}, {code, err})
@@ -214,7 +216,7 @@ describe("a write that fails is reported with the system's reason", function()
     -- larger than the pipe's buffer, so the writer meets the closed end.
     -- SIGPIPE is ignored, as a program under a supervisor often has it, so
     -- the write returns EPIPE instead of killing the process.
-    local code, out, err = sh("( exec 3<" .. q(fifo) .. "; sleep 0.2 ) & trap '' PIPE; " ..
+    local code, out, err = sh("timeout 30 sh -c " .. q("exec 3<" .. q(fifo) .. "; sleep 0.2") .. " & trap '' PIPE; " ..
       render{script, "-o", fifo} .. "; status=$?; wait; exit $status")
     assert.are.same({2, "", "glsandbox render: cannot write " .. fifo .. ": Broken pipe\n"}, {code, out, err})
     assert.are.equal("named pipe", mode(fifo))
