@@ -272,7 +272,7 @@ describe("on a full disk (a 64 KiB tmpfs, filled)", function()
   local function on_full_disk(cmd)
     local disk = temp.dir()
     local inner = "mount -t tmpfs -o size=64k tmpfs " .. q(disk) .. " && " ..
-      "(dd if=/dev/zero of=" .. q(disk .. "/filler") .. " bs=4096 count=64 2>&1 | grep -q 'No space left') && " ..
+      "(yes > " .. q(disk .. "/filler") .. ") 2>&1 | grep -q 'No space left on device' && " ..
       "mkdir " .. q(disk .. "/out") .. " && DISK=" .. q(disk) .. " && " .. cmd
     local code, out, err = sh("unshare -m sh -c " .. q(inner))
     return code, out, err, disk
