@@ -172,8 +172,11 @@ local function image_test(test, view, mine, ref, ctx, out_dir)
       lines[#lines + 1] = "(The picture could not be written: " .. tostring(err) .. ")"
     end
   elseif test.kind == "depth" then
-    pcall(mine.save, mine, out_dir .. "/" .. test.id .. "-yours.png", "depth")
-    pcall(ref.save, ref, out_dir .. "/" .. test.id .. "-reference.png", "depth")
+    local ok, err = pcall(function()
+      mine:save(out_dir .. "/" .. test.id .. "-yours.png", "depth")
+      ref:save(out_dir .. "/" .. test.id .. "-reference.png", "depth")
+    end)
+    if not ok then lines[#lines + 1] = "(The depth pictures could not be written: " .. tostring(err) .. ")" end
   end
   r.output = table.concat(lines, "\n\n")
   return r
