@@ -220,7 +220,7 @@ describe("grade and symbolic links", function()
 end)
 
 describe("the folder search", function()
-  it("finds a script however deep, and a link back up the tree (followed) doesn't loop", function()
+  it("finds a script however deep, and a link back up the tree doesn't loop, followed or not", function()
     local dir = temp.dir()
     local deep = dir .. "/zip/a/b/c/d/e/f"
     mkdirs(deep)
@@ -229,11 +229,15 @@ describe("the folder search", function()
     assert(lfs.link(".", deep .. "/here", true))
     mkdirs(dir .. "/empty/x/y")
     assert(lfs.link("../..", dir .. "/empty/x/y/loop", true))
-    local out = temp.dir()
-    local code, _, err = grade(out, {dir .. "/zip", dir .. "/empty"}, {"--follow-links"})
-    assert.are.same({1, ""}, {code, err})
-    local r = results(out, "zip")
-    assert.are.same({true, 8, "a/b/c/d/e/f/lab.lua"}, {r.graded, r.score, r.submission})
-    assert.are.equal(dir .. "/empty: the submission holds no .lua file", results(out, "empty").reason)
+    for _, more in ipairs({{"--follow-links"}, {}}) do
+      local out = temp.dir()
+      local code, _, err = grade(out, {dir .. "/zip", dir .. "/empty"}, more)
+      assert.are.same({1, ""}, {code, err})
+      local r = results(out, "zip")
+      assert.are.same({true, 8, "a/b/c/d/e/f/lab.lua"}, {r.graded, r.score, r.submission})
+      local unfollowed = #more == 0 and " (the symbolic links to folders in it were not followed: x/y/loop; the " ..
+        "instructor can follow them with --follow-links)" or ""
+      assert.are.equal(dir .. "/empty: the submission holds no .lua file" .. unfollowed, results(out, "empty").reason)
+    end
   end)
 end)
