@@ -47,6 +47,9 @@ local function grade(out, subs, more)
   return sh(table.concat(parts, " "))
 end
 
+-- grade's exit code and stderr.
+local function code_and_errors(code, _, err) return code, err end
+
 local function results(out, name)
   local text = assert(scene.read(out .. "/" .. name .. "/results.json"), "no results.json for " .. name)
   return assert(json.decode(text), "results.json of " .. name .. " is not JSON")
@@ -111,7 +114,7 @@ describe("grade with bytes that are not UTF-8 in names, output and errors", func
     mkdirs(dir .. "/folder\255")
     write(dir .. "/folder\255/lab.lua", SCRIPT)
     out = temp.dir()
-    code, _, stderr = grade(out, {dir .. "/" .. BAD_NAME .. ".lua", dir .. "/folder\255"})
+    code, stderr = code_and_errors(grade(out, {dir .. "/" .. BAD_NAME .. ".lua", dir .. "/folder\255"}))
   end)
 
   it("grades both (score 0, the script errs) and exits 0", function()
@@ -149,8 +152,8 @@ describe("grade with bytes that are not UTF-8 in names, output and errors", func
 
   it("render --trace of a script whose name is not UTF-8 writes a strict UTF-8 trace", function()
     local script = dir .. "/trace\255.lua"
-    write(script, "function display()\n  glBegin(GL_TRIANGLES)\n  glVertex2f(0, 0) glVertex2f(1, 0) glVertex2f(0, 1)\n" ..
-      "  glEnd()\nend\n")
+    write(script, "function display()\n  glBegin(GL_TRIANGLES)\n" ..
+      "  glVertex2f(0, 0) glVertex2f(1, 0) glVertex2f(0, 1)\n  glEnd()\nend\n")
     local trace = temp.path("trace.json")
     local c, _, e = sh("LP_NUM_THREADS=0 " .. q(EXE) .. " render " .. q(script) .. " -o " .. q(temp.path("t.png")) ..
       " --size 8 --trace " .. q(trace))
@@ -174,7 +177,7 @@ describe("grade and symbolic links", function()
     write(dir .. "/elsewhere/work/lab.lua", scene.read(GOOD))
     assert(lfs.link("../elsewhere/work", dir .. "/folder_link/work", true))
     out = temp.dir()
-    code, _, stderr = grade(out, {dir .. "/linked.lua", dir .. "/inner_link", dir .. "/folder_link"})
+    code, stderr = code_and_errors(grade(out, {dir .. "/linked.lua", dir .. "/inner_link", dir .. "/folder_link"}))
   end)
 
   it("exits 1: none of the three could be graded", function()
@@ -184,15 +187,15 @@ describe("grade and symbolic links", function()
   it("refuses a SUBMISSION that is a link, naming its target, in its results.json", function()
     local r = results(out, "linked")
     assert.is_false(r.graded)
-    assert.are.equal(dir .. "/linked.lua is a symbolic link (to " .. GOOD .. "): links are not graded, since one can " ..
-      "point at any file on the grader's machine; submit the file itself (the instructor can grade links with " ..
+    assert.are.equal(dir .. "/linked.lua is a symbolic link (to " .. GOOD .. "): links are not graded, since one " ..
+      "can point at any file on the grader's machine; submit the file itself (the instructor can grade links with " ..
       "--follow-links)", r.reason)
   end)
 
   it("refuses a folder whose script is a link", function()
-    assert.are.equal(dir .. "/inner_link/lab.lua is a symbolic link (to " .. GOOD .. "): links are not graded, since " ..
-      "one can point at any file on the grader's machine; submit the file itself (the instructor can grade links " ..
-      "with --follow-links)", results(out, "inner_link").reason)
+    assert.are.equal(dir .. "/inner_link/lab.lua is a symbolic link (to " .. GOOD .. "): links are not graded, " ..
+      "since one can point at any file on the grader's machine; submit the file itself (the instructor can grade " ..
+      "links with --follow-links)", results(out, "inner_link").reason)
   end)
 
   it("doesn't enter a link to a folder, and says so", function()

@@ -138,7 +138,8 @@ describe("render -o and --trace write through to what the path names", function(
   end)
 
   it("-o - writes the PNG to standard output, and the script's print() goes to standard error", function()
-    local script = temp.file("talks.lua", "print('hello from the script')\nfunction display() glClear(GL_COLOR_BUFFER_BIT) end\n")
+    local script = temp.file("talks.lua",
+      "print('hello from the script')\nfunction display() glClear(GL_COLOR_BUFFER_BIT) end\n")
     local code, out, err = sh(render{script, "-o", "-", "--size", "20x10"})
     assert.are.same({0, "hello from the script\n"}, {code, err})
     assert_png(out, 20, 10)
@@ -191,8 +192,9 @@ describe("watch -o", function()
     local fifo, got = dir .. "/live.png", dir .. "/got.png"
     local script = temp.file("lab.lua", "function display() glClear(GL_COLOR_BUFFER_BIT) end\n")
     assert.are.equal(0, (sh("mkfifo " .. q(fifo))))
-    local code, _, err = sh("timeout 30 cat " .. q(fifo) .. " > " .. q(got) .. " & reader=$!; LP_NUM_THREADS=0 " .. q(EXE) ..
-      " watch " .. q(script) .. " -o " .. q(fifo) .. " --size 24x12 --max-reloads 0; status=$?; wait $reader; " ..
+    local code, _, err = sh("timeout 30 cat " .. q(fifo) .. " > " .. q(got) .. " & reader=$!; " ..
+      "LP_NUM_THREADS=0 " .. q(EXE) .. " watch " .. q(script) .. " -o " .. q(fifo) .. " --size 24x12 --max-reloads 0; " ..
+      "status=$?; wait $reader; " ..
       "exit $status")
     assert.are.same({0, ""}, {code, err})
     assert.are.equal("named pipe", mode(fifo))
@@ -242,7 +244,7 @@ describe("a write that fails is reported with the system's reason", function()
     assert.are.same({"out.png"}, entries(dir))
   end)
 
-  it("grade under a file-size limit names each file it could not write and exits 3 (the small summary.csv fits)", function()
+  it("grade under a file-size limit names each file it could not write, exits 3; the small summary.csv fits", function()
     local out = temp.dir()
     local code, _, err = sh("trap '' XFSZ; ulimit -f 1; LP_NUM_THREADS=0 " .. q(EXE) .. " grade --quiet --jobs 1 " ..
       "--reference " .. q(SOLUTION) .. " " .. q(CORPUS .. "/ok_scaled.lua") .. " --out " .. q(out))

@@ -187,7 +187,8 @@ function M.resolve(path, reference, follow_links)
   end
   local shown = pick:sub(#real + 2)
   if links[pick] then
-    return {raw_name = raw, shown = path, error = link_refused(path .. "/" .. shown, lfs.symlinkattributes(pick, "target"))}
+    local why = link_refused(path .. "/" .. shown, lfs.symlinkattributes(pick, "target"))
+    return {raw_name = raw, shown = path, error = why}
   end
   return {dir = M.dirname(pick), script = M.basename(pick), shown = shown, raw_name = raw}
 end
