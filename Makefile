@@ -81,15 +81,16 @@ clean:
 
 # The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
 # a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*
-# calls bind to it).
-FREEGLUT_REF_SRC = tests/freeglut/shapes.c core/image.c
-build/tests/freeglut-shapes-glx: $(FREEGLUT_REF_SRC) core/image.h | build/.deps-build
+# calls bind to it). core/image.c writes through core/output_file.c, which
+# also carries its Lua binding, hence lua5.4.
+FREEGLUT_REF_SRC = tests/freeglut/shapes.c core/image.c core/output_file.c
+build/tests/freeglut-shapes-glx: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -o $@ $(FREEGLUT_REF_SRC) $(shell $(PKG_CONFIG) --libs glut gl libpng) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $(FREEGLUT_REF_SRC) $(shell $(PKG_CONFIG) --libs glut gl libpng lua5.4) -lm
 
-build/tests/freeglut-shapes-osmesa: $(FREEGLUT_REF_SRC) core/image.h | build/.deps-build
+build/tests/freeglut-shapes-osmesa: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -DSHAPES_OSMESA -o $@ $(FREEGLUT_REF_SRC) \
-	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng) -lm
+	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng lua5.4) -lm
 
 freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa
