@@ -276,3 +276,61 @@ describe("GLUT shapes in display lists", function()
     end
   end)
 end)
+
+-- Why the scenes above take both matrix stacks in init(): with the same
+-- final matrices and the same vertices, Mesa 22.3's lighting depends on
+-- what a matrix held before its last glLoadIdentity (it keeps the matrix's
+-- classification, which picks the routine that inverts the modelview for
+-- the normals). So a camera the host loaded before display() moved a lit
+-- pixel or two of a C program's frame, shape or no shape. This scene has
+-- no GLUT shape: a lit bumpy strip of plain glBegin/glEnd.
+describe("Mesa's lighting and a matrix's history", function()
+  local function bumpy(history)
+    return table.concat({
+      "glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH)",
+      "function init()",
+      "  glMatrixMode(GL_PROJECTION) glLoadIdentity()",
+      "  glMatrixMode(GL_MODELVIEW) glLoadIdentity() " .. history,
+      "end",
+      "function display()",
+      "  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)",
+      "  glEnable(GL_DEPTH_TEST)",
+      "  glMatrixMode(GL_PROJECTION) glLoadIdentity() glFrustum(-1, 1, -1, 1, 2, 20)",
+      "  glMatrixMode(GL_MODELVIEW) glLoadIdentity()",
+      "  glTranslatef(0, 0, -6) glRotatef(30, 1, 0, 0) glRotatef(40, 0, 1, 0)",
+      "  glEnable(GL_LIGHTING) glEnable(GL_LIGHT0)",
+      "  glLightfv(GL_LIGHT0, GL_POSITION, {1.0, 2.0, 3.0, 0.0})",
+      "  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {1.0, 1.0, 1.0, 1.0})",
+      "  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40)",
+      "  local n = 64",
+      "  for i = 0, n - 1 do",
+      "    glBegin(GL_TRIANGLE_STRIP)",
+      "    for j = 0, n do",
+      "      for _, k in ipairs({i, i + 1}) do",
+      "        local x, y = -2 + 4 * j / n, -2 + 4 * k / n",
+      "        local nx, ny = math.sin(7.3 * x + 3.1 * y), math.cos(5.7 * y - 2.3 * x)",
+      "        glNormal3f(nx, ny, 1.0) glVertex3f(x, y, 0.3 * nx * ny)",
+      "      end",
+      "    end",
+      "    glEnd()",
+      "  end",
+      "end",
+    }, "\n") .. "\n"
+  end
+
+  it("a gluLookAt or glScalef undone by glLoadIdentity still moves lit pixels by a level", function()
+    local function render(history)
+      local frame, err = gs.render("bumpy.lua", {source = bumpy(history), size = SIZE})
+      assert(frame, err and err.message)
+      return frame
+    end
+    local plain = render("")
+    local moved, worst = 0, 0
+    for _, history in ipairs({"gluLookAt(0, 2.5, 5, 0, 0, 0, 0, 1, 0)", "glScalef(2, 2, 2)"}) do
+      local n, r = differ(plain, render(history))
+      moved, worst = moved + n, math.max(worst, r.max_diff)
+    end
+    assert.is_true(moved > 0, "no pixel moved: this Mesa no longer keeps a matrix's history")
+    assert.are.equal(1, worst)
+  end)
+end)
