@@ -107,7 +107,7 @@ for _, s in ipairs(SHAPES) do
       local fn = "glut" .. kind .. s[2]
       CASES[#CASES + 1] = {
         name = kind:lower() .. "_" .. s[1] .. (lit and "_lit" or "_unlit"),
-        fn = fn, lit = lit, args = s[3], lua = lua_call(fn, s[3]),
+        lit = lit, calls = {{fn, s[3]}}, lua = lua_call(fn, s[3]),
       }
     end
   end
@@ -126,18 +126,32 @@ for _, r in ipairs({
   {"rectsv", "glRects", "glRectsv({-2, -1}, {1, 2})", {-2, -1, 1, 2}},
 }) do
   for _, lit in ipairs({true, false}) do
-    CASES[#CASES + 1] = {name = r[1] .. (lit and "_lit" or "_unlit"), fn = r[2], lit = lit, args = r[4], lua = r[3]}
+    CASES[#CASES + 1] = {name = r[1] .. (lit and "_lit" or "_unlit"), lit = lit, calls = {{r[2], r[4]}}, lua = r[3]}
   end
 end
 
-local function cases_file(path)
-  local lines = {}
-  for i, c in ipairs(CASES) do
-    local args = {}
-    for k, a in ipairs(c.args) do args[k] = ("%.17g"):format(a) end
-    lines[i] = ("%s %d %s %s"):format(c.name, c.lit and 1 or 0, c.fn, table.concat(args, " "))
+-- freeglut computes a teaset piece's normals at the size of its first call
+-- in the process and keeps them; a scene is one process. These run in a
+-- reference process of their own, so its first call is the scene's.
+for _, piece in ipairs({{"Teapot", 0.5, 1.2}, {"Teacup", 0.75, 1.5}, {"Teaspoon", 1.25, 2.5}}) do
+  for _, kind in ipairs({"Solid", "Wire"}) do
+    local fn, first, second = "glut" .. kind .. piece[1], piece[2], piece[3]
+    CASES[#CASES + 1] = {
+      name = kind:lower() .. "_" .. piece[1]:lower() .. "_two_sizes", lit = true, own_process = true,
+      calls = {{fn, {first}}, {"glTranslatef", {0, -1.25, 0}}, {fn, {second}}},
+      lua = ("%s(%g) glTranslatef(0, -1.25, 0) %s(%g)"):format(fn, first, fn, second),
+    }
   end
-  write(path, table.concat(lines, "\n") .. "\n")
+end
+
+local function case_line(c)
+  local calls = {}
+  for i, call in ipairs(c.calls) do
+    local args = {}
+    for k, a in ipairs(call[2]) do args[k] = ("%.17g"):format(a) end
+    calls[i] = call[1] .. " " .. table.concat(args, " ")
+  end
+  return ("%s %d %s\n"):format(c.name, c.lit and 1 or 0, table.concat(calls, " ; "))
 end
 
 local function shape_pixels(frame)
@@ -160,12 +174,32 @@ local function start_xvfb()
   assert(display, "Xvfb did not start: " .. read(tmp .. "/xvfb.log"))
 end
 
--- Runs one reference program on every case; its PNGs go to tmp/DIR.
-local function reference(bin, dir)
+-- Runs one reference program on a cases file; its PNGs go to tmp/DIR.
+local function reference(bin, dir, cases)
   assert(sh("mkdir -p " .. q(tmp .. "/" .. dir)))
   local ok = sh(("DISPLAY=:%s %s --size %d --out %s <%s 2>%s"):format(display, q(bin), SIZE,
-    q(tmp .. "/" .. dir), q(tmp .. "/cases.txt"), q(tmp .. "/" .. dir .. ".err")))
+    q(tmp .. "/" .. dir), q(cases), q(tmp .. "/" .. dir .. ".err")))
   assert(ok, bin .. " failed: " .. read(tmp .. "/" .. dir .. ".err"))
+end
+
+-- Every case through both programs: the shared cases in one process each,
+-- each own_process case in a process of its own.
+local function references()
+  local shared = {}
+  for i, c in ipairs(CASES) do
+    if c.own_process then
+      write(tmp .. "/case" .. i .. ".txt", case_line(c))
+    else
+      shared[#shared + 1] = case_line(c)
+    end
+  end
+  write(tmp .. "/cases.txt", table.concat(shared))
+  for _, ref in ipairs({{REF_OSMESA, "osmesa"}, {REF_GLX, "glx"}}) do
+    reference(ref[1], ref[2], tmp .. "/cases.txt")
+    for i, c in ipairs(CASES) do
+      if c.own_process then reference(ref[1], ref[2], tmp .. "/case" .. i .. ".txt") end
+    end
+  end
 end
 
 local function load(dir, c)
@@ -187,10 +221,8 @@ describe("GLUT shapes are freeglut's to the bit", function()
     tmp = os.tmpname()
     os.remove(tmp)
     assert(sh("mkdir -p " .. q(tmp)))
-    cases_file(tmp .. "/cases.txt")
     start_xvfb()
-    reference(REF_OSMESA, "osmesa")
-    reference(REF_GLX, "glx")
+    references()
   end)
 
   teardown(function()

@@ -6,7 +6,7 @@
  *
  * Both read cases from standard input, one a line:
  *
- *   NAME LIT glutCall arg...     e.g.  solid_sphere 1 glutSolidSphere 1.2 24 16
+ *   NAME LIT call arg... [; call arg...]   e.g.  solid_sphere 1 glutSolidSphere 1.2 24 16
  *
  * and write DIR/NAME.png for each (LIT 1: lit, 0: unlit, flat colour).
  * Both need an X display: freeglut's shapes refuse to run before glutInit,
@@ -96,6 +96,7 @@ static int draw_call(const char *call, const double *a, int n)
   } else if (IS(glRectf, 4)) glRectf((GLfloat)a[0], (GLfloat)a[1], (GLfloat)a[2], (GLfloat)a[3]);
   else if (IS(glRectd, 4)) glRectd(a[0], a[1], a[2], a[3]);
   else if (IS(glRecti, 4)) glRecti((GLint)a[0], (GLint)a[1], (GLint)a[2], (GLint)a[3]);
+  else if (IS(glTranslatef, 3)) glTranslatef((GLfloat)a[0], (GLfloat)a[1], (GLfloat)a[2]);
   else if (IS(glRects, 4)) glRects((GLshort)a[0], (GLshort)a[1], (GLshort)a[2], (GLshort)a[3]);
   else return 0;
   return 1;
@@ -110,18 +111,26 @@ static int run_cases(void)
 
   if (!pixels) return 1;
   while (fgets(line, sizeof line, stdin)) {
-    char name[128], call[128], err[256], path[1024];
-    double a[8];
-    int lit, n = 0, used = 0, k;
-    const char *p;
+    char name[128], err[256], path[1024];
+    int lit, used = 0;
+    char *p, *next;
 
-    if (sscanf(line, "%127s %d %127s%n", name, &lit, call, &used) != 3) continue;
-    p = line + used;
-    while (n < 8 && sscanf(p, "%lf%n", &a[n], &k) == 1) { p += k; n++; }
+    if (sscanf(line, "%127s %d%n", name, &lit, &used) != 2) continue;
     set_state(lit);
-    if (!draw_call(call, a, n)) {
-      fprintf(stderr, "freeglut-shapes: unknown case '%s' with %d arguments\n", call, n);
-      return 2;
+    for (p = line + used; p; p = next) {
+      char call[128];
+      double a[8];
+      int n = 0, k;
+
+      next = strchr(p, ';');
+      if (next) *next++ = '\0';
+      if (sscanf(p, "%127s%n", call, &k) != 1) continue;
+      p += k;
+      while (n < 8 && sscanf(p, "%lf%n", &a[n], &k) == 1) { p += k; n++; }
+      if (!draw_call(call, a, n)) {
+        fprintf(stderr, "freeglut-shapes: unknown case '%s' with %d arguments\n", call, n);
+        return 2;
+      }
     }
     glFinish();
     if (glGetError() != GL_NO_ERROR) {
