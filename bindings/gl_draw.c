@@ -414,7 +414,8 @@ static void rect_corner(lua_State *L, int arg, RectType type, double c[2])
     lua_Number v = lua_tonumber(L, top);
     lua_Integer n;
     if (!isfinite(v))
-      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s; pass finite numbers", i + 1, isnan(v) ? "NaN" : "infinite"));
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %d is %s; pass finite numbers", i + 1,
+                                            isnan(v) ? "NaN" : "infinite"));
     if (type == RECT_S || type == RECT_I) {
       lua_Integer lo = type == RECT_S ? INT16_MIN : INT32_MIN, hi = type == RECT_S ? INT16_MAX : INT32_MAX;
       if (!lua_isinteger(L, top) && !(lua_numbertointeger(v, &n) && (lua_Number)n == v))

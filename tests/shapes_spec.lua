@@ -47,13 +47,21 @@ local SHAPES = {
   {"sierpinski_sponge", "SierpinskiSponge", {3, 0.25, -0.125, 0.5, 1.7}},
 }
 
+-- A number as the shortest text that reads back as the same double.
+local function num(x)
+  for digits = 1, 17 do
+    local text = ("%." .. digits .. "g"):format(x)
+    if tonumber(text) == x then return text end
+  end
+end
+
 -- The Lua form of a call: the sponge's offset is a table, as C's double[3].
 local function lua_call(fn, args)
   if fn:match("SierpinskiSponge$") then
-    return ("%s(%d, {%.17g, %.17g, %.17g}, %.17g)"):format(fn, args[1], args[2], args[3], args[4], args[5])
+    return ("%s(%d, {%s, %s, %s}, %s)"):format(fn, args[1], num(args[2]), num(args[3]), num(args[4]), num(args[5]))
   end
   local parts = {}
-  for i, a in ipairs(args) do parts[i] = ("%.17g"):format(a) end
+  for i, a in ipairs(args) do parts[i] = num(a) end
   return fn .. "(" .. table.concat(parts, ", ") .. ")"
 end
 
@@ -268,8 +276,8 @@ describe("GLUT shape arguments", function()
   end)
 
   it("refuses a size that overflows the float freeglut computes in", function()
-    assert.are.equal("shapes.lua:2: bad argument #1 to 'glutSolidTeacup' (1e+39 overflows the float GLUT computes its shapes in)",
-      scene_error("glutSolidTeacup(1e39)"))
+    assert.are.equal("shapes.lua:2: bad argument #1 to 'glutSolidTeacup' "
+      .. "(1e+39 overflows the float GLUT computes its shapes in)", scene_error("glutSolidTeacup(1e39)"))
   end)
 
   it("refuses arguments to a polyhedron, which takes none", function()
@@ -300,7 +308,8 @@ describe("GLUT shapes in display lists", function()
       assert(frame, err and err.message)
       return frame
     end
-    for _, call in ipairs({"glutSolidTeapot(1.1)", "glutSolidSierpinskiSponge(4, {0, 0, 0}, 1.5)", "glutWireTorus(0.4, 1.1, 14, 26)"}) do
+    for _, call in ipairs({"glutSolidTeapot(1.1)", "glutSolidSierpinskiSponge(4, {0, 0, 0}, 1.5)",
+                           "glutWireTorus(0.4, 1.1, 14, 26)"}) do
       local direct = render(call)
       local listed = render("local l = glGenLists(1) glNewList(l, GL_COMPILE) " .. call .. " glEndList() glCallList(l)")
       assert.is_true(shape_pixels(direct) > 100)
