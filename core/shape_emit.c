@@ -1,33 +1,23 @@
-/* shape_emit.c - freeglut's vertex-array draws as glBegin/glEnd; see
+/* shape_emit.c - freeglut's client-array setup for its shapes; see
  * shape_emit.h. */
 #include "shape_emit.h"
 
-static void emit_vertex(const GLfloat *v, const GLfloat *n, const GLfloat *t, int i)
+void shape_arrays_begin(const GLfloat *v, const GLfloat *n, const GLfloat *t)
 {
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, v);
+  glNormalPointer(GL_FLOAT, 0, n);
+  if (t) {
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, t);
+  }
+}
+
+void shape_arrays_end(const GLfloat *t)
+{
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
   if (t)
-    glTexCoord2fv(t + 2 * i);
-  glNormal3fv(n + 3 * i);
-  glVertex3fv(v + 3 * i);
-}
-
-void shape_emit_arrays(GLenum mode, const GLfloat *v, const GLfloat *n,
-                       const GLfloat *t, int first, int count)
-{
-  int i;
-
-  glBegin(mode);
-  for (i = first; i < first + count; i++)
-    emit_vertex(v, n, t, i);
-  glEnd();
-}
-
-void shape_emit_elements(GLenum mode, const GLfloat *v, const GLfloat *n,
-                         const GLfloat *t, const GLushort *idx, int count)
-{
-  int i;
-
-  glBegin(mode);
-  for (i = 0; i < count; i++)
-    emit_vertex(v, n, t, idx[i]);
-  glEnd();
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
 }

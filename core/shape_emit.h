@@ -1,30 +1,27 @@
 /*
  * shape_emit.h - how core/shapes.c and core/shapes_teaset.c hand their
- * vertices to GL.
+ * vertices to GL: as freeglut 3.x does in a compatibility context
+ * (fghDrawGeometrySolid11 and fghDrawGeometryWire11 in fg_geometry.c),
+ * from client-side arrays of GL_FLOAT, drawn with glDrawArrays and
+ * glDrawElements (GL_UNSIGNED_SHORT indices), one call per freeglut call.
  *
- * freeglut 3.x draws its shapes from client-side vertex arrays: one
- * glDrawArrays or glDrawElements per primitive run (fghDrawGeometrySolid11
- * and fghDrawGeometryWire11 in fg_geometry.c).  These two calls issue the
- * same primitives with the same vertices in the same order through
- * glBegin/glEnd instead, one glBegin per freeglut draw call.  Rasterisation
- * depends only on the vertex values and the primitive sequence, so the
- * pixels are freeglut's; immediate mode also compiles into display lists
- * the way every other glsandbox draw does.
- *
- * Per vertex: glTexCoord2fv (when t is given), glNormal3fv, glVertex3fv,
- * all in float, as freeglut's GL_FLOAT arrays feed them.
+ * The same calls, not just the same vertices: GL leaves the current normal
+ * and texture coordinate untouched by array draws (Mesa does, even through
+ * display lists), so a C program that draws after a GLUT shape without
+ * setting its own normal lights it with the normal it had before the
+ * shape; glBegin/glEnd would leave the shape's last normal instead.  And
+ * freeglut turns the arrays off again afterwards, as these do.
  */
 #ifndef GLSANDBOX_SHAPE_EMIT_H
 #define GLSANDBOX_SHAPE_EMIT_H
 
 #include <GL/gl.h>
 
-/* glDrawArrays(mode, first, count) */
-void shape_emit_arrays(GLenum mode, const GLfloat *v, const GLfloat *n,
-                       const GLfloat *t, int first, int count);
-
-/* glDrawElements(mode, count, GL_UNSIGNED_SHORT, idx) */
-void shape_emit_elements(GLenum mode, const GLfloat *v, const GLfloat *n,
-                         const GLfloat *t, const GLushort *idx, int count);
+/* Enables GL_VERTEX_ARRAY and GL_NORMAL_ARRAY (and, with t,
+ * GL_TEXTURE_COORD_ARRAY) on the arrays v, n (and t): 3, 3 and 2 floats a
+ * vertex.  Draw with glDrawArrays/glDrawElements, then shape_arrays_end
+ * with the same t. */
+void shape_arrays_begin(const GLfloat *v, const GLfloat *n, const GLfloat *t);
+void shape_arrays_end(const GLfloat *t);
 
 #endif /* GLSANDBOX_SHAPE_EMIT_H */

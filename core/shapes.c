@@ -32,8 +32,8 @@
  * freeglut's types and evaluation order: float operands stay float (C11
  * with SSE evaluates float arithmetic in float, FLT_EVAL_METHOD 0), sin,
  * cos and sqrt are the double functions freeglut calls, and the result is
- * rounded to float where freeglut rounds it.  The index arrays and the
- * primitive of each draw call are freeglut's too (see shape_emit.h).
+ * rounded to float where freeglut rounds it.  The index arrays, the draw
+ * calls and their primitives are freeglut's too (see shape_emit.h).
  */
 #include "shapes.h"
 #include "shape_emit.h"
@@ -292,18 +292,22 @@ static void poly_build(const PolyData *d, Polyhedron *p)
   }
 }
 
+/* Wire: a line loop per face.  Solid: triangular faces as they are, the
+ * others through the index array of their split. */
 static void poly_draw(const Polyhedron *p, int wire)
 {
   int i;
 
+  shape_arrays_begin(p->verts, p->norms, NULL);
   if (wire) {
     for (i = 0; i < p->faces; i++)
-      shape_emit_arrays(GL_LINE_LOOP, p->verts, p->norms, NULL, i * p->edges, p->edges);
+      glDrawArrays(GL_LINE_LOOP, i * p->edges, p->edges);
   } else if (p->nidx == 0) {
-    shape_emit_arrays(GL_TRIANGLES, p->verts, p->norms, NULL, 0, p->nvert);
+    glDrawArrays(GL_TRIANGLES, 0, p->nvert);
   } else {
-    shape_emit_elements(GL_TRIANGLES, p->verts, p->norms, NULL, p->idx, p->nidx);
+    glDrawElements(GL_TRIANGLES, p->nidx, GL_UNSIGNED_SHORT, p->idx);
   }
+  shape_arrays_end(NULL);
 }
 
 static void poly_shape(int faces, int edges, const GLfloat *v, const GLfloat *n,
@@ -412,12 +416,13 @@ static int sponge(int levels, const GLdouble offset[3], GLfloat scale, int wire)
     return 0;
   }
   sponge_generate(levels, offset, scale, vertices, normals);
+  shape_arrays_begin(vertices, normals, NULL);
   if (wire)
     for (i = 0; i < tetrahedra * TETRAHEDRON_NUM_FACES; i++)
-      shape_emit_arrays(GL_LINE_LOOP, vertices, normals, NULL,
-                        i * TETRAHEDRON_NUM_EDGE_PER_FACE, TETRAHEDRON_NUM_EDGE_PER_FACE);
+      glDrawArrays(GL_LINE_LOOP, i * TETRAHEDRON_NUM_EDGE_PER_FACE, TETRAHEDRON_NUM_EDGE_PER_FACE);
   else
-    shape_emit_arrays(GL_TRIANGLES, vertices, normals, NULL, 0, nvert);
+    glDrawArrays(GL_TRIANGLES, 0, nvert);
+  shape_arrays_end(NULL);
   free(vertices);
   free(normals);
   return 1;
@@ -510,8 +515,10 @@ static void mesh_draw_solid(const Mesh *m, int parts, int per_part)
 {
   int i;
 
+  shape_arrays_begin(m->v, m->n, NULL);
   for (i = 0; i < parts; i++)
-    shape_emit_elements(GL_TRIANGLE_STRIP, m->v, m->n, NULL, m->idx + i * per_part, per_part);
+    glDrawElements(GL_TRIANGLE_STRIP, per_part, GL_UNSIGNED_SHORT, m->idx + i * per_part);
+  shape_arrays_end(NULL);
 }
 
 static void mesh_draw_wire(const Mesh *m, GLenum mode, int parts, int per_part,
@@ -519,10 +526,12 @@ static void mesh_draw_wire(const Mesh *m, GLenum mode, int parts, int per_part,
 {
   int i;
 
+  shape_arrays_begin(m->v, m->n, NULL);
   for (i = 0; i < parts; i++)
-    shape_emit_elements(mode, m->v, m->n, NULL, m->idx + i * per_part, per_part);
+    glDrawElements(mode, per_part, GL_UNSIGNED_SHORT, m->idx + i * per_part);
   for (i = 0; i < parts2; i++)
-    shape_emit_elements(GL_LINE_LOOP, m->v, m->n, NULL, m->idx2 + i * per_part2, per_part2);
+    glDrawElements(GL_LINE_LOOP, per_part2, GL_UNSIGNED_SHORT, m->idx2 + i * per_part2);
+  shape_arrays_end(NULL);
 }
 
 /* ---------------------------------------------------------------- sphere */

@@ -16,11 +16,13 @@
  * has always drawn the teapot, wind clockwise seen from outside (courses
  * wrap them in glFrontFace(GL_CW)).
  *
- * Every function issues only glBegin/glEnd, glNormal3fv, glVertex3fv and
- * (the solid teapot, teacup and teaspoon) glTexCoord2fv.  None touches the
- * matrix stacks or any other state.  Call them outside glBegin/glEnd.  The
- * current normal (and texture coordinate) is left at the last vertex's;
- * GL leaves it undefined after freeglut's array draws.
+ * Every function draws as freeglut draws in a compatibility context: from
+ * client-side float arrays, with glDrawArrays/glDrawElements (see
+ * shape_emit.h), turning GL_VERTEX_ARRAY, GL_NORMAL_ARRAY and (the solid
+ * teapot, teacup and teaspoon) GL_TEXTURE_COORD_ARRAY on and off again.
+ * None touches the matrix stacks or any other state; the current normal
+ * and texture coordinate are left as they were.  Call them outside
+ * glBegin/glEnd.
  *
  * Functions that return int return 0 when memory for the vertices could
  * not be had (nothing is drawn then) and 1 otherwise.

@@ -332,11 +332,15 @@ static void teaset(const Piece *piece, Cache *c, GLfloat scale, int wire)
   }
 
   if (wire) {
+    shape_arrays_begin(c->verts, c->norms, NULL);
     for (p = 0; p < piece->n_patches * n_subdivs * 2; p++)
-      shape_emit_elements(GL_LINE_STRIP, c->verts, c->norms, NULL, c->idx + p * n_subdivs, n_subdivs);
+      glDrawElements(GL_LINE_STRIP, n_subdivs, GL_UNSIGNED_SHORT, c->idx + p * n_subdivs);
+    shape_arrays_end(NULL);
   } else {
     int n_triangles = (n_subdivs - 1) * (n_subdivs - 1) * piece->n_patches * 2;
-    shape_emit_elements(GL_TRIANGLES, c->verts, c->norms, c->texcs, c->idx, n_triangles * 3);
+    shape_arrays_begin(c->verts, c->norms, c->texcs);
+    glDrawElements(GL_TRIANGLES, n_triangles * 3, GL_UNSIGNED_SHORT, c->idx);
+    shape_arrays_end(c->texcs);
   }
 }
 
