@@ -3,7 +3,9 @@
 -- freeglut 3.4) from the C program tests/freeglut/shapes.c, with the same
 -- GL state. The C program draws through OSMesa, as glsandbox does, and in a
 -- freeglut window under a private Xvfb (GLX); both must match glsandbox's
--- pixels exactly: threshold 0, no slack, no pixel allowed to differ.
+-- pixels exactly: threshold 0, no slack, no pixel allowed to differ. A few
+-- shapes are also shown in glsandbox's live window (glsandbox run, GLX)
+-- and screenshot against the reference's window.
 -- Both sides render on this machine in the same run, so llvmpipe's
 -- CPU-dependent colour can't come between them.
 
@@ -221,6 +223,45 @@ local function differ(a, b)
   return r.mismatched, r
 end
 
+-- The live window too (glsandbox run, freeglut on GLX): a screenshot of
+-- the script's window against the reference program's window.
+local function poll(fn, timeout)
+  local deadline = gs.clock() + (timeout or 15)
+  while true do
+    local r = fn()
+    if r or gs.clock() > deadline then return r end
+    sh("sleep 0.05")
+  end
+end
+
+local function window_shot(c)
+  local dir = tmp .. "/window_" .. c.name
+  assert(sh("mkdir -p " .. q(dir)))
+  local path = dir .. "/" .. c.name .. ".lua"
+  write(path, (scene_text(c.lit, c.lua):gsub("\n", "\nglutInitWindowSize(" .. SIZE .. ", " .. SIZE .. ")\n", 1)))
+  assert(sh(("DISPLAY=:%s %s run %s >%s 2>&1 & echo $! >%s"):format(display, q(ROOT .. "/build/glsandbox"), q(path),
+    q(dir .. "/out.txt"), q(dir .. "/pid"))))
+  local pid = read(dir .. "/pid"):match("%d+")
+  local shot = poll(function()
+    local p = io.popen(("DISPLAY=:%s xdotool search --name %s 2>/dev/null"):format(display,
+      q("^glsandbox: " .. c.name .. "[.]lua")))
+    local id = p:read("l")
+    p:close()
+    if not id then return nil end
+    local file = dir .. "/shot.png"
+    os.remove(file)
+    if not sh(("DISPLAY=:%s import -window %s png:%s 2>/dev/null"):format(display, id, q(file))) then return nil end
+    -- Until the first frame is up the window is black.
+    local frame = gs.load_png(file)
+    if not frame then return nil end
+    local r, g, b = frame:pixel(0, 0)
+    return r == BACKGROUND[1] and g == BACKGROUND[2] and b == BACKGROUND[3] and shape_pixels(frame) > 150 and frame
+  end)
+  sh("kill " .. pid .. " 2>/dev/null")
+  assert(shot, "no window showed the shape; its output: " .. read(dir .. "/out.txt"))
+  return shot
+end
+
 describe("GLUT shapes are freeglut's to the bit", function()
   setup(function()
     for _, bin in ipairs({REF_GLX, REF_OSMESA}) do
@@ -247,6 +288,15 @@ describe("GLUT shapes are freeglut's to the bit", function()
       local osmesa_px = differ(mine, load("osmesa", c))
       local glx_px = differ(mine, load("glx", c))
       assert.are.same({osmesa = 0, glx = 0}, {osmesa = osmesa_px, glx = glx_px})
+    end)
+  end
+
+  for _, name in ipairs({"solid_teapot_lit", "solid_sphere_lit", "wire_torus_lit"}) do
+    it(name .. ": glsandbox run's window matches freeglut's window in every pixel", function()
+      local c
+      for _, k in ipairs(CASES) do if k.name == name then c = k end end
+      local shot = window_shot(c)
+      assert.are.equal(0, (differ(shot, load("glx", c))))
     end)
   end
 end)
