@@ -84,6 +84,7 @@ typedef struct BindState {
   unsigned display_mode;
   int mode_set;
   int req_width, req_height;
+  ScriptPos window_size_pos;  /* the glutInitWindowSize call, for the surface budget's message */
   int redisplay;            /* glutPostRedisplay was called */
   ScriptPos color_mask_off, depth_mask_off;  /* where a mask was last turned off */
   /* What this frame's glClear calls cleared, and where the last one is:

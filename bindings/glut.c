@@ -52,6 +52,7 @@ static int l_glutInitWindowSize(lua_State *L)
   top_level_only(L, "glutInitWindowSize");
   B->req_width = (int)check_range(L, 1, 1, MAX_WINDOW_SIZE);
   B->req_height = (int)check_range(L, 2, 1, MAX_WINDOW_SIZE);
+  caller_line(L, &B->window_size_pos);
   return 0;
 }
 

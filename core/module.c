@@ -157,6 +157,12 @@ static int l_render(lua_State *L)
     req.scene.budget.max_instructions = get_int(L, 2, "max_instructions", 0, 0, (lua_Integer)1 << 50);
     req.scene.budget.max_memory = (size_t)get_int(L, 2, "max_memory", 0, 0, 1 << 16) << 20;
     req.scene.budget.max_seconds = get_num(L, 2, "max_seconds", 0);
+    req.scene.budget.max_surface = (size_t)get_int(L, 2, "max_surface", 0, 0, 1 << 16) << 20;
+    /* count_instructions = false: no count hook, so no instruction budget;
+     * the time budget still holds. The bench measures the hook with it. */
+    lua_getfield(L, 2, "count_instructions");
+    req.scene.budget.uncounted = lua_type(L, -1) == LUA_TBOOLEAN && !lua_toboolean(L, -1);
+    lua_pop(L, 1);
     req.echo = get_bool(L, 2, "echo");
     req.timing = get_bool(L, 2, "timing");
     if (lua_getfield(L, 2, "source") == LUA_TSTRING) req.text = lua_tolstring(L, -1, &req.text_len);

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <sys/time.h>
 #include <unistd.h>
 #include <time.h>
@@ -56,7 +57,7 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
     b->used -= osize;
     return NULL;
   }
-  if (nsize > osize && b->used + (nsize - osize) > b->max_memory) {
+  if (nsize > osize && b->used + (nsize - osize) > b->max_memory && !b->host_allocs) {
     note_refusal(b);
     return NULL;
   }
@@ -67,9 +68,30 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 
 /* }====== */
 
-/* {====== instruction and wall-clock budgets */
+/* {====== instruction and wall-clock budgets
+ *
+ * Instructions: a count hook on every thread, each fire adding its count
+ * to the one budget. Lua 5.4 keeps a hook and its countdown per thread, so
+ * coroutine.create sets the new thread's hook itself and charges it one
+ * HOOK_EVERY up front: the countdown a coroutine takes with it when it dies
+ * is never more than that, so no work in short-lived coroutines goes
+ * uncounted.
+ *
+ * Time: a POSIX timer on CLOCK_MONOTONIC, aimed at the thread that runs
+ * the script, fires at the deadline and every TIMER_REPEAT after. Its
+ * handler arms a count-1 hook on the Lua thread running then (lua_sethook
+ * may be called from a signal handler, lua.c's SIGINT does the same), so a
+ * loop of costly C calls stops after the call in flight, whatever the
+ * instruction count. The hook itself never reads the clock.
+ *
+ * A stop is raised from the hook, where Lua runs no hooks: a message
+ * handler (xpcall's) would run unhooked there, so xpcall's handler is
+ * skipped once the budget is spent (safe_xpcall), and every thread raises
+ * the stop again at each instruction (a count-1 hook) so no pcall can
+ * swallow it. coroutine.resume and wrap raise it in the resumer. */
 
 #define HOOK_EVERY 1000
+#define TIMER_REPEAT_NS 20000000L  /* 20 ms: re-arms a thread switched to just as the timer fired */
 
 static Budget *budget_of(lua_State *L)
 {
@@ -78,51 +100,81 @@ static Budget *budget_of(lua_State *L)
   return ud;
 }
 
+static void budget_hook(lua_State *L, lua_Debug *ar);
+
+static void arm_thread(lua_State *L, int every)
+{
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, every);
+}
+
+/* The stop again, in any thread: its hook fires at every instruction, so a
+ * pcall that catches this is stopped at its next one. */
+_Noreturn static void raise_stop(lua_State *L, Budget *b)
+{
+  arm_thread(L, 1);
+  b->host_allocs++;
+  lua_pushstring(L, b->stop_message);
+  b->host_allocs--;
+  lua_error(L);
+  abort();  /* lua_error does not return */
+}
+
+static int watchdog_on_flag(void);
+
 static void budget_hook(lua_State *L, lua_Debug *ar)
 {
   Budget *b = budget_of(L);
   if (!b->killed) {
-    b->instructions += HOOK_EVERY;
-    int over_count = b->instructions > b->max_instructions;
-    if (!over_count && monotonic_seconds() <= b->deadline) {
-      if (lua_getinfo(L, "Sl", ar) && ar->currentline > 0) {
+    int every = lua_gethookcount(L);
+    b->instructions += every;
+    int over_count = !b->uncounted && b->instructions > b->max_instructions;
+    if (!over_count && !b->time_up) {
+      /* A count-1 hook left from an earlier stop or a stale timer signal. */
+      if (every != HOOK_EVERY) {
+        if (b->uncounted) lua_sethook(L, NULL, 0, 0);
+        else arm_thread(L, HOOK_EVERY);
+      }
+      if (watchdog_on_flag() && lua_getinfo(L, "Sl", ar) && ar->currentline > 0) {
         snprintf(b->last_source, sizeof b->last_source, "%s", ar->short_src);
         b->last_line = ar->currentline;
       }
       return;
     }
+    char where[300] = "";
+    if (lua_getinfo(L, "Sl", ar) && ar->currentline > 0)
+      snprintf(where, sizeof where, "%s:%d: ", ar->short_src, ar->currentline);
     if (over_count)
       snprintf(b->stop_message, sizeof b->stop_message,
-               "instruction budget exceeded: %s ran more than %lld Lua instructions "
-               "(an endless loop?); raise it with --max-instructions", b->phase, b->max_instructions);
+               "%sinstruction budget exceeded: %s ran more than %lld Lua instructions "
+               "(an endless loop?); raise it with --max-instructions", where, b->phase, b->max_instructions);
     else
       snprintf(b->stop_message, sizeof b->stop_message,
-               "time budget exceeded: %s ran longer than %g s; raise it with --max-seconds",
-               b->phase, b->max_seconds);
+               "%stime budget exceeded: %s ran longer than %g s; raise it with --max-seconds",
+               where, b->phase, b->max_seconds);
     b->killed = 1;
-    /* Fire on every instruction from now on, so a pcall in the script that
-     * swallows this error is stopped again at once, with the same words. */
-    lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1);
   }
-  lua_getinfo(L, "Sl", ar);
-  lua_pushfstring(L, "%s:%d: %s", ar->short_src, ar->currentline, b->stop_message);
-  lua_error(L);
+  raise_stop(L, b);
 }
 
-/* {====== watchdog: the budgets' last line of defence
+/* {====== the timer, and the watchdog it also runs
  *
- * The hook counts Lua instructions, so it never runs while a C function
- * does: a backtracking string pattern (string.find(s, ".-.-.-b") on a long
- * s) can run for hours inside one call. Where nothing else would stop it
- * (the render command arms it; the grader's workers are killed by their
- * parent instead), a once-a-second timer ends the process when a callback
- * has overrun its time budget by WATCHDOG_GRACE seconds. Only
- * async-signal-safe calls in the handler. */
-
-#define WATCHDOG_GRACE 2.0
+ * The hook never runs while a C function does: a backtracking string
+ * pattern (string.find(s, ".-.-.-b") on a long s) can run for hours inside
+ * one call. Where nothing else would stop it (render, watch and the window
+ * turn it on; the grader's workers are killed by their parent instead),
+ * the timer ends the process once a callback has overrun its time budget
+ * by WATCHDOG_GRACE seconds. Only async-signal-safe calls in the handler. */
 
 static volatile sig_atomic_t watchdog_on;
-static Budget *volatile watched;
+static Budget *volatile armed;  /* the budget of the callback running, or NULL */
+static timer_t budget_timer;
+static pid_t timer_pid, timer_tid;  /* the timer is per process (fork drops it) and per thread */
+static int timer_ok;
+
+static int watchdog_on_flag(void)
+{
+  return watchdog_on;
+}
 
 static void write_str(const char *s)
 {
@@ -130,11 +182,8 @@ static void write_str(const char *s)
   (void)r;
 }
 
-static void watchdog_tick(int sig)
+static void watchdog_fire(Budget *b)
 {
-  (void)sig;
-  Budget *b = watched;
-  if (!b || monotonic_seconds() < b->deadline + WATCHDOG_GRACE) return;
   char line[16];
   int n = b->last_line, i = (int)sizeof line - 1;
   line[i] = '\0';
@@ -152,17 +201,72 @@ static void watchdog_tick(int sig)
   _exit(1);
 }
 
-void sandbox_watchdog(int on)
+static void budget_alarm(int sig)
 {
-  if (on == watchdog_on) return;
-  watchdog_on = on;
+  (void)sig;
+  int saved = errno;
+  Budget *b = armed;
+  if (b) {
+    double now = monotonic_seconds();
+    /* A signal from an earlier callback's timer finds a later deadline. */
+    if (now >= b->deadline) {
+      b->time_up = 1;
+      lua_State *running = b->running;
+      if (running) arm_thread(running, 1);
+      if (watchdog_on && now >= b->deadline + WATCHDOG_GRACE) watchdog_fire(b);
+    }
+  }
+  errno = saved;
+}
+
+static int timer_ready(void)
+{
+  pid_t pid = getpid(), tid = (pid_t)syscall(SYS_gettid);
+  if (timer_ok && timer_pid == pid && timer_tid == tid) return 1;
+  if (timer_ok && timer_pid == pid) timer_delete(budget_timer);
+  timer_ok = 0;
+  timer_pid = pid;
+  timer_tid = tid;
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on ? watchdog_tick : SIG_DFL;
+  sa.sa_handler = budget_alarm;
   sa.sa_flags = SA_RESTART;
-  sigaction(SIGALRM, &sa, NULL);
-  struct itimerval t = {{on ? 1 : 0, 0}, {on ? 1 : 0, 0}};
-  setitimer(ITIMER_REAL, &t, NULL);
+  sigemptyset(&sa.sa_mask);
+  if (sigaction(SIGALRM, &sa, NULL) != 0) return 0;
+  /* To this thread only: llvmpipe's threads must not take the signal. */
+  struct sigevent ev;
+  memset(&ev, 0, sizeof ev);
+  ev.sigev_notify = SIGEV_THREAD_ID;
+  ev.sigev_signo = SIGALRM;
+  ev._sigev_un._tid = tid;
+  timer_ok = timer_create(CLOCK_MONOTONIC, &ev, &budget_timer) == 0;
+  return timer_ok;
+}
+
+static void timer_set(double seconds)
+{
+  if (!timer_ok) return;
+  struct itimerspec t;
+  memset(&t, 0, sizeof t);
+  if (seconds > 0) {
+    t.it_value.tv_sec = (time_t)seconds;
+    t.it_value.tv_nsec = (long)((seconds - (double)t.it_value.tv_sec) * 1e9);
+    if (t.it_value.tv_sec == 0 && t.it_value.tv_nsec == 0) t.it_value.tv_nsec = 1;
+    t.it_interval.tv_nsec = TIMER_REPEAT_NS;
+  }
+  timer_settime(budget_timer, 0, &t, NULL);
+}
+
+/* Stops the clock of the callback that ran: after this no signal reads b. */
+static void budget_disarm(void)
+{
+  timer_set(0);
+  armed = NULL;
+}
+
+void sandbox_watchdog(int on)
+{
+  watchdog_on = on;
 }
 
 /* }====== */
@@ -176,18 +280,158 @@ void sandbox_note_position(lua_State *L)
 
 void budget_arm(lua_State *L, Budget *b, const char *phase)
 {
-  watched = b;
+  budget_disarm();
   b->instructions = 0;
   b->killed = 0;
+  b->time_up = 0;
   b->phase = phase;
-  b->deadline = monotonic_seconds() + b->max_seconds;
   b->last_line = 0;
-  lua_sethook(L, budget_hook, LUA_MASKCOUNT, HOOK_EVERY);
+  b->running = L;
+  if (b->uncounted) lua_sethook(L, NULL, 0, 0);
+  else arm_thread(L, HOOK_EVERY);
+  b->deadline = monotonic_seconds() + b->max_seconds;
+  armed = b;
+  if (timer_ready()) timer_set(b->max_seconds);
+}
+
+/* {====== coroutines under the one budget
+ *
+ * lcorolib.c's create, resume and wrap, with the budget's bookkeeping: the
+ * new thread's hook, the running thread for the timer, and a stop raised
+ * in the resumer instead of returned as a normal false. */
+
+static lua_State *check_coroutine(lua_State *L)
+{
+  lua_State *co = lua_tothread(L, 1);
+  luaL_argexpected(L, co, 1, "coroutine");
+  return co;
+}
+
+static int resume_under_budget(lua_State *L, lua_State *co, int narg)
+{
+  Budget *b = budget_of(L);
+  if (b->killed) raise_stop(L, b);
+  if (!lua_checkstack(co, narg)) {
+    lua_pushliteral(L, "too many arguments to resume");
+    return -1;
+  }
+  lua_xmove(L, co, narg);
+  if (b->time_up) arm_thread(co, 1);
+  b->running = co;
+  int nres;
+  int status = lua_resume(co, L, narg, &nres);
+  b->running = L;
+  if (b->killed) raise_stop(L, b);
+  if (status == LUA_OK || status == LUA_YIELD) {
+    if (!lua_checkstack(L, nres + 1)) {
+      lua_pop(co, nres);
+      lua_pushliteral(L, "too many results to resume");
+      return -1;
+    }
+    lua_xmove(co, L, nres);
+    return nres;
+  }
+  lua_xmove(co, L, 1);
+  return -1;
+}
+
+static int co_create(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TFUNCTION);
+  Budget *b = budget_of(L);
+  if (b->killed) raise_stop(L, b);
+  lua_State *co = lua_newthread(L);
+  if (b->uncounted) {
+    if (b->time_up) arm_thread(co, 1);
+  } else {
+    arm_thread(co, b->time_up ? 1 : HOOK_EVERY);
+    b->instructions += HOOK_EVERY;  /* the countdown it may take with it, charged now */
+  }
+  lua_pushvalue(L, 1);
+  lua_xmove(L, co, 1);
+  return 1;
+}
+
+static int co_resume(lua_State *L)
+{
+  lua_State *co = check_coroutine(L);
+  int r = resume_under_budget(L, co, lua_gettop(L) - 1);
+  if (r < 0) {
+    lua_pushboolean(L, 0);
+    lua_insert(L, -2);
+    return 2;
+  }
+  lua_pushboolean(L, 1);
+  lua_insert(L, -(r + 1));
+  return r + 1;
+}
+
+static int co_wrapped(lua_State *L)
+{
+  lua_State *co = lua_tothread(L, lua_upvalueindex(1));
+  int r = resume_under_budget(L, co, lua_gettop(L));
+  if (r < 0) {
+    int status = lua_status(co);
+    if (status != LUA_OK && status != LUA_YIELD) {
+      status = lua_resetthread(co);  /* close its to-be-closed variables */
+      lua_xmove(co, L, 1);
+    }
+    if (status != LUA_ERRMEM && lua_type(L, -1) == LUA_TSTRING) {
+      luaL_where(L, 1);
+      lua_insert(L, -2);
+      lua_concat(L, 2);
+    }
+    return lua_error(L);
+  }
+  return r;
+}
+
+static int co_wrap(lua_State *L)
+{
+  co_create(L);
+  lua_pushcclosure(L, co_wrapped, 1);
+  return 1;
+}
+
+/* xpcall whose message handler is skipped once a budget is spent: raised
+ * from the hook, the stop would run it with hooks off, where nothing
+ * stops it. The handler is a C closure around the script's. */
+static int budget_message_handler(lua_State *L)
+{
+  if (budget_of(L)->killed) return 1;
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
+static void open_budgeted_coroutines(lua_State *L)
+{
+  lua_getglobal(L, LUA_COLIBNAME);
+  if (lua_type(L, -1) == LUA_TTABLE) {
+    static const luaL_Reg funcs[] = {{"create", co_create}, {"resume", co_resume}, {"wrap", co_wrap}, {NULL, NULL}};
+    luaL_setfuncs(L, funcs, 0);
+  }
+  lua_pop(L, 1);
 }
 
 /* }====== */
 
 /* {====== the allow-listed library */
+
+/* A chunk name given to load() is marked as one: "[load "lab.lua"]:1:",
+ * so its errors can't pose as the script's "lab.lua:1:". The text itself
+ * names a chunk that has no name; Lua shows it as [string "..."] unless it
+ * starts with '@' or '=', when it is marked the same way. */
+static void push_marked_chunkname(lua_State *L, const char *name)
+{
+  enum { SHOWN = 40 };
+  if (*name == '@' || *name == '=') name++;
+  size_t n = strcspn(name, "\r\n");
+  char marked[SHOWN + 16];
+  snprintf(marked, sizeof marked, "=[load \"%.*s%s\"]", (int)(n > SHOWN ? SHOWN : n), name, n > SHOWN ? "..." : "");
+  lua_pushstring(L, marked);
+}
 
 /* load() with text chunks only: hand-made bytecode can crash the VM. The
  * arguments are checked here, where an error names the script's line and
@@ -196,18 +440,79 @@ static int safe_load(lua_State *L)
 {
   int n = lua_gettop(L);
   if (lua_type(L, 1) != LUA_TFUNCTION && !lua_isstring(L, 1)) luaL_typeerror(L, 1, "string or function");
-  luaL_optstring(L, 2, NULL);
+  const char *name = luaL_optstring(L, 2, NULL);
   luaL_optstring(L, 3, NULL);
   if (n > 4) lua_settop(L, n = 4);
   /* Pad chunkname and mode, but keep env absent if it was: load() treats
    * an absent env (use the globals) differently from a nil one. */
   if (n < 3) lua_settop(L, 3);
+  if (!name && lua_type(L, 1) == LUA_TSTRING) {
+    const char *text = lua_tostring(L, 1);
+    if (*text == '@' || *text == '=') name = text;
+  }
+  if (name) {
+    push_marked_chunkname(L, name);
+    lua_replace(L, 2);
+  }
   lua_pushliteral(L, "t");
   lua_replace(L, 3);
   lua_pushvalue(L, lua_upvalueindex(1));
   lua_insert(L, 1);
   lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
   return lua_gettop(L);
+}
+
+/* The originals of the calls wrapped below: the same C functions in every
+ * state, so one copy each. Each wrapper calls its original directly, on its
+ * own stack frame, so the original's argument errors still name it. */
+static lua_CFunction lua_xpcall_fn, lua_find_fn, lua_match_fn, lua_gmatch_fn, lua_gsub_fn;
+
+static int safe_xpcall(lua_State *L)
+{
+  luaL_checktype(L, 2, LUA_TFUNCTION);
+  lua_pushvalue(L, 2);
+  lua_pushcclosure(L, budget_message_handler, 1);
+  lua_replace(L, 2);
+  return lua_xpcall_fn(L);
+}
+
+/* A backtracking pattern can run for hours in one call, where the hook
+ * can't see: the watchdog's message names the line that made it. */
+static void note_for_watchdog(lua_State *L)
+{
+  if (watchdog_on) sandbox_note_position(L);
+}
+
+static int noted_find(lua_State *L) { note_for_watchdog(L); return lua_find_fn(L); }
+static int noted_match(lua_State *L) { note_for_watchdog(L); return lua_match_fn(L); }
+static int noted_gmatch(lua_State *L) { note_for_watchdog(L); return lua_gmatch_fn(L); }
+static int noted_gsub(lua_State *L) { note_for_watchdog(L); return lua_gsub_fn(L); }
+
+static lua_CFunction replace_field(lua_State *L, const char *name, lua_CFunction with)
+{
+  lua_getfield(L, -1, name);
+  lua_CFunction original = lua_tocfunction(L, -1);
+  lua_pop(L, 1);
+  if (original) {
+    lua_pushcfunction(L, with);
+    lua_setfield(L, -2, name);
+  }
+  return original;
+}
+
+/* In every state, trusted ones too: the budgets are the same for all. */
+static void open_budgeted(lua_State *L)
+{
+  open_budgeted_coroutines(L);
+  lua_pushglobaltable(L);
+  lua_xpcall_fn = replace_field(L, "xpcall", safe_xpcall);
+  if (lua_getfield(L, -1, LUA_STRLIBNAME) == LUA_TTABLE) {
+    lua_find_fn = replace_field(L, "find", noted_find);
+    lua_match_fn = replace_field(L, "match", noted_match);
+    lua_gmatch_fn = replace_field(L, "gmatch", noted_gmatch);
+    lua_gsub_fn = replace_field(L, "gsub", noted_gsub);
+  }
+  lua_pop(L, 2);
 }
 
 /* setmetatable, refusing a __gc field. Lua runs finalizers with hooks off
@@ -390,9 +695,22 @@ static void open_sandboxed(lua_State *L)
   lua_pop(L, 2);
 }
 
+/* The last defence: a Lua error outside every protected call is a bug in
+ * the host, never the script's doing. Say so, instead of a bare abort. */
+static int host_panic(lua_State *L)
+{
+  const char *msg = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "an error object that is not a string";
+  fflush(stdout);
+  fprintf(stderr, "glsandbox: internal error: a Lua error escaped the host's protected calls (%s); please "
+          "report it with the script that caused it\n", msg);
+  _exit(3);
+}
+
 lua_State *sandbox_new(Budget *budget, int trusted)
 {
   budget->used = 0;
+  budget->host_allocs = 0;
+  if (budget->max_surface == 0) budget->max_surface = DEFAULT_MAX_SURFACE;
   if (budget->max_memory == 0) budget->max_memory = DEFAULT_MAX_MEMORY;
   if (budget->max_instructions <= 0) budget->max_instructions = DEFAULT_MAX_INSTRUCTIONS;
   if (budget->max_seconds <= 0) budget->max_seconds = DEFAULT_MAX_SECONDS;
@@ -400,8 +718,10 @@ lua_State *sandbox_new(Budget *budget, int trusted)
   lua_State *L = lua_newstate(capped_alloc, budget);
   if (!L) return NULL;
   budget->L = L;
+  lua_atpanic(L, host_panic);
   if (trusted) luaL_openlibs(L);
   else open_sandboxed(L);
+  open_budgeted(L);
   budget_arm(L, budget, "the script's top level");
   return L;
 }
@@ -412,8 +732,38 @@ void sandbox_close(lua_State *L)
   /* sandbox_new arms the budget, and a script that fails to load never
    * reaches the sandbox_call that disarms it: the watchdog's next tick
    * must not read the budget once it is freed with its scene. */
-  if (watched == budget_of(L)) watched = NULL;
+  if (armed == budget_of(L)) budget_disarm();
   lua_close(L);
+}
+
+void sandbox_protect_globals(lua_State *L)
+{
+  lua_pushglobaltable(L);
+  if (!lua_getmetatable(L, -1)) {
+    lua_createtable(L, 0, 1);
+    lua_pushvalue(L, -1);
+    lua_setmetatable(L, -3);
+  }
+  lua_pushboolean(L, 0);
+  lua_setfield(L, -2, "__metatable");
+  lua_pop(L, 2);
+}
+
+void sandbox_host_allocs(lua_State *L, int on)
+{
+  Budget *b = budget_of(L);
+  b->host_allocs += on ? 1 : -1;
+}
+
+int sandbox_get_global(lua_State *L, const char *name)
+{
+  sandbox_host_allocs(L, 1);
+  lua_pushglobaltable(L);
+  lua_pushstring(L, name);
+  int t = lua_rawget(L, -2);
+  lua_remove(L, -2);
+  sandbox_host_allocs(L, 0);
+  return t;
 }
 
 /* }====== */
@@ -514,14 +864,17 @@ static int message_handler(lua_State *L)
 int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
 {
   int base = lua_gettop(L) - nargs;
+  Budget *b = budget_of(L);
+  b->host_allocs++;
   lua_pushlightuserdata(L, err);
   lua_pushcclosure(L, message_handler, 1);
+  b->host_allocs--;
   lua_insert(L, base);
   int status = lua_pcall(L, nargs, nresults, base);
-  watched = NULL;
+  budget_disarm();
+  b->running = L;
   lua_remove(L, base);
   if (status == LUA_OK) return 0;
-  Budget *b = budget_of(L);
   if (status == LUA_ERRMEM) {
     snprintf(err->kind, sizeof err->kind, "budget");
     char where[600] = "";
@@ -566,16 +919,69 @@ static void parse_syntax_error(ScriptError *err, const char *msg, const char *pa
   err->traceback[0] = '\0';
 }
 
+/* Lua's parser raises "C stack overflow" from inside load, where no line
+ * is known. The line is the last of the shortest run of whole lines from
+ * the top that fails with the same message: the parser reads them all the
+ * same way up to there. Returns 0 if no prefix fails that way. */
+static int line_of_parse_error(lua_State *L, const char *text, size_t len, const char *chunkname, const char *msg)
+{
+  size_t lo = 0, hi = len, found = 0;
+  int seen = 0;
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    const char *nl = memchr(text + mid, '\n', len - mid);
+    size_t cut = nl ? (size_t)(nl - text) + 1 : len;
+    int same = 0;
+    if (luaL_loadbufferx(L, text, cut, chunkname, "t") != LUA_OK)
+      same = lua_type(L, -1) == LUA_TSTRING && strcmp(lua_tostring(L, -1), msg) == 0;
+    lua_pop(L, 1);
+    if (same) {
+      found = cut;
+      seen = 1;
+      hi = mid;
+    } else {
+      lo = cut;
+    }
+  }
+  if (!seen) return 0;
+  int line = 1;
+  for (const char *p = text; (p = memchr(p, '\n', (size_t)(text + found - 1 - p))) != NULL; p++) line++;
+  return line;
+}
+
 int sandbox_load_buffer(lua_State *L, const char *text, size_t len, const char *path, ScriptError *err)
 {
+  /* As lua5.4 loads a file: past a UTF-8 byte-order mark (Notepad saves
+   * one), and with a first line that starts with '#' (#!/usr/bin/env lua)
+   * left out, its newline kept so the lines keep their numbers. */
+  if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) {
+    text += 3;
+    len -= 3;
+  }
+  if (len > 0 && text[0] == '#') {
+    const char *nl = memchr(text, '\n', len);
+    size_t skip = nl ? (size_t)(nl - text) : len;
+    text += skip;
+    len -= skip;
+  }
   char chunkname[520];
   snprintf(chunkname, sizeof chunkname, "@%s", path);
   int status = luaL_loadbufferx(L, text, len, chunkname, "t");
   if (status == LUA_OK) return 0;
-  if (status == LUA_ERRMEM)
+  if (status == LUA_ERRMEM) {
     script_error_set(err, "budget", path, 0, "memory budget exceeded while compiling the script");
-  else
+  } else if (!has_position(lua_tostring(L, -1))) {
+    char msg[256];
+    snprintf(msg, sizeof msg, "%s", lua_tostring(L, -1));
+    int line = line_of_parse_error(L, text, len, chunkname, msg);
+    if (strcmp(msg, "C stack overflow") == 0)
+      script_error_set(err, "syntax", path, line, "C stack overflow: the code nests more than about 200 levels deep "
+                       "here (parentheses, tables, calls or blocks); split it into smaller parts");
+    else
+      script_error_set(err, "syntax", path, line, "%s", msg);
+  } else {
     parse_syntax_error(err, lua_tostring(L, -1), path);
+  }
   lua_pop(L, 1);
   return -1;
 }

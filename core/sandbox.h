@@ -6,24 +6,37 @@
 #define GLSANDBOX_SANDBOX_H
 
 #include <lua.h>
+#include <signal.h>
 #include <stddef.h>
 
 #define DEFAULT_MAX_MEMORY ((size_t)256 << 20)         /* 256 MiB */
 #define DEFAULT_MAX_INSTRUCTIONS 200000000LL           /* per callback */
 #define DEFAULT_MAX_SECONDS 10.0                       /* per callback */
+/* The GL surface's bytes: 8192x8192 with depth and stencil, at most. */
+#define DEFAULT_MAX_SURFACE ((size_t)512 << 20)
 
+/* A spent budget stops every thread of the state at its next instruction,
+ * message handlers included: the count hook of each thread raises the same
+ * stop again at once, and coroutine.resume/wrap raise it in the resumer.
+ * The time budget is a timer (its signal arms the running thread's hook),
+ * so it holds in a loop of costly C calls too. */
 typedef struct {
   size_t max_memory, used;
   long long max_instructions, instructions;
   double max_seconds, deadline;
+  size_t max_surface;       /* bytes of GL surface (colour, depth, stencil) a scene may ask for */
+  int uncounted;            /* no count hook: no instruction budget (the time budget holds); for the bench */
   const char *phase;        /* "display()", for the budget messages */
+  volatile sig_atomic_t time_up;  /* the timer saw the deadline pass */
   int killed;               /* a budget ran out: every later instruction errs */
-  char stop_message[320];   /* what ran out, repeated to a script that pcalls on */
-  /* Where the hook last saw the script: Lua runs no message handler for a
-   * memory error, so this is the best position such an error can have. */
+  char stop_message[640];   /* "file:line: what ran out", raised again at every later instruction */
+  /* Where the script was before a C call that may run long: the watchdog's
+   * position, and a memory error's (Lua runs no message handler for one). */
   char last_source[256];
   int last_line;
   lua_State *L;             /* the main thread, to place a refused allocation */
+  lua_State *volatile running;  /* the thread running Lua now: the one the timer stops */
+  int host_allocs;          /* the host pushes its own small values: let past the cap */
 } Budget;
 
 typedef struct {
@@ -36,15 +49,26 @@ typedef struct {
 
 lua_State *sandbox_new(Budget *budget, int trusted);
 void sandbox_close(lua_State *L);
-/* Resets the per-callback counters before a callback runs. */
+/* Resets the per-callback counters and starts the clock before a callback
+ * runs; sandbox_call stops it. */
 void budget_arm(lua_State *L, Budget *b, const char *phase);
+/* _G's metatable (the bindings' "did you mean") becomes the host's for
+ * good: getmetatable(_G) is false and setmetatable(_G, ...) fails. */
+void sandbox_protect_globals(lua_State *L);
+/* Pushes the global name, read raw (no metamethod runs), and returns its
+ * type. Safe outside any protected call. */
+int sandbox_get_global(lua_State *L, const char *name);
+/* Between on and off the host's own pushes (a callback's arguments) may
+ * allocate past the memory cap, so they can't raise outside a pcall. */
+void sandbox_host_allocs(lua_State *L, int on);
 double monotonic_seconds(void);
 /* Records the caller's line for the watchdog, before a C call that may
  * run long (the hook, which records it otherwise, can't run inside one). */
 void sandbox_note_position(lua_State *L);
-/* Ends the process when a callback overruns its time budget inside a C
- * function, where the hook can't stop it. For a command that owns its
- * process (render arms it), never for a library caller. */
+/* Ends the process when a callback overruns its time budget by
+ * WATCHDOG_GRACE inside one C function, where no hook can stop it. For a
+ * command that owns its process (render arms it), never for a library caller. */
+#define WATCHDOG_GRACE 2.0
 void sandbox_watchdog(int on);
 
 /* Calls the function under it with nargs arguments and a message handler

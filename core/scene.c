@@ -206,6 +206,7 @@ Scene *scene_new(const SceneOptions *o)
   *(BindState **)lua_getextraspace(s->L) = &s->bind;
   bindings_open(s->L);
   open_host_globals(s->L);
+  sandbox_protect_globals(s->L);
   return s;
 }
 
@@ -230,6 +231,13 @@ static void set_paths(Scene *s, const char *path)
   s->nfiles = 1;
 }
 
+/* A callback, read raw: the host never runs a script's metamethod outside
+ * a protected call. Pushes it and returns its type. */
+static int get_callback(Scene *s, const char *name)
+{
+  return sandbox_get_global(s->L, name);
+}
+
 int scene_load(Scene *s, const char *path, const char *text, size_t len)
 {
   set_paths(s, path);
@@ -239,7 +247,7 @@ int scene_load(Scene *s, const char *path, const char *text, size_t len)
   s->bind.phase = PHASE_LOAD;
   budget_arm(L, &s->opt.budget, "the script's top level");
   if (sandbox_call(L, 0, 0, &s->err)) return -1;
-  int t = lua_getglobal(L, "display");
+  int t = get_callback(s, "display");
   lua_pop(L, 1);
   if (t != LUA_TFUNCTION) {
     script_error_set(&s->err, "runtime", path, 0,
@@ -248,7 +256,7 @@ int scene_load(Scene *s, const char *path, const char *text, size_t len)
                                    : "display is a %s, not a function", lua_typename(L, t));
     return -1;
   }
-  t = lua_getglobal(L, "init");
+  t = get_callback(s, "init");
   lua_pop(L, 1);
   if (t != LUA_TNIL && t != LUA_TFUNCTION) {
     script_error_set(&s->err, "runtime", path, 0, "init is a %s, not a function", lua_typename(L, t));
@@ -362,7 +370,7 @@ static void frame_end_warnings(Scene *s)
 static int call_global(Scene *s, const char *name, Phase phase, const char *label, int nargs)
 {
   lua_State *L = s->L;
-  int t = lua_getglobal(L, name);
+  int t = get_callback(s, name);
   if (t != LUA_TFUNCTION) {
     lua_pop(L, 1 + nargs);
     return 0;
@@ -388,6 +396,22 @@ int scene_start(Scene *s)
   if ((long long)w * ss > max || (long long)h * ss > max) {
     script_error_set(&s->err, "usage", s->path, 0, "%dx%d%s is larger than the %s backend's limit of %d",
                      w, h, ss > 1 ? " supersampled" : "", surface_backend_name(), max);
+    return -1;
+  }
+  /* GL keeps the surface outside the memory budget: charge it to its own
+   * before GL allocates it. */
+  unsigned long long pixel_bytes = 4 + ((mode & (GLUT_DEPTH_BIT | GLUT_STENCIL_BIT)) ? 4 : 0);
+  unsigned long long surface_bytes = (unsigned long long)(w * ss) * (unsigned long long)(h * ss) * pixel_bytes;
+  if (surface_bytes > s->opt.budget.max_surface) {
+    const ScriptPos *at = &B->window_size_pos;
+    int from_script = !s->opt.width && at->line > 0;
+    char sampled[64] = "";
+    if (ss > 1) snprintf(sampled, sizeof sampled, " (%dx%d supersampled %lld times)", w, h, ss);
+    script_error_set(&s->err, "budget", from_script ? at->source : s->path, from_script ? at->line : 0,
+                     "surface budget exceeded: a %lldx%lld GL surface%s with %s takes %llu MiB, more than the %zu MiB "
+                     "allowed; ask for a smaller window, or raise the budget with --max-surface",
+                     w * ss, h * ss, sampled, pixel_bytes > 4 ? "colour, depth and stencil (8 bytes a pixel)"
+                     : "colour only (4 bytes a pixel)", surface_bytes >> 20, s->opt.budget.max_surface >> 20);
     return -1;
   }
   s->spec.width = (int)(w * ss);
@@ -477,7 +501,7 @@ int scene_frame(Scene *s, double time_ms)
 
 int scene_has_callback(Scene *s, const char *name)
 {
-  int t = lua_getglobal(s->L, name);
+  int t = get_callback(s, name);
   lua_pop(s->L, 1);
   return t == LUA_TFUNCTION;
 }
@@ -486,6 +510,7 @@ int scene_callback(Scene *s, const char *name, int nargs, const lua_Integer *arg
 {
   static char label[64];  /* the budget keeps a pointer to it for its messages */
   snprintf(label, sizeof label, "%s()", name);
+  sandbox_host_allocs(s->L, 1);
   for (int i = 0; i < nargs; i++) {
     if (i == 0 && strcmp(name, "keyboard") == 0) {
       char ch = (char)args[0];
@@ -494,6 +519,7 @@ int scene_callback(Scene *s, const char *name, int nargs, const lua_Integer *arg
       lua_pushinteger(s->L, args[i]);
     }
   }
+  sandbox_host_allocs(s->L, 0);
   if (call_global(s, name, PHASE_CALLBACK, label, nargs)) return -1;
   return check_balanced(s, label);
 }

@@ -97,7 +97,7 @@ int window_args_parse(int argc, char **argv, WindowArgs *a)
     int is_flag = strcmp(flag, "--trusted") == 0 || strcmp(flag, "--polling") == 0 || strcmp(flag, "--timing") == 0;
     int takes_value = strcmp(flag, "--size") == 0 || strcmp(flag, "--eye") == 0 || strcmp(flag, "--target") == 0 ||
                       strcmp(flag, "--max-instructions") == 0 || strcmp(flag, "--max-memory") == 0 ||
-                      strcmp(flag, "--max-seconds") == 0;
+                      strcmp(flag, "--max-seconds") == 0 || strcmp(flag, "--max-surface") == 0;
     if (!is_flag && !takes_value) {
       if (strcmp(flag, "--frames") == 0 || strcmp(flag, "--time") == 0 || strcmp(flag, "--supersample") == 0 ||
           strcmp(flag, "-o") == 0 || strcmp(flag, "--output") == 0)
@@ -122,6 +122,8 @@ int window_args_parse(int argc, char **argv, WindowArgs *a)
       if (!(r = parse_number(value, flag, 1, 65536, 1, &v))) a->budget.max_memory = (size_t)v << 20;
     } else if (strcmp(flag, "--max-seconds") == 0) {
       if (!(r = parse_number(value, flag, 0.001, 86400, 0, &v))) a->budget.max_seconds = v;
+    } else if (strcmp(flag, "--max-surface") == 0) {
+      if (!(r = parse_number(value, flag, 1, 65536, 1, &v))) a->budget.max_surface = (size_t)v << 20;
     }
     if (r) return r;
   }

@@ -90,6 +90,7 @@ M.scene = {
   ["--max-instructions"] = M.int(1000, 1 << 50),
   ["--max-memory"] = M.int(1, 65536),
   ["--max-seconds"] = M.number(0.001, 86400),
+  ["--max-surface"] = M.int(1, 65536),
 }
 
 function M.merge(...)
@@ -142,7 +143,7 @@ function M.render_options(opts)
     size = opts.size, eye = opts.eye, target = opts.target,
     frames = opts.frames, time = opts.time, supersample = opts.supersample,
     trusted = opts.trusted, max_instructions = opts.max_instructions,
-    max_memory = opts.max_memory, max_seconds = opts.max_seconds,
+    max_memory = opts.max_memory, max_seconds = opts.max_seconds, max_surface = opts.max_surface,
   }
 end
 

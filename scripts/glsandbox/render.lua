@@ -24,6 +24,8 @@ usage: glsandbox render SCRIPT -o OUT.png [options]
   --max-instructions N     Lua instructions per callback (default 200000000)
   --max-memory MIB         memory cap of the script (default 256)
   --max-seconds S          wall time per callback (default 10)
+  --max-surface MIB        GL surface: 4 bytes a pixel, 8 with depth or stencil,
+                           times the supersample squared (default 512)
   --quiet                  don't print teaching warnings
 
 exit status: 0 written, 1 script error (path:line: message on stderr), 2 bad usage

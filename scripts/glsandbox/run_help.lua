@@ -1,6 +1,6 @@
 return [[
 usage: glsandbox run SCRIPT [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--trusted]
-                            [--max-instructions N] [--max-memory MiB] [--max-seconds S]
+                            [--max-instructions N] [--max-memory MiB] [--max-seconds S] [--max-surface MiB]
                             [--polling] [--timing]
 
 Opens SCRIPT in a window and reloads it whenever it, or a file it required,
@@ -50,8 +50,8 @@ Options
                     glutInitWindowSize, else 512x512)
   --eye, --target   the starting camera, as for render
   --trusted         open the whole Lua standard library (an instructor's script)
-  --max-instructions, --max-memory, --max-seconds
-                    the per-callback budgets, as for render; an endless loop
+  --max-instructions, --max-memory, --max-seconds, --max-surface
+                    the budgets, as for render; an endless loop
                     in display() is stopped by them and shown as an error
   --polling         watch the files by polling instead of inotify
   --timing          print, for each reload, how long after the change was seen

@@ -41,6 +41,8 @@ content as it was does not re-render. Ctrl-C stops.
   --max-instructions N     Lua instructions per callback (default 200000000)
   --max-memory MIB         memory cap of the script (default 256)
   --max-seconds S          wall time per callback (default 10)
+  --max-surface MIB        GL surface: 4 bytes a pixel, 8 with depth or stencil,
+                           times the supersample squared (default 512)
   --quiet                  don't print teaching warnings
   --polling                poll the files instead of using inotify (network
                            file systems, containers that lack inotify)
