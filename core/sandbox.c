@@ -723,6 +723,7 @@ lua_State *sandbox_new(Budget *budget, int trusted)
   else open_sandboxed(L);
   open_budgeted(L);
   budget_arm(L, budget, "the script's top level");
+  budget_disarm();  /* the clock starts with the first callback, not while the host sets up */
   return L;
 }
 

@@ -410,7 +410,7 @@ int scene_start(Scene *s)
     script_error_set(&s->err, "budget", from_script ? at->source : s->path, from_script ? at->line : 0,
                      "surface budget exceeded: a %lldx%lld GL surface%s with %s takes %llu MiB, more than the %zu MiB "
                      "allowed; ask for a smaller window, or raise the budget with --max-surface",
-                     w * ss, h * ss, sampled, pixel_bytes > 4 ? "colour, depth and stencil (8 bytes a pixel)"
+                     w * ss, h * ss, sampled, pixel_bytes > 4 ? "colour and depth/stencil (8 bytes a pixel)"
                      : "colour only (4 bytes a pixel)", surface_bytes >> 20, s->opt.budget.max_surface >> 20);
     return -1;
   }
