@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <lauxlib.h>
 #include <lualib.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -78,7 +79,7 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
  * uncounted.
  *
  * Time: a POSIX timer on CLOCK_MONOTONIC, aimed at the thread that runs
- * the script, fires at the deadline and every TIMER_REPEAT after. Its
+ * the script, fires at the deadline and every TIMER_REPEAT_NS after. Its
  * handler arms a count-1 hook on the Lua thread running then (lua_sethook
  * may be called from a signal handler, lua.c's SIGINT does the same), so a
  * loop of costly C calls stops after the call in flight, whatever the
@@ -91,7 +92,7 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
  * swallow it. coroutine.resume and wrap raise it in the resumer. */
 
 #define HOOK_EVERY 1000
-#define TIMER_REPEAT_NS 20000000L  /* 20 ms: re-arms a thread switched to just as the timer fired */
+#define TIMER_REPEAT_NS 50000000L  /* 50 ms: the watchdog's tick once the deadline has passed */
 
 static Budget *budget_of(lua_State *L)
 {
@@ -168,8 +169,10 @@ static void budget_hook(lua_State *L, lua_Debug *ar)
 static volatile sig_atomic_t watchdog_on;
 static Budget *volatile armed;  /* the budget of the callback running, or NULL */
 static timer_t budget_timer;
-static pid_t timer_pid, timer_tid;  /* the timer is per process (fork drops it) and per thread */
-static int timer_ok;
+static int timer_ok, timer_running;
+/* The timer signals the thread that made it; fork() doesn't copy it. */
+static int timer_generation;
+static _Thread_local int my_timer_generation;
 
 static int watchdog_on_flag(void)
 {
@@ -219,14 +222,20 @@ static void budget_alarm(int sig)
   errno = saved;
 }
 
+static void timer_lost_in_fork(void)
+{
+  timer_ok = timer_running = 0;
+  timer_generation++;
+}
+
 static int timer_ready(void)
 {
-  pid_t pid = getpid(), tid = (pid_t)syscall(SYS_gettid);
-  if (timer_ok && timer_pid == pid && timer_tid == tid) return 1;
-  if (timer_ok && timer_pid == pid) timer_delete(budget_timer);
-  timer_ok = 0;
-  timer_pid = pid;
-  timer_tid = tid;
+  static int atfork_set;
+  if (timer_ok && my_timer_generation == timer_generation) return 1;
+  if (!atfork_set) atfork_set = pthread_atfork(NULL, NULL, timer_lost_in_fork) == 0;
+  if (timer_ok) timer_delete(budget_timer);
+  timer_ok = timer_running = 0;
+  my_timer_generation = ++timer_generation;
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = budget_alarm;
@@ -238,14 +247,16 @@ static int timer_ready(void)
   memset(&ev, 0, sizeof ev);
   ev.sigev_notify = SIGEV_THREAD_ID;
   ev.sigev_signo = SIGALRM;
-  ev._sigev_un._tid = tid;
+  ev._sigev_un._tid = (pid_t)syscall(SYS_gettid);
   timer_ok = timer_create(CLOCK_MONOTONIC, &ev, &budget_timer) == 0;
   return timer_ok;
 }
 
+/* Two system calls a callback (about 2 us each on the bench machine): one
+ * starts the clock, one stops it. */
 static void timer_set(double seconds)
 {
-  if (!timer_ok) return;
+  if (!timer_ok || (seconds <= 0 && !timer_running)) return;
   struct itimerspec t;
   memset(&t, 0, sizeof t);
   if (seconds > 0) {
@@ -254,7 +265,7 @@ static void timer_set(double seconds)
     if (t.it_value.tv_sec == 0 && t.it_value.tv_nsec == 0) t.it_value.tv_nsec = 1;
     t.it_interval.tv_nsec = TIMER_REPEAT_NS;
   }
-  timer_settime(budget_timer, 0, &t, NULL);
+  timer_running = timer_settime(budget_timer, 0, &t, NULL) == 0 && seconds > 0;
 }
 
 /* Stops the clock of the callback that ran: after this no signal reads b. */
@@ -316,11 +327,14 @@ static int resume_under_budget(lua_State *L, lua_State *co, int narg)
     return -1;
   }
   lua_xmove(L, co, narg);
-  if (b->time_up) arm_thread(co, 1);
+  /* The timer arms the thread in b->running: whichever side of this write
+   * its signal lands, the thread that runs next is armed. */
   b->running = co;
+  if (b->time_up) arm_thread(co, 1);
   int nres;
   int status = lua_resume(co, L, narg, &nres);
   b->running = L;
+  if (b->time_up) arm_thread(L, 1);
   if (b->killed) raise_stop(L, b);
   if (status == LUA_OK || status == LUA_YIELD) {
     if (!lua_checkstack(L, nres + 1)) {
