@@ -131,6 +131,11 @@ local function programs(sc, size)
         return t0, concat(sc.twin, {"--size", size, "--frames", frames})
       end}
     elseif sc.key == "immediate" then
+      -- The same render without the instruction budget's count hook (the
+      -- time budget, a timer, still holds): what the hook costs a vertex.
+      list[#list + 1] = {key = "lua_nohook", build = function(frames, out)
+        return nil, {GLSANDBOX, "exec", "bench/frames.lua", sc.lua, size, frames, out, 1, "uncounted"}
+      end}
       list[#list + 1] = {key = "py_trim", build = function(frames, out)
         return TRIM_ENV, concat({PYTHON}, concat(sc.py, {"--size", size, "--frames", sc.py_frames or frames}))
       end}
@@ -157,7 +162,8 @@ end
 
 -- The ratios reported: each the median of the per-round ratios, so the two
 -- programs of a ratio are always compared within one round.
-local PAIRS = {{"lua_c", "lua", "c"}, {"t0", "lua_t0", "c_t0"}, {"py_lua", "py", "lua"}, {"pytrim_lua", "py_trim", "lua"}}
+local PAIRS = {{"lua_c", "lua", "c"}, {"t0", "lua_t0", "c_t0"}, {"py_lua", "py", "lua"}, {"pytrim_lua", "py_trim", "lua"},
+               {"hook", "lua", "lua_nohook"}, {"nohook_c", "lua_nohook", "c"}}
 
 local function pair_ratios(runs)
   local out = {}
@@ -208,6 +214,21 @@ for _, sc in ipairs(SCENES) do
         s.py and ("  PyOpenGL " .. fmt(s.py, 2) .. " ms") or "",
         tostring(diffs[sc.key][size].c.mismatched or diffs[sc.key][size].c.error))
   end
+end
+
+-- A callback's whole fixed cost, the budget's clock included: an empty
+-- display() at 1x1, frame by frame, in this process.
+local callback_us
+do
+  local runs = {}
+  for i = 1, RUNS do
+    local f, err, x = gs.render("empty.lua", {source = "function display() end\n", size = 1, frames = 2000,
+                                              timing = true})
+    if not f then error("the empty scene failed: " .. err.message) end
+    runs[i] = measure.steady(x.frame_ms, 100) * 1000
+  end
+  callback_us = measure.summary(runs)
+  say("an empty display() at 1x1: %s us a frame", fmt(callback_us, 1))
 end
 
 -- Whole process, start to PNG written: glsandbox render against the twin
@@ -653,15 +674,24 @@ for _, key in ipairs({"immediate", "list"}) do
     fmt(s.lua, 2), fmt(s.c, 2), fmt_ratio(s.pairs.lua_c),
     key == "immediate" and ("%.0f ns"):format((s.lua.median - s.c.median) * 1e6 / 1e5) or "— (no vertex calls a frame)")
 end
+w("| immediate mode without the count hook (`count_instructions = false`) | %s | %s | %s | %s |",
+  fmt(imm512.lua_nohook, 2), fmt(imm512.c, 2), fmt_ratio(imm512.pairs.nohook_c),
+  ("%.0f ns"):format((imm512.lua_nohook.median - imm512.c.median) * 1e6 / 1e5))
 w("| C twin, immediate, glibc's default malloc | | %s | | |", fmt(imm512.c_default_malloc, 2))
 w("")
 w("Lua's cost per vertex is the interpreter, not the bindings (section 3's profile: liblua5.4 against")
-w("glsandbox). About a third of it is the sandbox's instruction budget: core/sandbox.c arms a count hook")
-w("(LUA_MASKCOUNT, every 1000 instructions), and while any count hook is set Lua 5.4's VM calls luaG_traceexec")
-w("before every instruction, not only every 1000th. A one-off experiment, not rerun here (glsandbox rebuilt")
-w("with budget_arm's lua_sethook removed, LP_NUM_THREADS=0, 512², medians of 4 runs of 12 frames): 9.7–10.2 ms")
-w("a frame against 10.7–11.3 ms with the hook, the C twin 7.6–8.0 ms. Caching glVertex2f in a local saved")
-w("another 0.3 ms. The rest is Lua's call into a C function and the bindings' argument checks.")
+w("glsandbox). Part of it is the instruction budget: core/sandbox.c sets a count hook (LUA_MASKCOUNT, every")
+w("1000 instructions) on every thread, and while any count hook is set Lua 5.4's VM calls luaG_traceexec before")
+w("every instruction, not only every 1000th. The hook costs %s a vertex in this run (with the hook against",
+  ("%.1f ns"):format((imm512.lua.median - imm512.lua_nohook.median) * 1e6 / 1e5))
+w("without, ratio %s, per-round).", fmt_ratio(imm512.pairs.hook))
+w("The time budget no longer rides on it: a POSIX timer per callback (two timer_settime calls, one to start")
+w("the clock and one to stop it) arms a count-1 hook on the running thread at the deadline, so the hook")
+w("itself reads no clock. The per-instruction trap is Lua's and stays while instructions are counted, so")
+w("the hook's cost is what it was, and the immediate-mode goal stays at ≤ 1.5× C. The clock's own cost is")
+w("inside a callback's fixed cost: an empty display() at 1×1 (the hook and the timer armed, the pcall, the")
+w("camera load, glFinish) takes %s µs a frame.", fmt(callback_us, 1))
+w("The rest is Lua's call into a C function and the bindings' argument checks.")
 w("")
 w("With glibc's default trim threshold, Mesa's immediate mode hands the top of the heap back to the kernel")
 w("and faults it in again many times a frame (strace: about 90 brk calls a frame for these 10^5 points, 6")
