@@ -1,4 +1,5 @@
 #include "keep.h"
+#include "sandbox.h"
 
 #include <lauxlib.h>
 #include <stdio.h>
@@ -142,6 +143,9 @@ int keep_copy(lua_State *from, lua_State *to, char *note, size_t notelen)
   k.notelen = notelen;
   if (notelen) note[0] = '\0';
   int top = lua_gettop(from);
+  /* The old state is read outside any protected call of its own: its
+   * small pushes may pass its memory cap rather than raise there. */
+  sandbox_host_allocs(from, 1);
   lua_pushcfunction(to, copy_keep);
   lua_pushlightuserdata(to, &k);
   if (lua_pcall(to, 1, 0, 0) != LUA_OK) {
@@ -151,5 +155,6 @@ int keep_copy(lua_State *from, lua_State *to, char *note, size_t notelen)
     k.skipped++;  /* keep was not replaced: it stays the empty table scene_new made */
   }
   lua_settop(from, top);
+  sandbox_host_allocs(from, 0);
   return k.skipped;
 }
