@@ -2,7 +2,10 @@
 -- each draw records, `glsandbox render --trace OUT.json`, and every
 -- warning's whole text with the line it names.
 
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
 local gs = require "glsandbox"
+local temp = require "helpers.temp"
 local json = require "dkjson"
 
 local ROOT = (debug.getinfo(1, "S").source:match("^@(.*)/tests/[^/]*$") or ".")
@@ -31,7 +34,7 @@ local function run(args)
 end
 
 local function tmpname(ext)
-  return os.tmpname() .. ext
+  return temp.path("out" .. ext)
 end
 
 describe("teaching warnings", function()
@@ -392,6 +395,6 @@ describe("glsandbox render --trace OUT.json", function()
                         "--trace", bad}
     os.remove(png)
     assert.equal(2, st)
-    assert.equal("glsandbox render: cannot write " .. bad .. ": " .. bad .. ".tmp: No such file or directory\n", out)
+    assert.equal("glsandbox render: cannot write " .. bad .. ": No such file or directory\n", out)
   end)
 end)
