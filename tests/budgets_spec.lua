@@ -7,6 +7,7 @@
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 local gs = require "glsandbox"
 
 local EXE = scene.ROOT .. "/build/glsandbox"
@@ -19,34 +20,24 @@ local function write(path, text)
   f:close()
 end
 
-local function temp_dir()
-  local base = os.tmpname()
-  os.remove(base)
-  assert(os.execute("mkdir -p " .. q(base)))
-  return base
-end
-
 -- Runs a shell command line; returns how it ended ("exit" or "signal"),
 -- its code, stdout and stderr.
 local function sh(cmd)
-  local dir = temp_dir()
+  local dir = temp.dir()
   local _, how, code = os.execute(cmd .. " >" .. q(dir .. "/out") .. " 2>" .. q(dir .. "/err"))
-  local o, e = scene.read(dir .. "/out"), scene.read(dir .. "/err")
-  os.execute("rm -rf " .. q(dir))
-  return how, code, o, e
+  return how, code, scene.read(dir .. "/out"), scene.read(dir .. "/err")
 end
 
 -- `glsandbox render` of a script's text, from a file of that name in a
 -- fresh folder; returns how it ended, its code, the file's path and stderr.
 local function render_cli(name, text, args)
-  local dir = temp_dir()
+  local dir = temp.dir()
   local script = dir .. "/" .. name
   write(script, text)
   local parts = {"LP_NUM_THREADS=0", "timeout", "60", q(EXE), "render", q(script), "-o", q(dir .. "/out.png"),
                  "--size", "16"}
   for _, a in ipairs(args or {}) do parts[#parts + 1] = q(a) end
   local how, code, _, err = sh(table.concat(parts, " "))
-  os.execute("rm -rf " .. q(dir))
   return how, code, script, err
 end
 
@@ -241,10 +232,9 @@ describe("messages", function()
   end)
 
   it("a UTF-8 byte-order mark (Notepad's save) is skipped, the lines keep their numbers", function()
-    local dir = temp_dir()
+    local dir = temp.dir()
     write(dir .. "/bom.lua", "\239\187\191print('read')\nfunction display()\n  error('here')\nend\n")
     local frame, err, extras = gs.render(dir .. "/bom.lua", {size = 8})
-    os.execute("rm -rf " .. q(dir))
     assert.is_nil(frame)
     assert.are.equal(dir .. "/bom.lua:3: here", err.message)
     assert.are.equal("read\n", extras.output)
