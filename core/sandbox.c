@@ -121,6 +121,8 @@ _Noreturn static void raise_stop(lua_State *L, Budget *b)
 }
 
 static int watchdog_on_flag(void);
+/* Set where no timer could be made: the hook reads the clock instead. */
+static int clock_in_hook;
 
 static void budget_hook(lua_State *L, lua_Debug *ar)
 {
@@ -129,6 +131,7 @@ static void budget_hook(lua_State *L, lua_Debug *ar)
     int every = lua_gethookcount(L);
     b->instructions += every;
     int over_count = !b->uncounted && b->instructions > b->max_instructions;
+    if (clock_in_hook && monotonic_seconds() > b->deadline) b->time_up = 1;
     if (!over_count && !b->time_up) {
       /* A count-1 hook left from an earlier stop or a stale timer signal. */
       if (every != HOOK_EVERY) {
@@ -302,7 +305,9 @@ void budget_arm(lua_State *L, Budget *b, const char *phase)
   else arm_thread(L, HOOK_EVERY);
   b->deadline = monotonic_seconds() + b->max_seconds;
   armed = b;
-  if (timer_ready()) timer_set(b->max_seconds);
+  clock_in_hook = !timer_ready();
+  if (clock_in_hook && b->uncounted) arm_thread(L, HOOK_EVERY);  /* no timer: the count hook is the clock */
+  timer_set(b->max_seconds);
 }
 
 /* {====== coroutines under the one budget
@@ -387,7 +392,12 @@ static int co_wrapped(lua_State *L)
   if (r < 0) {
     int status = lua_status(co);
     if (status != LUA_OK && status != LUA_YIELD) {
-      status = lua_resetthread(co);  /* close its to-be-closed variables */
+      Budget *b = budget_of(L);
+      b->running = co;
+      status = lua_resetthread(co);  /* close its to-be-closed variables: they run in co */
+      b->running = L;
+      if (b->time_up) arm_thread(L, 1);
+      if (b->killed) raise_stop(L, b);
       lua_xmove(co, L, 1);
     }
     if (status != LUA_ERRMEM && lua_type(L, -1) == LUA_TSTRING) {

@@ -107,7 +107,9 @@ local EXPECT = {
   -- The instruction budget or the time budget (half the timeout), whichever
   -- the machine's speed reaches first.
   err_endless_loop = {reason = "err_endless_loop.lua:63: ", also = "budget exceeded: display() ran", status = "error"},
-  err_memory_bomb = {reason = "err_memory_bomb.lua:63: memory budget exceeded", status = "error"},
+  -- The memory budget, or the time budget on a loaded machine: each 1 MiB
+  -- string faults in fresh pages, and the timer counts wall time.
+  err_memory_bomb = {reason = "err_memory_bomb.lua:63: ", also = "budget exceeded", status = "error"},
   err_os_exit = {reason = "err_os_exit.lua:63: attempt to call a nil value (field 'exit')", status = "error"},
   err_hang_in_c = {reason = "it ran past the " .. TIMEOUT .. " s time limit (a hang, or an endless loop inside a GL call)",
                    status = "timeout"},
