@@ -462,4 +462,20 @@ function display() end
       assert(ok, e)
     end)
   end)
+
+  describe("a hostile script", function()
+    it("can't make the window's own look-ups of idle and keyboard raise: they read the globals raw", function()
+      -- Trusted, so it can reach _G's metatable; a sandboxed script can't.
+      local src = "debug.getmetatable(_G).__index = function(_, k) error('read ' .. tostring(k)) end\n"
+        .. "function display() end\nfunction keyboard(key) print('key ' .. key) end\n"
+      local w = open_window("hostile_meta", src, "--trusted")
+      local ok, e = pcall(function()
+        keys("a")
+        assert.is_truthy(poll(function() return read(w.out):find("key a\n", 1, true) end), read(w.err))
+        assert.is_true(alive(w), "the window process ended: " .. read(w.err))
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+  end)
 end)
