@@ -947,9 +947,12 @@ static void parse_syntax_error(ScriptError *err, const char *msg, const char *pa
 /* Lua's parser raises "C stack overflow" from inside load, where no line
  * is known. The line is the last of the shortest run of whole lines from
  * the top that fails with the same message: the parser reads them all the
- * same way up to there. Returns 0 if no prefix fails that way. */
+ * same way up to there. A binary search, so about 20 parses: only for
+ * scripts of at most SEARCHED_SCRIPT_BYTES. Returns 0 if not found. */
+#define SEARCHED_SCRIPT_BYTES ((size_t)1 << 20)
 static int line_of_parse_error(lua_State *L, const char *text, size_t len, const char *chunkname, const char *msg)
 {
+  if (len > SEARCHED_SCRIPT_BYTES) return 0;
   size_t lo = 0, hi = len, found = 0;
   int seen = 0;
   while (lo < hi) {
