@@ -1004,7 +1004,7 @@ int sandbox_load_buffer(lua_State *L, const char *text, size_t len, const char *
     int line = line_of_parse_error(L, text, len, chunkname, msg);
     if (strcmp(msg, "C stack overflow") == 0)
       script_error_set(err, "syntax", path, line, "C stack overflow: the code nests more than about 200 levels deep "
-                       "here (parentheses, tables, calls or blocks); split it into smaller parts");
+                       "(parentheses, tables, calls or blocks); split it into smaller parts");
     else
       script_error_set(err, "syntax", path, line, "%s", msg);
   } else {

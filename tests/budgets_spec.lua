@@ -206,7 +206,7 @@ describe("messages", function()
     local source = "function display()\n  local x = 1\n  return " .. ("("):rep(250) .. "x" .. (")"):rep(250)
       .. "\nend\n"
     local err = scene.fail(source)
-    assert.are.equal("inline.lua:3: C stack overflow: the code nests more than about 200 levels deep here "
+    assert.are.equal("inline.lua:3: C stack overflow: the code nests more than about 200 levels deep "
       .. "(parentheses, tables, calls or blocks); split it into smaller parts", err.message)
     assert.are.equal("syntax", err.kind)
     assert.are.equal(3, err.line)
