@@ -61,8 +61,9 @@ end
 
 -- Instructions without end, so only the time budget can stop them.
 local ON_THE_CLOCK = {max_seconds = 0.5, max_instructions = 1 << 50}
--- The time budget plus the C call in flight, with room for a loaded machine.
-local SLACK = 4
+-- The time budget plus the C call in flight, with room for a loaded machine
+-- (and for a sanitizer build, where a 512x512 sphere takes about 0.6 s).
+local SLACK = 3
 
 describe("the host reads the script's callbacks raw", function()
   it("getmetatable(_G) gives the script nothing to change", function()
@@ -162,8 +163,10 @@ describe("a spent budget stops every thread and every handler", function()
 end)
 
 describe("the time budget holds whatever the instruction count", function()
+  -- About 50 ms a sphere: the hook, every 1000 instructions, used to look
+  -- at the clock once every 200 of them, 10 s apart.
   local SPHERES = "glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH)\nfunction display()\n"
-    .. "  for i = 1, 1e6 do glutSolidSphere(1, 1024, 1024) end\nend\n"
+    .. "  for i = 1, 1e6 do glutSolidSphere(1, 512, 512) end\nend\n"
 
   it("a loop of costly C calls stops at the time budget plus the call in flight", function()
     local err, _, took = fails(SPHERES, {max_seconds = 0.5})
@@ -174,7 +177,7 @@ describe("the time budget holds whatever the instruction count", function()
 
   it("the same loop inside a coroutine stops the same way", function()
     local err, _, took = fails("function display()\n"
-      .. "  coroutine.wrap(function() for i = 1, 1e6 do glutSolidSphere(1, 1024, 1024) end end)()\nend\n",
+      .. "  coroutine.wrap(function() for i = 1, 1e6 do glutSolidSphere(1, 512, 512) end end)()\nend\n",
       {max_seconds = 0.5})
     assert.are.equal(time_message(2, 0.5), err.message)
     assert.is_true(took < 0.5 + SLACK, ("took %.2f s"):format(took))
