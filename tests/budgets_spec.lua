@@ -190,6 +190,18 @@ describe("the time budget holds whatever the instruction count", function()
       .. "--max-seconds", err:match("^[^\n]*"))
   end)
 
+  it("glsandbox watch shows the budget's message and goes on watching for a fix", function()
+    local dir = temp.dir()
+    local script = dir .. "/spheres.lua"
+    write(script, SPHERES)
+    local how, code, out, err = sh(("LP_NUM_THREADS=0 timeout 60 %s watch %s -o %s --size 16 --max-seconds 0.5 "
+      .. "--exit-after 2"):format(q(EXE), q(script), q(dir .. "/out.png")))
+    assert.are.same({"exit", 0}, {how, code}, err)
+    assert.are.equal(script .. ":3: time budget exceeded: display() ran longer than 0.5 s; raise it with "
+      .. "--max-seconds", err:match("^[^\n]*"))
+    assert.is_truthy(out:find("watching " .. script, 1, true), out)
+  end)
+
   it("with no instruction budget at all (count_instructions = false) an endless loop stops on the clock", function()
     local err = fails("function display()\n  while true do end\nend\n",
                       {max_seconds = 0.3, count_instructions = false})
