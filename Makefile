@@ -8,7 +8,7 @@ COMMON_SRC = \
   bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
-  core/output_file.c
+  core/output_file.c core/buffer_views.c core/bitmap_font.c core/frame_views.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
 
@@ -39,6 +39,16 @@ build/.deps-test: config.mk
 	@mkdir -p build && touch $@
 
 deps: build/.deps-build build/.deps-test
+
+# The window's font as data for the headless executable, read from the
+# installed freeglut (the headless executable links no freeglut).
+build/gen/font_8x13.h: tools/font_from_freeglut.c | build/.deps-build
+	@mkdir -p build/gen build/tools
+	$(CC) $(ALL_CFLAGS) -o build/tools/font_from_freeglut $< $(shell $(PKG_CONFIG) --libs glut)
+	build/tools/font_from_freeglut $@
+
+build/obj/core/bitmap_font.o: build/gen/font_8x13.h
+build/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
 
 build/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)

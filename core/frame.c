@@ -17,6 +17,7 @@ Frame *frame_alloc(int width, int height, int with_depth, int with_stencil)
   size_t px = (size_t)width * (size_t)height;
   f->width = width;
   f->height = height;
+  f->depth_clear = 1.0f;
   f->rgba = malloc(px * 4);
   if (with_depth) f->depth = malloc(px * sizeof(float));
   if (with_stencil) f->stencil = malloc(px);
@@ -44,6 +45,7 @@ Frame *frame_downsample(const Frame *f, int n)
   if (!d) return NULL;
   d->depth_bits = f->depth_bits;
   d->stencil_bits = f->stencil_bits;
+  d->depth_clear = f->depth_clear;
   double inv = 1.0 / (n * n);
   for (int y = 0; y < h; y++)
     for (int x = 0; x < w; x++) {
@@ -394,6 +396,7 @@ void frame_open(lua_State *L)
   static const luaL_Reg methods[] = {
     {"pixel", frame_pixel}, {"stencil", frame_stencil}, {"depth", frame_depth},
     {"count", frame_count}, {"save", frame_save}, {"trace", frame_trace},
+    {"save_view", frame_save_view},
     {NULL, NULL}
   };
   if (luaL_newmetatable(L, FRAME_MT)) {

@@ -17,6 +17,7 @@ typedef struct Frame {
   float *depth;              /* NULL without a depth buffer */
   unsigned char *stencil;    /* NULL without a stencil buffer */
   int depth_bits, stencil_bits;
+  float depth_clear;         /* glClearDepth's value when read back (1 unless set) */
   Trace *trace;              /* NULL unless asked for */
 } Frame;
 
@@ -30,6 +31,8 @@ Frame *frame_check(lua_State *L, int arg);
 /* Box-filters a frame rendered at n x n samples per pixel. */
 Frame *frame_downsample(const Frame *f, int n);
 void frame_open(lua_State *L);
+/* frame:save_view(path, "stencil"|"depth"|"all"), in core/frame_views.c. */
+int frame_save_view(lua_State *L);
 void trace_push(lua_State *L, const Trace *t);
 
 #endif

@@ -1,5 +1,6 @@
 #include "render.h"
 
+#include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -65,6 +66,7 @@ static Frame *capture(Scene *s, ScriptError *err)
   }
   f->depth_bits = s->bind.depth_bits;
   f->stencil_bits = s->bind.stencil_bits;
+  glGetFloatv(GL_DEPTH_CLEAR_VALUE, &f->depth_clear);
   if (scene_read_rgba(s, f->rgba) || (f->depth && scene_read_depth(s, f->depth)) ||
       (f->stencil && scene_read_stencil(s, f->stencil))) {
     frame_free(f);

@@ -67,8 +67,6 @@ int view_buffer_read(ViewBuffer *v, Scene *s);
  * y = 0 the top row as GLUT reports the mouse. */
 void view_describe(const ViewBuffer *v, const Image *color, int x, int y, char *out, size_t n);
 const char *view_name(BufferView v);
-/* The false colour of a stencil value: 0 is black. */
-void stencil_color(int value, unsigned char rgb[3]);
 
 /* Host drawing: every bit of GL state the script may have set is saved by
  * host_draw_begin and put back by host_draw_end, so the script's next

@@ -5,6 +5,8 @@
  * the script's next frame sees. */
 #include "window.h"
 
+#include "buffer_views.h"
+
 #include <GL/freeglut.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,7 +17,6 @@
 #define CHAR_W 8
 #define LINE_H 15
 #define PAD 6
-#define MAX_LEGEND 12
 
 /* {====== images and read-backs */
 
@@ -69,10 +70,6 @@ static int ensure_capacity(ViewBuffer *v, size_t px)
   return 0;
 }
 
-/* Depths this close to the clear value count as cleared: a 24-bit buffer
- * resolves 6e-8, and a draw at the far plane still differs by more. */
-#define DEPTH_CLEARED_EPS 1e-6f
-
 int view_buffer_read(ViewBuffer *v, Scene *s)
 {
   int w = s->spec.width, h = s->spec.height;
@@ -87,25 +84,16 @@ int view_buffer_read(ViewBuffer *v, Scene *s)
   } else if (v->view == VIEW_STENCIL) {
     if (s->bind.stencil_bits == 0) return 0;
     if (scene_read_stencil(s, v->stencil) != 0) return -1;
-    memset(v->stencil_count, 0, sizeof v->stencil_count);
-    for (size_t i = 0; i < px; i++) v->stencil_count[v->stencil[i]]++;
+    stencil_histogram(v->stencil, px, v->stencil_count);
     v->present = 1;
   } else {
     if (s->bind.depth_bits == 0) return 0;
     if (scene_read_depth(s, v->depth) != 0) return -1;
     glGetFloatv(GL_DEPTH_CLEAR_VALUE, &v->depth_clear);
-    float lo = INFINITY, hi = -INFINITY;
-    int drawn = 0;
-    for (size_t i = 0; i < px; i++) {
-      float d = v->depth[i];
-      if (fabsf(d - v->depth_clear) <= DEPTH_CLEARED_EPS) continue;
-      drawn = 1;
-      if (d < lo) lo = d;
-      if (d > hi) hi = d;
-    }
-    v->depth_drawn = drawn;
-    v->depth_near = drawn ? lo : 0;
-    v->depth_far = drawn ? hi : 0;
+    DepthRange r = depth_range(v->depth, px, v->depth_clear);
+    v->depth_drawn = r.drawn;
+    v->depth_near = r.nearest;
+    v->depth_far = r.farthest;
     v->present = 1;
   }
   return 0;
@@ -113,58 +101,7 @@ int view_buffer_read(ViewBuffer *v, Scene *s)
 
 /* }====== */
 
-/* {====== false colours */
-
-/* Distinct colours for the values a lab uses most (1 and 2 above all);
- * none of them is black, which stays for 0, the cleared value. */
-static const unsigned char PALETTE[16][3] = {
-  {255, 225, 25},   /* 1 yellow */
-  {70, 240, 240},   /* 2 cyan */
-  {240, 50, 230},   /* 3 magenta */
-  {60, 180, 75},    /* 4 green */
-  {245, 130, 48},   /* 5 orange */
-  {0, 130, 200},    /* 6 blue */
-  {210, 245, 60},   /* 7 lime */
-  {250, 190, 212},  /* 8 pink */
-  {0, 128, 128},    /* 9 teal */
-  {220, 190, 255},  /* 10 lavender */
-  {170, 110, 40},   /* 11 brown */
-  {255, 250, 200},  /* 12 beige */
-  {128, 0, 0},      /* 13 maroon */
-  {170, 255, 195},  /* 14 mint */
-  {128, 128, 0},    /* 15 olive */
-  {255, 255, 255},  /* 16 white */
-};
-
-void stencil_color(int value, unsigned char rgb[3])
-{
-  if (value <= 0) {
-    rgb[0] = rgb[1] = rgb[2] = 0;
-  } else if (value <= 16) {
-    memcpy(rgb, PALETTE[value - 1], 3);
-  } else {
-    /* Past the palette: hues spread by the golden ratio, full brightness. */
-    double hue = fmod(value * 0.6180339887, 1.0) * 6.0;
-    int sector = (int)hue;
-    double f = hue - sector;
-    double c[6][3] = {{1, f, 0}, {1 - f, 1, 0}, {0, 1, f}, {0, 1 - f, 1}, {f, 0, 1}, {1, 0, 1 - f}};
-    for (int i = 0; i < 3; i++) rgb[i] = (unsigned char)(55 + 200 * c[sector % 6][i]);
-  }
-}
-
-/* Near is white and far a dark grey; cleared pixels, where nothing was
- * drawn, are black. */
-static void depth_color(const ViewBuffer *v, float d, unsigned char rgb[3])
-{
-  if (fabsf(d - v->depth_clear) <= DEPTH_CLEARED_EPS) {
-    rgb[0] = rgb[1] = rgb[2] = 0;
-    return;
-  }
-  float range = v->depth_far - v->depth_near;
-  float t = range > 0 ? (d - v->depth_near) / range : 0;
-  unsigned char g = (unsigned char)lrintf(255.0f - 200.0f * fminf(1.0f, fmaxf(0.0f, t)));
-  rgb[0] = rgb[1] = rgb[2] = g;
-}
+/* {====== the value under the mouse */
 
 void view_describe(const ViewBuffer *v, const Image *color, int x, int y, char *out, size_t n)
 {
@@ -310,60 +247,6 @@ void draw_text_box(const char *const *lines, int n, int top, int width, int heig
   for (int i = 0; i < n; i++) text_at(PAD, y0 + bh - (i + 1) * LINE_H + 2, lines[i]);
 }
 
-static void draw_legend_stencil(const ViewBuffer *v, int height)
-{
-  (void)height;
-  int values[MAX_LEGEND], n = 0, more = 0;
-  for (int s = 0; s < 256; s++) {
-    if (!v->stencil_count[s]) continue;
-    if (n < MAX_LEGEND) values[n++] = s;
-    else more++;
-  }
-  int rows = n + 1 + (more > 0);
-  int bh = rows * LINE_H + PAD, bw = 26 * CHAR_W;
-  box(0, 0, bw, bh, BOX_BG);
-  glColor4fv(TEXT_FG);
-  int y = bh - LINE_H + 2;
-  text_at(PAD, y, "stencil value: pixels");
-  for (int i = 0; i < n; i++) {
-    y -= LINE_H;
-    unsigned char rgb[3];
-    stencil_color(values[i], rgb);
-    GLfloat sw[4] = {rgb[0] / 255.0f, rgb[1] / 255.0f, rgb[2] / 255.0f, 1};
-    box(PAD, y - 1, PAD + 11, y + 10, sw);
-    if (values[i] == 0) {  /* black on black: outline it */
-      glColor4fv(TEXT_FG);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-      glRecti(PAD, y - 1, PAD + 11, y + 10);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    }
-    char text[64];
-    snprintf(text, sizeof text, "%3d: %ld", values[i], v->stencil_count[values[i]]);
-    glColor4fv(TEXT_FG);
-    text_at(PAD + 16, y, text);
-  }
-  if (more) {
-    y -= LINE_H;
-    char text[64];
-    snprintf(text, sizeof text, "and %d more values", more);
-    text_at(PAD, y, text);
-  }
-}
-
-static void draw_legend_depth(const ViewBuffer *v, int height)
-{
-  char a[96], b[96];
-  const char *lines[3] = {a, b, "cleared (nothing drawn): black"};
-  if (v->depth_drawn) {
-    snprintf(a, sizeof a, "depth near %.6f: white", v->depth_near);
-    snprintf(b, sizeof b, "depth far  %.6f: dark grey", v->depth_far);
-  } else {
-    snprintf(a, sizeof a, "depth: nothing drawn");
-    snprintf(b, sizeof b, "every pixel holds the clear value %.6f", v->depth_clear);
-  }
-  draw_text_box(lines, 3, 0, 40 * CHAR_W, height);
-}
-
 void draw_view(const ViewBuffer *v, int width, int height)
 {
   if (v->view == VIEW_COLOR) return;
@@ -379,25 +262,16 @@ void draw_view(const ViewBuffer *v, int width, int height)
     draw_text_box(lines, 2, 0, width, height);
     return;
   }
-  static unsigned char *img;
-  static size_t img_cap;
-  size_t px = (size_t)v->width * (size_t)v->height;
-  if (px * 4 > img_cap) {
-    unsigned char *p = realloc(img, px * 4);
-    if (!p) return;
-    img = p;
-    img_cap = px * 4;
+  static Image im;
+  if (image_store(&im, v->width, v->height) != 0) return;
+  /* Painted as headless pictures are (core/buffer_views.c), legend and all. */
+  if (v->view == VIEW_STENCIL) {
+    paint_stencil_view(im.rgba, im.width, im.height, v->stencil, v->stencil_count);
+  } else {
+    DepthRange r = {v->depth_clear, v->depth_drawn, v->depth_near, v->depth_far};
+    paint_depth_view(im.rgba, im.width, im.height, v->depth, &r);
   }
-  for (size_t i = 0; i < px; i++) {
-    unsigned char *o = img + i * 4;
-    if (v->view == VIEW_STENCIL) stencil_color(v->stencil[i], o);
-    else depth_color(v, v->depth[i], o);
-    o[3] = 255;
-  }
-  Image im = {v->width, v->height, img};
   draw_image(&im, width, height);
-  if (v->view == VIEW_STENCIL) draw_legend_stencil(v, height);
-  else draw_legend_depth(v, height);
 }
 
 /* }====== */

@@ -3,10 +3,11 @@
 local gs = require "glsandbox"
 local options = require "glsandbox.options"
 local report = require "glsandbox.report"
+local buffer_output = require "glsandbox.buffer_output"
 
 local M = {}
 
-M.HELP = [[
+M.HELP = ([[
 usage: glsandbox render SCRIPT -o OUT.png [options]
 
 OUT.png may be "-" (the PNG on standard output; the script's print() then
@@ -18,9 +19,7 @@ goes to standard error), a FIFO or a device (written through), or a link
   --target X,Y,Z           point the camera looks at
   --frames N               render N frames at 1/60 s steps; the last is written
   --time S                 time of the first frame, in seconds
-  --buffer color|depth|stencil
-                           which buffer to write: stencil as its raw 8-bit values,
-                           depth as 16-bit grey (0 near, 65535 far)
+BUFFER
   --trace OUT.json         write the per-draw GL state trace ("-": standard output)
   --draws N                draw only the first N draws (what step mode shows)
   --supersample N          render at N x the size and box-filter down
@@ -33,11 +32,11 @@ goes to standard error), a FIFO or a device (written through), or a link
   --quiet                  don't print teaching warnings
 
 exit status: 0 written, 1 script error (path:line: message on stderr), 2 bad usage
-]]
+]]):gsub("BUFFER\n", function() return buffer_output.HELP end)
 
 M.spec = options.merge(options.scene, {
   ["--output"] = options.text,
-  ["--buffer"] = options.choice({"color", "depth", "stencil"}),
+  ["--buffer"] = options.choice(buffer_output.CHOICES),
   ["--trace"] = options.text,
   ["--draws"] = options.int(0, 1 << 30),
   ["--quiet"] = options.flag,
@@ -65,18 +64,13 @@ function M.main(args)
     report.script_error(err)
     return (err.kind == "usage" or err.kind == "file") and 2 or 1  -- a missing script is bad usage
   end
-  local buffer = opts.buffer or "color"
-  if buffer == "stencil" and frame.stencil_bits == 0 then
-    io.stderr:write(files[1], ": --buffer stencil: the scene has no stencil buffer; add GLUT_STENCIL to its glutInitDisplayMode\n")
-    return 1
-  end
-  if buffer == "depth" and frame.depth_bits == 0 then
-    io.stderr:write(files[1], ": --buffer depth: the scene has no depth buffer; add GLUT_DEPTH to its glutInitDisplayMode\n")
-    return 1
-  end
-  local ok, why = pcall(frame.save, frame, opts.output, buffer)
-  if not ok then
-    io.stderr:write("glsandbox render: ", tostring(why), "\n")
+  local written, why, fault = buffer_output.write(frame, opts.output, opts.buffer, files[1])
+  if not written then
+    if fault == "scene" then
+      io.stderr:write(why, "\n")
+      return 1
+    end
+    io.stderr:write("glsandbox render: ", why, "\n")
     return 2
   end
   if opts.trace then

@@ -32,8 +32,8 @@ content as it was does not re-render. Ctrl-C stops.
   --target X,Y,Z           point the camera looks at
   --frames N               render N frames at 1/60 s steps; the last is written
   --time S                 time of the first frame, in seconds
-  --buffer color|depth|stencil
-                           which buffer to write (as glsandbox render --help says)
+  --buffer color|stencil|depth|all|stencil-raw|depth-raw
+                           which picture to write (as glsandbox render --help says)
   --trace OUT.json         write the per-draw GL state trace on every render
   --draws N                draw only the first N draws
   --supersample N          render at N x the size and box-filter down
@@ -57,7 +57,7 @@ exit status: 0 stopped (Ctrl-C, --max-reloads, --exit-after), 2 bad usage
 
 M.spec = options.merge(options.scene, {
   ["--output"] = options.text,
-  ["--buffer"] = options.choice({"color", "depth", "stencil"}),
+  ["--buffer"] = options.choice(require("glsandbox.buffer_output").CHOICES),
   ["--trace"] = options.text,
   ["--draws"] = options.int(0, 1 << 30),
   ["--quiet"] = options.flag,
@@ -95,15 +95,8 @@ end
 -- The buffer the user asked for, and the trace: nil on success, else what
 -- went wrong and whether the scene (rather than the output path) is at fault.
 local function write_outputs(frame, script, opts)
-  local buffer = opts.buffer or "color"
-  if buffer == "stencil" and frame.stencil_bits == 0 then
-    return script .. ": --buffer stencil: the scene has no stencil buffer; add GLUT_STENCIL to its glutInitDisplayMode", "scene"
-  end
-  if buffer == "depth" and frame.depth_bits == 0 then
-    return script .. ": --buffer depth: the scene has no depth buffer; add GLUT_DEPTH to its glutInitDisplayMode", "scene"
-  end
-  local ok, why = pcall(frame.save, frame, opts.output, buffer)
-  if not ok then return "glsandbox watch: " .. tostring(why), "output" end
+  local written, why, fault = require("glsandbox.buffer_output").write(frame, opts.output, opts.buffer, script)
+  if not written then return fault == "output" and "glsandbox watch: " .. why or why, fault end
   if opts.trace then
     local trace = frame:trace()
     report.array(trace.draws)
