@@ -205,7 +205,7 @@ void paint_depth_view(unsigned char *rgba, int width, int height, const float *d
     snprintf(b, sizeof b, "depth far  %.6f: dark grey", r->farthest);
   } else {
     snprintf(a, sizeof a, "depth: nothing drawn");
-    snprintf(b, sizeof b, "every pixel holds the clear value %.6f", r->clear);
+    snprintf(b, sizeof b, "all cleared to %.6f", r->clear);
   }
   paint_text_box(rgba, width, height, lines, 3, 0);
 }
