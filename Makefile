@@ -8,7 +8,7 @@ COMMON_SRC = \
   bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
-  core/output_file.c core/buffer_views.c core/bitmap_font.c core/frame_views.c
+  core/output_file.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
 
@@ -16,8 +16,9 @@ COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
 HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)
 WINDOW_OBJ = $(WINDOW_SRC:%.c=build/obj/%.o)
 
-HEADLESS_LIBS = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) 2>/dev/null) -lm
-WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lm
+# giflib ships no pkg-config file.
+HEADLESS_LIBS = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) 2>/dev/null) -lgif -lm
+WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lgif -lm
 PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags lua5.4 libpng 2>/dev/null)
 
 ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)

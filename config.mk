@@ -23,6 +23,6 @@ WINDOW_PKGS = lua5.4 glut gl libpng
 
 # Debian packages: to build, to run the tests, and for the benchmark.
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libosmesa6-dev libpng-dev freeglut3-dev lua-dkjson \
-  lua-filesystem lua-basexx
+  lua-filesystem lua-basexx libgif-dev
 TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick
 BENCH_DEBS = lua-system python3-opengl python3-numpy python3-pil gnuplot-nox

@@ -19,6 +19,7 @@
 #include "watch.h"
 #include "isolate.h"
 #include "output_file.h"
+#include "gif_writer.h"
 
 #include <lauxlib.h>
 #include <math.h>
@@ -137,8 +138,44 @@ static void push_result_extras(lua_State *L, const RenderResult *r)
 }
 
 /* gs.render(path, opts) -> frame | nil, error, extras */
+/* {====== sequences: opts.on_frame(frame, index) for every opts.every-th frame */
+
+typedef struct {
+  lua_State *L;
+  int opts;  /* the stack index of gs.render's options */
+} FrameSink;
+
+static int push_and_call(lua_State *L)
+{
+  Frame *f = lua_touserdata(L, 1);
+  lua_Integer index = lua_tointeger(L, 2);
+  lua_settop(L, 3);
+  frame_push(L, f);
+  lua_pushinteger(L, index);
+  lua_call(L, 2, 0);
+  return 0;
+}
+
+static int call_on_frame(void *ud, int index, Frame *f, char *err, size_t errlen)
+{
+  FrameSink *sink = ud;
+  lua_State *L = sink->L;
+  lua_pushcfunction(L, push_and_call);
+  lua_pushlightuserdata(L, f);
+  lua_pushinteger(L, index);
+  lua_getfield(L, sink->opts, "on_frame");
+  if (lua_pcall(L, 3, 0, 0) == LUA_OK) return 0;
+  const char *msg = lua_tostring(L, -1);
+  snprintf(err, errlen, "%s", msg ? msg : "on_frame raised a non-string error");
+  lua_pop(L, 1);
+  return -1;
+}
+
+/* }====== */
+
 static int l_render(lua_State *L)
 {
+  FrameSink sink = {L, 2};
   const char *path = luaL_checkstring(L, 1);
   RenderRequest req;
   render_request_default(&req);
@@ -167,6 +204,15 @@ static int l_render(lua_State *L)
     req.echo = get_bool(L, 2, "echo");
     req.echo_to_stderr = get_bool(L, 2, "echo_to_stderr");
     req.timing = get_bool(L, 2, "timing");
+    req.every = (int)get_int(L, 2, "every", 1, 1, MAX_FRAMES);
+    int on_frame = lua_getfield(L, 2, "on_frame");
+    lua_pop(L, 1);
+    if (on_frame == LUA_TFUNCTION) {
+      req.on_frame = call_on_frame;
+      req.on_frame_ud = &sink;
+    } else if (on_frame != LUA_TNIL) {
+      return luaL_error(L, "render: on_frame must be a function(frame, index)");
+    }
     if (lua_getfield(L, 2, "source") == LUA_TSTRING) req.text = lua_tolstring(L, -1, &req.text_len);
     lua_pop(L, 1);
   }
@@ -251,6 +297,7 @@ int luaopen_glsandbox(lua_State *L)
   watch_open(L);
   isolate_open(L);
   output_file_lua_open(L);
+  gif_writer_lua_open(L);
   lua_pushinteger(L, DEFAULT_SIZE);
   lua_setfield(L, -2, "DEFAULT_SIZE");
   return 1;

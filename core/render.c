@@ -83,6 +83,40 @@ static Frame *capture(Scene *s, ScriptError *err)
   return f;
 }
 
+/* The frame at the scene's own size: supersampled renders box-filtered. */
+static Frame *capture_sized(Scene *s, ScriptError *err)
+{
+  Frame *f = capture(s, err);
+  if (f && s->opt.supersample > 1) {
+    Frame *small = frame_downsample(f, s->opt.supersample);
+    frame_free(f);
+    f = small;
+    if (!f) script_error_set(err, "gl", s->path, 0, "out of memory downsampling");
+  }
+  return f;
+}
+
+static Frame *capture_final(Scene *s, ScriptError *err)
+{
+  Frame *f = capture_sized(s, err);
+  if (f && s->trace) {
+    f->trace = s->trace;
+    s->trace = NULL;
+    s->bind.trace = NULL;
+  }
+  return f;
+}
+
+static int hand_over(const RenderRequest *req, Scene *s, int index)
+{
+  Frame *f = capture_sized(s, &s->err);
+  if (!f) return -1;
+  char why[1024] = "";
+  if (req->on_frame(req->on_frame_ud, index, f, why, sizeof why) == 0) return 0;
+  script_error_set(&s->err, "output", s->path, 0, "%s", why[0] ? why : "writing a frame of the sequence failed");
+  return -1;
+}
+
 int render_run(const RenderRequest *req, RenderResult *result)
 {
   memset(result, 0, sizeof *result);
@@ -107,6 +141,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
       ok = 0;
     }
   }
+  int every = req->every < 1 ? 1 : req->every;
   for (int i = 0; ok && i < frames; i++) {
     /* Only the last frame is traced: that is the one written. */
     if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
@@ -117,19 +152,9 @@ int render_run(const RenderRequest *req, RenderResult *result)
       surface_present(s->surface);
       result->frame_ms[result->nframe_ms++] = (monotonic_seconds() - frame_start) * 1000.0;
     }
+    if (ok && req->on_frame && i % every == 0) ok = hand_over(req, s, i / every) == 0;
   }
-  Frame *f = ok ? capture(s, &s->err) : NULL;
-  if (f && s->trace) {
-    f->trace = s->trace;
-    s->trace = NULL;
-    s->bind.trace = NULL;
-  }
-  if (f && s->opt.supersample > 1) {
-    Frame *small = frame_downsample(f, s->opt.supersample);
-    frame_free(f);
-    f = small;
-    if (!f) script_error_set(&s->err, "gl", s->path, 0, "out of memory downsampling");
-  }
+  Frame *f = ok ? capture_final(s, &s->err) : NULL;
   result->err = s->err;
   result->nfiles = s->nfiles;
   memcpy(result->files, s->files, sizeof result->files);

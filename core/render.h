@@ -19,6 +19,12 @@ typedef struct {
   int echo;                  /* print() goes to stdout as well */
   int echo_to_stderr;        /* ... to stderr instead: stdout carries the PNG (-o -) */
   int timing;                /* time each frame, glFinish included, into frame_ms */
+  /* A sequence: frames 0, every, 2 * every, ... (counted from 0) are read
+   * back and handed to on_frame, which owns the frame it gets. It returns 0,
+   * or -1 with a sentence in err, which stops the render (error kind "output"). */
+  int every;
+  int (*on_frame)(void *ud, int index, Frame *f, char *err, size_t errlen);
+  void *on_frame_ud;
 } RenderRequest;
 
 typedef struct {

@@ -4,11 +4,13 @@ local gs = require "glsandbox"
 local options = require "glsandbox.options"
 local report = require "glsandbox.report"
 local buffer_output = require "glsandbox.buffer_output"
+local sequence = require "glsandbox.sequence"
 
 local M = {}
 
 M.HELP = ([[
 usage: glsandbox render SCRIPT -o OUT.png [options]
+       glsandbox render SCRIPT --frames N [--every K] -o 'frame%03d.png'|anim.gif [options]
 
 OUT.png may be "-" (the PNG on standard output; the script's print() then
 goes to standard error), a FIFO or a device (written through), or a link
@@ -17,7 +19,9 @@ goes to standard error), a FIFO or a device (written through), or a link
   --size WxH               image size (default: the script's glutInitWindowSize, else 512x512)
   --eye X,Y,Z              camera position (default: the script's camera{})
   --target X,Y,Z           point the camera looks at
-  --frames N               render N frames at 1/60 s steps; the last is written
+  --frames N               render N frames at 1/60 s steps; the last is written,
+                           or, with a sequence's name (below), every K-th
+SEQUENCE
   --time S                 time of the first frame, in seconds
 BUFFER
   --trace OUT.json         write the per-draw GL state trace ("-": standard output)
@@ -32,11 +36,12 @@ BUFFER
   --quiet                  don't print teaching warnings
 
 exit status: 0 written, 1 script error (path:line: message on stderr), 2 bad usage
-]]):gsub("BUFFER\n", function() return buffer_output.HELP end)
+]]):gsub("BUFFER\n", function() return buffer_output.HELP end):gsub("SEQUENCE\n", function() return sequence.HELP end)
 
 M.spec = options.merge(options.scene, {
   ["--output"] = options.text,
   ["--buffer"] = options.choice(buffer_output.CHOICES),
+  ["--every"] = options.int(1, 100000),
   ["--trace"] = options.text,
   ["--draws"] = options.int(0, 1 << 30),
   ["--quiet"] = options.flag,
@@ -51,6 +56,7 @@ function M.main(args)
   if opts.output == "-" and opts.trace == "-" then
     options.usage_error("render: -o - and --trace - would both write to standard output; send one of them to a file")
   end
+  local as_sequence = sequence.wanted(opts)
   local ropts = options.render_options(opts)
   ropts.trace = opts.trace ~= nil
   ropts.draws = opts.draws
@@ -58,13 +64,20 @@ function M.main(args)
   -- Standard output then carries only the PNG or the JSON.
   ropts.echo_to_stderr = opts.output == "-" or opts.trace == "-"
   gs.watchdog(true)
-  local frame, err, extras = gs.render(files[1], ropts)
+  local frame, err, extras
+  if as_sequence then frame, err, extras = sequence.render(files[1], ropts, opts)
+  else frame, err, extras = gs.render(files[1], ropts) end
   if not opts.quiet then report.warnings(extras and extras.warnings) end
+  if not frame and err.kind == "output" then
+    io.stderr:write("glsandbox render: ", err.message, "\n")
+    return 2
+  end
   if not frame then
     report.script_error(err)
     return (err.kind == "usage" or err.kind == "file") and 2 or 1  -- a missing script is bad usage
   end
-  local written, why, fault = buffer_output.write(frame, opts.output, opts.buffer, files[1])
+  local written, why, fault = true, nil, nil
+  if not as_sequence then written, why, fault = buffer_output.write(frame, opts.output, opts.buffer, files[1]) end
   if not written then
     if fault == "scene" then
       io.stderr:write(why, "\n")
