@@ -84,6 +84,35 @@ GifWriter *gif_writer_open(const char *path, int width, int height, int delay_cs
   return w;
 }
 
+/* The frame's own colours when it has at most 256 (GifQuantizeBuffer keeps
+ * 5 bits a channel, so 255 would come out as 248); -1 when it has more. */
+static int exact_palette(GifWriter *w, GifColorType colors[256])
+{
+  enum { SLOTS = 1024 };
+  unsigned key[SLOTS];
+  unsigned char slot_index[SLOTS];
+  memset(key, 0xff, sizeof key);  /* 0xffffffff: empty, never a 24-bit colour */
+  int n = 0;
+  size_t px = (size_t)w->width * (size_t)w->height;
+  for (size_t i = 0; i < px; i++) {
+    unsigned c = (unsigned)w->r[i] << 16 | (unsigned)w->g[i] << 8 | w->b[i];
+    unsigned h = (c * 2654435761u) >> 22;  /* 10 bits: SLOTS */
+    while (key[h] != 0xffffffffu && key[h] != c) h = (h + 1) & (SLOTS - 1);
+    if (key[h] == 0xffffffffu) {
+      if (n == 256) return -1;
+      key[h] = c;
+      slot_index[h] = (unsigned char)n;
+      colors[n].Red = w->r[i];
+      colors[n].Green = w->g[i];
+      colors[n].Blue = w->b[i];
+      n++;
+    }
+    w->index[i] = slot_index[h];
+  }
+  for (int k = n; k < 256; k++) colors[k] = colors[0];
+  return 0;
+}
+
 int gif_writer_add(GifWriter *w, const unsigned char *rgba, char *err, size_t errlen)
 {
   /* GIF rows run top to bottom. */
@@ -98,7 +127,9 @@ int gif_writer_add(GifWriter *w, const unsigned char *rgba, char *err, size_t er
   }
   GifColorType colors[256];
   int ncolors = 256;
-  if (GifQuantizeBuffer((unsigned)w->width, (unsigned)w->height, &ncolors, w->r, w->g, w->b, w->index, colors) ==
+  if (exact_palette(w, colors) == 0) {
+    /* Every colour kept as it is: a flat-shaded frame has few. */
+  } else if (GifQuantizeBuffer((unsigned)w->width, (unsigned)w->height, &ncolors, w->r, w->g, w->b, w->index, colors) ==
       GIF_ERROR) {
     snprintf(err, errlen, "cannot write %s: giflib could not reduce frame %d to 256 colours", w->out.shown, w->frames + 1);
     return -1;
