@@ -37,7 +37,9 @@ local function main()
     return name == nil and 2 or 0
   end
   if name == "run" then
-    io.write(require("glsandbox.run_help"))
+    -- require returns the loader data (the file name) as well: only the text.
+    local text = require("glsandbox.run_help")
+    io.write(text)
     return 0
   end
   local module = commands[name]
