@@ -25,9 +25,9 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps run test test-lua test-window bench install uninstall clean freeglut-ref
+.PHONY: all deps run test test-lua test-window bench install uninstall clean freeglut-ref man
 
-all: build/glsandbox build/glsandbox-window
+all: build/glsandbox build/glsandbox-window build/glsandbox.1
 
 # Missing Debian packages are installed here, as root or through sudo;
 # where neither works, the exact command is printed and make stops.
@@ -61,6 +61,14 @@ build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ)
 build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $^ $(WINDOW_LIBS)
 
+# The man page, from the --help texts: the command list, then each command's own.
+man: build/glsandbox.1
+build/glsandbox.1: build/glsandbox scripts/glsandbox/*.lua tools/man_commands.sh
+	sh tools/man_commands.sh build/glsandbox > build/man-include.txt
+	help2man --no-info --name="fixed-function OpenGL labs in Lua, headless or in a window" \
+	  --version-string="$$(build/glsandbox --version 2>/dev/null || echo unreleased)" \
+	  --include=build/man-include.txt -o $@ build/glsandbox
+
 # The lab in a window where there is a display, else rendered to a PNG.
 SCRIPT ?= examples/reflection/solution.lua
 run: all
@@ -81,14 +89,18 @@ install: all
 	install -m 755 build/glsandbox $(DESTDIR)$(BINDIR)/glsandbox
 	install -m 755 build/glsandbox-window $(DESTDIR)$(LIBEXECDIR)/glsandbox-window
 	install -m 644 scripts/glsandbox/*.lua $(DESTDIR)$(SHAREDIR)/scripts/glsandbox/
-	cp -R examples editor $(DESTDIR)$(SHAREDIR)/
+	cp -R examples editor docs $(DESTDIR)$(SHAREDIR)/
+	install -d $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASH_COMPLETION_DIR)
+	install -m 644 build/glsandbox.1 $(DESTDIR)$(MANDIR)/man1/glsandbox.1
+	install -m 644 completions/glsandbox $(DESTDIR)$(BASH_COMPLETION_DIR)/glsandbox
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/glsandbox
 	rm -rf $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)
+	rm -f $(DESTDIR)$(MANDIR)/man1/glsandbox.1 $(DESTDIR)$(BASH_COMPLETION_DIR)/glsandbox
 
 clean:
-	rm -rf build/obj build/glsandbox build/glsandbox-window
+	rm -rf build/obj build/glsandbox build/glsandbox-window build/glsandbox.1 build/man-include.txt build/gen build/tools
 
 # The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
 # a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*

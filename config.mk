@@ -5,6 +5,9 @@ DESTDIR ?=
 BINDIR = $(PREFIX)/bin
 SHAREDIR = $(PREFIX)/share/glsandbox
 LIBEXECDIR = $(PREFIX)/libexec/glsandbox
+MANDIR = $(PREFIX)/share/man
+# Where bash-completion looks for a command's completion.
+BASH_COMPLETION_DIR ?= $(or $(shell pkg-config --variable=completionsdir bash-completion 2>/dev/null),/usr/share/bash-completion/completions)
 
 CC ?= cc
 PKG_CONFIG ?= pkg-config
@@ -23,6 +26,6 @@ WINDOW_PKGS = lua5.4 glut gl libpng
 
 # Debian packages: to build, to run the tests, and for the benchmark.
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libosmesa6-dev libpng-dev freeglut3-dev lua-dkjson \
-  lua-filesystem lua-basexx libgif-dev
-TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick
+  lua-filesystem lua-basexx libgif-dev help2man
+TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick man-db bash-completion
 BENCH_DEBS = lua-system python3-opengl python3-numpy python3-pil gnuplot-nox
