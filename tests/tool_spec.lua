@@ -7,7 +7,8 @@ local lfs = require "lfs"
 local temp = require "helpers.temp"
 local scene = require "helpers.scene"
 
-local ROOT = scene.ROOT
+-- Absolute: the completion tests run in other folders.
+local ROOT = scene.ROOT:sub(1, 1) == "/" and scene.ROOT or lfs.currentdir() .. "/" .. scene.ROOT
 local EXE = ROOT .. "/build/glsandbox"
 
 local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
@@ -28,7 +29,7 @@ describe("the man page", function()
     for _, cmd in ipairs({"render", "run", "watch", "test", "grade", "exec"}) do
       assert.matches("\n   " .. cmd .. "\n       usage: glsandbox " .. cmd, text, 1, false)
     end
-    assert.matches("%-%-buffer color|stencil|depth|all", text, 1, true)
+    assert.matches("--buffer color|stencil|depth|all", text, 1, true)
   end)
 end)
 
