@@ -2,8 +2,6 @@
  * lists in enums.h, enum_list.h and get_list.h. */
 #include "enums.h"
 
-#include <assert.h>
-#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,15 +10,17 @@
 
 #include "enum_list.h"
 #include "get_list.h"
+#include "glu_glut_list.h"
 
 /* ---- Tables ------------------------------------------------------------ */
 
-#define ENUM_ENTRY_(name, kinds) { #name, (lua_Integer)(name), (unsigned)(kinds) },
+#define ENUM_ENTRY_(name, value, kinds) { #name, (lua_Integer)(value), (unsigned)(kinds) },
 static const GlEnum enums[] = { GL_ENUM_LIST(ENUM_ENTRY_) };
 #undef ENUM_ENTRY_
 #define ENUM_N (sizeof enums / sizeof enums[0])
 
-#define GET_ENTRY_(name, count, type) { #name, (GLenum)(name), (count), (type) },
+#define GET_ENTRY_(name, value, count, type, counted_by) \
+  { #name, (GLenum)(value), (count), (type), (GLenum)(counted_by) },
 static const GlGet gets[] = { GL_GET_LIST(GET_ENTRY_) };
 #undef GET_ENTRY_
 #define GET_N (sizeof gets / sizeof gets[0])
@@ -29,93 +29,62 @@ static const GlGet gets[] = { GL_GET_LIST(GET_ENTRY_) };
 static const char *const kind_phrases[K_KIND_COUNT] = { GL_KIND_LIST(KIND_PHRASE_) };
 #undef KIND_PHRASE_
 
+/* Lookups run on every binding call, so enum_find() is a binary search in
+ * by_value: entry indices sorted by value, ties in list order, so the first
+ * of a run of equal values is the first-listed name.  The generator sorts
+ * it; kind_bits[b] is the OR of the values of kind bit b, for bits_check(). */
+static const uint16_t by_value[] = { GL_ENUM_BY_VALUE };
+static const lua_Integer kind_bits[] = { GL_KIND_VALUE_BITS };
+
+typedef struct { const char *name; lua_Integer value; } NamedInt;
+typedef struct { const char *name; lua_Number value; } NamedNumber;
+#define NAMED_(name, value) { #name, (value) },
+static const NamedInt glu_glut_ints[] = { GLU_GLUT_INT_LIST(NAMED_) };
+static const NamedNumber glu_glut_numbers[] = { GLU_GLUT_NUMBER_LIST(NAMED_) };
+#undef NAMED_
+
+/* A font is the address of its entry here: opaque to scripts, as C's
+ * GLUT_BITMAP_* pointers are, and told apart by glut_font_index(). */
+#define FONT_NAME_(name) #name,
+static const char *const glut_fonts[] = { GLUT_FONT_LIST(FONT_NAME_) };
+#undef FONT_NAME_
+#define FONT_N (sizeof glut_fonts / sizeof glut_fonts[0])
+
 /* ---- Compile-time agreement between the lists --------------------------- */
 
 /* One enumerator per enum_list.h name, holding its kinds.  A name listed
  * twice is a redeclaration error; a get_list.h name missing from
  * enum_list.h is an undeclared EK_ identifier below. */
-#define ENUM_KINDS_(name, kinds) EK_##name = (kinds),
+#define ENUM_KINDS_(name, value, kinds) EK_##name = (kinds),
 enum { GL_ENUM_LIST(ENUM_KINDS_) };
 #undef ENUM_KINDS_
 
-/* One index per get_list.h name (a name listed twice fails the same way);
- * get_find() uses them. */
-#define GET_INDEX_(name, count, type) GI_##name,
-enum { GL_GET_LIST(GET_INDEX_) GET_INDEX_COUNT };
-#undef GET_INDEX_
-
-/* Every get entry is marked K_GET and fits a GET_MAX_VALUES buffer. */
-#define GET_CHECK_(name, count, type) \
+/* Every get entry is marked K_GET and fits a GET_MAX_VALUES buffer, or
+ * has its count from another pname. */
+#define GET_CHECK_(name, value, count, type, counted_by) \
   _Static_assert(EK_##name & K_GET, \
                  #name " is in get_list.h but lacks K_GET in enum_list.h"); \
-  _Static_assert((count) >= 1 && (count) <= GET_MAX_VALUES, \
+  _Static_assert(((count) >= 1 && (count) <= GET_MAX_VALUES) || ((count) == 0 && (counted_by) != 0), \
                  #name " has a count outside 1..GET_MAX_VALUES");
 GL_GET_LIST(GET_CHECK_)
 #undef GET_CHECK_
 
-/* ...and, both lists having unique names, equal counts mean no K_GET name is
- * missing from get_list.h. */
-#define COUNT_K_GET_(name, kinds) + (((kinds) & K_GET) != 0)
-#define COUNT_ONE_(name, count, type) + 1
+/* ...and equal counts mean no K_GET name is missing from get_list.h. */
+#define COUNT_K_GET_(name, value, kinds) + (((kinds) & K_GET) != 0)
+#define COUNT_ONE_(name, value, count, type, counted_by) + 1
 _Static_assert((0 GL_ENUM_LIST(COUNT_K_GET_)) == (0 GL_GET_LIST(COUNT_ONE_)),
                "a name has K_GET in enum_list.h but is not in get_list.h");
 #undef COUNT_K_GET_
 #undef COUNT_ONE_
 
 /* GET_MAX_VALUES is the real maximum, not just a bound. */
-#define COUNT_MAX_(name, count, type) + ((count) == GET_MAX_VALUES)
+#define COUNT_MAX_(name, value, count, type, counted_by) + ((count) == GET_MAX_VALUES)
 _Static_assert((0 GL_GET_LIST(COUNT_MAX_)) > 0, "no entry has GET_MAX_VALUES values");
 #undef COUNT_MAX_
 
-_Static_assert(GET_INDEX_COUNT == sizeof gets / sizeof gets[0], "get index");
-_Static_assert(sizeof enums / sizeof enums[0] <= UINT16_MAX, "by_value holds uint16_t");
-
-/* ---- Value index --------------------------------------------------------
- * Lookups run on every binding call, so enum_find() is a binary search in
- * by_value: entry indices sorted by value, ties in list order, so the first
- * of a run of equal values is the first-listed name.  C cannot sort a table
- * at compile time and a switch cannot hold the shared values (duplicate
- * cases), so the index is built by one qsort on first use, behind
- * pthread_once: any thread may get there first, and after that the data is
- * only read.  kind_bits[b] is the OR of the values of kind bit b, for
- * bits_check(). */
-static uint16_t by_value[ENUM_N];
-static lua_Integer kind_bits[K_KIND_COUNT];
-static pthread_once_t index_once = PTHREAD_ONCE_INIT;
-
-static int cmp_by_value(const void *a, const void *b) {
-  uint16_t i = *(const uint16_t *)a, j = *(const uint16_t *)b;
-  if (enums[i].value != enums[j].value)
-    return enums[i].value < enums[j].value ? -1 : 1;
-  return (i > j) - (i < j);
-}
-
-static void build_index(void) {
-  for (size_t i = 0; i < ENUM_N; i++) {
-    by_value[i] = (uint16_t)i;
-    for (int b = 0; b < K_KIND_COUNT; b++)
-      if (enums[i].kinds & (1u << b))
-        kind_bits[b] |= enums[i].value;
-  }
-  qsort(by_value, ENUM_N, sizeof by_value[0], cmp_by_value);
-#ifndef NDEBUG
-  /* What the ordering rules in enum_list.h promise, checked once: in a run
-   * of equal values no kind bit is on two names (else enum_find could not
-   * pick one), and the first name has a kind, so an alias or a kind-0 value
-   * never describes a value that has a real meaning. */
-  for (size_t s = 0, e; s < ENUM_N; s = e) {
-    for (e = s + 1; e < ENUM_N && enums[by_value[e]].value == enums[by_value[s]].value; e++) {
-      assert(enums[by_value[s]].kinds != 0);
-      for (size_t k = s; k < e; k++)
-        assert((enums[by_value[k]].kinds & enums[by_value[e]].kinds) == 0);
-    }
-  }
-#endif
-}
-
-static void ensure_index(void) {
-  pthread_once(&index_once, build_index);
-}
+_Static_assert(sizeof by_value / sizeof by_value[0] == ENUM_N, "by_value indexes every entry");
+_Static_assert(sizeof kind_bits / sizeof kind_bits[0] == K_KIND_COUNT, "kind_bits has every kind");
+_Static_assert(ENUM_N <= UINT16_MAX, "by_value holds uint16_t");
 
 /* ---- Lookups ----------------------------------------------------------- */
 
@@ -127,7 +96,6 @@ const char *kind_phrase(unsigned kind) {
 }
 
 const GlEnum *enum_find(lua_Integer value, unsigned kind) {
-  ensure_index();
   size_t lo = 0, hi = ENUM_N;
   while (lo < hi) {
     size_t mid = lo + (hi - lo) / 2;
@@ -151,8 +119,14 @@ const char *enum_name(lua_Integer value, unsigned kind) {
   return e ? e->name : NULL;
 }
 
-/* A switch, so O(1), and duplicate pnames in get_list.h fail to compile. */
-#define GET_CASE_(name, count, type) case name: return &gets[GI_##name];
+/* A switch, so O(1), and duplicate pnames in get_list.h fail to compile.
+ * The cases count up from 0 as gets[] does. */
+#define GET_INDEX_(name, value, count, type, counted_by) GI_##name,
+enum { GL_GET_LIST(GET_INDEX_) GET_INDEX_COUNT };
+#undef GET_INDEX_
+_Static_assert(GET_INDEX_COUNT == GET_N, "get index");
+
+#define GET_CASE_(name, value, count, type, counted_by) case (value): return &gets[GI_##name];
 const GlGet *get_find(GLenum pname) {
   switch (pname) {
     GL_GET_LIST(GET_CASE_)
@@ -172,6 +146,25 @@ void enums_push_globals(lua_State *L, int table_index) {
     lua_pushinteger(L, enums[i].value);
     lua_setfield(L, table_index, enums[i].name);
   }
+  for (size_t i = 0; i < sizeof glu_glut_ints / sizeof glu_glut_ints[0]; i++) {
+    lua_pushinteger(L, glu_glut_ints[i].value);
+    lua_setfield(L, table_index, glu_glut_ints[i].name);
+  }
+  for (size_t i = 0; i < sizeof glu_glut_numbers / sizeof glu_glut_numbers[0]; i++) {
+    lua_pushnumber(L, glu_glut_numbers[i].value);
+    lua_setfield(L, table_index, glu_glut_numbers[i].name);
+  }
+  for (size_t i = 0; i < FONT_N; i++) {
+    lua_pushlightuserdata(L, (void *)&glut_fonts[i]);
+    lua_setfield(L, table_index, glut_fonts[i]);
+  }
+}
+
+int glut_font_index(const void *p) {
+  for (size_t i = 0; i < FONT_N; i++)
+    if (p == (const void *)&glut_fonts[i])
+      return (int)i;
+  return -1;
 }
 
 /* ---- Error messages -----------------------------------------------------
@@ -340,7 +333,6 @@ GLenum enum_check(lua_State *L, int arg, unsigned kind) {
 
 lua_Integer bits_check(lua_State *L, int arg, unsigned kind) {
   lua_Integer v = luaL_checkinteger(L, arg);
-  ensure_index();
   lua_Integer allowed = 0;
   for (int bit = 0; bit < K_KIND_COUNT; bit++)
     if (kind & (1u << bit))

@@ -1,10 +1,11 @@
 /* enums.h - the GL constants scripts see, and the checks bindings run on them.
  *
- * Three tables are generated from X-macro lists so that they can never drift
- * apart:
- *   GL_KIND_LIST (below)       kinds of enum and the phrase messages use
- *   GL_ENUM_LIST (enum_list.h) every GL_* name with its kinds
- *   GL_GET_LIST  (get_list.h)  every glGet pname with its count and type
+ * The tables come from X-macro lists that tools/gl_tables/generate.lua
+ * generates from the OpenGL registry (gl.xml) and the GLU/GLUT headers:
+ *   GL_KIND_LIST    (kind_list.h)      kinds of enum and the phrase messages use
+ *   GL_ENUM_LIST    (enum_list.h)      every GL_* name with its value and kinds
+ *   GL_GET_LIST     (get_list.h)       every glGet pname with its count and type
+ *   GLU_GLUT_*_LIST (glu_glut_list.h)  every GLU_* and GLUT_* constant
  * enums.c turns them into the lookup tables, the Lua globals and the error
  * messages, and checks at compile time that the lists agree (see there).
  */
@@ -17,49 +18,15 @@
 #include "lua.h"
 
 /* Kinds: what role a value plays in the API.  A name can have several (GL_ZERO
- * is a blend factor and a stencil operation), so kinds are bit flags.  The
- * phrase completes "GL_GREATER is ..." and "... not ..." in error messages.
- *
- * The order matters twice: the bit numbers follow it, and when a value has to
- * be described by one phrase the lowest bit wins, so the more telling kinds
- * come first and K_GET, which almost everything also is, comes last.
- *
- * C11 enumerators must fit in an int, so there is room for 31 kinds; all 31
- * are used.  A new kind means merging two or moving kinds to a wider type.
- * Values that belong to no kind (GL_EXP, GL_SINGLE_COLOR, aliases) are listed
- * with kind 0: they are still globals and still named in messages. */
-#define GL_KIND_LIST(X) \
-  X(K_CAP, "a capability for glEnable/glDisable/glIsEnabled") \
-  X(K_FUNC, "a comparison function") /* glDepthFunc, glStencilFunc, glAlphaFunc */ \
-  X(K_STENCIL_OP, "a stencil operation") \
-  X(K_BLEND_FACTOR, "a blend factor") \
-  X(K_BLEND_EQ, "a blend equation") \
-  X(K_FACE, "a face") \
-  X(K_WINDING, "a winding") \
-  X(K_MATRIX_MODE, "a matrix mode") \
-  X(K_PRIMITIVE, "a primitive") \
-  X(K_CLEAR_BIT, "a buffer bit for glClear") \
-  X(K_ATTRIB_BIT, "an attribute bit for glPushAttrib") \
-  X(K_POLYGON_MODE, "a polygon mode") \
-  X(K_SHADE_MODEL, "a shade model") \
-  X(K_LIGHT, "a light") \
-  X(K_LIGHT_PARAM, "a light parameter") \
-  X(K_MATERIAL_PARAM, "a material parameter") \
-  X(K_COLOR_MATERIAL_MODE, "a color-material mode") \
-  X(K_LIGHT_MODEL, "a light-model parameter") \
-  X(K_LIST_MODE, "a display-list mode") \
-  X(K_HINT_TARGET, "a hint target") \
-  X(K_HINT_MODE, "a hint mode") \
-  X(K_LOGIC_OP, "a logic operation") \
-  X(K_ERROR, "an error code") \
-  X(K_STRING, "a string name for glGetString") \
-  X(K_TEX_TARGET, "a texture target") \
-  X(K_TEX_PARAM, "a texture parameter") \
-  X(K_TEX_VALUE, "a texture filter, wrap or environment mode") \
-  X(K_TEX_ENV_PARAM, "a texture-environment target or parameter") \
-  X(K_PIXEL, "a pixel format or type") \
-  X(K_FOG_PARAM, "a fog parameter") \
-  X(K_GET, "a state name for glGet")
+ * is a blend factor and a stencil operation), so kinds are bit flags.
+ * GL_KIND_LIST (kind_list.h, generated from gl.xml's groups by
+ * tools/gl_tables/generate.lua) gives each kind's phrase, which completes
+ * "GL_GREATER is ..." and "... not ..." in error messages.  When a value has
+ * to be described by one phrase the lowest bit wins, so K_GET, which almost
+ * everything also is, comes last.  Values that belong to no kind (GL_EXP,
+ * GL_SINGLE_COLOR, a second name of a value) have kind 0: they are still
+ * globals and still named in messages. */
+#include "kind_list.h"
 
 /* Bit numbers first (K_CAP_BIT = 0, ...), then the flags built from them. */
 #define GL_KIND_BIT_(kind, phrase) kind##_BIT,
@@ -82,13 +49,15 @@ _Static_assert(K_KIND_COUNT <= 31, "kinds are int enumerators: at most 31 bits")
  *              an all-ones stencil mask to INT_MAX, a double holds 0xFFFFFFFF */
 typedef enum { GET_BOOL, GET_INT, GET_ENUM, GET_FLOAT, GET_MASK } GetType;
 
-/* The most values any entry of get_list.h returns (the 4x4 matrices).  A
- * binding's result buffer of this size is large enough for every pname that
- * get_find() accepts; enums.c static-asserts every count against it. */
+/* The most values any fixed-count entry of get_list.h returns (the 4x4
+ * matrices).  A binding's result buffer of this size is large enough for
+ * every pname that get_find() accepts with count > 0; enums.c static-asserts
+ * every count against it.  An entry with count 0 returns as many values as
+ * its counted_by pname's value says (GL_COMPRESSED_TEXTURE_FORMATS). */
 #define GET_MAX_VALUES 16
 
 typedef struct { const char *name; lua_Integer value; unsigned kinds; } GlEnum;
-typedef struct { const char *name; GLenum pname; int count; GetType type; } GlGet;
+typedef struct { const char *name; GLenum pname; int count; GetType type; GLenum counted_by; } GlGet;
 
 /* Phrase for a kind flag, e.g. "a comparison function".  With several bits set
  * it describes the lowest one; with none, "a GL constant". */
@@ -118,8 +87,13 @@ lua_Integer bits_check(lua_State *L, int arg, unsigned kind);
 /* The glGet entry for pname, NULL if the sandbox does not know it.  O(1). */
 const GlGet *get_find(GLenum pname);
 
-/* Sets t[NAME] = value for every entry into the table at table_index. */
+/* Sets t[NAME] = value for every GL, GLU and GLUT constant into the table
+ * at table_index; GLUT's fonts are light userdata (see glut_font_index). */
 void enums_push_globals(lua_State *L, int table_index);
+
+/* Which GLUT font p is (0 GLUT_STROKE_ROMAN ... 8 GLUT_BITMAP_HELVETICA_18,
+ * freeglut's order), from the value a script passed; -1 if p is none. */
+int glut_font_index(const void *p);
 
 /* The tables in list order, for tools (docs, editor definitions). */
 size_t enum_count(void);

@@ -1,0 +1,20 @@
+-- Reads the constants a C header #defines: name -> value text, as written.
+-- Used for GLU and GLUT, which have no registry; a name defined twice (the
+-- Windows and the other branch of freeglut_std.h) keeps its last definition,
+-- the one a Linux compiler sees.
+local M = {}
+
+function M.defines(path, prefix)
+  local values, order = {}, {}
+  for line in io.lines(path) do
+    local name, value = line:match("^%s*#%s*define%s+([%w_]+)%s+(.-)%s*$")
+    if name and name:sub(1, #prefix) == prefix then
+      value = value:gsub("%s*/%*.*$", "")
+      if not values[name] then order[#order + 1] = name end
+      values[name] = value
+    end
+  end
+  return values, order
+end
+
+return M
