@@ -8,25 +8,44 @@
  * a boolean state comes back as a Lua boolean (C's 1 would be truthy and
  * never == GL_TRUE), integers and enums as integers, a mask as its
  * unsigned value (glGetIntegerv would clamp 0xFFFFFFFF to INT_MAX), and
- * everything else as numbers. */
+ * everything else as numbers. A list whose length is another state's
+ * value comes back as a table of that many values, even of 0 or 1. */
 static void push_values(lua_State *L, const GlGet *g, GLenum as)
 {
-  GLint iv[GET_MAX_VALUES];
-  GLboolean bv[GET_MAX_VALUES];
-  GLdouble dv[GET_MAX_VALUES];
+  GLint iv_fixed[GET_MAX_VALUES];
+  GLboolean bv_fixed[GET_MAX_VALUES];
+  GLdouble dv_fixed[GET_MAX_VALUES];
+  GLint *iv = iv_fixed;
+  GLboolean *bv = bv_fixed;
+  GLdouble *dv = dv_fixed;
   int n = g->count;
+  int as_list = n > 1;
+  if (n == 0) {
+    /* A list as long as another state says (GL_COMPRESSED_TEXTURE_FORMATS):
+     * always a table, in buffers Lua frees if an error unwinds. */
+    GLint len = 0;
+    glGetIntegerv(g->counted_by, &len);
+    n = len > 0 ? len : 0;
+    as_list = 1;
+    size_t each = sizeof(GLdouble) > sizeof(GLint) ? sizeof(GLdouble) : sizeof(GLint);
+    void *buf = lua_newuserdatauv(L, (size_t)(n > 0 ? n : 1) * each, 0);
+    iv = buf;
+    bv = buf;
+    dv = buf;
+  }
   GetType type = as == GL_BOOL ? GET_BOOL : g->type;
   if (type == GET_BOOL) glGetBooleanv(g->pname, bv);
   else if (type == GET_INT || type == GET_ENUM) glGetIntegerv(g->pname, iv);
   else glGetDoublev(g->pname, dv);  /* a uint32 mask is exact in a double */
-  if (n > 1) lua_createtable(L, n, 0);
+  if (as_list) lua_createtable(L, n, 0);
   for (int i = 0; i < n; i++) {
     if (type == GET_BOOL) lua_pushboolean(L, bv[i]);
     else if (type == GET_INT || type == GET_ENUM) lua_pushinteger(L, iv[i]);
     else if (type == GET_MASK) lua_pushinteger(L, (lua_Integer)dv[i]);
     else lua_pushnumber(L, dv[i]);
-    if (n > 1) lua_rawseti(L, -2, i + 1);
+    if (as_list) lua_rawseti(L, -2, i + 1);
   }
+  if (g->count == 0) lua_remove(L, -2);  /* the buffer */
 }
 
 static int get_as(lua_State *L, const char *fn, GLenum as)

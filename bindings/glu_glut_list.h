@@ -10,13 +10,8 @@
 
 /* X(NAME, value) from /usr/include/GL/glu.h and /usr/include/GL/freeglut_std.h, as written there. */
 #define GLU_GLUT_INT_LIST(X) \
-  X(GLU_EXT_object_space_tess, 1) \
-  X(GLU_EXT_nurbs_tessellator, 1) \
   X(GLU_FALSE, 0) \
   X(GLU_TRUE, 1) \
-  X(GLU_VERSION_1_1, 1) \
-  X(GLU_VERSION_1_2, 1) \
-  X(GLU_VERSION_1_3, 1) \
   X(GLU_VERSION, 100800) \
   X(GLU_EXTENSIONS, 100801) \
   X(GLU_INVALID_ENUM, 100900) \

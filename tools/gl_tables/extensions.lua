@@ -10,10 +10,11 @@ return {
   -- GL_ATI_blend_equation_separate).
   gl_h_enums = {"GL_DEPTH_STENCIL_MESA", "GL_UNSIGNED_INT_24_8_MESA", "GL_UNSIGNED_INT_8_24_REV_MESA",
                 "GL_UNSIGNED_SHORT_15_1_MESA", "GL_UNSIGNED_SHORT_1_15_REV_MESA"},
-  -- ...and the one of Mesa's <GL/gl.h> that gl.xml lacks altogether, with
-  -- its value there (GL_ATI_blend_equation_separate's, the value of GL 2.0's
-  -- GL_BLEND_EQUATION_ALPHA).
-  gl_h_only = {{"GL_ALPHA_BLEND_EQUATION_ATI", 0x883D}},
+  -- ...and the two of Mesa's <GL/gl.h> that gl.xml lacks altogether, with
+  -- their values there: GL_ATI_blend_equation_separate's (the value of GL
+  -- 2.0's GL_BLEND_EQUATION_ALPHA) and gl.h's spelling of
+  -- GL_CLIENT_ALL_ATTRIB_BITS.
+  gl_h_only = {{"GL_ALPHA_BLEND_EQUATION_ATI", 0x883D}, {"GL_ALL_CLIENT_ATTRIB_BITS", 0xFFFFFFFF}},
   -- The ARB and EXT extensions that GL 1.2-1.5 promoted into the core, and
   -- the few that GL 1.x programs use although no 1.x core took them
   -- (anisotropic filtering, point sprites, rectangle textures, S3TC).

@@ -299,7 +299,9 @@ do -- get_list.h
   local lines = {}
   for _, name in ipairs(get_names) do
     local e = reg.enums[name]
-    local t = type_of[name] or ((raw_kinds[name] or {}).K_CAP and "GET_BOOL") or "GET_INT"
+    local is_cap = false
+    for _, k in ipairs(kinds_of[name]) do is_cap = is_cap or k == "K_CAP" end
+    local t = type_of[name] or (is_cap and "GET_BOOL") or "GET_INT"
     local by = glget.counted_by[name]
     if by and not get_entry(by) then fail("glget.lua: %s is counted by %s, no glGet name", name, by) end
     local count = by and 0 or (count_of[name] or 1)

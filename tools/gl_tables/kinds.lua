@@ -15,12 +15,19 @@
 return {
   {"K_CAP", "a capability for glEnable/glDisable/glIsEnabled", groups = {"EnableCap"},
    -- The GL 1.2-1.5 capabilities gl.xml leaves out of EnableCap.
-   add = {"GL_RESCALE_NORMAL", "GL_COLOR_SUM", "GL_TEXTURE_3D"},
+   -- GL_LOGIC_OP is GL 1.0's name of GL_INDEX_LOGIC_OP, listed first.
+   add = {"GL_RESCALE_NORMAL", "GL_COLOR_SUM", "GL_TEXTURE_3D", "GL_LOGIC_OP"},
    -- Client-side arrays are EnableCap for glIsEnabled, but glEnable refuses
    -- them: they are glEnableClientState's.
    drop = {"GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_INDEX_ARRAY",
            "GL_TEXTURE_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY", "GL_SECONDARY_COLOR_ARRAY",
-           "GL_FOG_COORD_ARRAY"}},
+           "GL_FOG_COORD_ARRAY",
+           -- The color tables of GL_ARB_imaging, which <GL/gl.h> declares but
+           -- Mesa does not implement: its glEnable refuses them.
+           "GL_COLOR_TABLE", "GL_POST_CONVOLUTION_COLOR_TABLE", "GL_POST_COLOR_MATRIX_COLOR_TABLE",
+           -- Mesa's compatibility context refuses glEnable of it too (only
+           -- shaders sample rectangle textures there).
+           "GL_TEXTURE_RECTANGLE_ARB"}},
   {"K_FUNC", "a comparison function", groups = {"StencilFunction", "DepthFunction", "AlphaFunction"}},
   {"K_STENCIL_OP", "a stencil operation", groups = {"StencilOp"}},
   {"K_BLEND_FACTOR", "a blend factor", groups = {"BlendingFactor"},
