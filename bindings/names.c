@@ -32,6 +32,9 @@ static int edit_distance(const char *a, const char *b)
   return d[n][m];
 }
 
+/* The closest key; of equally close ones the first in byte order, so the
+ * answer does not depend on the order lua_next visits a table in, which
+ * changes from run to run (Lua seeds its string hashes randomly). */
 const char *names_suggest(lua_State *L, int table, const char *name)
 {
   table = lua_absindex(L, table);
@@ -44,7 +47,7 @@ const char *names_suggest(lua_State *L, int table, const char *name)
     if (lua_type(L, -2) == LUA_TSTRING) {
       const char *key = lua_tostring(L, -2);
       int d = edit_distance(name, key);
-      if (d < best) {
+      if (d < best || (d == best && found && strcmp(key, found) < 0)) {
         best = d;
         found = key;  /* a key of the table: lives as long as the table */
       }

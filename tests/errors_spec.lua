@@ -299,6 +299,29 @@ describe("the command line", function()
       .. "capability for glEnable/glDisable/glIsEnabled; expected one of " .. CAPS .. ")", err:match("^[^\n]*"))
   end)
 
+  it("a misspelling with several equally close names gets the same suggestion in every fresh process", function()
+    -- Lua seeds its string hashes per process, so the order pairs() visits
+    -- the globals in differs from run to run; the suggestion must not.
+    local cases = {
+      {"function display()\n  glEnable(GL_LIGHT8)\nend\n", ":2: GL_LIGHT8 is not defined; did you mean GL_LIGHT0?"},
+      {"function drawWall1() end\nfunction drawWall2() end\nfunction drawWall3() end\n"
+        .. "function display()\n  drawWall4()\nend\n",
+       ":5: attempt to call a nil value (global 'drawWall4'); did you mean drawWall1?"},
+    }
+    for _, case in ipairs(cases) do
+      local script = temp_script(case[1])
+      local seen = {}
+      for _ = 1, 6 do
+        local code, _, err = run({"render", script, "-o", png})
+        assert.are.equal(1, code)
+        seen[#seen + 1] = err:match("^[^\n]*")
+      end
+      os.remove(script)
+      local want = script .. case[2]
+      assert.are.same({want, want, want, want, want, want}, seen)
+    end
+  end)
+
   it("bad usage exits 2 with a one-line hint: unknown option, bad --size, missing -o, missing script file", function()
     local cases = {
       {{"render", solution, "-o", png, "--sise", "5"},
