@@ -79,15 +79,15 @@ function idle() end
 -- {====== Capabilities, tests and masks
 
 --- Turns a capability on, such as GL_DEPTH_TEST, GL_STENCIL_TEST, GL_BLEND or GL_CULL_FACE.
----@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (37 in all)
+---@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (68 in all)
 function glEnable(cap) end
 
 --- Turns a capability off.
----@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (37 in all)
+---@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (68 in all)
 function glDisable(cap) end
 
 --- Whether a capability is on.
----@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (37 in all)
+---@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (68 in all)
 ---@return boolean
 function glIsEnabled(cap) end
 
@@ -231,12 +231,12 @@ function glPointSize(size) end
 function glShadeModel(mode) end
 
 --- A quality hint the implementation may ignore.
----@param target integer a hint target: GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT
+---@param target integer a hint target: GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT, GL_TEXTURE_COMPRESSION_HINT, GL_GENERATE_MIPMAP_HINT
 ---@param mode integer a hint mode: GL_DONT_CARE, GL_FASTEST, GL_NICEST
 function glHint(target, mode) end
 
 --- Saves the state groups in mask, such as GL_ENABLE_BIT | GL_STENCIL_BUFFER_BIT.
----@param mask integer an attribute bit for glPushAttrib: GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_ACCUM_BUFFER_BIT, GL_CURRENT_BIT, GL_ENABLE_BIT, GL_LIGHTING_BIT, GL_POLYGON_BIT, ... (18 in all)
+---@param mask integer an attribute bit for glPushAttrib: GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_ACCUM_BUFFER_BIT, GL_CURRENT_BIT, GL_ENABLE_BIT, GL_LIGHTING_BIT, GL_POLYGON_BIT, ... (22 in all)
 function glPushAttrib(mask) end
 
 --- Restores the state the matching glPushAttrib saved.
@@ -562,22 +562,22 @@ function glIsList(list) end
 -- {====== Reading state
 
 --- Reads state as booleans: one value, or a table of several.
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (127 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
 ---@return boolean|boolean[]
 function glGetBooleanv(pname) end
 
 --- Reads state in its own type: a boolean, an integer (an enum as its value) or a number; a table for several values.
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (127 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
 ---@return integer|number|boolean|table
 function glGetIntegerv(pname) end
 
 --- Reads state in its own type; a table for several values (a matrix is 16 numbers, column-major).
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (127 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
 ---@return number|boolean|table
 function glGetFloatv(pname) end
 
 --- Reads state in its own type, in double precision; a table for several values.
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (127 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
 ---@return number|boolean|table
 function glGetDoublev(pname) end
 
@@ -735,7 +735,7 @@ GL_TRUE = true
 --- a Lua boolean here, not 1 or 0: in Lua 0 is true, so `if glIsEnabled(x)` and `== GL_TRUE` keep their C meaning
 GL_FALSE = false
 
---- a blend factor; a stencil operation
+--- a stencil operation; a blend factor
 GL_ZERO = 0x0000
 
 --- a blend factor
@@ -1584,14 +1584,2888 @@ GL_UNPACK_ALIGNMENT = 0x0CF5
 --- a state name for glGet
 GL_PACK_ALIGNMENT = 0x0D05
 
+--- a GL constant
+GL_NONE = 0x0000
+
+--- a GL constant
+GL_FRONT_LEFT = 0x0400
+
+--- a GL constant
+GL_FRONT_RIGHT = 0x0401
+
+--- a GL constant
+GL_BACK_LEFT = 0x0402
+
+--- a GL constant
+GL_BACK_RIGHT = 0x0403
+
+--- a GL constant
+GL_LEFT = 0x0406
+
+--- a GL constant
+GL_RIGHT = 0x0407
+
+--- a state name for glGet
+GL_POINT_SIZE_GRANULARITY = 0x0B13
+
+--- a state name for glGet
+GL_LINE_WIDTH_GRANULARITY = 0x0B23
+
+--- a state name for glGet
+GL_DRAW_BUFFER = 0x0C01
+
+--- a state name for glGet
+GL_READ_BUFFER = 0x0C02
+
+--- a state name for glGet
+GL_STEREO = 0x0C33
+
+--- a state name for glGet
+GL_UNPACK_SWAP_BYTES = 0x0CF0
+
+--- a state name for glGet
+GL_UNPACK_LSB_FIRST = 0x0CF1
+
+--- a state name for glGet
+GL_UNPACK_ROW_LENGTH = 0x0CF2
+
+--- a state name for glGet
+GL_UNPACK_SKIP_ROWS = 0x0CF3
+
+--- a state name for glGet
+GL_UNPACK_SKIP_PIXELS = 0x0CF4
+
+--- a state name for glGet
+GL_PACK_SWAP_BYTES = 0x0D00
+
+--- a state name for glGet
+GL_PACK_LSB_FIRST = 0x0D01
+
+--- a state name for glGet
+GL_PACK_ROW_LENGTH = 0x0D02
+
+--- a state name for glGet
+GL_PACK_SKIP_ROWS = 0x0D03
+
+--- a state name for glGet
+GL_PACK_SKIP_PIXELS = 0x0D04
+
+--- a state name for glGet
+GL_SUBPIXEL_BITS = 0x0D50
+
+--- a capability for glEnable/glDisable/glIsEnabled; a texture target; a state name for glGet
+GL_TEXTURE_1D = 0x0DE0
+
+--- a GL constant
+GL_TEXTURE_WIDTH = 0x1000
+
+--- a GL constant
+GL_TEXTURE_HEIGHT = 0x1001
+
+--- a texture parameter
+GL_TEXTURE_BORDER_COLOR = 0x1004
+
+--- a pixel format or type
+GL_BYTE = 0x1400
+
+--- a pixel format or type
+GL_SHORT = 0x1402
+
+--- a pixel format or type
+GL_UNSIGNED_SHORT = 0x1403
+
+--- a pixel format or type
+GL_INT = 0x1404
+
+--- a pixel format or type
+GL_UNSIGNED_INT = 0x1405
+
+--- a GL constant
+GL_COLOR = 0x1800
+
+--- a GL constant
+GL_DEPTH = 0x1801
+
+--- a GL constant
+GL_STENCIL = 0x1802
+
+--- a pixel format or type
+GL_RED = 0x1903
+
+--- a pixel format or type
+GL_GREEN = 0x1904
+
+--- a pixel format or type
+GL_BLUE = 0x1905
+
+--- an attribute bit for glPushAttrib
+GL_POLYGON_STIPPLE_BIT = 0x0010
+
+--- an attribute bit for glPushAttrib
+GL_PIXEL_MODE_BIT = 0x0020
+
+--- an attribute bit for glPushAttrib
+GL_EVAL_BIT = 0x10000
+
+--- a GL constant
+GL_ACCUM = 0x0100
+
+--- a GL constant
+GL_LOAD = 0x0101
+
+--- a GL constant
+GL_RETURN = 0x0102
+
+--- a GL constant
+GL_MULT = 0x0103
+
+--- a GL constant
+GL_AUX0 = 0x0409
+
+--- a GL constant
+GL_AUX1 = 0x040A
+
+--- a GL constant
+GL_AUX2 = 0x040B
+
+--- a GL constant
+GL_AUX3 = 0x040C
+
+--- a GL constant
+GL_2D = 0x0600
+
+--- a GL constant
+GL_3D = 0x0601
+
+--- a GL constant
+GL_3D_COLOR = 0x0602
+
+--- a GL constant
+GL_3D_COLOR_TEXTURE = 0x0603
+
+--- a GL constant
+GL_4D_COLOR_TEXTURE = 0x0604
+
+--- a GL constant
+GL_PASS_THROUGH_TOKEN = 0x0700
+
+--- a GL constant
+GL_POINT_TOKEN = 0x0701
+
+--- a GL constant
+GL_LINE_TOKEN = 0x0702
+
+--- a GL constant
+GL_POLYGON_TOKEN = 0x0703
+
+--- a GL constant
+GL_BITMAP_TOKEN = 0x0704
+
+--- a GL constant
+GL_DRAW_PIXEL_TOKEN = 0x0705
+
+--- a GL constant
+GL_COPY_PIXEL_TOKEN = 0x0706
+
+--- a GL constant
+GL_LINE_RESET_TOKEN = 0x0707
+
+--- a GL constant
+GL_COEFF = 0x0A00
+
+--- a GL constant
+GL_ORDER = 0x0A01
+
+--- a GL constant
+GL_DOMAIN = 0x0A02
+
+--- a GL constant
+GL_PIXEL_MAP_I_TO_I = 0x0C70
+
+--- a GL constant
+GL_PIXEL_MAP_S_TO_S = 0x0C71
+
+--- a GL constant
+GL_PIXEL_MAP_I_TO_R = 0x0C72
+
+--- a GL constant
+GL_PIXEL_MAP_I_TO_G = 0x0C73
+
+--- a GL constant
+GL_PIXEL_MAP_I_TO_B = 0x0C74
+
+--- a GL constant
+GL_PIXEL_MAP_I_TO_A = 0x0C75
+
+--- a GL constant
+GL_PIXEL_MAP_R_TO_R = 0x0C76
+
+--- a GL constant
+GL_PIXEL_MAP_G_TO_G = 0x0C77
+
+--- a GL constant
+GL_PIXEL_MAP_B_TO_B = 0x0C78
+
+--- a GL constant
+GL_PIXEL_MAP_A_TO_A = 0x0C79
+
+--- a state name for glGet
+GL_CURRENT_INDEX = 0x0B01
+
+--- a state name for glGet
+GL_CURRENT_RASTER_COLOR = 0x0B04
+
+--- a state name for glGet
+GL_CURRENT_RASTER_INDEX = 0x0B05
+
+--- a state name for glGet
+GL_CURRENT_RASTER_TEXTURE_COORDS = 0x0B06
+
+--- a state name for glGet
+GL_CURRENT_RASTER_POSITION = 0x0B07
+
+--- a state name for glGet
+GL_CURRENT_RASTER_POSITION_VALID = 0x0B08
+
+--- a state name for glGet
+GL_CURRENT_RASTER_DISTANCE = 0x0B09
+
+--- a state name for glGet
+GL_LIST_BASE = 0x0B32
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_POLYGON_STIPPLE = 0x0B42
+
+--- a state name for glGet
+GL_EDGE_FLAG = 0x0B43
+
+--- a fog parameter; a state name for glGet
+GL_FOG_INDEX = 0x0B61
+
+--- a state name for glGet
+GL_ACCUM_CLEAR_VALUE = 0x0B80
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_LOGIC_OP = 0x0BF1
+
+--- a state name for glGet
+GL_AUX_BUFFERS = 0x0C00
+
+--- a state name for glGet
+GL_INDEX_CLEAR_VALUE = 0x0C20
+
+--- a state name for glGet
+GL_INDEX_WRITEMASK = 0x0C21
+
+--- a state name for glGet
+GL_INDEX_MODE = 0x0C30
+
+--- a state name for glGet
+GL_RGBA_MODE = 0x0C31
+
+--- a state name for glGet
+GL_RENDER_MODE = 0x0C40
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_TEXTURE_GEN_S = 0x0C60
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_TEXTURE_GEN_T = 0x0C61
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_TEXTURE_GEN_R = 0x0C62
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_TEXTURE_GEN_Q = 0x0C63
+
+--- a state name for glGet
+GL_PIXEL_MAP_I_TO_I_SIZE = 0x0CB0
+
+--- a state name for glGet
+GL_PIXEL_MAP_S_TO_S_SIZE = 0x0CB1
+
+--- a state name for glGet
+GL_PIXEL_MAP_I_TO_R_SIZE = 0x0CB2
+
+--- a state name for glGet
+GL_PIXEL_MAP_I_TO_G_SIZE = 0x0CB3
+
+--- a state name for glGet
+GL_PIXEL_MAP_I_TO_B_SIZE = 0x0CB4
+
+--- a state name for glGet
+GL_PIXEL_MAP_I_TO_A_SIZE = 0x0CB5
+
+--- a state name for glGet
+GL_PIXEL_MAP_R_TO_R_SIZE = 0x0CB6
+
+--- a state name for glGet
+GL_PIXEL_MAP_G_TO_G_SIZE = 0x0CB7
+
+--- a state name for glGet
+GL_PIXEL_MAP_B_TO_B_SIZE = 0x0CB8
+
+--- a state name for glGet
+GL_PIXEL_MAP_A_TO_A_SIZE = 0x0CB9
+
+--- a state name for glGet
+GL_MAP_COLOR = 0x0D10
+
+--- a state name for glGet
+GL_MAP_STENCIL = 0x0D11
+
+--- a state name for glGet
+GL_INDEX_SHIFT = 0x0D12
+
+--- a state name for glGet
+GL_INDEX_OFFSET = 0x0D13
+
+--- a state name for glGet
+GL_RED_SCALE = 0x0D14
+
+--- a state name for glGet
+GL_RED_BIAS = 0x0D15
+
+--- a state name for glGet
+GL_ZOOM_X = 0x0D16
+
+--- a state name for glGet
+GL_ZOOM_Y = 0x0D17
+
+--- a state name for glGet
+GL_GREEN_SCALE = 0x0D18
+
+--- a state name for glGet
+GL_GREEN_BIAS = 0x0D19
+
+--- a state name for glGet
+GL_BLUE_SCALE = 0x0D1A
+
+--- a state name for glGet
+GL_BLUE_BIAS = 0x0D1B
+
+--- a state name for glGet
+GL_ALPHA_SCALE = 0x0D1C
+
+--- a state name for glGet
+GL_ALPHA_BIAS = 0x0D1D
+
+--- a state name for glGet
+GL_DEPTH_SCALE = 0x0D1E
+
+--- a state name for glGet
+GL_DEPTH_BIAS = 0x0D1F
+
+--- a state name for glGet
+GL_MAX_EVAL_ORDER = 0x0D30
+
+--- a state name for glGet
+GL_MAX_PIXEL_MAP_TABLE = 0x0D34
+
+--- a state name for glGet
+GL_MAX_NAME_STACK_DEPTH = 0x0D37
+
+--- a state name for glGet
+GL_INDEX_BITS = 0x0D51
+
+--- a state name for glGet
+GL_ACCUM_RED_BITS = 0x0D58
+
+--- a state name for glGet
+GL_ACCUM_GREEN_BITS = 0x0D59
+
+--- a state name for glGet
+GL_ACCUM_BLUE_BITS = 0x0D5A
+
+--- a state name for glGet
+GL_ACCUM_ALPHA_BITS = 0x0D5B
+
+--- a state name for glGet
+GL_NAME_STACK_DEPTH = 0x0D70
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_COLOR_4 = 0x0D90
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_INDEX = 0x0D91
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_NORMAL = 0x0D92
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_TEXTURE_COORD_1 = 0x0D93
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_TEXTURE_COORD_2 = 0x0D94
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_TEXTURE_COORD_3 = 0x0D95
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_TEXTURE_COORD_4 = 0x0D96
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_VERTEX_3 = 0x0D97
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP1_VERTEX_4 = 0x0D98
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_COLOR_4 = 0x0DB0
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_INDEX = 0x0DB1
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_NORMAL = 0x0DB2
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_TEXTURE_COORD_1 = 0x0DB3
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_TEXTURE_COORD_2 = 0x0DB4
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_TEXTURE_COORD_3 = 0x0DB5
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_TEXTURE_COORD_4 = 0x0DB6
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_VERTEX_3 = 0x0DB7
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_MAP2_VERTEX_4 = 0x0DB8
+
+--- a state name for glGet
+GL_MAP1_GRID_DOMAIN = 0x0DD0
+
+--- a state name for glGet
+GL_MAP1_GRID_SEGMENTS = 0x0DD1
+
+--- a state name for glGet
+GL_MAP2_GRID_DOMAIN = 0x0DD2
+
+--- a state name for glGet
+GL_MAP2_GRID_SEGMENTS = 0x0DD3
+
+--- a GL constant
+GL_TEXTURE_COMPONENTS = 0x1003
+
+--- a GL constant
+GL_TEXTURE_BORDER = 0x1005
+
+--- a GL constant
+GL_2_BYTES = 0x1407
+
+--- a GL constant
+GL_3_BYTES = 0x1408
+
+--- a GL constant
+GL_4_BYTES = 0x1409
+
+--- a pixel format or type
+GL_COLOR_INDEX = 0x1900
+
+--- a pixel format or type
+GL_BITMAP = 0x1A00
+
+--- a GL constant
+GL_RENDER = 0x1C00
+
+--- a GL constant
+GL_FEEDBACK = 0x1C01
+
+--- a GL constant
+GL_SELECT = 0x1C02
+
+--- a GL constant
+GL_S = 0x2000
+
+--- a GL constant
+GL_T = 0x2001
+
+--- a GL constant
+GL_R = 0x2002
+
+--- a GL constant
+GL_Q = 0x2003
+
+--- a GL constant
+GL_EYE_LINEAR = 0x2400
+
+--- a GL constant
+GL_OBJECT_LINEAR = 0x2401
+
+--- a GL constant
+GL_SPHERE_MAP = 0x2402
+
+--- a GL constant
+GL_TEXTURE_GEN_MODE = 0x2500
+
+--- a GL constant
+GL_OBJECT_PLANE = 0x2501
+
+--- a GL constant
+GL_EYE_PLANE = 0x2502
+
+--- a state name for glGet
+GL_TEXTURE_BINDING_1D = 0x8068
+
+--- a GL constant
+GL_TEXTURE_INTERNAL_FORMAT = 0x1003
+
+--- a GL constant
+GL_TEXTURE_RED_SIZE = 0x805C
+
+--- a GL constant
+GL_TEXTURE_GREEN_SIZE = 0x805D
+
+--- a GL constant
+GL_TEXTURE_BLUE_SIZE = 0x805E
+
+--- a GL constant
+GL_TEXTURE_ALPHA_SIZE = 0x805F
+
+--- a GL constant
+GL_DOUBLE = 0x140A
+
+--- a texture target
+GL_PROXY_TEXTURE_1D = 0x8063
+
+--- a texture target
+GL_PROXY_TEXTURE_2D = 0x8064
+
+--- a GL constant
+GL_R3_G3_B2 = 0x2A10
+
+--- a GL constant
+GL_RGB4 = 0x804F
+
+--- a GL constant
+GL_RGB5 = 0x8050
+
+--- a GL constant
+GL_RGB8 = 0x8051
+
+--- a GL constant
+GL_RGB10 = 0x8052
+
+--- a GL constant
+GL_RGB12 = 0x8053
+
+--- a GL constant
+GL_RGB16 = 0x8054
+
+--- a GL constant
+GL_RGBA2 = 0x8055
+
+--- a GL constant
+GL_RGBA4 = 0x8056
+
+--- a GL constant
+GL_RGB5_A1 = 0x8057
+
+--- a GL constant
+GL_RGBA8 = 0x8058
+
+--- a GL constant
+GL_RGB10_A2 = 0x8059
+
+--- a GL constant
+GL_RGBA12 = 0x805A
+
+--- a GL constant
+GL_RGBA16 = 0x805B
+
+--- a GL constant
+GL_CLIENT_PIXEL_STORE_BIT = 0x0001
+
+--- a GL constant
+GL_CLIENT_VERTEX_ARRAY_BIT = 0x0002
+
+--- a GL constant
+GL_CLIENT_ALL_ATTRIB_BITS = 0xFFFFFFFF
+
+--- a GL constant
+GL_VERTEX_ARRAY_POINTER = 0x808E
+
+--- a GL constant
+GL_NORMAL_ARRAY_POINTER = 0x808F
+
+--- a GL constant
+GL_COLOR_ARRAY_POINTER = 0x8090
+
+--- a GL constant
+GL_INDEX_ARRAY_POINTER = 0x8091
+
+--- a GL constant
+GL_TEXTURE_COORD_ARRAY_POINTER = 0x8092
+
+--- a GL constant
+GL_EDGE_FLAG_ARRAY_POINTER = 0x8093
+
+--- a GL constant
+GL_FEEDBACK_BUFFER_POINTER = 0x0DF0
+
+--- a GL constant
+GL_SELECTION_BUFFER_POINTER = 0x0DF3
+
+--- a state name for glGet
+GL_CLIENT_ATTRIB_STACK_DEPTH = 0x0BB1
+
+--- a GL constant
+GL_INDEX_LOGIC_OP = 0x0BF1
+
+--- a state name for glGet
+GL_MAX_CLIENT_ATTRIB_STACK_DEPTH = 0x0D3B
+
+--- a state name for glGet
+GL_FEEDBACK_BUFFER_SIZE = 0x0DF1
+
+--- a state name for glGet
+GL_FEEDBACK_BUFFER_TYPE = 0x0DF2
+
+--- a state name for glGet
+GL_SELECTION_BUFFER_SIZE = 0x0DF4
+
+--- a state name for glGet
+GL_VERTEX_ARRAY = 0x8074
+
+--- a state name for glGet
+GL_NORMAL_ARRAY = 0x8075
+
+--- a state name for glGet
+GL_COLOR_ARRAY = 0x8076
+
+--- a state name for glGet
+GL_INDEX_ARRAY = 0x8077
+
+--- a state name for glGet
+GL_TEXTURE_COORD_ARRAY = 0x8078
+
+--- a state name for glGet
+GL_EDGE_FLAG_ARRAY = 0x8079
+
+--- a state name for glGet
+GL_VERTEX_ARRAY_SIZE = 0x807A
+
+--- a state name for glGet
+GL_VERTEX_ARRAY_TYPE = 0x807B
+
+--- a state name for glGet
+GL_VERTEX_ARRAY_STRIDE = 0x807C
+
+--- a state name for glGet
+GL_NORMAL_ARRAY_TYPE = 0x807E
+
+--- a state name for glGet
+GL_NORMAL_ARRAY_STRIDE = 0x807F
+
+--- a state name for glGet
+GL_COLOR_ARRAY_SIZE = 0x8081
+
+--- a state name for glGet
+GL_COLOR_ARRAY_TYPE = 0x8082
+
+--- a state name for glGet
+GL_COLOR_ARRAY_STRIDE = 0x8083
+
+--- a state name for glGet
+GL_INDEX_ARRAY_TYPE = 0x8085
+
+--- a state name for glGet
+GL_INDEX_ARRAY_STRIDE = 0x8086
+
+--- a state name for glGet
+GL_TEXTURE_COORD_ARRAY_SIZE = 0x8088
+
+--- a state name for glGet
+GL_TEXTURE_COORD_ARRAY_TYPE = 0x8089
+
+--- a state name for glGet
+GL_TEXTURE_COORD_ARRAY_STRIDE = 0x808A
+
+--- a state name for glGet
+GL_EDGE_FLAG_ARRAY_STRIDE = 0x808C
+
+--- a GL constant
+GL_TEXTURE_LUMINANCE_SIZE = 0x8060
+
+--- a GL constant
+GL_TEXTURE_INTENSITY_SIZE = 0x8061
+
+--- a texture parameter
+GL_TEXTURE_PRIORITY = 0x8066
+
+--- a GL constant
+GL_TEXTURE_RESIDENT = 0x8067
+
+--- a GL constant
+GL_ALPHA4 = 0x803B
+
+--- a GL constant
+GL_ALPHA8 = 0x803C
+
+--- a GL constant
+GL_ALPHA12 = 0x803D
+
+--- a GL constant
+GL_ALPHA16 = 0x803E
+
+--- a GL constant
+GL_LUMINANCE4 = 0x803F
+
+--- a GL constant
+GL_LUMINANCE8 = 0x8040
+
+--- a GL constant
+GL_LUMINANCE12 = 0x8041
+
+--- a GL constant
+GL_LUMINANCE16 = 0x8042
+
+--- a GL constant
+GL_LUMINANCE4_ALPHA4 = 0x8043
+
+--- a GL constant
+GL_LUMINANCE6_ALPHA2 = 0x8044
+
+--- a GL constant
+GL_LUMINANCE8_ALPHA8 = 0x8045
+
+--- a GL constant
+GL_LUMINANCE12_ALPHA4 = 0x8046
+
+--- a GL constant
+GL_LUMINANCE12_ALPHA12 = 0x8047
+
+--- a GL constant
+GL_LUMINANCE16_ALPHA16 = 0x8048
+
+--- a GL constant
+GL_INTENSITY = 0x8049
+
+--- a GL constant
+GL_INTENSITY4 = 0x804A
+
+--- a GL constant
+GL_INTENSITY8 = 0x804B
+
+--- a GL constant
+GL_INTENSITY12 = 0x804C
+
+--- a GL constant
+GL_INTENSITY16 = 0x804D
+
+--- a GL constant
+GL_V2F = 0x2A20
+
+--- a GL constant
+GL_V3F = 0x2A21
+
+--- a GL constant
+GL_C4UB_V2F = 0x2A22
+
+--- a GL constant
+GL_C4UB_V3F = 0x2A23
+
+--- a GL constant
+GL_C3F_V3F = 0x2A24
+
+--- a GL constant
+GL_N3F_V3F = 0x2A25
+
+--- a GL constant
+GL_C4F_N3F_V3F = 0x2A26
+
+--- a GL constant
+GL_T2F_V3F = 0x2A27
+
+--- a GL constant
+GL_T4F_V4F = 0x2A28
+
+--- a GL constant
+GL_T2F_C4UB_V3F = 0x2A29
+
+--- a GL constant
+GL_T2F_C3F_V3F = 0x2A2A
+
+--- a GL constant
+GL_T2F_N3F_V3F = 0x2A2B
+
+--- a GL constant
+GL_T2F_C4F_N3F_V3F = 0x2A2C
+
+--- a GL constant
+GL_T4F_C4F_N3F_V4F = 0x2A2D
+
+--- a pixel format or type
+GL_UNSIGNED_BYTE_3_3_2 = 0x8032
+
+--- a pixel format or type
+GL_UNSIGNED_SHORT_4_4_4_4 = 0x8033
+
+--- a pixel format or type
+GL_UNSIGNED_SHORT_5_5_5_1 = 0x8034
+
+--- a pixel format or type
+GL_UNSIGNED_INT_8_8_8_8 = 0x8035
+
+--- a pixel format or type
+GL_UNSIGNED_INT_10_10_10_2 = 0x8036
+
+--- a state name for glGet
+GL_TEXTURE_BINDING_3D = 0x806A
+
+--- a state name for glGet
+GL_PACK_SKIP_IMAGES = 0x806B
+
+--- a state name for glGet
+GL_PACK_IMAGE_HEIGHT = 0x806C
+
+--- a state name for glGet
+GL_UNPACK_SKIP_IMAGES = 0x806D
+
+--- a state name for glGet
+GL_UNPACK_IMAGE_HEIGHT = 0x806E
+
+--- a capability for glEnable/glDisable/glIsEnabled; a texture target; a state name for glGet
+GL_TEXTURE_3D = 0x806F
+
+--- a texture target
+GL_PROXY_TEXTURE_3D = 0x8070
+
+--- a GL constant
+GL_TEXTURE_DEPTH = 0x8071
+
+--- a texture parameter
+GL_TEXTURE_WRAP_R = 0x8072
+
+--- a state name for glGet
+GL_MAX_3D_TEXTURE_SIZE = 0x8073
+
+--- a GL constant
+GL_UNSIGNED_BYTE_2_3_3_REV = 0x8362
+
+--- a GL constant
+GL_UNSIGNED_SHORT_5_6_5 = 0x8363
+
+--- a GL constant
+GL_UNSIGNED_SHORT_5_6_5_REV = 0x8364
+
+--- a GL constant
+GL_UNSIGNED_SHORT_4_4_4_4_REV = 0x8365
+
+--- a GL constant
+GL_UNSIGNED_SHORT_1_5_5_5_REV = 0x8366
+
+--- a GL constant
+GL_UNSIGNED_INT_8_8_8_8_REV = 0x8367
+
+--- a GL constant
+GL_UNSIGNED_INT_2_10_10_10_REV = 0x8368
+
+--- a pixel format or type
+GL_BGR = 0x80E0
+
+--- a pixel format or type
+GL_BGRA = 0x80E1
+
+--- a state name for glGet
+GL_MAX_ELEMENTS_VERTICES = 0x80E8
+
+--- a state name for glGet
+GL_MAX_ELEMENTS_INDICES = 0x80E9
+
+--- a texture parameter
+GL_TEXTURE_MIN_LOD = 0x813A
+
+--- a texture parameter
+GL_TEXTURE_MAX_LOD = 0x813B
+
+--- a texture parameter
+GL_TEXTURE_BASE_LEVEL = 0x813C
+
+--- a texture parameter
+GL_TEXTURE_MAX_LEVEL = 0x813D
+
+--- a GL constant
+GL_SMOOTH_POINT_SIZE_RANGE = 0x0B12
+
+--- a GL constant
+GL_SMOOTH_POINT_SIZE_GRANULARITY = 0x0B13
+
+--- a GL constant
+GL_SMOOTH_LINE_WIDTH_RANGE = 0x0B22
+
+--- a GL constant
+GL_SMOOTH_LINE_WIDTH_GRANULARITY = 0x0B23
+
+--- a state name for glGet
+GL_ALIASED_LINE_WIDTH_RANGE = 0x846E
+
+--- a state name for glGet
+GL_ALIASED_POINT_SIZE_RANGE = 0x846D
+
+--- a GL constant
+GL_TEXTURE0 = 0x84C0
+
+--- a GL constant
+GL_TEXTURE1 = 0x84C1
+
+--- a GL constant
+GL_TEXTURE2 = 0x84C2
+
+--- a GL constant
+GL_TEXTURE3 = 0x84C3
+
+--- a GL constant
+GL_TEXTURE4 = 0x84C4
+
+--- a GL constant
+GL_TEXTURE5 = 0x84C5
+
+--- a GL constant
+GL_TEXTURE6 = 0x84C6
+
+--- a GL constant
+GL_TEXTURE7 = 0x84C7
+
+--- a GL constant
+GL_TEXTURE8 = 0x84C8
+
+--- a GL constant
+GL_TEXTURE9 = 0x84C9
+
+--- a GL constant
+GL_TEXTURE10 = 0x84CA
+
+--- a GL constant
+GL_TEXTURE11 = 0x84CB
+
+--- a GL constant
+GL_TEXTURE12 = 0x84CC
+
+--- a GL constant
+GL_TEXTURE13 = 0x84CD
+
+--- a GL constant
+GL_TEXTURE14 = 0x84CE
+
+--- a GL constant
+GL_TEXTURE15 = 0x84CF
+
+--- a GL constant
+GL_TEXTURE16 = 0x84D0
+
+--- a GL constant
+GL_TEXTURE17 = 0x84D1
+
+--- a GL constant
+GL_TEXTURE18 = 0x84D2
+
+--- a GL constant
+GL_TEXTURE19 = 0x84D3
+
+--- a GL constant
+GL_TEXTURE20 = 0x84D4
+
+--- a GL constant
+GL_TEXTURE21 = 0x84D5
+
+--- a GL constant
+GL_TEXTURE22 = 0x84D6
+
+--- a GL constant
+GL_TEXTURE23 = 0x84D7
+
+--- a GL constant
+GL_TEXTURE24 = 0x84D8
+
+--- a GL constant
+GL_TEXTURE25 = 0x84D9
+
+--- a GL constant
+GL_TEXTURE26 = 0x84DA
+
+--- a GL constant
+GL_TEXTURE27 = 0x84DB
+
+--- a GL constant
+GL_TEXTURE28 = 0x84DC
+
+--- a GL constant
+GL_TEXTURE29 = 0x84DD
+
+--- a GL constant
+GL_TEXTURE30 = 0x84DE
+
+--- a GL constant
+GL_TEXTURE31 = 0x84DF
+
+--- a state name for glGet
+GL_ACTIVE_TEXTURE = 0x84E0
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_SAMPLE_ALPHA_TO_COVERAGE = 0x809E
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_SAMPLE_ALPHA_TO_ONE = 0x809F
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_SAMPLE_COVERAGE = 0x80A0
+
+--- a state name for glGet
+GL_SAMPLE_COVERAGE_VALUE = 0x80AA
+
+--- a state name for glGet
+GL_SAMPLE_COVERAGE_INVERT = 0x80AB
+
+--- a capability for glEnable/glDisable/glIsEnabled; a texture target; a state name for glGet
+GL_TEXTURE_CUBE_MAP = 0x8513
+
+--- a state name for glGet
+GL_TEXTURE_BINDING_CUBE_MAP = 0x8514
+
+--- a texture target
+GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
+
+--- a texture target
+GL_TEXTURE_CUBE_MAP_NEGATIVE_X = 0x8516
+
+--- a texture target
+GL_TEXTURE_CUBE_MAP_POSITIVE_Y = 0x8517
+
+--- a texture target
+GL_TEXTURE_CUBE_MAP_NEGATIVE_Y = 0x8518
+
+--- a texture target
+GL_TEXTURE_CUBE_MAP_POSITIVE_Z = 0x8519
+
+--- a texture target
+GL_TEXTURE_CUBE_MAP_NEGATIVE_Z = 0x851A
+
+--- a texture target
+GL_PROXY_TEXTURE_CUBE_MAP = 0x851B
+
+--- a state name for glGet
+GL_MAX_CUBE_MAP_TEXTURE_SIZE = 0x851C
+
+--- a GL constant
+GL_COMPRESSED_RGB = 0x84ED
+
+--- a GL constant
+GL_COMPRESSED_RGBA = 0x84EE
+
+--- a hint target; a state name for glGet
+GL_TEXTURE_COMPRESSION_HINT = 0x84EF
+
+--- a GL constant
+GL_TEXTURE_COMPRESSED_IMAGE_SIZE = 0x86A0
+
+--- a GL constant
+GL_TEXTURE_COMPRESSED = 0x86A1
+
+--- a state name for glGet
+GL_NUM_COMPRESSED_TEXTURE_FORMATS = 0x86A2
+
+--- a state name for glGet
+GL_COMPRESSED_TEXTURE_FORMATS = 0x86A3
+
+--- a texture filter, wrap or environment mode
+GL_CLAMP_TO_BORDER = 0x812D
+
+--- a state name for glGet
+GL_CLIENT_ACTIVE_TEXTURE = 0x84E1
+
+--- a state name for glGet
+GL_MAX_TEXTURE_UNITS = 0x84E2
+
+--- a state name for glGet
+GL_TRANSPOSE_MODELVIEW_MATRIX = 0x84E3
+
+--- a state name for glGet
+GL_TRANSPOSE_PROJECTION_MATRIX = 0x84E4
+
+--- a state name for glGet
+GL_TRANSPOSE_TEXTURE_MATRIX = 0x84E5
+
+--- a GL constant
+GL_TRANSPOSE_COLOR_MATRIX = 0x84E6
+
+--- an attribute bit for glPushAttrib
+GL_MULTISAMPLE_BIT = 0x20000000
+
+--- a GL constant
+GL_NORMAL_MAP = 0x8511
+
+--- a GL constant
+GL_REFLECTION_MAP = 0x8512
+
+--- a GL constant
+GL_COMPRESSED_ALPHA = 0x84E9
+
+--- a GL constant
+GL_COMPRESSED_LUMINANCE = 0x84EA
+
+--- a GL constant
+GL_COMPRESSED_LUMINANCE_ALPHA = 0x84EB
+
+--- a GL constant
+GL_COMPRESSED_INTENSITY = 0x84EC
+
+--- a GL constant
+GL_COMBINE = 0x8570
+
+--- a GL constant
+GL_COMBINE_RGB = 0x8571
+
+--- a GL constant
+GL_COMBINE_ALPHA = 0x8572
+
+--- a GL constant
+GL_SOURCE0_RGB = 0x8580
+
+--- a GL constant
+GL_SOURCE1_RGB = 0x8581
+
+--- a GL constant
+GL_SOURCE2_RGB = 0x8582
+
+--- a GL constant
+GL_SOURCE0_ALPHA = 0x8588
+
+--- a GL constant
+GL_SOURCE1_ALPHA = 0x8589
+
+--- a GL constant
+GL_SOURCE2_ALPHA = 0x858A
+
+--- a GL constant
+GL_OPERAND0_RGB = 0x8590
+
+--- a GL constant
+GL_OPERAND1_RGB = 0x8591
+
+--- a GL constant
+GL_OPERAND2_RGB = 0x8592
+
+--- a GL constant
+GL_OPERAND0_ALPHA = 0x8598
+
+--- a GL constant
+GL_OPERAND1_ALPHA = 0x8599
+
+--- a GL constant
+GL_OPERAND2_ALPHA = 0x859A
+
+--- a GL constant
+GL_RGB_SCALE = 0x8573
+
+--- a GL constant
+GL_ADD_SIGNED = 0x8574
+
+--- a GL constant
+GL_INTERPOLATE = 0x8575
+
+--- a GL constant
+GL_SUBTRACT = 0x84E7
+
+--- a GL constant
+GL_CONSTANT = 0x8576
+
+--- a GL constant
+GL_PRIMARY_COLOR = 0x8577
+
+--- a GL constant
+GL_PREVIOUS = 0x8578
+
+--- a GL constant
+GL_DOT3_RGB = 0x86AE
+
+--- a GL constant
+GL_DOT3_RGBA = 0x86AF
+
+--- a state name for glGet
+GL_POINT_FADE_THRESHOLD_SIZE = 0x8128
+
+--- a GL constant
+GL_DEPTH_COMPONENT16 = 0x81A5
+
+--- a GL constant
+GL_DEPTH_COMPONENT24 = 0x81A6
+
+--- a GL constant
+GL_DEPTH_COMPONENT32 = 0x81A7
+
+--- a texture filter, wrap or environment mode
+GL_MIRRORED_REPEAT = 0x8370
+
+--- a state name for glGet
+GL_MAX_TEXTURE_LOD_BIAS = 0x84FD
+
+--- a texture parameter
+GL_TEXTURE_LOD_BIAS = 0x8501
+
+--- a GL constant
+GL_TEXTURE_DEPTH_SIZE = 0x884A
+
+--- a texture parameter
+GL_TEXTURE_COMPARE_MODE = 0x884C
+
+--- a texture parameter
+GL_TEXTURE_COMPARE_FUNC = 0x884D
+
+--- a state name for glGet
+GL_POINT_SIZE_MIN = 0x8126
+
+--- a state name for glGet
+GL_POINT_SIZE_MAX = 0x8127
+
+--- a state name for glGet
+GL_POINT_DISTANCE_ATTENUATION = 0x8129
+
+--- a texture parameter
+GL_GENERATE_MIPMAP = 0x8191
+
+--- a hint target; a state name for glGet
+GL_GENERATE_MIPMAP_HINT = 0x8192
+
+--- a GL constant
+GL_FOG_COORDINATE_SOURCE = 0x8450
+
+--- a GL constant
+GL_FOG_COORDINATE = 0x8451
+
+--- a GL constant
+GL_FRAGMENT_DEPTH = 0x8452
+
+--- a GL constant
+GL_CURRENT_FOG_COORDINATE = 0x8453
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_TYPE = 0x8454
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_STRIDE = 0x8455
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_POINTER = 0x8456
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY = 0x8457
+
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
+GL_COLOR_SUM = 0x8458
+
+--- a state name for glGet
+GL_CURRENT_SECONDARY_COLOR = 0x8459
+
+--- a state name for glGet
+GL_SECONDARY_COLOR_ARRAY_SIZE = 0x845A
+
+--- a state name for glGet
+GL_SECONDARY_COLOR_ARRAY_TYPE = 0x845B
+
+--- a state name for glGet
+GL_SECONDARY_COLOR_ARRAY_STRIDE = 0x845C
+
+--- a GL constant
+GL_SECONDARY_COLOR_ARRAY_POINTER = 0x845D
+
+--- a state name for glGet
+GL_SECONDARY_COLOR_ARRAY = 0x845E
+
+--- a GL constant
+GL_TEXTURE_FILTER_CONTROL = 0x8500
+
+--- a GL constant
+GL_DEPTH_TEXTURE_MODE = 0x884B
+
+--- a GL constant
+GL_COMPARE_R_TO_TEXTURE = 0x884E
+
+--- a GL constant
+GL_BUFFER_SIZE = 0x8764
+
+--- a GL constant
+GL_BUFFER_USAGE = 0x8765
+
+--- a GL constant
+GL_QUERY_COUNTER_BITS = 0x8864
+
+--- a GL constant
+GL_CURRENT_QUERY = 0x8865
+
+--- a GL constant
+GL_QUERY_RESULT = 0x8866
+
+--- a GL constant
+GL_QUERY_RESULT_AVAILABLE = 0x8867
+
+--- a GL constant
+GL_ARRAY_BUFFER = 0x8892
+
+--- a GL constant
+GL_ELEMENT_ARRAY_BUFFER = 0x8893
+
+--- a state name for glGet
+GL_ARRAY_BUFFER_BINDING = 0x8894
+
+--- a state name for glGet
+GL_ELEMENT_ARRAY_BUFFER_BINDING = 0x8895
+
+--- a GL constant
+GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING = 0x889F
+
+--- a GL constant
+GL_READ_ONLY = 0x88B8
+
+--- a GL constant
+GL_WRITE_ONLY = 0x88B9
+
+--- a GL constant
+GL_READ_WRITE = 0x88BA
+
+--- a GL constant
+GL_BUFFER_ACCESS = 0x88BB
+
+--- a GL constant
+GL_BUFFER_MAPPED = 0x88BC
+
+--- a GL constant
+GL_BUFFER_MAP_POINTER = 0x88BD
+
+--- a GL constant
+GL_STREAM_DRAW = 0x88E0
+
+--- a GL constant
+GL_STREAM_READ = 0x88E1
+
+--- a GL constant
+GL_STREAM_COPY = 0x88E2
+
+--- a GL constant
+GL_STATIC_DRAW = 0x88E4
+
+--- a GL constant
+GL_STATIC_READ = 0x88E5
+
+--- a GL constant
+GL_STATIC_COPY = 0x88E6
+
+--- a GL constant
+GL_DYNAMIC_DRAW = 0x88E8
+
+--- a GL constant
+GL_DYNAMIC_READ = 0x88E9
+
+--- a GL constant
+GL_DYNAMIC_COPY = 0x88EA
+
+--- a GL constant
+GL_SAMPLES_PASSED = 0x8914
+
+--- a GL constant
+GL_SRC1_ALPHA = 0x8589
+
+--- a state name for glGet
+GL_VERTEX_ARRAY_BUFFER_BINDING = 0x8896
+
+--- a state name for glGet
+GL_NORMAL_ARRAY_BUFFER_BINDING = 0x8897
+
+--- a state name for glGet
+GL_COLOR_ARRAY_BUFFER_BINDING = 0x8898
+
+--- a state name for glGet
+GL_INDEX_ARRAY_BUFFER_BINDING = 0x8899
+
+--- a state name for glGet
+GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING = 0x889A
+
+--- a state name for glGet
+GL_EDGE_FLAG_ARRAY_BUFFER_BINDING = 0x889B
+
+--- a state name for glGet
+GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING = 0x889C
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING = 0x889D
+
+--- a GL constant
+GL_WEIGHT_ARRAY_BUFFER_BINDING = 0x889E
+
+--- a state name for glGet
+GL_FOG_COORD_SRC = 0x8450
+
+--- a GL constant
+GL_FOG_COORD = 0x8451
+
+--- a state name for glGet
+GL_CURRENT_FOG_COORD = 0x8453
+
+--- a state name for glGet
+GL_FOG_COORD_ARRAY_TYPE = 0x8454
+
+--- a state name for glGet
+GL_FOG_COORD_ARRAY_STRIDE = 0x8455
+
+--- a GL constant
+GL_FOG_COORD_ARRAY_POINTER = 0x8456
+
+--- a state name for glGet
+GL_FOG_COORD_ARRAY = 0x8457
+
+--- a state name for glGet
+GL_FOG_COORD_ARRAY_BUFFER_BINDING = 0x889D
+
+--- a GL constant
+GL_SRC0_RGB = 0x8580
+
+--- a GL constant
+GL_SRC1_RGB = 0x8581
+
+--- a GL constant
+GL_SRC2_RGB = 0x8582
+
+--- a GL constant
+GL_SRC0_ALPHA = 0x8588
+
+--- a GL constant
+GL_SRC2_ALPHA = 0x858A
+
+--- a GL constant
+GL_CONVOLUTION_1D = 0x8010
+
+--- a GL constant
+GL_CONVOLUTION_2D = 0x8011
+
+--- a GL constant
+GL_SEPARABLE_2D = 0x8012
+
+--- a GL constant
+GL_CONVOLUTION_BORDER_MODE = 0x8013
+
+--- a GL constant
+GL_CONVOLUTION_FILTER_SCALE = 0x8014
+
+--- a GL constant
+GL_CONVOLUTION_FILTER_BIAS = 0x8015
+
+--- a GL constant
+GL_REDUCE = 0x8016
+
+--- a GL constant
+GL_CONVOLUTION_FORMAT = 0x8017
+
+--- a GL constant
+GL_CONVOLUTION_WIDTH = 0x8018
+
+--- a GL constant
+GL_CONVOLUTION_HEIGHT = 0x8019
+
+--- a GL constant
+GL_MAX_CONVOLUTION_WIDTH = 0x801A
+
+--- a GL constant
+GL_MAX_CONVOLUTION_HEIGHT = 0x801B
+
+--- a GL constant
+GL_POST_CONVOLUTION_RED_SCALE = 0x801C
+
+--- a GL constant
+GL_POST_CONVOLUTION_GREEN_SCALE = 0x801D
+
+--- a GL constant
+GL_POST_CONVOLUTION_BLUE_SCALE = 0x801E
+
+--- a GL constant
+GL_POST_CONVOLUTION_ALPHA_SCALE = 0x801F
+
+--- a GL constant
+GL_POST_CONVOLUTION_RED_BIAS = 0x8020
+
+--- a GL constant
+GL_POST_CONVOLUTION_GREEN_BIAS = 0x8021
+
+--- a GL constant
+GL_POST_CONVOLUTION_BLUE_BIAS = 0x8022
+
+--- a GL constant
+GL_POST_CONVOLUTION_ALPHA_BIAS = 0x8023
+
+--- a GL constant
+GL_HISTOGRAM = 0x8024
+
+--- a GL constant
+GL_PROXY_HISTOGRAM = 0x8025
+
+--- a GL constant
+GL_HISTOGRAM_WIDTH = 0x8026
+
+--- a GL constant
+GL_HISTOGRAM_FORMAT = 0x8027
+
+--- a GL constant
+GL_HISTOGRAM_RED_SIZE = 0x8028
+
+--- a GL constant
+GL_HISTOGRAM_GREEN_SIZE = 0x8029
+
+--- a GL constant
+GL_HISTOGRAM_BLUE_SIZE = 0x802A
+
+--- a GL constant
+GL_HISTOGRAM_ALPHA_SIZE = 0x802B
+
+--- a GL constant
+GL_HISTOGRAM_LUMINANCE_SIZE = 0x802C
+
+--- a GL constant
+GL_HISTOGRAM_SINK = 0x802D
+
+--- a GL constant
+GL_MINMAX = 0x802E
+
+--- a GL constant
+GL_MINMAX_FORMAT = 0x802F
+
+--- a GL constant
+GL_MINMAX_SINK = 0x8030
+
+--- an error code
+GL_TABLE_TOO_LARGE = 0x8031
+
+--- a GL constant
+GL_COLOR_MATRIX = 0x80B1
+
+--- a GL constant
+GL_COLOR_MATRIX_STACK_DEPTH = 0x80B2
+
+--- a GL constant
+GL_MAX_COLOR_MATRIX_STACK_DEPTH = 0x80B3
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_RED_SCALE = 0x80B4
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_GREEN_SCALE = 0x80B5
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_BLUE_SCALE = 0x80B6
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_ALPHA_SCALE = 0x80B7
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_RED_BIAS = 0x80B8
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_GREEN_BIAS = 0x80B9
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_BLUE_BIAS = 0x80BA
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_ALPHA_BIAS = 0x80BB
+
+--- a GL constant
+GL_COLOR_TABLE = 0x80D0
+
+--- a GL constant
+GL_POST_CONVOLUTION_COLOR_TABLE = 0x80D1
+
+--- a GL constant
+GL_POST_COLOR_MATRIX_COLOR_TABLE = 0x80D2
+
+--- a GL constant
+GL_PROXY_COLOR_TABLE = 0x80D3
+
+--- a GL constant
+GL_PROXY_POST_CONVOLUTION_COLOR_TABLE = 0x80D4
+
+--- a GL constant
+GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE = 0x80D5
+
+--- a GL constant
+GL_COLOR_TABLE_SCALE = 0x80D6
+
+--- a GL constant
+GL_COLOR_TABLE_BIAS = 0x80D7
+
+--- a GL constant
+GL_COLOR_TABLE_FORMAT = 0x80D8
+
+--- a GL constant
+GL_COLOR_TABLE_WIDTH = 0x80D9
+
+--- a GL constant
+GL_COLOR_TABLE_RED_SIZE = 0x80DA
+
+--- a GL constant
+GL_COLOR_TABLE_GREEN_SIZE = 0x80DB
+
+--- a GL constant
+GL_COLOR_TABLE_BLUE_SIZE = 0x80DC
+
+--- a GL constant
+GL_COLOR_TABLE_ALPHA_SIZE = 0x80DD
+
+--- a GL constant
+GL_COLOR_TABLE_LUMINANCE_SIZE = 0x80DE
+
+--- a GL constant
+GL_COLOR_TABLE_INTENSITY_SIZE = 0x80DF
+
+--- a GL constant
+GL_CONSTANT_BORDER = 0x8151
+
+--- a GL constant
+GL_REPLICATE_BORDER = 0x8153
+
+--- a GL constant
+GL_CONVOLUTION_BORDER_COLOR = 0x8154
+
+--- a GL constant
+GL_TEXTURE0_ARB = 0x84C0
+
+--- a GL constant
+GL_TEXTURE1_ARB = 0x84C1
+
+--- a GL constant
+GL_TEXTURE2_ARB = 0x84C2
+
+--- a GL constant
+GL_TEXTURE3_ARB = 0x84C3
+
+--- a GL constant
+GL_TEXTURE4_ARB = 0x84C4
+
+--- a GL constant
+GL_TEXTURE5_ARB = 0x84C5
+
+--- a GL constant
+GL_TEXTURE6_ARB = 0x84C6
+
+--- a GL constant
+GL_TEXTURE7_ARB = 0x84C7
+
+--- a GL constant
+GL_TEXTURE8_ARB = 0x84C8
+
+--- a GL constant
+GL_TEXTURE9_ARB = 0x84C9
+
+--- a GL constant
+GL_TEXTURE10_ARB = 0x84CA
+
+--- a GL constant
+GL_TEXTURE11_ARB = 0x84CB
+
+--- a GL constant
+GL_TEXTURE12_ARB = 0x84CC
+
+--- a GL constant
+GL_TEXTURE13_ARB = 0x84CD
+
+--- a GL constant
+GL_TEXTURE14_ARB = 0x84CE
+
+--- a GL constant
+GL_TEXTURE15_ARB = 0x84CF
+
+--- a GL constant
+GL_TEXTURE16_ARB = 0x84D0
+
+--- a GL constant
+GL_TEXTURE17_ARB = 0x84D1
+
+--- a GL constant
+GL_TEXTURE18_ARB = 0x84D2
+
+--- a GL constant
+GL_TEXTURE19_ARB = 0x84D3
+
+--- a GL constant
+GL_TEXTURE20_ARB = 0x84D4
+
+--- a GL constant
+GL_TEXTURE21_ARB = 0x84D5
+
+--- a GL constant
+GL_TEXTURE22_ARB = 0x84D6
+
+--- a GL constant
+GL_TEXTURE23_ARB = 0x84D7
+
+--- a GL constant
+GL_TEXTURE24_ARB = 0x84D8
+
+--- a GL constant
+GL_TEXTURE25_ARB = 0x84D9
+
+--- a GL constant
+GL_TEXTURE26_ARB = 0x84DA
+
+--- a GL constant
+GL_TEXTURE27_ARB = 0x84DB
+
+--- a GL constant
+GL_TEXTURE28_ARB = 0x84DC
+
+--- a GL constant
+GL_TEXTURE29_ARB = 0x84DD
+
+--- a GL constant
+GL_TEXTURE30_ARB = 0x84DE
+
+--- a GL constant
+GL_TEXTURE31_ARB = 0x84DF
+
+--- a GL constant
+GL_ACTIVE_TEXTURE_ARB = 0x84E0
+
+--- a GL constant
+GL_CLIENT_ACTIVE_TEXTURE_ARB = 0x84E1
+
+--- a GL constant
+GL_MAX_TEXTURE_UNITS_ARB = 0x84E2
+
+--- a GL constant
+GL_BGR_EXT = 0x80E0
+
+--- a GL constant
+GL_BGRA_EXT = 0x80E1
+
+--- a GL constant
+GL_UNSIGNED_BYTE_3_3_2_EXT = 0x8032
+
+--- a GL constant
+GL_UNSIGNED_SHORT_4_4_4_4_EXT = 0x8033
+
+--- a GL constant
+GL_UNSIGNED_SHORT_5_5_5_1_EXT = 0x8034
+
+--- a GL constant
+GL_UNSIGNED_INT_8_8_8_8_EXT = 0x8035
+
+--- a GL constant
+GL_UNSIGNED_INT_10_10_10_2_EXT = 0x8036
+
+--- a GL constant
+GL_RESCALE_NORMAL_EXT = 0x803A
+
+--- a GL constant
+GL_LIGHT_MODEL_COLOR_CONTROL_EXT = 0x81F8
+
+--- a GL constant
+GL_SINGLE_COLOR_EXT = 0x81F9
+
+--- a GL constant
+GL_SEPARATE_SPECULAR_COLOR_EXT = 0x81FA
+
+--- a GL constant
+GL_PACK_SKIP_IMAGES_EXT = 0x806B
+
+--- a GL constant
+GL_PACK_IMAGE_HEIGHT_EXT = 0x806C
+
+--- a GL constant
+GL_UNPACK_SKIP_IMAGES_EXT = 0x806D
+
+--- a GL constant
+GL_UNPACK_IMAGE_HEIGHT_EXT = 0x806E
+
+--- a GL constant
+GL_TEXTURE_3D_EXT = 0x806F
+
+--- a GL constant
+GL_PROXY_TEXTURE_3D_EXT = 0x8070
+
+--- a texture parameter
+GL_TEXTURE_DEPTH_EXT = 0x8071
+
+--- a GL constant
+GL_TEXTURE_WRAP_R_EXT = 0x8072
+
+--- a GL constant
+GL_MAX_3D_TEXTURE_SIZE_EXT = 0x8073
+
+--- a GL constant
+GL_CLAMP_TO_EDGE_SGIS = 0x812F
+
+--- a GL constant
+GL_TEXTURE_MIN_LOD_SGIS = 0x813A
+
+--- a GL constant
+GL_TEXTURE_MAX_LOD_SGIS = 0x813B
+
+--- a GL constant
+GL_TEXTURE_BASE_LEVEL_SGIS = 0x813C
+
+--- a GL constant
+GL_TEXTURE_MAX_LEVEL_SGIS = 0x813D
+
+--- a GL constant
+GL_MAX_ELEMENTS_VERTICES_EXT = 0x80E8
+
+--- a GL constant
+GL_MAX_ELEMENTS_INDICES_EXT = 0x80E9
+
+--- a GL constant
+GL_CONSTANT_COLOR_EXT = 0x8001
+
+--- a GL constant
+GL_ONE_MINUS_CONSTANT_COLOR_EXT = 0x8002
+
+--- a GL constant
+GL_CONSTANT_ALPHA_EXT = 0x8003
+
+--- a GL constant
+GL_ONE_MINUS_CONSTANT_ALPHA_EXT = 0x8004
+
+--- a GL constant
+GL_BLEND_COLOR_EXT = 0x8005
+
+--- a GL constant
+GL_MIN_EXT = 0x8007
+
+--- a GL constant
+GL_MAX_EXT = 0x8008
+
+--- a GL constant
+GL_FUNC_ADD_EXT = 0x8006
+
+--- a GL constant
+GL_BLEND_EQUATION_EXT = 0x8009
+
+--- a GL constant
+GL_FUNC_SUBTRACT_EXT = 0x800A
+
+--- a GL constant
+GL_FUNC_REVERSE_SUBTRACT_EXT = 0x800B
+
+--- a GL constant
+GL_COMPRESSED_ALPHA_ARB = 0x84E9
+
+--- a GL constant
+GL_COMPRESSED_LUMINANCE_ARB = 0x84EA
+
+--- a GL constant
+GL_COMPRESSED_LUMINANCE_ALPHA_ARB = 0x84EB
+
+--- a GL constant
+GL_COMPRESSED_INTENSITY_ARB = 0x84EC
+
+--- a GL constant
+GL_COMPRESSED_RGB_ARB = 0x84ED
+
+--- a GL constant
+GL_COMPRESSED_RGBA_ARB = 0x84EE
+
+--- a GL constant
+GL_TEXTURE_COMPRESSION_HINT_ARB = 0x84EF
+
+--- a GL constant
+GL_TEXTURE_COMPRESSED_IMAGE_SIZE_ARB = 0x86A0
+
+--- a GL constant
+GL_TEXTURE_COMPRESSED_ARB = 0x86A1
+
+--- a GL constant
+GL_NUM_COMPRESSED_TEXTURE_FORMATS_ARB = 0x86A2
+
+--- a GL constant
+GL_COMPRESSED_TEXTURE_FORMATS_ARB = 0x86A3
+
+--- a GL constant
+GL_NORMAL_MAP_ARB = 0x8511
+
+--- a GL constant
+GL_REFLECTION_MAP_ARB = 0x8512
+
+--- a GL constant
+GL_TEXTURE_CUBE_MAP_ARB = 0x8513
+
+--- a GL constant
+GL_TEXTURE_BINDING_CUBE_MAP_ARB = 0x8514
+
+--- a GL constant
+GL_TEXTURE_CUBE_MAP_POSITIVE_X_ARB = 0x8515
+
+--- a GL constant
+GL_TEXTURE_CUBE_MAP_NEGATIVE_X_ARB = 0x8516
+
+--- a GL constant
+GL_TEXTURE_CUBE_MAP_POSITIVE_Y_ARB = 0x8517
+
+--- a GL constant
+GL_TEXTURE_CUBE_MAP_NEGATIVE_Y_ARB = 0x8518
+
+--- a GL constant
+GL_TEXTURE_CUBE_MAP_POSITIVE_Z_ARB = 0x8519
+
+--- a GL constant
+GL_TEXTURE_CUBE_MAP_NEGATIVE_Z_ARB = 0x851A
+
+--- a GL constant
+GL_PROXY_TEXTURE_CUBE_MAP_ARB = 0x851B
+
+--- a GL constant
+GL_MAX_CUBE_MAP_TEXTURE_SIZE_ARB = 0x851C
+
+--- a GL constant
+GL_MULTISAMPLE_ARB = 0x809D
+
+--- a GL constant
+GL_SAMPLE_ALPHA_TO_COVERAGE_ARB = 0x809E
+
+--- a GL constant
+GL_SAMPLE_ALPHA_TO_ONE_ARB = 0x809F
+
+--- a GL constant
+GL_SAMPLE_COVERAGE_ARB = 0x80A0
+
+--- a GL constant
+GL_SAMPLE_BUFFERS_ARB = 0x80A8
+
+--- a GL constant
+GL_SAMPLES_ARB = 0x80A9
+
+--- a GL constant
+GL_SAMPLE_COVERAGE_VALUE_ARB = 0x80AA
+
+--- a GL constant
+GL_SAMPLE_COVERAGE_INVERT_ARB = 0x80AB
+
+--- a GL constant
+GL_MULTISAMPLE_BIT_ARB = 0x20000000
+
+--- a GL constant
+GL_COMBINE_ARB = 0x8570
+
+--- a GL constant
+GL_COMBINE_RGB_ARB = 0x8571
+
+--- a GL constant
+GL_COMBINE_ALPHA_ARB = 0x8572
+
+--- a GL constant
+GL_SOURCE0_RGB_ARB = 0x8580
+
+--- a GL constant
+GL_SOURCE1_RGB_ARB = 0x8581
+
+--- a GL constant
+GL_SOURCE2_RGB_ARB = 0x8582
+
+--- a GL constant
+GL_SOURCE0_ALPHA_ARB = 0x8588
+
+--- a GL constant
+GL_SOURCE1_ALPHA_ARB = 0x8589
+
+--- a GL constant
+GL_SOURCE2_ALPHA_ARB = 0x858A
+
+--- a GL constant
+GL_OPERAND0_RGB_ARB = 0x8590
+
+--- a GL constant
+GL_OPERAND1_RGB_ARB = 0x8591
+
+--- a GL constant
+GL_OPERAND2_RGB_ARB = 0x8592
+
+--- a GL constant
+GL_OPERAND0_ALPHA_ARB = 0x8598
+
+--- a GL constant
+GL_OPERAND1_ALPHA_ARB = 0x8599
+
+--- a GL constant
+GL_OPERAND2_ALPHA_ARB = 0x859A
+
+--- a GL constant
+GL_RGB_SCALE_ARB = 0x8573
+
+--- a GL constant
+GL_ADD_SIGNED_ARB = 0x8574
+
+--- a GL constant
+GL_INTERPOLATE_ARB = 0x8575
+
+--- a GL constant
+GL_SUBTRACT_ARB = 0x84E7
+
+--- a GL constant
+GL_CONSTANT_ARB = 0x8576
+
+--- a GL constant
+GL_PRIMARY_COLOR_ARB = 0x8577
+
+--- a GL constant
+GL_PREVIOUS_ARB = 0x8578
+
+--- a GL constant
+GL_DOT3_RGB_ARB = 0x86AE
+
+--- a GL constant
+GL_DOT3_RGBA_ARB = 0x86AF
+
+--- a GL constant
+GL_CLAMP_TO_BORDER_ARB = 0x812D
+
+--- a GL constant
+GL_TRANSPOSE_MODELVIEW_MATRIX_ARB = 0x84E3
+
+--- a GL constant
+GL_TRANSPOSE_PROJECTION_MATRIX_ARB = 0x84E4
+
+--- a GL constant
+GL_TRANSPOSE_TEXTURE_MATRIX_ARB = 0x84E5
+
+--- a GL constant
+GL_TRANSPOSE_COLOR_MATRIX_ARB = 0x84E6
+
+--- a GL constant
+GL_GENERATE_MIPMAP_SGIS = 0x8191
+
+--- a GL constant
+GL_GENERATE_MIPMAP_HINT_SGIS = 0x8192
+
+--- a GL constant
+GL_DEPTH_COMPONENT16_ARB = 0x81A5
+
+--- a GL constant
+GL_DEPTH_COMPONENT24_ARB = 0x81A6
+
+--- a GL constant
+GL_DEPTH_COMPONENT32_ARB = 0x81A7
+
+--- a GL constant
+GL_TEXTURE_DEPTH_SIZE_ARB = 0x884A
+
+--- a GL constant
+GL_DEPTH_TEXTURE_MODE_ARB = 0x884B
+
+--- a GL constant
+GL_TEXTURE_COMPARE_MODE_ARB = 0x884C
+
+--- a GL constant
+GL_TEXTURE_COMPARE_FUNC_ARB = 0x884D
+
+--- a GL constant
+GL_COMPARE_R_TO_TEXTURE_ARB = 0x884E
+
+--- a GL constant
+GL_FOG_COORDINATE_SOURCE_EXT = 0x8450
+
+--- a GL constant
+GL_FOG_COORDINATE_EXT = 0x8451
+
+--- a GL constant
+GL_FRAGMENT_DEPTH_EXT = 0x8452
+
+--- a GL constant
+GL_CURRENT_FOG_COORDINATE_EXT = 0x8453
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_TYPE_EXT = 0x8454
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_STRIDE_EXT = 0x8455
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_POINTER_EXT = 0x8456
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_EXT = 0x8457
+
+--- a GL constant
+GL_POINT_SIZE_MIN_ARB = 0x8126
+
+--- a GL constant
+GL_POINT_SIZE_MAX_ARB = 0x8127
+
+--- a GL constant
+GL_POINT_FADE_THRESHOLD_SIZE_ARB = 0x8128
+
+--- a GL constant
+GL_POINT_DISTANCE_ATTENUATION_ARB = 0x8129
+
+--- a GL constant
+GL_COLOR_SUM_EXT = 0x8458
+
+--- a GL constant
+GL_CURRENT_SECONDARY_COLOR_EXT = 0x8459
+
+--- a GL constant
+GL_SECONDARY_COLOR_ARRAY_SIZE_EXT = 0x845A
+
+--- a GL constant
+GL_SECONDARY_COLOR_ARRAY_TYPE_EXT = 0x845B
+
+--- a GL constant
+GL_SECONDARY_COLOR_ARRAY_STRIDE_EXT = 0x845C
+
+--- a GL constant
+GL_SECONDARY_COLOR_ARRAY_POINTER_EXT = 0x845D
+
+--- a GL constant
+GL_SECONDARY_COLOR_ARRAY_EXT = 0x845E
+
+--- a GL constant
+GL_BLEND_DST_RGB_EXT = 0x80C8
+
+--- a GL constant
+GL_BLEND_SRC_RGB_EXT = 0x80C9
+
+--- a GL constant
+GL_BLEND_DST_ALPHA_EXT = 0x80CA
+
+--- a GL constant
+GL_BLEND_SRC_ALPHA_EXT = 0x80CB
+
+--- a GL constant
+GL_INCR_WRAP_EXT = 0x8507
+
+--- a GL constant
+GL_DECR_WRAP_EXT = 0x8508
+
+--- a GL constant
+GL_MIRRORED_REPEAT_ARB = 0x8370
+
+--- a GL constant
+GL_MAX_TEXTURE_LOD_BIAS_EXT = 0x84FD
+
+--- a GL constant
+GL_TEXTURE_FILTER_CONTROL_EXT = 0x8500
+
+--- a GL constant
+GL_TEXTURE_LOD_BIAS_EXT = 0x8501
+
+--- a GL constant
+GL_BUFFER_SIZE_ARB = 0x8764
+
+--- a GL constant
+GL_BUFFER_USAGE_ARB = 0x8765
+
+--- a GL constant
+GL_ARRAY_BUFFER_ARB = 0x8892
+
+--- a GL constant
+GL_ELEMENT_ARRAY_BUFFER_ARB = 0x8893
+
+--- a GL constant
+GL_ARRAY_BUFFER_BINDING_ARB = 0x8894
+
+--- a GL constant
+GL_ELEMENT_ARRAY_BUFFER_BINDING_ARB = 0x8895
+
+--- a GL constant
+GL_VERTEX_ARRAY_BUFFER_BINDING_ARB = 0x8896
+
+--- a GL constant
+GL_NORMAL_ARRAY_BUFFER_BINDING_ARB = 0x8897
+
+--- a GL constant
+GL_COLOR_ARRAY_BUFFER_BINDING_ARB = 0x8898
+
+--- a GL constant
+GL_INDEX_ARRAY_BUFFER_BINDING_ARB = 0x8899
+
+--- a GL constant
+GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING_ARB = 0x889A
+
+--- a GL constant
+GL_EDGE_FLAG_ARRAY_BUFFER_BINDING_ARB = 0x889B
+
+--- a GL constant
+GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING_ARB = 0x889C
+
+--- a GL constant
+GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING_ARB = 0x889D
+
+--- a GL constant
+GL_WEIGHT_ARRAY_BUFFER_BINDING_ARB = 0x889E
+
+--- a GL constant
+GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING_ARB = 0x889F
+
+--- a GL constant
+GL_READ_ONLY_ARB = 0x88B8
+
+--- a GL constant
+GL_WRITE_ONLY_ARB = 0x88B9
+
+--- a GL constant
+GL_READ_WRITE_ARB = 0x88BA
+
+--- a GL constant
+GL_BUFFER_ACCESS_ARB = 0x88BB
+
+--- a GL constant
+GL_BUFFER_MAPPED_ARB = 0x88BC
+
+--- a GL constant
+GL_BUFFER_MAP_POINTER_ARB = 0x88BD
+
+--- a GL constant
+GL_STREAM_DRAW_ARB = 0x88E0
+
+--- a GL constant
+GL_STREAM_READ_ARB = 0x88E1
+
+--- a GL constant
+GL_STREAM_COPY_ARB = 0x88E2
+
+--- a GL constant
+GL_STATIC_DRAW_ARB = 0x88E4
+
+--- a GL constant
+GL_STATIC_READ_ARB = 0x88E5
+
+--- a GL constant
+GL_STATIC_COPY_ARB = 0x88E6
+
+--- a GL constant
+GL_DYNAMIC_DRAW_ARB = 0x88E8
+
+--- a GL constant
+GL_DYNAMIC_READ_ARB = 0x88E9
+
+--- a GL constant
+GL_DYNAMIC_COPY_ARB = 0x88EA
+
+--- a GL constant
+GL_QUERY_COUNTER_BITS_ARB = 0x8864
+
+--- a GL constant
+GL_CURRENT_QUERY_ARB = 0x8865
+
+--- a GL constant
+GL_QUERY_RESULT_ARB = 0x8866
+
+--- a GL constant
+GL_QUERY_RESULT_AVAILABLE_ARB = 0x8867
+
+--- a GL constant
+GL_SAMPLES_PASSED_ARB = 0x8914
+
+--- a GL constant
+GL_TEXTURE_MAX_ANISOTROPY_EXT = 0x84FE
+
+--- a GL constant
+GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT = 0x84FF
+
+--- a GL constant
+GL_POINT_SPRITE_ARB = 0x8861
+
+--- a GL constant
+GL_COORD_REPLACE_ARB = 0x8862
+
+--- a texture target
+GL_TEXTURE_RECTANGLE_ARB = 0x84F5
+
+--- a GL constant
+GL_TEXTURE_BINDING_RECTANGLE_ARB = 0x84F6
+
+--- a texture target
+GL_PROXY_TEXTURE_RECTANGLE_ARB = 0x84F7
+
+--- a GL constant
+GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB = 0x84F8
+
+--- a GL constant
+GL_COMPRESSED_RGB_S3TC_DXT1_EXT = 0x83F0
+
+--- a GL constant
+GL_COMPRESSED_RGBA_S3TC_DXT1_EXT = 0x83F1
+
+--- a GL constant
+GL_COMPRESSED_RGBA_S3TC_DXT3_EXT = 0x83F2
+
+--- a GL constant
+GL_COMPRESSED_RGBA_S3TC_DXT5_EXT = 0x83F3
+
+--- a pixel format or type
+GL_ABGR_EXT = 0x8000
+
+--- a GL constant
+GL_DEPTH_STENCIL_MESA = 0x8750
+
+--- a GL constant
+GL_UNSIGNED_INT_24_8_MESA = 0x8751
+
+--- a GL constant
+GL_UNSIGNED_INT_8_24_REV_MESA = 0x8752
+
+--- a GL constant
+GL_UNSIGNED_SHORT_15_1_MESA = 0x8753
+
+--- a GL constant
+GL_UNSIGNED_SHORT_1_15_REV_MESA = 0x8754
+
+--- a GL constant
+GL_ALPHA_BLEND_EQUATION_ATI = 0x883D
+
+--- a GL constant
+GL_ALL_CLIENT_ATTRIB_BITS = 0xFFFFFFFF
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_AUTO_LOAD_MATRIX = 100200
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_BEGIN = 100100
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_CCW = 100121
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_CULLING = 100201
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_CW = 100120
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_DISPLAY_MODE = 100204
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_DOMAIN_DISTANCE = 100217
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_EDGE_FLAG = 100104
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_END = 100102
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_ERROR = 100103
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_EXTENSIONS = 100801
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_EXTERIOR = 100123
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_FALSE = 0
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_FILL = 100012
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_FLAT = 100001
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_INCOMPATIBLE_GL_VERSION = 100903
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_INSIDE = 100021
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_INTERIOR = 100122
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_INVALID_ENUM = 100900
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_INVALID_OPERATION = 100904
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_INVALID_VALUE = 100901
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_LINE = 100011
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_MAP1_TRIM_2 = 100210
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_MAP1_TRIM_3 = 100211
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NONE = 100002
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_BEGIN = 100164
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_BEGIN_DATA = 100170
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_BEGIN_DATA_EXT = 100170
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_BEGIN_EXT = 100164
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_COLOR = 100167
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_COLOR_DATA = 100173
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_COLOR_DATA_EXT = 100173
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_COLOR_EXT = 100167
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_END = 100169
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_END_DATA = 100175
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_END_DATA_EXT = 100175
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_END_EXT = 100169
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR = 100103
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR1 = 100251
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR10 = 100260
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR11 = 100261
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR12 = 100262
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR13 = 100263
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR14 = 100264
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR15 = 100265
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR16 = 100266
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR17 = 100267
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR18 = 100268
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR19 = 100269
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR2 = 100252
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR20 = 100270
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR21 = 100271
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR22 = 100272
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR23 = 100273
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR24 = 100274
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR25 = 100275
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR26 = 100276
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR27 = 100277
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR28 = 100278
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR29 = 100279
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR3 = 100253
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR30 = 100280
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR31 = 100281
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR32 = 100282
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR33 = 100283
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR34 = 100284
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR35 = 100285
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR36 = 100286
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR37 = 100287
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR4 = 100254
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR5 = 100255
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR6 = 100256
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR7 = 100257
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR8 = 100258
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_ERROR9 = 100259
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_MODE = 100160
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_MODE_EXT = 100160
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_NORMAL = 100166
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_NORMAL_DATA = 100172
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_NORMAL_DATA_EXT = 100172
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_NORMAL_EXT = 100166
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_RENDERER = 100162
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_RENDERER_EXT = 100162
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_TESSELLATOR = 100161
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_TESSELLATOR_EXT = 100161
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_TEXTURE_COORD = 100168
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_TEXTURE_COORD_DATA = 100174
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_TEX_COORD_DATA_EXT = 100174
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_TEX_COORD_EXT = 100168
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_VERTEX = 100165
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_VERTEX_DATA = 100171
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_VERTEX_DATA_EXT = 100171
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_NURBS_VERTEX_EXT = 100165
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OBJECT_PARAMETRIC_ERROR = 100208
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OBJECT_PARAMETRIC_ERROR_EXT = 100208
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OBJECT_PATH_LENGTH = 100209
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OBJECT_PATH_LENGTH_EXT = 100209
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OUTLINE_PATCH = 100241
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OUTLINE_POLYGON = 100240
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OUTSIDE = 100020
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_OUT_OF_MEMORY = 100902
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_PARAMETRIC_ERROR = 100216
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_PARAMETRIC_TOLERANCE = 100202
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_PATH_LENGTH = 100215
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_POINT = 100010
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_SAMPLING_METHOD = 100205
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_SAMPLING_TOLERANCE = 100203
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_SILHOUETTE = 100013
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_SMOOTH = 100000
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_BEGIN = 100100
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_BEGIN_DATA = 100106
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_BOUNDARY_ONLY = 100141
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_COMBINE = 100105
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_COMBINE_DATA = 100111
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_COORD_TOO_LARGE = 100155
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_EDGE_FLAG = 100104
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_EDGE_FLAG_DATA = 100110
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_END = 100102
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_END_DATA = 100108
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR = 100103
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR1 = 100151
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR2 = 100152
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR3 = 100153
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR4 = 100154
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR5 = 100155
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR6 = 100156
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR7 = 100157
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR8 = 100158
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_ERROR_DATA = 100109
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_MAX_COORD = 1e+150
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_MISSING_BEGIN_CONTOUR = 100152
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_MISSING_BEGIN_POLYGON = 100151
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_MISSING_END_CONTOUR = 100154
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_MISSING_END_POLYGON = 100153
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_NEED_COMBINE_CALLBACK = 100156
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_TOLERANCE = 100142
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_VERTEX = 100101
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_VERTEX_DATA = 100107
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_WINDING_ABS_GEQ_TWO = 100134
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_WINDING_NEGATIVE = 100133
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_WINDING_NONZERO = 100131
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_WINDING_ODD = 100130
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_WINDING_POSITIVE = 100132
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TESS_WINDING_RULE = 100140
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_TRUE = 1
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_UNKNOWN = 100124
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_U_STEP = 100206
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_VERSION = 100800
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_VERTEX = 100101
+
+--- a GLU constant, with <GL/glu.h>'s value
+GLU_V_STEP = 100207
+
 --- a display-mode bit for glutInitDisplayMode
 GLUT_ACCUM = 4
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_ACTIVE_ALT = 4
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_ACTIVE_CTRL = 2
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_ACTIVE_SHIFT = 1
 
 --- a display-mode bit for glutInitDisplayMode
 GLUT_ALPHA = 8
 
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_API_VERSION = 4
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_BLUE = 2
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_BOTTOM_LEFT_CORNER = 19
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_BOTTOM_RIGHT_CORNER = 18
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_BOTTOM_SIDE = 13
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_CROSSHAIR = 9
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_CYCLE = 5
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_DESTROY = 3
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_FULL_CROSSHAIR = 102
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_HELP = 4
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_INFO = 2
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_INHERIT = 100
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_LEFT_ARROW = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_LEFT_RIGHT = 11
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_LEFT_SIDE = 14
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_NONE = 101
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_RIGHT_ARROW = 0
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_RIGHT_SIDE = 15
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_SPRAY = 6
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_TEXT = 8
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_TOP_LEFT_CORNER = 16
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_TOP_RIGHT_CORNER = 17
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_TOP_SIDE = 12
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_UP_DOWN = 10
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_CURSOR_WAIT = 7
+
 --- a display-mode bit for glutInitDisplayMode
 GLUT_DEPTH = 16
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_DEVICE_IGNORE_KEY_REPEAT = 610
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_DEVICE_KEY_REPEAT = 611
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_DISPLAY_MODE_POSSIBLE = 400
 
 --- a display-mode bit for glutInitDisplayMode
 GLUT_DOUBLE = 2
@@ -1602,8 +4476,101 @@ GLUT_DOWN = 0
 --- a state for glutGet: milliseconds since the start
 GLUT_ELAPSED_TIME = 700
 
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_ENTERED = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_FULLY_COVERED = 3
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_FULLY_RETAINED = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GAME_MODE_ACTIVE = 0
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GAME_MODE_DISPLAY_CHANGED = 6
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GAME_MODE_HEIGHT = 3
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GAME_MODE_PIXEL_DEPTH = 4
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GAME_MODE_POSSIBLE = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GAME_MODE_REFRESH_RATE = 5
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GAME_MODE_WIDTH = 2
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_GREEN = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HAS_DIAL_AND_BUTTON_BOX = 603
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HAS_JOYSTICK = 612
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HAS_KEYBOARD = 600
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HAS_MOUSE = 601
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HAS_OVERLAY = 802
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HAS_SPACEBALL = 602
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HAS_TABLET = 604
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_HIDDEN = 0
+
 --- a display-mode bit for glutInitDisplayMode
 GLUT_INDEX = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_INIT_DISPLAY_MODE = 504
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_INIT_WINDOW_HEIGHT = 503
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_INIT_WINDOW_WIDTH = 502
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_INIT_WINDOW_X = 500
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_INIT_WINDOW_Y = 501
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_JOYSTICK_AXES = 615
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_JOYSTICK_BUTTONS = 614
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_JOYSTICK_BUTTON_A = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_JOYSTICK_BUTTON_B = 2
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_JOYSTICK_BUTTON_C = 4
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_JOYSTICK_BUTTON_D = 8
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_JOYSTICK_POLL_RATE = 616
 
 --- a special key, passed to special(key, x, y)
 GLUT_KEY_DOWN = 103
@@ -1663,19 +4630,88 @@ GLUT_KEY_PAGE_DOWN = 105
 GLUT_KEY_PAGE_UP = 104
 
 --- a special key, passed to special(key, x, y)
+GLUT_KEY_REPEAT_DEFAULT = 2
+
+--- a special key, passed to special(key, x, y)
+GLUT_KEY_REPEAT_OFF = 0
+
+--- a special key, passed to special(key, x, y)
+GLUT_KEY_REPEAT_ON = 1
+
+--- a special key, passed to special(key, x, y)
 GLUT_KEY_RIGHT = 102
 
 --- a special key, passed to special(key, x, y)
 GLUT_KEY_UP = 101
 
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_LAYER_IN_USE = 801
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_LEFT = 0
+
 --- a mouse button, passed to mouse(button, state, x, y)
 GLUT_LEFT_BUTTON = 0
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_LUMINANCE = 512
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_MENU_IN_USE = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_MENU_NOT_IN_USE = 0
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_MENU_NUM_ITEMS = 300
 
 --- a mouse button, passed to mouse(button, state, x, y)
 GLUT_MIDDLE_BUTTON = 1
 
 --- a display-mode bit for glutInitDisplayMode
 GLUT_MULTISAMPLE = 128
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NORMAL = 0
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NORMAL_DAMAGED = 804
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NOT_VISIBLE = 0
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NUM_BUTTON_BOX_BUTTONS = 607
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NUM_DIALS = 608
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NUM_MOUSE_BUTTONS = 605
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NUM_SPACEBALL_BUTTONS = 606
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_NUM_TABLET_BUTTONS = 609
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_OVERLAY = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_OVERLAY_DAMAGED = 805
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_OVERLAY_POSSIBLE = 800
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_OWNS_JOYSTICK = 613
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_PARTIALLY_RETAINED = 2
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_RED = 0
 
 --- a display-mode bit for glutInitDisplayMode
 GLUT_RGB = 0
@@ -1686,19 +4722,175 @@ GLUT_RGBA = 0
 --- a mouse button, passed to mouse(button, state, x, y)
 GLUT_RIGHT_BUTTON = 2
 
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_SCREEN_HEIGHT = 201
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_SCREEN_HEIGHT_MM = 203
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_SCREEN_WIDTH = 200
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_SCREEN_WIDTH_MM = 202
+
 --- a display-mode bit for glutInitDisplayMode
 GLUT_SINGLE = 0
 
 --- a display-mode bit for glutInitDisplayMode
 GLUT_STENCIL = 32
 
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_STEREO = 256
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_TRANSPARENT_INDEX = 803
+
 --- a mouse button state, passed to mouse(button, state, x, y)
 GLUT_UP = 1
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_HEIGHT = 909
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_HEIGHT_DELTA = 905
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_IN_USE = 901
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_POSSIBLE = 900
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_WIDTH = 908
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_WIDTH_DELTA = 904
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_X = 906
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_X_DELTA = 902
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_Y = 907
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VIDEO_RESIZE_Y_DELTA = 903
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_VISIBLE = 1
+
+--- a state for glutGet
+GLUT_WINDOW_ACCUM_ALPHA_SIZE = 114
+
+--- a state for glutGet
+GLUT_WINDOW_ACCUM_BLUE_SIZE = 113
+
+--- a state for glutGet
+GLUT_WINDOW_ACCUM_GREEN_SIZE = 112
+
+--- a state for glutGet
+GLUT_WINDOW_ACCUM_RED_SIZE = 111
+
+--- a state for glutGet
+GLUT_WINDOW_ALPHA_SIZE = 110
+
+--- a state for glutGet
+GLUT_WINDOW_BLUE_SIZE = 109
+
+--- a state for glutGet
+GLUT_WINDOW_BUFFER_SIZE = 104
+
+--- a state for glutGet
+GLUT_WINDOW_COLORMAP_SIZE = 119
+
+--- a state for glutGet
+GLUT_WINDOW_CURSOR = 122
+
+--- a state for glutGet
+GLUT_WINDOW_DEPTH_SIZE = 106
+
+--- a state for glutGet
+GLUT_WINDOW_DOUBLEBUFFER = 115
+
+--- a state for glutGet
+GLUT_WINDOW_FORMAT_ID = 123
+
+--- a state for glutGet
+GLUT_WINDOW_GREEN_SIZE = 108
 
 --- a state for glutGet
 GLUT_WINDOW_HEIGHT = 103
 
 --- a state for glutGet
+GLUT_WINDOW_NUM_CHILDREN = 118
+
+--- a state for glutGet
+GLUT_WINDOW_NUM_SAMPLES = 120
+
+--- a state for glutGet
+GLUT_WINDOW_PARENT = 117
+
+--- a state for glutGet
+GLUT_WINDOW_RED_SIZE = 107
+
+--- a state for glutGet
+GLUT_WINDOW_RGBA = 116
+
+--- a state for glutGet
+GLUT_WINDOW_STENCIL_SIZE = 105
+
+--- a state for glutGet
+GLUT_WINDOW_STEREO = 121
+
+--- a state for glutGet
 GLUT_WINDOW_WIDTH = 102
+
+--- a state for glutGet
+GLUT_WINDOW_X = 100
+
+--- a state for glutGet
+GLUT_WINDOW_Y = 101
+
+--- a GLUT constant, with <GL/freeglut_std.h>'s value
+GLUT_XLIB_IMPLEMENTATION = 13
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_BITMAP_8_BY_13 = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_BITMAP_9_BY_15 = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_BITMAP_HELVETICA_10 = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_BITMAP_HELVETICA_12 = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_BITMAP_HELVETICA_18 = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_BITMAP_TIMES_ROMAN_10 = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_BITMAP_TIMES_ROMAN_24 = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_STROKE_MONO_ROMAN = nil
+
+--- a GLUT font: an opaque value, as C's font pointers are
+---@type lightuserdata
+GLUT_STROKE_ROMAN = nil
 
 -- }======

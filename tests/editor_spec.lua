@@ -139,7 +139,12 @@ describe("editor support", function()
       for name in pairs(bindings) do
         local g = globals[name]
         if g.type == "function" and not functions[name] then wrong[#wrong + 1] = name .. " is a function" end
-        if g.type ~= "function" then
+        if g.type == "userdata" then
+          local c = constants[name]
+          if not (c and c.value == "nil" and c.block[#c.block] == "---@type lightuserdata") then
+            wrong[#wrong + 1] = name .. " is an opaque font, not defined as lightuserdata"
+          end
+        elseif g.type ~= "function" then
           local c = constants[name]
           local value = c and (math.tointeger(tonumber(c.value)) or c.value)
           if tostring(value) ~= g.value then

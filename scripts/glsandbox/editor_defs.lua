@@ -11,7 +11,8 @@
 --
 -- The names and values come from a scene that lists its own globals, so
 -- they are what a script really sees. The kinds of each GL_* constant come
--- from bindings/enum_list.h; the signatures and docs of the functions are
+-- from bindings/enum_list.h and their phrases from bindings/kind_list.h
+-- (both generated from gl.xml by tools/gl_tables/generate.lua); the signatures and docs of the functions are
 -- below (SIGNATURES). A binding without a signature here, or a signature for
 -- a binding that is gone, stops the generator with its name. --check writes
 -- nothing and exits 1 when the files on disk differ from what it would
@@ -239,7 +240,16 @@ local GLUT_DOCS = {
   {"^GLUT_DOWN$", "a mouse button state, passed to mouse(button, state, x, y)"},
   {"^GLUT_WINDOW_", "a state for glutGet"},
   {"^GLUT_ELAPSED_TIME$", "a state for glutGet: milliseconds since the start"},
-  {"", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_RGBA?$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_SINGLE$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_DOUBLE$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_ACCUM$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_ALPHA$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_DEPTH$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_STENCIL$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_MULTISAMPLE$", "a display-mode bit for glutInitDisplayMode"},
+  {"^GLUT_INDEX$", "a display-mode bit for glutInitDisplayMode"},
+  {"", "a GLUT constant, with <GL/freeglut_std.h>'s value"},
 }
 
 local STD_LIBS = {"coroutine", "math", "os", "string", "table", "utf8"}
@@ -297,15 +307,15 @@ local function read(path)
   return text
 end
 
--- Kinds per constant from enum_list.h, phrases and names from enums.h.
+-- Kinds per constant from enum_list.h, phrases and names from kind_list.h.
 local function load_kinds(root)
   local phrases, order = {}, {}
-  for kind, phrase in read(root .. "/bindings/enums.h"):gmatch('X%((K_[%w_]+),%s*"([^"]*)"%)') do
+  for kind, phrase in read(root .. "/bindings/kind_list.h"):gmatch('X%((K_[%w_]+),%s*"([^"]*)"%)') do
     phrases[kind] = phrase
     order[#order + 1] = kind
   end
   local kinds, listed = {}, {}
-  for name, spec in read(root .. "/bindings/enum_list.h"):gmatch("X%((GL_[%w_]+),%s*([^%)]*)%)") do
+  for name, spec in read(root .. "/bindings/enum_list.h"):gmatch("X%((GL_[%w_]+),%s*0x%x+,%s*([^%)]*)%)") do
     local set = {}
     for k in spec:gmatch("K_[%w_]+") do set[#set + 1] = k end
     kinds[name] = set
@@ -344,7 +354,7 @@ end
 
 local function lua_type_of(kinds, t)
   if t:match("^K_") then
-    assert(kinds.phrases[t], "no kind " .. t .. " in bindings/enums.h")
+    assert(kinds.phrases[t], "no kind " .. t .. " in bindings/kind_list.h")
     return "integer"
   end
   return t
@@ -370,6 +380,7 @@ local function constant_doc(kinds, name, value)
   if name == "GL_TRUE" or name == "GL_FALSE" then
     return "a Lua boolean here, not 1 or 0: in Lua 0 is true, so `if glIsEnabled(x)` and `== GL_TRUE` keep their C meaning"
   end
+  if name:match("^GLU_") then return "a GLU constant, with <GL/glu.h>'s value" end
   if name:match("^GLUT_") then
     for _, rule in ipairs(GLUT_DOCS) do
       if name:match(rule[1]) then return rule[2] end
@@ -436,6 +447,16 @@ local function constants_in_order(kinds, globals)
   return out
 end
 
+-- GLUT's fonts: opaque values, as C's font pointers are.
+local function fonts_in_order(globals)
+  local fonts = {}
+  for name, g in pairs(globals) do
+    if name:match("^GLUT_") and g.type == "userdata" then fonts[#fonts + 1] = name end
+  end
+  table.sort(fonts)
+  return fonts
+end
+
 function M.definitions(kinds, globals)
   local parts = {[[
 ---@meta glsandbox
@@ -460,6 +481,9 @@ function M.definitions(kinds, globals)
   for _, name in ipairs(constants_in_order(kinds, globals)) do
     local value = globals[name].value
     c[#c + 1] = ("--- %s\n%s = %s"):format(constant_doc(kinds, name, value), name, literal(name, value))
+  end
+  for _, name in ipairs(fonts_in_order(globals)) do
+    c[#c + 1] = ("--- a GLUT font: an opaque value, as C's font pointers are\n---@type lightuserdata\n%s = nil"):format(name)
   end
   c[#c + 1] = "-- }======"
   parts[#parts + 1] = table.concat(c, "\n\n")
