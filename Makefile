@@ -23,7 +23,7 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps run test test-lua test-window bench install uninstall clean
+.PHONY: all deps generate run test test-lua test-window bench install uninstall clean
 
 all: build/glsandbox build/glsandbox-window
 
@@ -48,6 +48,11 @@ build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ)
 
 build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $^ $(WINDOW_LIBS)
+
+# The constant, kind and glGet tables (bindings/*_list.h) from the GL
+# registry; their output is committed, so a build never needs this.
+generate: build/.deps-build
+	lua5.4 tools/gl_tables/generate.lua
 
 # The lab in a window where there is a display, else rendered to a PNG.
 SCRIPT ?= examples/reflection/solution.lua

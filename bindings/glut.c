@@ -7,20 +7,6 @@
 #include "../core/sandbox.h"
 #include "../core/shapes.h"
 
-/* freeglut's values, so code written against <GL/glut.h> means the same. */
-#define GLUT_CONSTANTS(X) \
-  X(GLUT_RGB, 0) X(GLUT_RGBA, 0) X(GLUT_INDEX, 1) X(GLUT_SINGLE, 0) X(GLUT_DOUBLE, 2) \
-  X(GLUT_ACCUM, 4) X(GLUT_ALPHA, 8) X(GLUT_DEPTH, 16) X(GLUT_STENCIL, 32) \
-  X(GLUT_MULTISAMPLE, 128) \
-  X(GLUT_WINDOW_WIDTH, 102) X(GLUT_WINDOW_HEIGHT, 103) X(GLUT_ELAPSED_TIME, 700) \
-  X(GLUT_LEFT_BUTTON, 0) X(GLUT_MIDDLE_BUTTON, 1) X(GLUT_RIGHT_BUTTON, 2) \
-  X(GLUT_DOWN, 0) X(GLUT_UP, 1) \
-  X(GLUT_KEY_F1, 1) X(GLUT_KEY_F2, 2) X(GLUT_KEY_F3, 3) X(GLUT_KEY_F4, 4) X(GLUT_KEY_F5, 5) \
-  X(GLUT_KEY_F6, 6) X(GLUT_KEY_F7, 7) X(GLUT_KEY_F8, 8) X(GLUT_KEY_F9, 9) X(GLUT_KEY_F10, 10) \
-  X(GLUT_KEY_F11, 11) X(GLUT_KEY_F12, 12) X(GLUT_KEY_LEFT, 100) X(GLUT_KEY_UP, 101) \
-  X(GLUT_KEY_RIGHT, 102) X(GLUT_KEY_DOWN, 103) X(GLUT_KEY_PAGE_UP, 104) \
-  X(GLUT_KEY_PAGE_DOWN, 105) X(GLUT_KEY_HOME, 106) X(GLUT_KEY_END, 107) X(GLUT_KEY_INSERT, 108)
-
 #define KNOWN_MODE_BITS (2u | 4u | 8u | 16u | 32u | 128u)
 #define MAX_WINDOW_SIZE 16384
 
@@ -237,8 +223,5 @@ void open_glut(lua_State *L)
 {
   lua_pushglobaltable(L);
   luaL_setfuncs(L, glut_funcs, 0);
-#define SET_CONSTANT(name, value) lua_pushinteger(L, value); lua_setfield(L, -2, #name);
-  GLUT_CONSTANTS(SET_CONSTANT)
-#undef SET_CONSTANT
   lua_pop(L, 1);
 }
