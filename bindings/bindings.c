@@ -32,6 +32,7 @@ void bindings_open(lua_State *L)
   lua_setfield(L, -2, "GL_FALSE");
   lua_pop(L, 1);
   open_gl_state(L);
+  open_gl_plain(L);
   open_gl_matrix(L);
   open_gl_draw(L);
   open_gl_get(L);

@@ -158,6 +158,7 @@ enum {
 };
 
 void open_gl_state(lua_State *L);
+void open_gl_plain(lua_State *L);  /* generated: gl_plain.c */
 void open_gl_matrix(lua_State *L);
 void open_gl_draw(lua_State *L);
 void open_gl_get(lua_State *L);

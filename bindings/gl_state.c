@@ -1,5 +1,8 @@
-/* Fixed-function state: capabilities, stencil, depth, colour masks, culling,
- * blending, clearing and rasterisation settings. */
+/* Fixed-function state calls that do more than check their arguments:
+ * warnings (glEnable, glStencilFunc), state the host tracks (the masks,
+ * glClear, glPopAttrib) and checks GL itself lacks (glLineWidth, the
+ * viewport's size). The plain state calls are generated from gl.xml into
+ * gl_plain.c (tools/gl_tables/plain_calls.lua). */
 #include "bindings.h"
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
@@ -25,23 +28,6 @@ static int l_glEnable(lua_State *L)
   glEnable(cap);
   gl_check(L, "glEnable");
   return 0;
-}
-
-static int l_glDisable(lua_State *L)
-{
-  CALL("glDisable", 1);
-  glDisable(enum_check(L, 1, K_CAP));
-  gl_check(L, "glDisable");
-  return 0;
-}
-
-static int l_glIsEnabled(lua_State *L)
-{
-  CALL("glIsEnabled", 1);
-  GLboolean on = glIsEnabled(enum_check(L, 1, K_CAP));
-  gl_check(L, "glIsEnabled");
-  lua_pushboolean(L, on);
-  return 1;
 }
 
 /* GL clamps the reference to [0, 2^bits - 1] and masks with the buffer's
@@ -74,33 +60,6 @@ static int l_glStencilFunc(lua_State *L)
   return 0;
 }
 
-static int l_glStencilOp(lua_State *L)
-{
-  CALL("glStencilOp", 3);
-  GLenum sfail = enum_check(L, 1, K_STENCIL_OP);
-  GLenum dpfail = enum_check(L, 2, K_STENCIL_OP);
-  GLenum dppass = enum_check(L, 3, K_STENCIL_OP);
-  glStencilOp(sfail, dpfail, dppass);
-  gl_check(L, "glStencilOp");
-  return 0;
-}
-
-static int l_glStencilMask(lua_State *L)
-{
-  CALL("glStencilMask", 1);
-  glStencilMask((GLuint)check_range(L, 1, INT32_MIN, UINT32_MAX));
-  gl_check(L, "glStencilMask");
-  return 0;
-}
-
-static int l_glClearStencil(lua_State *L)
-{
-  CALL("glClearStencil", 1);
-  glClearStencil((GLint)check_range(L, 1, INT32_MIN, INT32_MAX));
-  gl_check(L, "glClearStencil");
-  return 0;
-}
-
 static int l_glColorMask(lua_State *L)
 {
   CALL("glColorMask", 4);
@@ -122,92 +81,6 @@ static int l_glDepthMask(lua_State *L)
   BindState *B = bind_state(L);
   if (on) B->depth_mask_off.line = 0;
   else caller_line(L, &B->depth_mask_off);
-  return 0;
-}
-
-static int l_glDepthFunc(lua_State *L)
-{
-  CALL("glDepthFunc", 1);
-  glDepthFunc(enum_check(L, 1, K_FUNC));
-  gl_check(L, "glDepthFunc");
-  return 0;
-}
-
-static int l_glDepthRange(lua_State *L)
-{
-  CALL("glDepthRange", 2);
-  glDepthRange(check_finite(L, 1), check_finite(L, 2));
-  gl_check(L, "glDepthRange");
-  return 0;
-}
-
-static int l_glClearDepth(lua_State *L)
-{
-  CALL("glClearDepth", 1);
-  glClearDepth(check_finite(L, 1));
-  gl_check(L, "glClearDepth");
-  return 0;
-}
-
-static int l_glCullFace(lua_State *L)
-{
-  CALL("glCullFace", 1);
-  glCullFace(enum_check(L, 1, K_FACE));
-  gl_check(L, "glCullFace");
-  return 0;
-}
-
-static int l_glFrontFace(lua_State *L)
-{
-  CALL("glFrontFace", 1);
-  glFrontFace(enum_check(L, 1, K_WINDING));
-  gl_check(L, "glFrontFace");
-  return 0;
-}
-
-static int l_glBlendFunc(lua_State *L)
-{
-  CALL("glBlendFunc", 2);
-  GLenum src = enum_check(L, 1, K_BLEND_FACTOR);
-  GLenum dst = enum_check(L, 2, K_BLEND_FACTOR);
-  glBlendFunc(src, dst);
-  gl_check(L, "glBlendFunc");
-  return 0;
-}
-
-static int l_glBlendFuncSeparate(lua_State *L)
-{
-  CALL("glBlendFuncSeparate", 4);
-  GLenum f[4];
-  for (int i = 0; i < 4; i++) f[i] = enum_check(L, i + 1, K_BLEND_FACTOR);
-  glBlendFuncSeparate(f[0], f[1], f[2], f[3]);
-  gl_check(L, "glBlendFuncSeparate");
-  return 0;
-}
-
-static int l_glBlendEquation(lua_State *L)
-{
-  CALL("glBlendEquation", 1);
-  glBlendEquation(enum_check(L, 1, K_BLEND_EQ));
-  gl_check(L, "glBlendEquation");
-  return 0;
-}
-
-static int l_glBlendColor(lua_State *L)
-{
-  CALL("glBlendColor", 4);
-  glBlendColor((GLfloat)check_finite(L, 1), (GLfloat)check_finite(L, 2),
-               (GLfloat)check_finite(L, 3), (GLfloat)check_finite(L, 4));
-  gl_check(L, "glBlendColor");
-  return 0;
-}
-
-static int l_glClearColor(lua_State *L)
-{
-  CALL("glClearColor", 4);
-  glClearColor((GLfloat)check_finite(L, 1), (GLfloat)check_finite(L, 2),
-               (GLfloat)check_finite(L, 3), (GLfloat)check_finite(L, 4));
-  gl_check(L, "glClearColor");
   return 0;
 }
 
@@ -242,23 +115,6 @@ static int rect_call(lua_State *L, const char *fn, void (*call)(GLint, GLint, GL
 static int l_glViewport(lua_State *L) { return rect_call(L, "glViewport", glViewport); }
 static int l_glScissor(lua_State *L) { return rect_call(L, "glScissor", glScissor); }
 
-static int l_glPolygonMode(lua_State *L)
-{
-  CALL("glPolygonMode", 2);
-  GLenum face = enum_check(L, 1, K_FACE);
-  glPolygonMode(face, enum_check(L, 2, K_POLYGON_MODE));
-  gl_check(L, "glPolygonMode");
-  return 0;
-}
-
-static int l_glPolygonOffset(lua_State *L)
-{
-  CALL("glPolygonOffset", 2);
-  glPolygonOffset((GLfloat)check_finite(L, 1), (GLfloat)check_finite(L, 2));
-  gl_check(L, "glPolygonOffset");
-  return 0;
-}
-
 static int l_glLineWidth(lua_State *L)
 {
   CALL("glLineWidth", 1);
@@ -279,48 +135,6 @@ static int l_glPointSize(lua_State *L)
   return 0;
 }
 
-static int l_glShadeModel(lua_State *L)
-{
-  CALL("glShadeModel", 1);
-  glShadeModel(enum_check(L, 1, K_SHADE_MODEL));
-  gl_check(L, "glShadeModel");
-  return 0;
-}
-
-static int l_glHint(lua_State *L)
-{
-  CALL("glHint", 2);
-  GLenum target = enum_check(L, 1, K_HINT_TARGET);
-  glHint(target, enum_check(L, 2, K_HINT_MODE));
-  gl_check(L, "glHint");
-  return 0;
-}
-
-static int l_glAlphaFunc(lua_State *L)
-{
-  CALL("glAlphaFunc", 2);
-  GLenum func = enum_check(L, 1, K_FUNC);
-  glAlphaFunc(func, (GLfloat)check_finite(L, 2));
-  gl_check(L, "glAlphaFunc");
-  return 0;
-}
-
-static int l_glLogicOp(lua_State *L)
-{
-  CALL("glLogicOp", 1);
-  glLogicOp(enum_check(L, 1, K_LOGIC_OP));
-  gl_check(L, "glLogicOp");
-  return 0;
-}
-
-static int l_glPushAttrib(lua_State *L)
-{
-  CALL("glPushAttrib", 1);
-  glPushAttrib((GLbitfield)bits_check(L, 1, K_ATTRIB_BIT));
-  gl_check(L, "glPushAttrib");
-  return 0;
-}
-
 static int l_glPopAttrib(lua_State *L)
 {
   CALL("glPopAttrib", 0);
@@ -332,36 +146,11 @@ static int l_glPopAttrib(lua_State *L)
   return 0;
 }
 
-static int l_glFlush(lua_State *L)
-{
-  CALL("glFlush", 0);
-  glFlush();
-  return 0;
-}
-
-static int l_glFinish(lua_State *L)
-{
-  CALL("glFinish", 0);
-  glFinish();
-  return 0;
-}
-
 static const luaL_Reg state_funcs[] = {
-  {"glEnable", l_glEnable}, {"glDisable", l_glDisable}, {"glIsEnabled", l_glIsEnabled},
-  {"glStencilFunc", l_glStencilFunc}, {"glStencilOp", l_glStencilOp},
-  {"glStencilMask", l_glStencilMask}, {"glClearStencil", l_glClearStencil},
-  {"glColorMask", l_glColorMask}, {"glDepthMask", l_glDepthMask},
-  {"glDepthFunc", l_glDepthFunc}, {"glDepthRange", l_glDepthRange},
-  {"glClearDepth", l_glClearDepth}, {"glCullFace", l_glCullFace},
-  {"glFrontFace", l_glFrontFace}, {"glBlendFunc", l_glBlendFunc},
-  {"glBlendFuncSeparate", l_glBlendFuncSeparate}, {"glBlendEquation", l_glBlendEquation},
-  {"glBlendColor", l_glBlendColor}, {"glClearColor", l_glClearColor}, {"glClear", l_glClear},
+  {"glEnable", l_glEnable}, {"glStencilFunc", l_glStencilFunc},
+  {"glColorMask", l_glColorMask}, {"glDepthMask", l_glDepthMask}, {"glClear", l_glClear},
   {"glViewport", l_glViewport}, {"glScissor", l_glScissor},
-  {"glPolygonMode", l_glPolygonMode}, {"glPolygonOffset", l_glPolygonOffset},
-  {"glLineWidth", l_glLineWidth}, {"glPointSize", l_glPointSize},
-  {"glShadeModel", l_glShadeModel}, {"glHint", l_glHint}, {"glAlphaFunc", l_glAlphaFunc},
-  {"glLogicOp", l_glLogicOp}, {"glPushAttrib", l_glPushAttrib}, {"glPopAttrib", l_glPopAttrib},
-  {"glFlush", l_glFlush}, {"glFinish", l_glFinish},
+  {"glLineWidth", l_glLineWidth}, {"glPointSize", l_glPointSize}, {"glPopAttrib", l_glPopAttrib},
   {NULL, NULL}
 };
 

@@ -17,7 +17,7 @@
   X(K_STENCIL_OP, "a stencil operation") /* StencilOp */ \
   X(K_BLEND_FACTOR, "a blend factor") /* BlendingFactor */ \
   X(K_BLEND_EQ, "a blend equation") /* BlendEquationModeEXT */ \
-  X(K_FACE, "a face") /* CullFaceMode */ \
+  X(K_FACE, "a face") /* CullFaceMode, MaterialFace */ \
   X(K_WINDING, "a winding") /* FrontFaceDirection */ \
   X(K_MATRIX_MODE, "a matrix mode") /* MatrixMode */ \
   X(K_PRIMITIVE, "a primitive") /* PrimitiveType */ \

@@ -207,10 +207,43 @@ describe("GLU and GLUT constants", function()
 end)
 
 describe("the generated tables", function()
-  it("the committed bindings/*_list.h equal a fresh generation from gl.xml", function()
+  it("the committed bindings/*_list.h and bindings/gl_plain.c equal a fresh generation from gl.xml", function()
     local p = assert(io.popen("cd '" .. ROOT .. "' && lua5.4 tools/gl_tables/generate.lua --check 2>&1; echo \"exit $?\"", "r"))
     local out = p:read("a")
     p:close()
     assert.are.equal("exit 0\n", out)
+  end)
+
+  it("a generated plain call checks each argument by its gl.xml type and group, naming the argument", function()
+    local function message(body)
+      local err = scene.fail(scene.source(body))
+      return err.message
+    end
+    assert.are.equal("inline.lua:3: bad argument #1 to 'glPolygonMode' (GL_LESS is a comparison function, not a "
+      .. "face; expected one of GL_BACK, GL_FRONT, GL_FRONT_AND_BACK)", message("glPolygonMode(GL_LESS, GL_FILL)"))
+    assert.are.equal("inline.lua:3: bad argument #2 to 'glDepthRange' (number is NaN; pass a finite number)",
+      message("glDepthRange(0, 0/0)"))
+    assert.are.equal("inline.lua:3: bad argument #1 to 'glPushAttrib' (-1 is not a 32-bit mask; expected a "
+      .. "combination of GL_ACCUM_BUFFER_BIT, GL_COLOR_BUFFER_BIT, GL_CURRENT_BIT, GL_DEPTH_BUFFER_BIT, "
+      .. "GL_ENABLE_BIT, GL_LIGHTING_BIT, GL_POINT_BIT, GL_POLYGON_BIT, GL_STENCIL_BUFFER_BIT, GL_TEXTURE_BIT, "
+      .. "GL_TRANSFORM_BIT, GL_VIEWPORT_BIT and 10 more)", message("glPushAttrib(-1)"))
+    assert.are.equal("inline.lua:3: glHint takes 2 arguments, got 3", message("glHint(GL_FOG_HINT, GL_NICEST, 1)"))
+  end)
+
+  it("a generated plain call does what C's does: the state reads back, a GLuint -1 is all ones, a GLboolean result is a boolean", function()
+    local R = scene.state [[
+      glStencilMask(-1)
+      emit("mask", glGetIntegerv(GL_STENCIL_WRITEMASK))
+      glPolygonMode(GL_FRONT, GL_LINE)
+      emit("mode", glGetIntegerv(GL_POLYGON_MODE))
+      glDepthRange(0.25, 0.75)
+      emit("range", glGetDoublev(GL_DEPTH_RANGE))
+      glDisable(GL_DITHER)
+      emit("dither", glIsEnabled(GL_DITHER))
+      glHint(GL_FOG_HINT, GL_NICEST)
+      emit("hint", glGetIntegerv(GL_FOG_HINT))
+    ]]
+    assert.are.same({0xFFFFFFFF, {0x1B01, 0x1B02}, {0.25, 0.75}, false, 0x1102},
+      {R.mask, R.mode, R.range, R.dither, R.hint})
   end)
 end)

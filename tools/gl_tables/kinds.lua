@@ -35,7 +35,7 @@ return {
    -- source blend factor of that name is GL 3.3's.
    drop = {"GL_SRC1_ALPHA"}},
   {"K_BLEND_EQ", "a blend equation", groups = {"BlendEquationModeEXT"}},
-  {"K_FACE", "a face", groups = {"CullFaceMode"}},
+  {"K_FACE", "a face", groups = {"CullFaceMode", "MaterialFace"}},
   {"K_WINDING", "a winding", groups = {"FrontFaceDirection"}},
   {"K_MATRIX_MODE", "a matrix mode", groups = {"MatrixMode"}},
   {"K_PRIMITIVE", "a primitive", groups = {"PrimitiveType"}},
