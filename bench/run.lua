@@ -460,6 +460,39 @@ local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = T
 
 -- }======
 
+-- {====== 8: the generated plain bindings against hand-written ones
+
+-- bench/scenes/state_calls.lua times, inside one display(), the generated
+-- glDisable against the hand-written glEnable (the same check and GL call)
+-- and five generated plain calls, round by round; each process is a run.
+local state_calls = {ratio = {}, plain = {}, disable = {}, enable = {}}
+do
+  local function figures(list)
+    local out = {}
+    for v in list:gmatch("%S+") do out[#out + 1] = tonumber(v) end
+    table.remove(out, 1)  -- the warm-up round
+    return out
+  end
+  for _ = 1, RUNS do
+    local out = measure.run(measure.command({GLSANDBOX, "render", "bench/scenes/state_calls.lua", "-o",
+                                             TMP .. "/state_calls.png", "--size", "16x16"}))
+    local p, d, e = out:match("state_ns plain (.-) disable (.-) enable ([^\n]*)")
+    if not p then error("bench/scenes/state_calls.lua printed no state_ns line:\n" .. out, 0) end
+    local plain, disable, enable = figures(p), figures(d), figures(e)
+    local ratios = {}
+    for i = 1, math.min(#disable, #enable) do ratios[i] = disable[i] / enable[i] end
+    state_calls.ratio[#state_calls.ratio + 1] = measure.median(ratios)
+    state_calls.plain[#state_calls.plain + 1] = measure.median(plain)
+    state_calls.disable[#state_calls.disable + 1] = measure.median(disable)
+    state_calls.enable[#state_calls.enable + 1] = measure.median(enable)
+  end
+  for k, list in pairs(state_calls) do state_calls[k] = measure.summary(list) end
+  say("state calls: generated/hand-written %.3f, plain call %.1f ns", state_calls.ratio.median,
+      state_calls.plain.median)
+end
+
+-- }======
+
 -- {====== the report
 
 local total_s = gs.clock() - started
@@ -482,6 +515,11 @@ local goal_rows = {
    ("%s× (PyOpenGL %.1f ms, glsandbox %.1f ms; PyOpenGL with glsandbox's allocator setting: %s×)"):format(
      fmt_ratio(imm512.pairs.py_lua, 2), imm512.py.median, imm512.lua.median, fmt_ratio(imm512.pairs.pytrim_lua, 2))},
 }
+goal_rows[#goal_rows + 1] = {"a generated plain binding against a hand-written one (glDisable / glEnable, ns per call)",
+                             "≤ 1.05", state_calls.ratio.median, 1.05, "le",
+                             ("%s (%.1f ns against %.1f ns; five generated plain calls %.1f ns each)"):format(
+                               fmt_ratio(state_calls.ratio), state_calls.disable.median, state_calls.enable.median,
+                               state_calls.plain.median)}
 if reload.worst_p95 then
   goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", reload.worst_p95, 50, "le",
                                ("worst p95 %.1f ms (%s, inotify)"):format(reload.worst_p95, reload.worst.pattern)}
