@@ -7,6 +7,7 @@
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 
 local ROOT = scene.ROOT
 
@@ -30,8 +31,8 @@ end
 
 -- Mesa's count and GL error for every entry: name -> {count, error}.
 local function mesa_counts(entries)
-  local probe = os.tmpname()
-  local input = os.tmpname()
+  local probe = temp.path("glget_count")
+  local input = temp.path("pnames.txt")
   local ok, result = pcall(function()
     local out = run(("cc -O1 -o '%s' '%s/tests/helpers/glget_count.c' -lOSMesa"):format(probe, ROOT))
     assert(out == "exit 0\n", "compiling the probe: " .. out)
@@ -46,8 +47,6 @@ local function mesa_counts(entries)
     end
     return counts
   end)
-  os.remove(probe)
-  os.remove(input)
   if not ok then error(result, 0) end
   return result
 end
