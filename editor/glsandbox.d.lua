@@ -2832,7 +2832,7 @@ GL_GENERATE_MIPMAP = 0x8191
 --- a hint target; a state name for glGet
 GL_GENERATE_MIPMAP_HINT = 0x8192
 
---- a GL constant
+--- a state name for glGet
 GL_FOG_COORDINATE_SOURCE = 0x8450
 
 --- a GL constant
@@ -2841,19 +2841,19 @@ GL_FOG_COORDINATE = 0x8451
 --- a GL constant
 GL_FRAGMENT_DEPTH = 0x8452
 
---- a GL constant
+--- a state name for glGet
 GL_CURRENT_FOG_COORDINATE = 0x8453
 
---- a GL constant
+--- a state name for glGet
 GL_FOG_COORDINATE_ARRAY_TYPE = 0x8454
 
---- a GL constant
+--- a state name for glGet
 GL_FOG_COORDINATE_ARRAY_STRIDE = 0x8455
 
 --- a GL constant
 GL_FOG_COORDINATE_ARRAY_POINTER = 0x8456
 
---- a GL constant
+--- a state name for glGet
 GL_FOG_COORDINATE_ARRAY = 0x8457
 
 --- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
@@ -2991,34 +2991,34 @@ GL_EDGE_FLAG_ARRAY_BUFFER_BINDING = 0x889B
 --- a state name for glGet
 GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING = 0x889C
 
---- a GL constant
+--- a state name for glGet
 GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING = 0x889D
 
 --- a GL constant
 GL_WEIGHT_ARRAY_BUFFER_BINDING = 0x889E
 
---- a state name for glGet
+--- a GL constant
 GL_FOG_COORD_SRC = 0x8450
 
 --- a GL constant
 GL_FOG_COORD = 0x8451
 
---- a state name for glGet
+--- a GL constant
 GL_CURRENT_FOG_COORD = 0x8453
 
---- a state name for glGet
+--- a GL constant
 GL_FOG_COORD_ARRAY_TYPE = 0x8454
 
---- a state name for glGet
+--- a GL constant
 GL_FOG_COORD_ARRAY_STRIDE = 0x8455
 
 --- a GL constant
 GL_FOG_COORD_ARRAY_POINTER = 0x8456
 
---- a state name for glGet
+--- a GL constant
 GL_FOG_COORD_ARRAY = 0x8457
 
---- a state name for glGet
+--- a GL constant
 GL_FOG_COORD_ARRAY_BUFFER_BINDING = 0x889D
 
 --- a GL constant
@@ -3384,7 +3384,7 @@ GL_TEXTURE_3D_EXT = 0x806F
 --- a GL constant
 GL_PROXY_TEXTURE_3D_EXT = 0x8070
 
---- a texture parameter
+--- a GL constant
 GL_TEXTURE_DEPTH_EXT = 0x8071
 
 --- a GL constant

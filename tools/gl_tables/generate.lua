@@ -108,7 +108,15 @@ do
   for _, e in ipairs(order) do
     if e.groups.GetPName and (core[e.name]) then add(e.name, "GetPName") end
   end
-  for _, name in ipairs(glget.extra) do add(name, "extra") end
+  local first_of_value = {}
+  for _, e in ipairs(order) do first_of_value[e.value] = first_of_value[e.value] or e.name end
+  for _, name in ipairs(glget.extra) do
+    local first = listed[name] and first_of_value[reg.enums[name].value]
+    if first and first ~= name then
+      fail("glget.lua: extra lists %s, a later name of %s's value: list %s", name, first, first)
+    end
+    add(name, "extra")
+  end
 end
 local is_get, get_of_value = {}, {}
 for _, name in ipairs(get_names) do
@@ -138,9 +146,15 @@ for _, k in ipairs(kinds) do
       if not listed[name] then fail("kinds.lua: %s adds %s, which is not listed", k[1], name) end
       members[name] = true
     end
+    -- A dropped name takes its other names along (GL_TEXTURE_DEPTH_EXT
+    -- with GL_TEXTURE_DEPTH): they are the same constant.
+    local dropped = {}
     for _, name in ipairs(k.drop or {}) do
       if not listed[name] then fail("kinds.lua: %s drops %s, which is not listed", k[1], name) end
-      members[name] = nil
+      dropped[reg.enums[name].value] = true
+    end
+    for name in pairs(members) do
+      if dropped[reg.enums[name].value] then members[name] = nil end
     end
   end
   for name in pairs(members) do
@@ -163,6 +177,21 @@ for _, e in ipairs(order) do
   end
   table.sort(set, function(a, b) return kind_bit[a] < kind_bit[b] end)
   kinds_of[e.name] = set
+end
+-- A message names a value by its first name unless it wants a kind, so
+-- that name must have one if any name of the value has (the check the
+-- hand-written list had at run time).
+do
+  local first = {}
+  for _, e in ipairs(order) do
+    local f = first[e.value]
+    if not f then
+      first[e.value] = e
+    elseif #kinds_of[f.name] == 0 and #kinds_of[e.name] > 0 then
+      fail("%s has kinds but %s, the first name of its value 0x%04X, has none: reorder course_order.lua",
+           e.name, f.name, e.value)
+    end
+  end
 end
 for _, name in ipairs(get_names) do
   local has = false

@@ -4,8 +4,8 @@
 -- (its GL 1.x members) plus `extra`.
 return {
   -- GL 1.2-1.5 state that gl.xml's GetPName group lacks (GL 1.5 spec,
-  -- tables 6.5-6.33), and the two GL 2.0 blend equation names the sandbox
-  -- has had since glBlendEquationSeparate.
+  -- tables 6.5-6.33), each under the first name of its value, and the GL
+  -- 2.0 blend equation name the sandbox has had since glBlendEquationSeparate.
   extra = {
     "GL_BLEND_EQUATION", "GL_BLEND_EQUATION_ALPHA",
     "GL_CLIENT_ACTIVE_TEXTURE", "GL_MAX_TEXTURE_UNITS",
@@ -14,14 +14,16 @@ return {
     "GL_MULTISAMPLE", "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE",
     "GL_CURRENT_SECONDARY_COLOR", "GL_SECONDARY_COLOR_ARRAY", "GL_SECONDARY_COLOR_ARRAY_SIZE",
     "GL_SECONDARY_COLOR_ARRAY_TYPE", "GL_SECONDARY_COLOR_ARRAY_STRIDE",
-    "GL_FOG_COORD_SRC", "GL_CURRENT_FOG_COORD", "GL_FOG_COORD_ARRAY", "GL_FOG_COORD_ARRAY_TYPE",
-    "GL_FOG_COORD_ARRAY_STRIDE",
+    -- GL 1.4's names of the fog coordinate state (GL 1.5 renamed them
+    -- GL_FOG_COORD_SRC, GL_CURRENT_FOG_COORD, ...: the same values)
+    "GL_FOG_COORDINATE_SOURCE", "GL_CURRENT_FOG_COORDINATE", "GL_FOG_COORDINATE_ARRAY",
+    "GL_FOG_COORDINATE_ARRAY_TYPE", "GL_FOG_COORDINATE_ARRAY_STRIDE",
     "GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_DISTANCE_ATTENUATION",
     "GL_GENERATE_MIPMAP_HINT",
     "GL_VERTEX_ARRAY_BUFFER_BINDING", "GL_NORMAL_ARRAY_BUFFER_BINDING", "GL_COLOR_ARRAY_BUFFER_BINDING",
     "GL_INDEX_ARRAY_BUFFER_BINDING", "GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING",
     "GL_EDGE_FLAG_ARRAY_BUFFER_BINDING", "GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING",
-    "GL_FOG_COORD_ARRAY_BUFFER_BINDING",
+    "GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING",
   },
 
   -- Every name not listed here returns one value.
