@@ -64,6 +64,28 @@ describe("glGet", function()
        names.GL_POINT_DISTANCE_ATTENUATION})
   end)
 
+  it("every GL 1.0-1.5 name of gl.xml's GetPName group answers glGet in the sandbox", function()
+    package.path = ROOT .. "/tools/gl_tables/?.lua;" .. package.path
+    local reg = require("registry").read("/usr/share/khronos-api/gl.xml")
+    local names = {}
+    for _, f in ipairs(reg.features) do
+      if tonumber(f.number) < 2 then
+        for _, name in ipairs(f.enums) do
+          if reg.enums[name].groups.GetPName then names[#names + 1] = name end
+        end
+      end
+    end
+    table.sort(names)
+    assert.is_true(#names > 250, #names .. " names")
+    local body = {"local refused = {}"}
+    for _, name in ipairs(names) do
+      body[#body + 1] = ("if not pcall(glGetDoublev, %s) then refused[#refused + 1] = '%s' end"):format(name, name)
+    end
+    body[#body + 1] = "emit('refused', refused)"
+    local R = scene.state(table.concat(body, "\n"))
+    assert.are.same({}, R.refused)
+  end)
+
   it("Mesa accepts every name with no GL error and writes exactly the listed number of values", function()
     local counts = mesa_counts(entries)
     local errors, wrong = {}, {}
