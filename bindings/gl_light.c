@@ -1,5 +1,6 @@
 /* Basic lighting and material. The "v" calls take a table where C takes an
- * array; the scalar forms take a number. */
+ * array; the scalar forms take a number. glColorMaterial is a plain call,
+ * generated into gl_plain.c. */
 #include "bindings.h"
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
@@ -104,15 +105,6 @@ static int l_glLightModeli(lua_State *L)
   return 0;
 }
 
-static int l_glColorMaterial(lua_State *L)
-{
-  CALL("glColorMaterial", 2);
-  GLenum face = enum_check(L, 1, K_FACE);
-  glColorMaterial(face, enum_check(L, 2, K_COLOR_MATERIAL_MODE));
-  gl_check(L, "glColorMaterial");
-  return 0;
-}
-
 /* glGetLightfv(light, pname) and glGetMaterialfv(face, pname) return the
  * value, or a table for the vector parameters. */
 static int push_params(lua_State *L, GLenum pname, const GLfloat *v)
@@ -159,7 +151,6 @@ static const luaL_Reg light_funcs[] = {
   {"glLightfv", l_glLightfv}, {"glLightf", l_glLightf},
   {"glMaterialfv", l_glMaterialfv}, {"glMaterialf", l_glMaterialf},
   {"glLightModelfv", l_glLightModelfv}, {"glLightModeli", l_glLightModeli},
-  {"glColorMaterial", l_glColorMaterial},
   {NULL, NULL}
 };
 

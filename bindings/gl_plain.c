@@ -271,6 +271,17 @@ static int l_glFinish(lua_State *L)
   return 0;
 }
 
+static int l_glColorMaterial(lua_State *L)
+{
+  need_context(L, "glColorMaterial");
+  check_nargs(L, 2, "glColorMaterial");
+  GLenum a_face = enum_check(L, 1, K_FACE);
+  GLenum a_mode = enum_check(L, 2, K_COLOR_MATERIAL_MODE);
+  glColorMaterial(a_face, a_mode);
+  gl_check(L, "glColorMaterial");
+  return 0;
+}
+
 static const luaL_Reg plain_funcs[] = {
   {"glDisable", l_glDisable},
   {"glIsEnabled", l_glIsEnabled},
@@ -296,6 +307,7 @@ static const luaL_Reg plain_funcs[] = {
   {"glPushAttrib", l_glPushAttrib},
   {"glFlush", l_glFlush},
   {"glFinish", l_glFinish},
+  {"glColorMaterial", l_glColorMaterial},
   {NULL, NULL}
 };
 

@@ -18,4 +18,5 @@ return {
   "glBlendFunc", "glBlendFuncSeparate", "glBlendEquation", "glBlendColor",
   "glClearColor", "glPolygonMode", "glPolygonOffset", "glShadeModel", "glHint",
   "glAlphaFunc", "glLogicOp", "glPushAttrib", "glFlush", "glFinish",
+  "glColorMaterial",
 }
