@@ -1,5 +1,5 @@
-/* enums.c - tables, lookups and argument checks generated from the X-macro
- * lists in enums.h, enum_list.h and get_list.h. */
+/* enums.c - tables, lookups and argument checks built from the generated
+ * X-macro lists kind_list.h, enum_list.h, get_list.h and glu_glut_list.h. */
 #include "enums.h"
 
 #include <stdint.h>

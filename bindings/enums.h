@@ -65,11 +65,11 @@ const char *kind_phrase(unsigned kind);
 
 /* The entry with this value having any of the bits in kind (the first listed
  * if several); kind 0 means any entry for the value.  NULL if none.
- * O(log n): a binary search in an index sorted once, on first use. */
+ * O(log n): a binary search in the index by value the generator sorted. */
 const GlEnum *enum_find(lua_Integer value, unsigned kind);
 
 /* Name for messages: one having kind, else the first listed for the value
- * (enum_list.h orders shared values so that is the common meaning), else
+ * (tools/gl_tables/course_order.lua puts the common meaning first), else
  * NULL. */
 const char *enum_name(lua_Integer value, unsigned kind);
 
