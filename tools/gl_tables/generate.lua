@@ -353,7 +353,7 @@ end
 do -- glu_glut_list.h
   local out = {}
   header(out, "glu_glut_list.h", "every GLU_* and GLUT_* constant scripts get.",
-         "<GL/glu.h>\n * and <GL/freeglut_std.h>")
+         "<GL/glu.h>, <GL/freeglut_std.h>")
   local ints, floats, fonts = {}, {}, {}
   for _, src in ipairs({{GLU_H, "GLU_"}, {GLUT_H, "GLUT_"}}) do
     local values, names = headers.defines(src[1], src[2])
