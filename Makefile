@@ -5,8 +5,8 @@ include config.mk
 COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
   bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c \
-  core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
+  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
+  core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
   core/output_file.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c
@@ -24,7 +24,7 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps generate run test test-lua test-window bench install uninstall clean
+.PHONY: all deps generate run test test-lua test-window bench install uninstall clean freeglut-ref
 
 all: build/glsandbox build/glsandbox-window
 
@@ -63,7 +63,7 @@ run: all
 	  echo "no display: rendered $(SCRIPT) to build/reflection.png"; \
 	fi
 
-test: all build/.deps-test
+test: all build/.deps-test freeglut-ref
 	@build/glsandbox test tests examples/reflection/tests
 
 bench: all
@@ -83,3 +83,19 @@ uninstall:
 
 clean:
 	rm -rf build/obj build/glsandbox build/glsandbox-window
+
+# The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
+# a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*
+# calls bind to it). core/image.c writes through core/output_file.c, which
+# also carries its Lua binding, hence lua5.4.
+FREEGLUT_REF_SRC = tests/freeglut/shapes.c core/image.c core/output_file.c
+build/tests/freeglut-shapes-glx: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -o $@ $(FREEGLUT_REF_SRC) $(shell $(PKG_CONFIG) --libs glut gl libpng lua5.4) -lm
+
+build/tests/freeglut-shapes-osmesa: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -DSHAPES_OSMESA -o $@ $(FREEGLUT_REF_SRC) \
+	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng lua5.4) -lm
+
+freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa
