@@ -240,20 +240,21 @@ describe("glsandbox run under Xvfb", function()
       assert.matches("| stencil view", title(lab), 1, true)
 
       keys("Tab")
-      local depth = poll(function()
-        local s = screenshot(lab)
-        return s and title(lab):find("| depth view", 1, true) and s
-      end)
-      assert.is_truthy(depth, "the title never said depth view")
       -- The drawn pixels span the whole grey ramp, nearest white to farthest
       -- dark grey; the background, where nothing was drawn, is black.
-      local function grey(lo, hi)
-        return depth:count{where = function(r, g, b, _, px, py)
+      local function grey(shot, lo, hi)
+        return shot:count{where = function(r, g, b, _, px, py)
           return r == g and g == b and r >= lo and r <= hi and not (px <= 330 and py <= 50)  -- the legend
         end}
       end
-      assert.is_true(grey(250, 255) > 50, "no pixels at the near end of the ramp")
-      assert.is_true(grey(55, 70) > 50, "no pixels at the far end of the ramp")
+      -- The title changes with the key; the picture with the next frame.
+      local depth = poll(function()
+        if not title(lab):find("| depth view", 1, true) then return nil end
+        local s = screenshot(lab)
+        return s and grey(s, 250, 255) > 50 and s
+      end)
+      assert.is_truthy(depth, "the title never said depth view, or no pixels at the near end of the ramp")
+      assert.is_true(grey(depth, 55, 70) > 50, "no pixels at the far end of the ramp")
       local bg = {depth:pixel(256, 480)}
       assert.are.same({0, 0, 0}, {bg[1], bg[2], bg[3]})
       keys("Tab")
