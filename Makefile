@@ -9,7 +9,7 @@ COMMON_SRC = \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
   core/output_file.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c
-HEADLESS_SRC = core/main.c core/backend_osmesa.c
+HEADLESS_SRC = core/main.c core/backend_osmesa.c core/surface_fbo.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
 
 COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)

@@ -116,8 +116,9 @@ static int reads_dst_alpha(GLint factor)
   return factor == GL_DST_ALPHA || factor == GL_ONE_MINUS_DST_ALPHA || factor == GL_SRC_ALPHA_SATURATE;
 }
 
-/* Headless surfaces always have alpha; a window has it only with
- * GLUT_ALPHA, and without it destination alpha reads as 1. */
+/* A surface has alpha only with GLUT_ALPHA, headless as in a window;
+ * without it destination alpha reads as 1, which a destination-alpha
+ * blend rarely means. */
 static void warn_dst_alpha(lua_State *L)
 {
   BindState *B = bind_state(L);
@@ -130,9 +131,10 @@ static void warn_dst_alpha(lua_State *L)
     const char *name = enum_name(f, K_BLEND_FACTOR);
     draw_warn(L, WARN_DST_ALPHA_NO_BUFFER,
               "this draw blends with %s, which reads the destination alpha, but glutInitDisplayMode "
-              "asked for no alpha buffer: in a window without one destination alpha is always 1, so the "
-              "blend differs from this render. Add GLUT_ALPHA to glutInitDisplayMode",
-              name ? name : "a destination-alpha factor");
+              "asked for no alpha buffer: without one destination alpha is always 1, so %s acts as %s. "
+              "Add GLUT_ALPHA to glutInitDisplayMode",
+              name ? name : "a destination-alpha factor", name ? name : "it",
+              f == GL_DST_ALPHA ? "GL_ONE" : "GL_ZERO");
     return;
   }
 }

@@ -5,6 +5,7 @@
  * -lOSMesa, the gl* symbols resolve to libGL and OSMesa renders nothing,
  * silently (glGetString returns NULL and there are 0 stencil bits). */
 #include "backend.h"
+#include "surface_fbo.h"
 
 #include <GL/osmesa.h>
 #include <stdio.h>
@@ -14,7 +15,8 @@ struct Surface {
   OSMesaContext ctx;
   unsigned char *pixels;
   int width, height;
-  int depth_bits, stencil_bits, reusable;
+  int depth_bits, stencil_bits, alpha, reusable;
+  SurfaceFbo fbo;  /* without GLUT_ALPHA: the scene's buffers (surface_fbo.h) */
 };
 
 /* One kept context: the grader renders the views of a submission one after
@@ -26,6 +28,7 @@ static void destroy(Surface *s)
 {
   /* Unbind first: Mesa 22 crashes destroying the current context. */
   if (s->ctx) {
+    if (!s->alpha && OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, 1, 1)) surface_fbo_destroy(&s->fbo);
     OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(s->ctx);
   }
@@ -51,7 +54,8 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
     snprintf(err, errlen, "size %dx%d is outside 1..%d", spec->width, spec->height, surface_max_size());
     return NULL;
   }
-  if (spec->allow_reuse && kept && kept->depth_bits == spec->depth_bits && kept->stencil_bits == spec->stencil_bits) {
+  if (spec->allow_reuse && kept && kept->depth_bits == spec->depth_bits && kept->stencil_bits == spec->stencil_bits &&
+      kept->alpha == spec->alpha) {
     Surface *s = kept;
     kept = NULL;
     if (surface_resize(s, spec->width, spec->height, err, errlen) == 0) return s;
@@ -60,8 +64,8 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
   }
   const int attribs[] = {
     OSMESA_FORMAT, OSMESA_RGBA,
-    OSMESA_DEPTH_BITS, spec->depth_bits,
-    OSMESA_STENCIL_BITS, spec->stencil_bits,
+    OSMESA_DEPTH_BITS, spec->alpha ? spec->depth_bits : 0,
+    OSMESA_STENCIL_BITS, spec->alpha ? spec->stencil_bits : 0,
     OSMESA_ACCUM_BITS, 0,
     OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
     0
@@ -80,8 +84,14 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
   }
   s->depth_bits = spec->depth_bits;
   s->stencil_bits = spec->stencil_bits;
+  s->alpha = spec->alpha;
   s->reusable = spec->allow_reuse;
   if (surface_resize(s, spec->width, spec->height, err, errlen) != 0) {
+    destroy(s);
+    return NULL;
+  }
+  if (!s->alpha && surface_fbo_create(&s->fbo, spec->width, spec->height, spec->depth_bits, spec->stencil_bits,
+                                      err, errlen) != 0) {
     destroy(s);
     return NULL;
   }
@@ -90,6 +100,24 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
 
 int surface_resize(Surface *s, int width, int height, char *err, size_t errlen)
 {
+  if (!s->alpha) {
+    /* The framebuffer object holds the pixels: OSMesa's own buffer is one. */
+    if (!s->pixels && !(s->pixels = malloc(4))) {
+      snprintf(err, errlen, "out of memory");
+      return -1;
+    }
+    if (!OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, 1, 1)) {
+      snprintf(err, errlen, "OSMesaMakeCurrent refused 1x1");
+      return -1;
+    }
+    int resized = !s->fbo.framebuffer || (width == s->width && height == s->height) ? 0
+                  : surface_fbo_resize(&s->fbo, width, height, err, errlen);
+    if (resized == 0) {
+      s->width = width;
+      s->height = height;
+    }
+    return resized;
+  }
   if (s->pixels && width == s->width && height == s->height) {
     if (OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, width, height)) return 0;
     snprintf(err, errlen, "OSMesaMakeCurrent refused %dx%d", width, height);

@@ -73,13 +73,6 @@ static Frame *capture(Scene *s, ScriptError *err)
     script_error_set(err, "gl", s->path, 0, "glReadPixels failed");
     return NULL;
   }
-  /* Without GLUT_ALPHA the scene asked for no alpha buffer, and GL reads
-   * alpha back as 1 from a surface without one; the headless surface keeps
-   * alpha only because OSMesa's RGB surfaces read back wrongly (Mesa 22). */
-  if (!s->spec.alpha) {
-    size_t px = (size_t)f->width * (size_t)f->height;
-    for (size_t i = 0; i < px; i++) f->rgba[i * 4 + 3] = 255;
-  }
   return f;
 }
 

@@ -61,6 +61,48 @@ function display() glClearColor(0.5, 0.5, 0.5, 0) glClear(GL_COLOR_BUFFER_BIT) e
     assert.equal(a, png_a, "the PNG holds the frame's alpha")
   end)
 
+  -- GL_DST_ALPHA over a clear of alpha 0.3, then GL_ONE_MINUS_DST_ALPHA
+  -- over that: with an alpha buffer each reads 0.3; without one, 1.
+  local function dst_alpha_scene(mode)
+    return ([[
+glutInitDisplayMode(%s)
+function display()
+  glMatrixMode(GL_PROJECTION) glLoadIdentity() glMatrixMode(GL_MODELVIEW) glLoadIdentity()
+  print(glGetIntegerv(GL_ALPHA_BITS))
+  glClearColor(1, 0, 0, 0.3)
+  glClear(GL_COLOR_BUFFER_BIT)
+  glEnable(GL_BLEND)
+  glBlendFunc(GL_DST_ALPHA, GL_ZERO)
+  glColor4f(0, 1, 0, 1)
+  glRectf(-1, -1, 0, 1)
+  glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE)
+  glColor4f(0, 0, 1, 1)
+  glRectf(0, -1, 1, 1)
+end
+]]):format(mode)
+  end
+
+  it("has 0 alpha bits without GLUT_ALPHA, and destination alpha reads 1", function()
+    local frame = assert(gs.render("dst.lua", {size = 16, source = dst_alpha_scene("GLUT_RGB")}))
+    assert.equal("0\n", frame.output)
+    assert.same({0, 255, 0, 255}, {frame:pixel(4, 8)}, "GL_DST_ALPHA: the source times 1")
+    assert.same({255, 0, 0, 255}, {frame:pixel(12, 8)}, "GL_ONE_MINUS_DST_ALPHA: the source times 0, over red")
+  end)
+
+  it("has 8 alpha bits with GLUT_ALPHA, and destination alpha reads what was cleared", function()
+    local frame = assert(gs.render("dst.lua", {size = 16, source = dst_alpha_scene("GLUT_RGB | GLUT_ALPHA")}))
+    assert.equal("8\n", frame.output)
+    -- llvmpipe's rounding may move a level or two between CPUs.
+    local function near(want, got, what)
+      for i = 1, 3 do
+        assert.is_true(math.abs(want[i] - got[i]) <= 2, ("%s: %s, want %s"):format(what, table.concat(got, " "),
+                                                                                  table.concat(want, " ")))
+      end
+    end
+    near({0, 77, 0}, {frame:pixel(4, 8)}, "green times 0.3")
+    near({255, 0, 178}, {frame:pixel(12, 8)}, "red plus blue times 0.7")
+  end)
+
   it("reports 8 alpha bits to a scene with GLUT_ALPHA", function()
     local frame = assert(gs.render("bits.lua", {size = 8, source = [[
 glutInitDisplayMode(GLUT_RGB | GLUT_ALPHA)

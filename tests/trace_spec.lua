@@ -118,8 +118,8 @@ function display()
   glRectf(-1, -1, 1, 1)
 end
 ]], {"dstalpha.lua:4: warning: this draw blends with GL_ONE_MINUS_DST_ALPHA, which reads the destination " ..
-     "alpha, but glutInitDisplayMode asked for no alpha buffer: in a window without one destination alpha " ..
-     "is always 1, so the blend differs from this render. Add GLUT_ALPHA to glutInitDisplayMode"}},
+     "alpha, but glutInitDisplayMode asked for no alpha buffer: without one destination alpha is always 1, " ..
+     "so GL_ONE_MINUS_DST_ALPHA acts as GL_ZERO. Add GLUT_ALPHA to glutInitDisplayMode"}},
 
     {"no warning for destination alpha with GLUT_ALPHA", "dstalpha_ok.lua", [[
 glutInitDisplayMode(GLUT_RGBA | GLUT_ALPHA)
