@@ -237,6 +237,16 @@ describe("glsandbox run under Xvfb", function()
       end)
       assert.is_truthy(shot, ("%s pixels are not in the stencil view's colours"):format(tostring(bad)))
       assert.is_true(ref:count{stencil = 1} > 10000, "the floor's top should tag many pixels")
+      -- The legend is painted as render --buffer stencil paints it: its
+      -- title row and its swatches, pixel for pixel (the counts beside the
+      -- swatches may differ by the few pixels the two renders differ by).
+      local png = temp.path("stencil-view.png")
+      ref:save_view(png, "stencil")
+      local view = assert(gs.load_png(png))
+      for _, region in ipairs({{0, 34, 207, 50}, {0, 0, 21, 33}}) do
+        local r = gs.compare(shot, view, {threshold = 0, slack = 0, allowed = 0, region = region})
+        assert.is_true(r.passed, "legend region " .. table.concat(region, " ") .. ": " .. describe_result(r))
+      end
       assert.matches("| stencil view", title(lab), 1, true)
 
       keys("Tab")
