@@ -37,5 +37,6 @@ void bindings_open(lua_State *L)
   open_gl_get(L);
   open_gl_light(L);
   open_glut(L);
+  open_glut_callbacks(L);
   names_install(L);
 }

@@ -41,6 +41,24 @@ typedef struct {
   ScriptPos pos[MAX_TRACKED_PUSHES];  /* where each glPushMatrix still open was made */
 } PushStack;
 
+/* GLUT menus as the script built them: real in the window (core/window_live.c
+ * makes them), recorded headless. Each menu's function is in the registry. */
+#define MAX_MENUS 16
+#define MAX_MENU_ENTRIES 32
+typedef struct {
+  char label[MAX_MENU_ENTRIES][64];
+  int value[MAX_MENU_ENTRIES];
+  int nentries;
+} GlutMenu;
+
+typedef struct {
+  GlutMenu menu[MAX_MENUS];
+  int count;                /* menu ids are 1..count */
+  int current;              /* glutCreateMenu/glutSetMenu: 0 = none */
+  int attached[3];          /* left, middle, right button: a menu id or 0 */
+  int changed;              /* the window rebuilds its menus */
+} GlutMenus;
+
 typedef struct BindState {
   Phase phase;
   int has_context;          /* 0 while the script's top level runs */
@@ -67,6 +85,10 @@ typedef struct BindState {
   /* A matrix stack the script has written at its base level is the
    * script's: the host stops loading the camera into it. */
   unsigned owned_stacks;
+  /* The stacks display() writes at their base level: a camera loaded
+   * before display() can't survive there (where, for the refusal). */
+  unsigned display_owned;
+  ScriptPos display_view_pos;
 
   /* Drawing: every glBegin/glEnd, glCallList and shape is one draw. */
   int draw_count;
@@ -84,12 +106,29 @@ typedef struct BindState {
   unsigned display_mode;
   int mode_set;
   int req_width, req_height;
+  int init_x, init_y;       /* glutInitWindowPosition */
   int redisplay;            /* glutPostRedisplay was called */
+
+  /* GLUT's lifecycle called from the script's top level (C's main). */
+  int window_made;          /* glutCreateWindow: the surface exists from here */
+  ScriptPos window_pos;
+  int main_loop;            /* glutMainLoop: the top level has handed over */
+  long top_level_gl;        /* GL calls at the top level after glutCreateWindow */
+  /* Made by the scene: opens the surface with the display mode so far.
+   * Returns NULL, or why it could not. */
+  const char *(*open_window)(struct BindState *B);
+  int modifiers;            /* glutGetModifiers: set around input callbacks */
+  int in_input;             /* inside keyboard, special, mouse, motion */
+  GlutMenus menus;
   ScriptPos color_mask_off, depth_mask_off;  /* where a mask was last turned off */
   /* What this frame's glClear calls cleared, and where the last one is:
    * a stencil test reading a buffer nobody cleared sees the last frame. */
   unsigned cleared_bits;
   ScriptPos clear_pos;
+  /* A display() that writes the stencil leaves its values to the next
+   * frame; a mask made once in init() or reshape() is meant to stay. */
+  int display_wrote_stencil;
+  int stencil_kept;         /* cleared or written outside display() */
 } BindState;
 
 enum { STACK_MODELVIEW, STACK_PROJECTION, STACK_TEXTURE };
@@ -155,6 +194,8 @@ enum {
   WARN_DST_ALPHA_NO_BUFFER = 1u << 7,
   WARN_DRAW_WRITES_NOTHING = 1u << 8,
   WARN_MATRIX_NOT_FINITE = 1u << 9,
+  WARN_MODIFIERS_OUTSIDE_INPUT = 1u << 20,
+  WARN_INIT_NOT_CALLED = 1u << 21,
 };
 
 void open_gl_state(lua_State *L);
@@ -163,5 +204,23 @@ void open_gl_draw(lua_State *L);
 void open_gl_get(lua_State *L);
 void open_gl_light(lua_State *L);
 void open_glut(lua_State *L);
+void open_glut_callbacks(lua_State *L);
+
+/* {====== GLUT's callbacks (glut_callbacks.c) */
+/* Pushes the function registered for a GLUT callback ("display",
+ * "reshape", "keyboard", "special", "mouse", "motion", "passivemotion",
+ * "idle", "visibility", "entry") or nil; returns its Lua type. */
+int glut_push_registered(lua_State *L, const char *name);
+/* The earliest timer due at or before now_ms and set no later than
+ * registration number max_seq: pushes its function and value, drops it
+ * from the queue and returns 1; 0 when none is due. */
+int glut_pop_due_timer(lua_State *L, double now_ms, lua_Integer max_seq);
+/* The registration number of the last timer set. */
+lua_Integer glut_timer_seq(lua_State *L);
+/* When the next timer is due, or -1 with none waiting. */
+double glut_next_timer_due(lua_State *L);
+/* Pushes the function of menu id (1-based) or nil. */
+int glut_push_menu_function(lua_State *L, int id);
+/* }====== */
 
 #endif

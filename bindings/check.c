@@ -22,10 +22,16 @@ static int handles_begin(const char *fn)
 void need_context(lua_State *L, const char *fn)
 {
   BindState *B = bind_state(L);
-  if (!B->has_context)
-    luaL_error(L, "%s called at the top level of the script: OpenGL calls belong in init() "
-               "or display(), which run once the window and its buffers exist (the top level "
-               "may only call glutInitDisplayMode, glutInitWindowSize and camera)", fn);
+  if (B->phase == PHASE_LOAD) {
+    if (B->main_loop)
+      luaL_error(L, "%s after glutMainLoop(): in C glutMainLoop never returns, so nothing after it runs; "
+                 "move this call above glutMainLoop()", fn);
+    if (!B->has_context)
+      luaL_error(L, "%s called at the top level of the script before the window exists: OpenGL calls "
+                 "need the window's buffers. Call glutCreateWindow(title) first (as C's main() does "
+                 "before init()), or put the call in init() or display()", fn);
+    B->top_level_gl++;
+  }
   /* Refused before GL sees the call: inside a glBegin that step mode
    * skipped, GL is not in glBegin and would carry it out (a glPushMatrix
    * the bindings then never counted), and inside a real one the error GL

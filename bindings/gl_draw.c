@@ -85,13 +85,33 @@ static void warn_mirrored_cull(lua_State *L)
               "Call glFrontFace(GL_CW) around mirrored draws, or disable culling");
 }
 
-/* The stencil test reads values: in display() they must come from this
- * frame. The warning points at the glClear to fix, when there is one. */
+static int draw_writes_stencil(void)
+{
+  GLint mask = 0, ops[3] = {GL_KEEP, GL_KEEP, GL_KEEP};
+  glGetIntegerv(GL_STENCIL_WRITEMASK, &mask);
+  glGetIntegerv(GL_STENCIL_FAIL, &ops[0]);
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &ops[1]);
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &ops[2]);
+  return mask != 0 && (ops[0] != GL_KEEP || ops[1] != GL_KEEP || ops[2] != GL_KEEP);
+}
+
+/* The stencil test reads values. A mask made once outside display() (in
+ * init, reshape or the top level) and only read in display() is what the
+ * script means; but a display() that writes the stencil without clearing
+ * it leaves stale values to the next frame, and a buffer nobody cleared or
+ * wrote holds whatever the window had. The warning points at the glClear
+ * to fix, when there is one. */
 static void warn_stencil_not_cleared(lua_State *L)
 {
   BindState *B = bind_state(L);
-  if (B->phase != PHASE_DISPLAY || B->stencil_bits == 0 || (B->cleared_bits & GL_STENCIL_BUFFER_BIT)) return;
+  if (B->stencil_bits == 0 || (B->phase == PHASE_DISPLAY && (B->cleared_bits & GL_STENCIL_BUFFER_BIT))) return;
   if (!glIsEnabled(GL_STENCIL_TEST)) return;
+  if (B->phase != PHASE_DISPLAY) {
+    if (draw_writes_stencil()) B->stencil_kept = 1;
+    return;
+  }
+  if (!B->display_wrote_stencil) B->display_wrote_stencil = draw_writes_stencil();
+  if (!B->display_wrote_stencil && B->stencil_kept) return;
   int draw_line = caller_line(L, NULL);
   if (B->clear_pos.line > 0 && B->warn) {
     B->warned |= WARN_STENCIL_NOT_CLEARED;

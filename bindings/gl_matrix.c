@@ -9,6 +9,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
 
@@ -24,13 +25,19 @@ static int compiling_only(const BindState *B)
   return B->in_list && B->list_mode == GL_COMPILE;
 }
 
-/* A transform at a stack's base level takes that stack from the host. */
-static void note_write(lua_State *L)
+/* A transform at a stack's base level takes that stack from the host's
+ * camera; a load there in display() replaces the camera every frame. */
+static void note_write(lua_State *L, int replaces)
 {
   BindState *B = bind_state(L);
   if (compiling_only(B)) return;
   int s = stack_index(B->matrix_mode);
-  if (B->stacks[s].depth <= 1) B->owned_stacks |= 1u << s;
+  if (B->stacks[s].depth > 1) return;
+  B->owned_stacks |= 1u << s;
+  if (replaces && B->phase == PHASE_DISPLAY && !(B->display_owned & (1u << s))) {
+    B->display_owned |= 1u << s;
+    if (s == STACK_MODELVIEW) caller_line(L, &B->display_view_pos);
+  }
 }
 
 static GLfloat check_float(lua_State *L, int arg)
@@ -55,7 +62,7 @@ static int l_glMatrixMode(lua_State *L)
 static int l_glLoadIdentity(lua_State *L)
 {
   CALL("glLoadIdentity", 0);
-  note_write(L);
+  note_write(L, 1);
   glLoadIdentity();
   gl_check(L, "glLoadIdentity");
   return 0;
@@ -115,7 +122,7 @@ static int transform3(lua_State *L, const char *fn, Transform3f ff, Transform3d 
   CALL(fn, 3);
   GLdouble v[3];
   for (int i = 0; i < 3; i++) v[i] = ff ? check_float(L, i + 1) : check_finite(L, i + 1);
-  note_write(L);
+  note_write(L, 0);
   if (ff) ff((GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2]);
   else fd(v[0], v[1], v[2]);
   gl_check(L, fn);
@@ -132,7 +139,7 @@ static int rotate(lua_State *L, const char *fn, int as_float)
   CALL(fn, 4);
   GLdouble v[4];
   for (int i = 0; i < 4; i++) v[i] = as_float ? check_float(L, i + 1) : check_finite(L, i + 1);
-  note_write(L);
+  note_write(L, 0);
   if (as_float) glRotatef((GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]);
   else glRotated(v[0], v[1], v[2], v[3]);
   gl_check(L, fn);
@@ -154,7 +161,7 @@ static int matrix_call(lua_State *L, const char *fn, void (*callf)(const GLfloat
       luaL_argerror(L, 1, lua_pushfstring(L, "element %d overflows a GLfloat; use the 'd' form of the call", i + 1));
     f[i] = (GLfloat)m[i];
   }
-  note_write(L);
+  note_write(L, strncmp(fn, "glLoad", 6) == 0);
   if (callf) callf(f);
   else calld(m);
   gl_check(L, fn);
@@ -179,7 +186,7 @@ static int l_glFrustum(lua_State *L)
   check_six(L, v);
   const char *err = mat_frustum(m, v[0], v[1], v[2], v[3], v[4], v[5]);
   if (err) return luaL_error(L, "glFrustum: %s (GL would raise GL_INVALID_VALUE)", err);
-  note_write(L);
+  note_write(L, 0);
   glFrustum(v[0], v[1], v[2], v[3], v[4], v[5]);
   gl_check(L, "glFrustum");
   return 0;
@@ -193,7 +200,7 @@ static int l_glOrtho(lua_State *L)
   check_six(L, v);
   const char *err = mat_ortho(m, v[0], v[1], v[2], v[3], v[4], v[5]);
   if (err) return luaL_error(L, "glOrtho: %s (GL would raise GL_INVALID_VALUE)", err);
-  note_write(L);
+  note_write(L, 0);
   glOrtho(v[0], v[1], v[2], v[3], v[4], v[5]);
   gl_check(L, "glOrtho");
   return 0;
@@ -206,7 +213,7 @@ static int l_gluOrtho2D(lua_State *L)
   Mat4 m;
   const char *err = mat_ortho(m, v[0], v[1], v[2], v[3], v[4], v[5]);
   if (err) return luaL_error(L, "gluOrtho2D: %s", err);
-  note_write(L);
+  note_write(L, 0);
   glu_ortho2d(v[0], v[1], v[2], v[3]);
   gl_check(L, "gluOrtho2D");
   return 0;
@@ -221,7 +228,7 @@ static int l_gluPerspective(lua_State *L)
   Mat4 m;
   const char *err = mat_perspective(m, fovy, aspect, n, f);
   if (err) return luaL_error(L, "gluPerspective: %s", err);
-  note_write(L);
+  note_write(L, 0);
   glu_perspective(fovy, aspect, n, f);
   gl_check(L, "gluPerspective");
   return 0;
@@ -235,7 +242,7 @@ static int l_gluLookAt(lua_State *L)
   Mat4 m;
   const char *err = mat_look_at(m, v, v + 3, v + 6);
   if (err) return luaL_error(L, "gluLookAt: %s", err);
-  note_write(L);
+  note_write(L, 0);
   glu_look_at(v, v + 3, v + 6);
   gl_check(L, "gluLookAt");
   return 0;

@@ -221,6 +221,7 @@ static int l_glClear(lua_State *L)
   if (!(B->in_list && B->list_mode == GL_COMPILE)) {  /* for the stencil-not-cleared warning */
     B->cleared_bits |= bits;
     caller_line(L, &B->clear_pos);
+    if (B->phase != PHASE_DISPLAY && (bits & GL_STENCIL_BUFFER_BIT)) B->stencil_kept = 1;
   }
   return 0;
 }

@@ -1,8 +1,7 @@
 /* The GLUT calls a lab uses: display-mode and window-size requests at the
  * top level, glutGet, and the solid and wire shapes (drawn by core/shapes.c,
- * so they need no window system). The window, the main loop and the
- * callbacks belong to the host: a script defines init(), display(),
- * keyboard() ... as globals instead of registering them. */
+ * so they need no window system). The window, the callbacks and the main
+ * loop are glut_callbacks.c's. */
 #include "bindings.h"
 #include "../core/sandbox.h"
 #include "../core/shapes.h"
@@ -27,8 +26,8 @@
 static void top_level_only(lua_State *L, const char *fn)
 {
   if (bind_state(L)->has_context)
-    luaL_error(L, "%s must be called at the top level of the script, before init(): "
-               "the buffers are made from it once, when the scene starts", fn);
+    luaL_error(L, "%s must be called at the top level of the script, before glutCreateWindow and init(): "
+               "the buffers are made from it once, when the window is", fn);
 }
 
 static int l_glutInitDisplayMode(lua_State *L)
@@ -55,17 +54,38 @@ static int l_glutInitWindowSize(lua_State *L)
   return 0;
 }
 
+/* glutGet as freeglut answers it; before the window exists the window's
+ * own queries answer 0, as freeglut's do without a current window. */
 static int l_glutGet(lua_State *L)
 {
   BindState *B = bind_state(L);
   check_nargs(L, 1, "glutGet");
+  unsigned mode = B->mode_set ? B->display_mode : 0;
+  int win = B->has_context;
+  lua_Integer v;
   switch (luaL_checkinteger(L, 1)) {
-  case 700: lua_pushinteger(L, (lua_Integer)B->time_ms); return 1;
-  case 102: lua_pushinteger(L, B->width); return 1;
-  case 103: lua_pushinteger(L, B->height); return 1;
+  case 700: v = (lua_Integer)B->time_ms; break;                 /* GLUT_ELAPSED_TIME */
+  case 100: case 101: v = 0; break;                             /* GLUT_WINDOW_X, _Y */
+  case 102: v = win ? B->width : 0; break;                      /* GLUT_WINDOW_WIDTH */
+  case 103: v = win ? B->height : 0; break;                     /* GLUT_WINDOW_HEIGHT */
+  case 105: v = win ? B->stencil_bits : 0; break;               /* GLUT_WINDOW_STENCIL_SIZE */
+  case 106: v = win ? B->depth_bits : 0; break;                 /* GLUT_WINDOW_DEPTH_SIZE */
+  case 107: case 108: case 109: v = win ? 8 : 0; break;         /* GLUT_WINDOW_RED/GREEN/BLUE_SIZE */
+  case 110: v = win && (mode & 8u) ? 8 : 0; break;              /* GLUT_WINDOW_ALPHA_SIZE */
+  case 104: v = win ? ((mode & 8u) ? 32 : 24) : 0; break;       /* GLUT_WINDOW_BUFFER_SIZE */
+  case 115: v = win && (mode & 2u) ? 1 : 0; break;              /* GLUT_WINDOW_DOUBLEBUFFER */
+  case 116: v = win ? 1 : 0; break;                             /* GLUT_WINDOW_RGBA */
+  case 500: v = B->init_x; break;                               /* GLUT_INIT_WINDOW_X */
+  case 501: v = B->init_y; break;                               /* GLUT_INIT_WINDOW_Y */
+  case 502: v = B->req_width ? B->req_width : 300; break;       /* GLUT_INIT_WINDOW_WIDTH: freeglut's default */
+  case 503: v = B->req_height ? B->req_height : 300; break;     /* GLUT_INIT_WINDOW_HEIGHT */
+  case 504: v = mode; break;                                    /* GLUT_INIT_DISPLAY_MODE */
   default:
-    return luaL_argerror(L, 1, "glsandbox answers GLUT_ELAPSED_TIME, GLUT_WINDOW_WIDTH and GLUT_WINDOW_HEIGHT");
+    return luaL_argerror(L, 1, "glsandbox answers GLUT_ELAPSED_TIME, GLUT_WINDOW_X/Y/WIDTH/HEIGHT, "
+                         "GLUT_WINDOW_*_SIZE, GLUT_WINDOW_DOUBLEBUFFER, GLUT_WINDOW_RGBA and GLUT_INIT_*");
   }
+  lua_pushinteger(L, v);
+  return 1;
 }
 
 static int l_glutPostRedisplay(lua_State *L)

@@ -125,6 +125,11 @@ static void push_result_extras(lua_State *L, const RenderResult *r)
     lua_rawseti(L, -2, i + 1);
   }
   lua_setfield(L, -2, "files");
+  /* "script": camera{...} at its top level; "options": only eye/target
+   * asked for it; "none": GL's own matrices. */
+  static const char *const cameras[] = {"none", "script", "options"};
+  lua_pushstring(L, cameras[r->camera]);
+  lua_setfield(L, -2, "camera");
   if (r->frame_ms) {
     lua_createtable(L, r->nframe_ms, 0);
     for (int i = 0; i < r->nframe_ms; i++) {

@@ -101,14 +101,20 @@ int render_run(const RenderRequest *req, RenderResult *result)
   for (int i = 0; ok && i < frames; i++) {
     /* Only the last frame is traced: that is the one written. */
     if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
+    /* One pass of GLUT's main loop per frame, at 60 Hz in simulated time:
+     * the timers due, the display, then idle. */
+    double now = (req->time + i / 60.0) * 1000.0;
+    ok = scene_run_timers(s, now) == 0;
     double frame_start = req->timing ? monotonic_seconds() : 0;
-    ok = scene_frame(s, (req->time + i / 60.0) * 1000.0) == 0;
+    ok = ok && scene_frame(s, now) == 0;
     if (ok && req->timing) {
       /* llvmpipe draws when flushed: a frame's time ends when it is done. */
       surface_present(s->surface);
       result->frame_ms[result->nframe_ms++] = (monotonic_seconds() - frame_start) * 1000.0;
     }
+    if (ok && i < frames - 1) ok = scene_idle(s, now) == 0;
   }
+  result->camera = s->script_asked_camera ? RENDER_CAMERA_SCRIPT : s->camera_on ? RENDER_CAMERA_OPTIONS : RENDER_CAMERA_NONE;
   Frame *f = ok ? capture(s, &s->err) : NULL;
   if (f && s->trace) {
     f->trace = s->trace;

@@ -36,7 +36,10 @@ typedef struct {
   int nfiles;
   double *frame_ms;          /* with timing: each frame's display() to glFinish, in ms */
   int nframe_ms;
+  int camera;                /* whose camera the host loaded: RENDER_CAMERA_* */
 } RenderResult;
+
+enum { RENDER_CAMERA_NONE, RENDER_CAMERA_SCRIPT, RENDER_CAMERA_OPTIONS };
 
 void render_request_default(RenderRequest *r);
 /* Returns 0 with result->frame set, or -1 with result->err set. */

@@ -32,9 +32,10 @@ static void read_num(lua_State *L, int t, const char *key, double *out)
   lua_pop(L, 1);
 }
 
-/* camera{eye=, target=, up=, fovy=, near=, far=}: at the top level it sets
- * the scene's default camera; in a callback it moves the camera. With no
- * argument it returns the camera in force as such a table. */
+/* camera{eye=, target=, up=, fovy=, near=, far=} turns the host's orbit
+ * camera on: at the top level it sets the scene's default camera; in a
+ * callback it moves the camera. With no argument it returns the camera (in
+ * force or not) as such a table. */
 static int l_camera(lua_State *L)
 {
   Scene *s = scene_of(L);
@@ -69,7 +70,11 @@ static int l_camera(lua_State *L)
   const char *err = camera_check(&c);
   if (err) return luaL_error(L, "camera: %s", err);
   s->camera = c;
-  if (!s->bind.has_context) s->script_camera = c;
+  s->camera_on = 1;
+  if (s->bind.phase == PHASE_LOAD) {
+    s->script_camera = c;
+    s->script_asked_camera = 1;
+  }
   return 0;
 }
 
@@ -172,6 +177,18 @@ static void open_host_globals(lua_State *L)
 
 /* }====== */
 
+static int open_surface(Scene *s);
+static int close_open_draw(Scene *s);
+static int check_balanced(Scene *s, const char *callback);
+static int push_callback(Scene *s, const char *name);
+
+/* glutCreateWindow at the top level. */
+static const char *open_window_for_script(BindState *B)
+{
+  Scene *s = (Scene *)B;  /* BindState is Scene's first member */
+  return open_surface(s) ? s->err.message : NULL;
+}
+
 static void default_print(void *ud, const char *text, size_t len)
 {
   (void)ud;
@@ -204,6 +221,7 @@ Scene *scene_new(const SceneOptions *o)
     return NULL;
   }
   *(BindState **)lua_getextraspace(s->L) = &s->bind;
+  s->bind.open_window = open_window_for_script;
   bindings_open(s->L);
   open_host_globals(s->L);
   return s;
@@ -238,13 +256,17 @@ int scene_load(Scene *s, const char *path, const char *text, size_t len)
   if (r) return -1;
   s->bind.phase = PHASE_LOAD;
   budget_arm(L, &s->opt.budget, "the script's top level");
-  if (sandbox_call(L, 0, 0, &s->err)) return -1;
-  int t = lua_getglobal(L, "display");
+  if (sandbox_call(L, 0, 0, &s->err)) {
+    close_open_draw(s);
+    return -1;
+  }
+  if (s->bind.window_made && check_balanced(s, "the top level")) return -1;
+  int t = push_callback(s, "display");
   lua_pop(L, 1);
   if (t != LUA_TFUNCTION) {
     script_error_set(&s->err, "runtime", path, 0,
                      t == LUA_TNIL ? "the script defines no display() function: a scene draws its frame in "
-                                     "function display() ... end"
+                                     "function display() ... end, or in the function it registers with glutDisplayFunc"
                                    : "display is a %s, not a function", lua_typename(L, t));
     return -1;
   }
@@ -256,6 +278,7 @@ int scene_load(Scene *s, const char *path, const char *text, size_t len)
   }
   if (s->opt.has_eye) memcpy(s->camera.eye, s->opt.eye, sizeof s->camera.eye);
   if (s->opt.has_target) memcpy(s->camera.target, s->opt.target, sizeof s->camera.target);
+  if (s->opt.has_eye || s->opt.has_target) s->camera_on = 1;
   const char *cerr = camera_check(&s->camera);
   if (cerr && (s->opt.has_eye || s->opt.has_target)) {
     /* The command line can't set up: say what to move instead. */
@@ -359,11 +382,11 @@ static void frame_end_warnings(Scene *s)
   }
 }
 
+/* init() is the host's convention alone: GLUT has no glutInitFunc. */
 static int call_global(Scene *s, const char *name, Phase phase, const char *label, int nargs)
 {
   lua_State *L = s->L;
-  int t = lua_getglobal(L, name);
-  if (t != LUA_TFUNCTION) {
+  if (lua_getglobal(L, name) != LUA_TFUNCTION) {
     lua_pop(L, 1 + nargs);
     return 0;
   }
@@ -377,9 +400,84 @@ static int call_global(Scene *s, const char *name, Phase phase, const char *labe
   return 0;
 }
 
-int scene_start(Scene *s)
+/* The older convention's callbacks: globals of these names. */
+static int has_global_convention(const char *name)
+{
+  static const char *const names[] = {"display", "reshape", "keyboard", "special", "mouse", "motion", "idle", NULL};
+  for (int i = 0; names[i]; i++)
+    if (strcmp(name, names[i]) == 0) return 1;
+  return 0;
+}
+
+static const char *registrar_of(const char *name)
+{
+  static const char *const pairs[][2] = {
+    {"display", "glutDisplayFunc"}, {"reshape", "glutReshapeFunc"}, {"keyboard", "glutKeyboardFunc"},
+    {"special", "glutSpecialFunc"}, {"mouse", "glutMouseFunc"}, {"motion", "glutMotionFunc"},
+    {"idle", "glutIdleFunc"}, {NULL, NULL}};
+  for (int i = 0; pairs[i][0]; i++)
+    if (strcmp(name, pairs[i][0]) == 0) return pairs[i][1];
+  return "glutXxxFunc";
+}
+
+/* Tells once per callback that a script using both conventions runs the
+ * registered function. */
+static void warn_both_conventions(Scene *s, const char *name)
+{
+  char key[24];
+  snprintf(key, sizeof key, ";%s;", name);
+  if (strstr(s->warned_both, key) || !s->bind.warn) return;
+  size_t used = strlen(s->warned_both);
+  if (used + strlen(key) < sizeof s->warned_both) snprintf(s->warned_both + used, sizeof s->warned_both - used, "%s", key);
+  char msg[400];
+  snprintf(msg, sizeof msg, "%s() is a global function and %s registered another one: the registered function "
+           "runs, as GLUT calls only what was registered; remove one of them", name, registrar_of(name));
+  s->bind.warn(s->bind.warn_ud, s->path, 0, msg);
+}
+
+/* The one place a callback is looked up: the function registered with
+ * glutXxxFunc first (GLUT's rule), else the global of the same name (the
+ * older convention) for the callbacks that have one. Pushes the function
+ * or nil and returns its Lua type. */
+static int push_callback(Scene *s, const char *name)
+{
+  lua_State *L = s->L;
+  int t = glut_push_registered(L, name);
+  if (!has_global_convention(name)) return t;
+  if (t == LUA_TFUNCTION) {
+    if (lua_getglobal(L, name) == LUA_TFUNCTION && !lua_rawequal(L, -1, -2)) warn_both_conventions(s, name);
+    lua_pop(L, 1);
+    return t;
+  }
+  lua_pop(L, 1);
+  return lua_getglobal(L, name);
+}
+
+/* Calls callback `name` with the nargs values on top of the stack, if the
+ * script has it. */
+static int call_callback(Scene *s, const char *name, Phase phase, const char *label, int nargs)
+{
+  lua_State *L = s->L;
+  if (push_callback(s, name) != LUA_TFUNCTION) {
+    lua_pop(L, 1 + nargs);
+    return 0;
+  }
+  if (nargs) lua_insert(L, -1 - nargs);
+  s->bind.phase = phase;
+  budget_arm(L, &s->opt.budget, label);
+  if (sandbox_call(L, nargs, 0, &s->err)) {
+    close_open_draw(s);
+    return -1;
+  }
+  return 0;
+}
+
+/* The surface, with the display mode asked for so far: at glutCreateWindow,
+ * or when the top level ends. */
+static int open_surface(Scene *s)
 {
   BindState *B = &s->bind;
+  if (s->opt.prepare_surface) s->opt.prepare_surface(s, s->opt.prepare_ud);
   unsigned mode = B->mode_set ? B->display_mode : 0;  /* GLUT's default: RGBA, single, no depth */
   int w = s->opt.width ? s->opt.width : B->req_width ? B->req_width : DEFAULT_SIZE;
   int h = s->opt.height ? s->opt.height : B->req_height ? B->req_height : DEFAULT_SIZE;
@@ -433,29 +531,83 @@ int scene_start(Scene *s)
     }
     B->trace = s->trace;
   }
-  if (call_global(s, "init", PHASE_INIT, "init()", 0)) return -1;
-  return check_balanced(s, "init()");
+  return 0;
 }
 
-/* Before each display(): the camera goes into every matrix stack the
- * script hasn't taken for itself. */
+/* A C main() that makes its window calls its own init(): the host calls
+ * none then, and says so when the top level made no GL call after
+ * glutCreateWindow although an init() is there. */
+static void warn_init_not_called(Scene *s)
+{
+  BindState *B = &s->bind;
+  int t = lua_getglobal(s->L, "init");
+  lua_pop(s->L, 1);
+  if (t != LUA_TFUNCTION || B->top_level_gl > 0 || !B->warn || (B->warned & WARN_INIT_NOT_CALLED)) return;
+  B->warned |= WARN_INIT_NOT_CALLED;
+  B->warn(B->warn_ud, B->window_pos.source, B->window_pos.line,
+          "the top level calls glutCreateWindow, so it is C's main() and the host calls no init(); "
+          "init() is defined but never called: call init() after glutCreateWindow, as main() does in C");
+}
+
+int scene_start(Scene *s)
+{
+  BindState *B = &s->bind;
+  if (!s->surface && open_surface(s)) return -1;
+  if (B->window_made) {
+    warn_init_not_called(s);
+  } else {
+    if (call_global(s, "init", PHASE_INIT, "init()", 0)) return -1;
+    if (check_balanced(s, "init()")) return -1;
+  }
+  /* GLUT's first reshape comes before the first display, then the window
+   * shows. */
+  if (scene_reshape(s, B->width, B->height, 1)) return -1;
+  lua_Integer visible = 1;  /* GLUT_VISIBLE */
+  return scene_callback(s, "visibility", 1, &visible);
+}
+
+/* Before each display(), when the camera is on: it goes into the
+ * projection unless the script set its own, and into the modelview unless
+ * display() loads its own there. */
 static void load_camera(Scene *s)
 {
   BindState *B = &s->bind;
+  s->host_loaded = 0;
+  if (!s->camera_on) return;
   int take_proj = !(B->owned_stacks & (1u << STACK_PROJECTION));
-  int take_view = !(B->owned_stacks & (1u << STACK_MODELVIEW));
+  int take_view = !(B->display_owned & (1u << STACK_MODELVIEW));
   if (!take_proj && !take_view) return;
   if (take_proj) {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glu_perspective(s->camera.fovy, (double)B->width / B->height, s->camera.znear, s->camera.zfar);
+    s->host_loaded |= 1u << STACK_PROJECTION;
   }
   if (take_view) {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glu_look_at(s->camera.eye, s->camera.target, s->camera.up);
+    s->host_loaded |= 1u << STACK_MODELVIEW;
   }
   glMatrixMode(B->matrix_mode);
+}
+
+const ScriptPos *scene_own_view(const Scene *s)
+{
+  return (s->bind.display_owned & (1u << STACK_MODELVIEW)) ? &s->bind.display_view_pos : NULL;
+}
+
+/* --eye/--target on a script whose display() replaces the modelview
+ * would silently do nothing: refused, with why. */
+static int refuse_eye(Scene *s)
+{
+  const ScriptPos *own = scene_own_view(s);
+  if (!own || !(s->opt.has_eye || s->opt.has_target)) return 0;
+  script_error_set(&s->err, "usage", own->line ? own->source : s->path, own->line,
+                   "--eye and --target move the host's camera, but display() loads its own modelview here, "
+                   "which replaces the camera every frame: render without --eye/--target to see the script's "
+                   "own view, or leave the view to camera{...}");
+  return -1;
 }
 
 int scene_frame(Scene *s, double time_ms)
@@ -468,8 +620,9 @@ int scene_frame(Scene *s, double time_ms)
   if (s->trace) trace_reset(s->trace);
   load_camera(s);
   s->frame_index++;
-  if (call_global(s, "display", PHASE_DISPLAY, "display()", 0)) return -1;
+  if (call_callback(s, "display", PHASE_DISPLAY, "display()", 0)) return -1;
   if (check_balanced(s, "display()")) return -1;
+  if (refuse_eye(s)) return -1;
   frame_end_warnings(s);
   B->phase = PHASE_CALLBACK;
   return 0;
@@ -477,7 +630,7 @@ int scene_frame(Scene *s, double time_ms)
 
 int scene_has_callback(Scene *s, const char *name)
 {
-  int t = lua_getglobal(s->L, name);
+  int t = push_callback(s, name);
   lua_pop(s->L, 1);
   return t == LUA_TFUNCTION;
 }
@@ -494,8 +647,74 @@ int scene_callback(Scene *s, const char *name, int nargs, const lua_Integer *arg
       lua_pushinteger(s->L, args[i]);
     }
   }
-  if (call_global(s, name, PHASE_CALLBACK, label, nargs)) return -1;
+  if (call_callback(s, name, PHASE_CALLBACK, label, nargs)) return -1;
   return check_balanced(s, label);
+}
+
+int scene_reshape(Scene *s, int w, int h, int force)
+{
+  if (!force && w == s->reshape_w && h == s->reshape_h) return 0;
+  s->reshape_w = w;
+  s->reshape_h = h;
+  if (!scene_has_callback(s, "reshape")) {
+    glViewport(0, 0, w, h);  /* what GLUT does for a program without reshape */
+    return 0;
+  }
+  lua_Integer a[2] = {w, h};
+  return scene_callback(s, "reshape", 2, a);
+}
+
+int scene_run_timers(Scene *s, double now_ms)
+{
+  lua_State *L = s->L;
+  s->bind.time_ms = now_ms;
+  /* A timer set from a timer waits for the next round, even at 0 ms, so a
+   * timer that re-arms itself can't hold the loop. */
+  lua_Integer last_seq = glut_timer_seq(L);
+  while (glut_pop_due_timer(L, now_ms, last_seq)) {
+    s->bind.phase = PHASE_CALLBACK;
+    budget_arm(L, &s->opt.budget, "the timer function");
+    if (sandbox_call(L, 1, 0, &s->err)) {
+      close_open_draw(s);
+      return -1;
+    }
+    if (check_balanced(s, "the timer function")) return -1;
+  }
+  return 0;
+}
+
+int scene_idle(Scene *s, double now_ms)
+{
+  s->bind.time_ms = now_ms;
+  return scene_callback(s, "idle", 0, NULL);
+}
+
+const char *scene_use_camera(Scene *s, int on)
+{
+  if (on) {
+    if (scene_own_view(s))
+      return "display() loads its own modelview, which replaces the camera every frame";
+    s->camera_on = 1;
+    return NULL;
+  }
+  s->camera = s->script_camera;
+  if (s->script_asked_camera || s->opt.has_eye || s->opt.has_target) return NULL;
+  s->camera_on = 0;
+  /* The script's own view: GL's identity where the camera was, then the
+   * script's reshape, as after a resize. */
+  BindState *B = &s->bind;
+  if (s->host_loaded & (1u << STACK_PROJECTION)) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+  }
+  if (s->host_loaded & (1u << STACK_MODELVIEW)) {
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+  }
+  glMatrixMode(B->matrix_mode);
+  s->host_loaded = 0;
+  if (scene_reshape(s, B->width, B->height, 1)) return s->err.message;
+  return NULL;
 }
 
 static void read_pixels(Scene *s, GLenum format, GLenum type, void *out)

@@ -16,8 +16,10 @@
 ---@field near? number distance to the near plane (> 0)
 ---@field far? number distance to the far plane (> near)
 
---- At the top level: the scene's starting camera. In a callback: moves the
---- camera. With no argument: returns the camera in force.
+--- Turns the host's orbit camera on (without it, GL's identity matrices
+--- hold, as in C). At the top level: the scene's starting camera, camera{}
+--- for the default one. In a callback: moves the camera. With no argument:
+--- returns the camera.
 ---@param view? glsandbox.Camera
 ---@return glsandbox.Camera
 function camera(view) end
@@ -658,7 +660,99 @@ function glutInitDisplayMode(mode) end
 ---@param height integer
 function glutInitWindowSize(width, height) end
 
---- GLUT_ELAPSED_TIME (milliseconds; 1/60 s steps when rendering headless), GLUT_WINDOW_WIDTH or GLUT_WINDOW_HEIGHT.
+--- At the top level: where the window would open (recorded; the host places it).
+---@param x integer
+---@param y integer
+function glutInitWindowPosition(x, y) end
+
+--- As C's glutInit(&argc, argv): accepted, with any arguments.
+function glutInit() end
+
+--- Makes the window with the display mode so far; from here the top level may call GL, as C's main() calls init().
+---@param title string
+---@return integer
+function glutCreateWindow(title) end
+
+--- Hands over to the host, which then calls reshape and display; nothing after it may run.
+function glutMainLoop() end
+
+--- Registers the function that draws each frame.
+---@param func function
+function glutDisplayFunc(func) end
+
+--- Registers reshape(width, height): once before the first display, then on each resize.
+---@param func function|nil
+function glutReshapeFunc(func) end
+
+--- Registers keyboard(key, x, y): key is the character.
+---@param func function|nil
+function glutKeyboardFunc(func) end
+
+--- Registers special(key, x, y) for GLUT_KEY_F1 ... GLUT_KEY_INSERT.
+---@param func function|nil
+function glutSpecialFunc(func) end
+
+--- Registers mouse(button, state, x, y).
+---@param func function|nil
+function glutMouseFunc(func) end
+
+--- Registers motion(x, y): the mouse moved with a button down.
+---@param func function|nil
+function glutMotionFunc(func) end
+
+--- Registers passive(x, y): the mouse moved with no button down.
+---@param func function|nil
+function glutPassiveMotionFunc(func) end
+
+--- Registers idle(): between frames (once a frame headless); nil stops it.
+---@param func function|nil
+function glutIdleFunc(func) end
+
+--- Registers visibility(state): GLUT_VISIBLE once the window shows, GLUT_NOT_VISIBLE.
+---@param func function|nil
+function glutVisibilityFunc(func) end
+
+--- Registers entry(state): the mouse entered (GLUT_ENTERED) or left (GLUT_LEFT).
+---@param func function|nil
+function glutEntryFunc(func) end
+
+--- Calls func(value) once, msecs from now (simulated 60 Hz frames headless, real time in the window).
+---@param msecs integer
+---@param func function
+---@param value integer
+function glutTimerFunc(msecs, func, value) end
+
+--- In an input callback: GLUT_ACTIVE_SHIFT | GLUT_ACTIVE_CTRL | GLUT_ACTIVE_ALT held; 0 elsewhere.
+---@return integer
+function glutGetModifiers() end
+
+--- Makes a menu, current from now, calling func(value) on a choice; returns its id.
+---@param func function
+---@return integer
+function glutCreateMenu(func) end
+
+--- Makes a menu current.
+---@param menu integer
+function glutSetMenu(menu) end
+
+--- The current menu's id, 0 if none.
+---@return integer
+function glutGetMenu() end
+
+--- Adds an entry to the current menu.
+---@param label string
+---@param value integer
+function glutAddMenuEntry(label, value) end
+
+--- Opens the current menu on this mouse button in the window (recorded headless).
+---@param button integer
+function glutAttachMenu(button) end
+
+--- Frees the button again.
+---@param button integer
+function glutDetachMenu(button) end
+
+--- GLUT_ELAPSED_TIME (milliseconds; 1/60 s steps when rendering headless), GLUT_WINDOW_WIDTH, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_*_SIZE, GLUT_INIT_*.
 ---@param state integer
 ---@return integer
 function glutGet(state) end
@@ -1587,6 +1681,15 @@ GL_PACK_ALIGNMENT = 0x0D05
 --- a display-mode bit for glutInitDisplayMode
 GLUT_ACCUM = 4
 
+--- a modifier bit of glutGetModifiers()
+GLUT_ACTIVE_ALT = 4
+
+--- a modifier bit of glutGetModifiers()
+GLUT_ACTIVE_CTRL = 2
+
+--- a modifier bit of glutGetModifiers()
+GLUT_ACTIVE_SHIFT = 1
+
 --- a display-mode bit for glutInitDisplayMode
 GLUT_ALPHA = 8
 
@@ -1602,8 +1705,26 @@ GLUT_DOWN = 0
 --- a state for glutGet: milliseconds since the start
 GLUT_ELAPSED_TIME = 700
 
+--- a state passed to entry(state)
+GLUT_ENTERED = 1
+
 --- a display-mode bit for glutInitDisplayMode
 GLUT_INDEX = 1
+
+--- a state for glutGet
+GLUT_INIT_DISPLAY_MODE = 504
+
+--- a state for glutGet
+GLUT_INIT_WINDOW_HEIGHT = 503
+
+--- a state for glutGet
+GLUT_INIT_WINDOW_WIDTH = 502
+
+--- a state for glutGet
+GLUT_INIT_WINDOW_X = 500
+
+--- a state for glutGet
+GLUT_INIT_WINDOW_Y = 501
 
 --- a special key, passed to special(key, x, y)
 GLUT_KEY_DOWN = 103
@@ -1668,6 +1789,9 @@ GLUT_KEY_RIGHT = 102
 --- a special key, passed to special(key, x, y)
 GLUT_KEY_UP = 101
 
+--- a state passed to entry(state)
+GLUT_LEFT = 0
+
 --- a mouse button, passed to mouse(button, state, x, y)
 GLUT_LEFT_BUTTON = 0
 
@@ -1676,6 +1800,9 @@ GLUT_MIDDLE_BUTTON = 1
 
 --- a display-mode bit for glutInitDisplayMode
 GLUT_MULTISAMPLE = 128
+
+--- a state passed to visibility(state)
+GLUT_NOT_VISIBLE = 0
 
 --- a display-mode bit for glutInitDisplayMode
 GLUT_RGB = 0
@@ -1686,6 +1813,12 @@ GLUT_RGBA = 0
 --- a mouse button, passed to mouse(button, state, x, y)
 GLUT_RIGHT_BUTTON = 2
 
+--- a state for glutGet
+GLUT_SCREEN_HEIGHT = 201
+
+--- a state for glutGet
+GLUT_SCREEN_WIDTH = 200
+
 --- a display-mode bit for glutInitDisplayMode
 GLUT_SINGLE = 0
 
@@ -1695,10 +1828,46 @@ GLUT_STENCIL = 32
 --- a mouse button state, passed to mouse(button, state, x, y)
 GLUT_UP = 1
 
+--- a state passed to visibility(state)
+GLUT_VISIBLE = 1
+
+--- a state for glutGet
+GLUT_WINDOW_ALPHA_SIZE = 110
+
+--- a state for glutGet
+GLUT_WINDOW_BLUE_SIZE = 109
+
+--- a state for glutGet
+GLUT_WINDOW_BUFFER_SIZE = 104
+
+--- a state for glutGet
+GLUT_WINDOW_DEPTH_SIZE = 106
+
+--- a state for glutGet
+GLUT_WINDOW_DOUBLEBUFFER = 115
+
+--- a state for glutGet
+GLUT_WINDOW_GREEN_SIZE = 108
+
 --- a state for glutGet
 GLUT_WINDOW_HEIGHT = 103
 
 --- a state for glutGet
+GLUT_WINDOW_RED_SIZE = 107
+
+--- a state for glutGet
+GLUT_WINDOW_RGBA = 116
+
+--- a state for glutGet
+GLUT_WINDOW_STENCIL_SIZE = 105
+
+--- a state for glutGet
 GLUT_WINDOW_WIDTH = 102
+
+--- a state for glutGet
+GLUT_WINDOW_X = 100
+
+--- a state for glutGet
+GLUT_WINDOW_Y = 101
 
 -- }======

@@ -812,7 +812,7 @@ describe("the host leaves GL's state at OpenGL's defaults", function()
   -- every capability is off but these two
   local ON_BY_DEFAULT = {GL_DITHER = true, GL_MULTISAMPLE = true}
 
-  local function read_all(callback)
+  local function read_all(callback, header)
     local body = {}
     for name in pairs(DEFAULTS) do
       body[#body + 1] = ("emit(%q, glGetDoublev(%s))"):format(name, name)
@@ -822,7 +822,7 @@ describe("the host leaves GL's state at OpenGL's defaults", function()
     end
     body[#body + 1] = 'emit("masks", {glGetIntegerv(GL_STENCIL_VALUE_MASK), glGetIntegerv(GL_STENCIL_WRITEMASK)})'
     body[#body + 1] = 'emit("matrices", {glGetDoublev(GL_PROJECTION_MATRIX), glGetDoublev(GL_MODELVIEW_MATRIX), glGetDoublev(GL_TEXTURE_MATRIX)})'
-    return scene.state(table.concat(body, "\n"), {callback = callback})
+    return scene.state(table.concat(body, "\n"), {callback = callback, header = header and scene.ALL_BUFFERS .. header})
   end
 
   local function check(R)
@@ -852,8 +852,14 @@ describe("the host leaves GL's state at OpenGL's defaults", function()
     for i, m in ipairs(R.matrices) do near_all(scene.mat.identity(), m, 0, "matrix " .. i) end
   end)
 
-  it("display() sees the same, with only the camera loaded into GL_PROJECTION and GL_MODELVIEW", function()
+  it("display() sees the same, its matrices GL's identity when the script asks for no camera", function()
     local R = read_all("display")
+    check(R)
+    for i, m in ipairs(R.matrices) do near_all(scene.mat.identity(), m, 0, "matrix " .. i) end
+  end)
+
+  it("display() of a script that says camera{} gets only the camera loaded into GL_PROJECTION and GL_MODELVIEW", function()
+    local R = read_all("display", "camera{}\n")
     check(R)
     assert.is_true(scene.mat.max_error(R.matrices[1], scene.mat.identity()) > 0.1, "the camera's projection")
     assert.is_true(scene.mat.max_error(R.matrices[2], scene.mat.identity()) > 0.1, "the camera's view")

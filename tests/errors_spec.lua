@@ -179,18 +179,18 @@ describe("runtime errors", function()
 end)
 
 describe("the script's shape", function()
-  it("a GL call at the top level says where GL calls belong", function()
+  it("a GL call at the top level before glutCreateWindow says to make the window first", function()
     local err = fails_with("glEnable(GL_BLEND)\nfunction display() end\n",
-      "inline.lua:1: glEnable called at the top level of the script: OpenGL calls belong in init() or display(), "
-      .. "which run once the window and its buffers exist (the top level may only call glutInitDisplayMode, "
-      .. "glutInitWindowSize and camera)")
+      "inline.lua:1: glEnable called at the top level of the script before the window exists: OpenGL calls "
+      .. "need the window's buffers. Call glutCreateWindow(title) first (as C's main() does before init()), "
+      .. "or put the call in init() or display()")
     assert.are.equal(1, err.line)
   end)
 
   it("glutInitWindowSize inside a callback says it belongs at the top level", function()
     fails_with("function display()\n  glutInitWindowSize(10, 10)\nend\n",
-      "inline.lua:2: glutInitWindowSize must be called at the top level of the script, before init(): "
-      .. "the buffers are made from it once, when the scene starts")
+      "inline.lua:2: glutInitWindowSize must be called at the top level of the script, before glutCreateWindow "
+      .. "and init(): the buffers are made from it once, when the window is")
   end)
 
   it("syntax errors give Lua's message at the line, as kind 'syntax'", function()
@@ -203,7 +203,8 @@ describe("the script's shape", function()
 
   it("a script without display() is told how to write one", function()
     fails_with("function init() end\n",
-      "inline.lua: the script defines no display() function: a scene draws its frame in function display() ... end")
+      "inline.lua: the script defines no display() function: a scene draws its frame in function display() ... end, "
+      .. "or in the function it registers with glutDisplayFunc")
     fails_with("display = 5\n", "inline.lua: display is a number, not a function")
   end)
 end)

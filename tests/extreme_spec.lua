@@ -235,7 +235,7 @@ end)
 describe("scales", function()
   local function cube_scene(transform)
     return ([[
-glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH)
+glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH) camera{}
 function display()
   glClearColor(1, 1, 1, 1)
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
@@ -493,12 +493,23 @@ local NUMERIC = {
   -- Top level only: they ask for the window before it exists.
   {"glutInitDisplayMode", {"i", "GLUT_RGBA"}, top = true},
   {"glutInitWindowSize", {"i", "16"}, {"i", "16"}, top = true},
+  {"glutInitWindowPosition", {"i", "0"}, {"i", "0"}, top = true},
+  -- "x": an argument that is not a number, left as it is.
+  {"glutTimerFunc", {"i", "10"}, {"x", "function() end"}, {"i", "0"}},
+  {"glutAddMenuEntry", {"x", "'entry'"}, {"i", "1"}},
+  {"glutSetMenu", {"i", "1"}},
+  {"glutAttachMenu", {"i", "GLUT_RIGHT_BUTTON"}},
+  {"glutDetachMenu", {"i", "GLUT_RIGHT_BUTTON"}},
 }
 
 -- The bindings that take no number: nothing to poison.
 local NOT_NUMERIC = {
   glEnd = true, glEndList = true, glFinish = true, glFlush = true, glGetError = true, glLoadIdentity = true,
   glPopAttrib = true, glPopMatrix = true, glPushMatrix = true, glutPostRedisplay = true, glutSwapBuffers = true,
+  glutInit = true, glutCreateWindow = true, glutMainLoop = true, glutDisplayFunc = true, glutReshapeFunc = true,
+  glutKeyboardFunc = true, glutSpecialFunc = true, glutMouseFunc = true, glutMotionFunc = true,
+  glutPassiveMotionFunc = true, glutIdleFunc = true, glutVisibilityFunc = true, glutEntryFunc = true,
+  glutCreateMenu = true, glutGetMenu = true, glutGetModifiers = true,
   glColorMask = "booleans", glDepthMask = "a boolean",
 }
 
@@ -526,7 +537,7 @@ local function nan_scene()
     for k = 1, #entry - 0 do
       local param = entry[k + 1]
       if not param then break end
-      for _, p in ipairs(POISONS) do
+      for _, p in ipairs(param[1] == "x" and {} or POISONS) do
         local args = {}
         for j = 2, #entry do
           local a = entry[j]

@@ -169,8 +169,32 @@ local SIGNATURES = {
     {"glutInitDisplayMode", "mode:integer",
      "At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL."},
     {"glutInitWindowSize", "width:integer height:integer", "At the top level: the window's size in pixels (--size overrides it)."},
+    {"glutInitWindowPosition", "x:integer y:integer", "At the top level: where the window would open (recorded; the host places it)."},
+    {"glutInit", "", "As C's glutInit(&argc, argv): accepted, with any arguments."},
+    {"glutCreateWindow", "title:string",
+     "Makes the window with the display mode so far; from here the top level may call GL, as C's main() calls init().", "integer"},
+    {"glutMainLoop", "", "Hands over to the host, which then calls reshape and display; nothing after it may run."},
+    {"glutDisplayFunc", "func:function", "Registers the function that draws each frame."},
+    {"glutReshapeFunc", "func:function|nil", "Registers reshape(width, height): once before the first display, then on each resize."},
+    {"glutKeyboardFunc", "func:function|nil", "Registers keyboard(key, x, y): key is the character."},
+    {"glutSpecialFunc", "func:function|nil", "Registers special(key, x, y) for GLUT_KEY_F1 ... GLUT_KEY_INSERT."},
+    {"glutMouseFunc", "func:function|nil", "Registers mouse(button, state, x, y)."},
+    {"glutMotionFunc", "func:function|nil", "Registers motion(x, y): the mouse moved with a button down."},
+    {"glutPassiveMotionFunc", "func:function|nil", "Registers passive(x, y): the mouse moved with no button down."},
+    {"glutIdleFunc", "func:function|nil", "Registers idle(): between frames (once a frame headless); nil stops it."},
+    {"glutVisibilityFunc", "func:function|nil", "Registers visibility(state): GLUT_VISIBLE once the window shows, GLUT_NOT_VISIBLE."},
+    {"glutEntryFunc", "func:function|nil", "Registers entry(state): the mouse entered (GLUT_ENTERED) or left (GLUT_LEFT)."},
+    {"glutTimerFunc", "msecs:integer func:function value:integer",
+     "Calls func(value) once, msecs from now (simulated 60 Hz frames headless, real time in the window)."},
+    {"glutGetModifiers", "", "In an input callback: GLUT_ACTIVE_SHIFT | GLUT_ACTIVE_CTRL | GLUT_ACTIVE_ALT held; 0 elsewhere.", "integer"},
+    {"glutCreateMenu", "func:function", "Makes a menu, current from now, calling func(value) on a choice; returns its id.", "integer"},
+    {"glutSetMenu", "menu:integer", "Makes a menu current."},
+    {"glutGetMenu", "", "The current menu's id, 0 if none.", "integer"},
+    {"glutAddMenuEntry", "label:string value:integer", "Adds an entry to the current menu."},
+    {"glutAttachMenu", "button:integer", "Opens the current menu on this mouse button in the window (recorded headless)."},
+    {"glutDetachMenu", "button:integer", "Frees the button again."},
     {"glutGet", "state:integer",
-     "GLUT_ELAPSED_TIME (milliseconds; 1/60 s steps when rendering headless), GLUT_WINDOW_WIDTH or GLUT_WINDOW_HEIGHT.", "integer"},
+     "GLUT_ELAPSED_TIME (milliseconds; 1/60 s steps when rendering headless), GLUT_WINDOW_WIDTH, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_*_SIZE, GLUT_INIT_*.", "integer"},
     {"glutPostRedisplay", "", "Asks for display() to run again."},
     {"glutSwapBuffers", "", "Accepted for C habits: the host swaps after display()."},
     {"glutSolidCube", "size:number", "A solid cube of edge size centred on the origin: one draw."},
@@ -196,8 +220,10 @@ local HOST = [[
 ---@field near? number distance to the near plane (> 0)
 ---@field far? number distance to the far plane (> near)
 
---- At the top level: the scene's starting camera. In a callback: moves the
---- camera. With no argument: returns the camera in force.
+--- Turns the host's orbit camera on (without it, GL's identity matrices
+--- hold, as in C). At the top level: the scene's starting camera, camera{}
+--- for the default one. In a callback: moves the camera. With no argument:
+--- returns the camera.
 ---@param view? glsandbox.Camera
 ---@return glsandbox.Camera
 function camera(view) end
@@ -238,6 +264,12 @@ local GLUT_DOCS = {
   {"^GLUT_UP$", "a mouse button state, passed to mouse(button, state, x, y)"},
   {"^GLUT_DOWN$", "a mouse button state, passed to mouse(button, state, x, y)"},
   {"^GLUT_WINDOW_", "a state for glutGet"},
+  {"^GLUT_INIT_", "a state for glutGet"},
+  {"^GLUT_SCREEN_", "a state for glutGet"},
+  {"^GLUT_ACTIVE_", "a modifier bit of glutGetModifiers()"},
+  {"VISIBLE$", "a state passed to visibility(state)"},
+  {"^GLUT_ENTERED$", "a state passed to entry(state)"},
+  {"^GLUT_LEFT$", "a state passed to entry(state)"},
   {"^GLUT_ELAPSED_TIME$", "a state for glutGet: milliseconds since the start"},
   {"", "a display-mode bit for glutInitDisplayMode"},
 }
