@@ -107,7 +107,12 @@ local function place_views(spec, info)
   for i, v in ipairs(spec.views) do
     local out = {}
     for k, x in pairs(v) do out[k] = x end
-    if not v.eye then out.eye, out.target = views.place(v, info, v.size[1], v.size[2]) end
+    if v.own then
+      out.eye, out.target = nil, nil
+    elseif not v.eye then
+      if info.own_view then return nil, v.name end
+      out.eye, out.target = views.place(v, info, v.size[1], v.size[2])
+    end
     placed[i] = out
   end
   return placed
@@ -214,13 +219,19 @@ function M.main(args)
     report.script_error(rerr)
     return usage_exit("the reference %s fails, so nothing can be graded against it", opts.reference)
   end
-  if not spec then spec = specs.default(info.stencil_bits > 0) end
+  if not spec then spec = specs.default(info.stencil_bits > 0, info.own_view) end
   if opts.size then
     for _, v in ipairs(spec.views) do
       if not v.size_set then v.size = opts.size end
     end
   end
-  local placed = place_views(spec, info)
+  local placed, unplaced = place_views(spec, info)
+  if not placed then
+    report.warnings(info.warnings)
+    return usage_exit("%s: the view '%s' is placed by elevation and azimuth around the scene, which moves the "
+                      .. "host's camera, and the reference has none; give the view an eye, or add camera{} to the "
+                      .. "reference", opts.spec, unplaced)
+  end
   local view_by_name = {}
   for _, v in ipairs(placed) do view_by_name[v.name] = v end
 

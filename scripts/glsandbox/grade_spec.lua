@@ -13,6 +13,7 @@
 --     views = {
 --       {name = "above", elevation = 35, azimuth = 30},  -- placed around the reference
 --       {name = "side", eye = {4, 1, 0}, target = {0, 0, 0}, size = 128, time = 0.5},
+--       {name = "mine", own = true},   -- the script's own view: no host camera
 --     },
 --     trace_view = "above",            -- the view whose trace rules read (default: the first)
 --     hints = "default",               -- grade.hints rules shown with failing tests; false for none
@@ -60,7 +61,8 @@ function M.is_spec_error(e) return getmetatable(e) == SpecError end
 
 local KNOWN = {
   spec = {title = 1, size = 1, words = 1, visibility = 1, views = 1, trace_view = 1, hints = 1, groups = 1, tests = 1},
-  view = {name = 1, label = 1, eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1, size = 1, time = 1},
+  view = {name = 1, label = 1, eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1, size = 1, time = 1,
+          own = 1},
   group = {name = 1, tests = 1},
   test = {name = 1, view = 1, compare = 1, points = 1, threshold = 1, slack = 1, allowed = 1, region = 1,
           ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1},
@@ -127,6 +129,15 @@ local function check_view(path, where, v, spec_size)
   if out.time and out.time < 0 then fail(path, where, "time must be >= 0") end
   if out.eye and (out.elevation or out.azimuth) then
     fail(path, where, "give either eye (and target) or elevation/azimuth, not both")
+  end
+  if v.own ~= nil and type(v.own) ~= "boolean" then fail(path, where, "own must be true or false") end
+  out.own = v.own == true
+  if out.own and (out.eye or out.elevation or out.azimuth or out.distance) then
+    fail(path, where, "own = true is the script's own view: give it no eye, elevation, azimuth or distance")
+  end
+  if out.own then
+    out.label = out.label or "the script's own view"
+    return out
   end
   if not out.eye and not out.elevation and not out.azimuth then out.elevation, out.azimuth = 30, 0 end
   if out.elevation and (out.elevation <= -90 or out.elevation >= 90) then
@@ -276,13 +287,14 @@ function M.load(path)
   return M.normalize(path, value)
 end
 
--- The spec used without --spec: the default views, a colour and a stencil
--- compare of each worth a point (no stencil compare when the reference has
--- no stencil buffer), the default hints.
-function M.default(with_stencil)
-  local s = {views = {}, tests = {}, hints = "default", title = "Default views"}
-  for _, v in ipairs(views.DEFAULT) do
-    s.views[#s.views + 1] = {name = v.name, label = v.label, elevation = v.elevation, azimuth = v.azimuth}
+-- The spec used without --spec: the default views (or, for a reference
+-- without a host camera, its own view), a colour and a stencil compare of
+-- each worth a point (no stencil compare when the reference has no stencil
+-- buffer), the default hints.
+function M.default(with_stencil, own_view)
+  local s = {views = {}, tests = {}, hints = "default", title = own_view and "The script's own view" or "Default views"}
+  for _, v in ipairs(own_view and {views.OWN} or views.DEFAULT) do
+    s.views[#s.views + 1] = {name = v.name, label = v.label, elevation = v.elevation, azimuth = v.azimuth, own = v.own}
     s.tests[#s.tests + 1] = {name = "Colour " .. v.label, view = v.name, compare = "color", points = 1}
     if with_stencil then
       s.tests[#s.tests + 1] = {name = "Stencil " .. v.label, view = v.name, compare = "stencil", points = 1}

@@ -7,9 +7,10 @@
 -- without reading a pixel. The mirror plane is the largest flat draw (the
 -- floor), "up" is the side of it holding the unmirrored geometry.
 --
--- Assumes the scene leaves the camera to the host (camera{} with the
--- default up of +y); a scene that loads its own modelview ignores --eye,
--- which measure() reports.
+-- The views move the host's camera, so they need a reference that asks
+-- for it (camera{} with the default up of +y). With a reference that has
+-- none, or whose display() loads its own modelview, measure() says so and
+-- the grader grades the script's own view instead (M.OWN).
 
 local gs = require "glsandbox"
 local T = require "glsandbox.grade_trace"
@@ -24,6 +25,9 @@ M.DEFAULT = {
   {name = "grazing", elevation = 4, azimuth = 270, label = "grazing the floor (elevation 4°)"},
   {name = "below", elevation = -35, azimuth = 90, label = "from below the floor (elevation -35°)"},
 }
+
+-- The one view of a reference without a host camera: the script's own.
+M.OWN = {name = "own", label = "the script's own view", own = true}
 
 -- The camera of the measuring render: its inverse view is a translation.
 local PROBE = {eye = {0, 0, 10}, target = {0, 0, 0}}
@@ -52,8 +56,8 @@ function M.measure(reference, render_opts)
   local opts = {}
   for k, v in pairs(render_opts) do opts[k] = v end
   opts.eye, opts.target, opts.trace = PROBE.eye, PROBE.target, true
-  local frame, err = gs.render(reference, opts)
-  if not frame then return nil, err end
+  local frame, _, extras = gs.render(reference, opts)
+  if not frame or extras.camera ~= "script" then return M.measure_own(reference, render_opts) end
   local t = T.wrap(frame:trace(), PROBE)
   local info = {warnings = {}, stencil_bits = frame.stencil_bits, depth_bits = frame.depth_bits}
   local scene, floor, floor_area, floor_axis
@@ -114,6 +118,19 @@ function M.measure(reference, render_opts)
   info.lens = first and perspective(first.state.GL_PROJECTION_MATRIX)
   info.probe_modelview = first and first.state.GL_MODELVIEW_MATRIX
   return info
+end
+
+-- A reference the host's camera can't move: its own view is graded.
+function M.measure_own(reference, render_opts)
+  local frame, err, extras = gs.render(reference, render_opts)
+  if not frame then return nil, err end
+  local why = extras.camera == "script"
+    and "loads its own modelview in display(), which replaces the host's camera every frame"
+    or "asks for no camera{}, so it draws with its own matrices (GL's identity where it sets none, as in C)"
+  return {own_view = true, stencil_bits = frame.stencil_bits, depth_bits = frame.depth_bits,
+          warnings = {reference .. ": the reference " .. why .. "; views placed around the scene move that " ..
+            "camera, so the grader grades the script's own view instead. Add camera{} to the reference for " ..
+            "the default views, or give views with an eye in a spec"}}
 end
 
 -- Warns when the reference ignores the host camera: its first draw has the
