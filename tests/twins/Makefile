@@ -1,0 +1,26 @@
+# The lifecycle twins (tests/lifecycle_spec.lua builds them): each C GLUT
+# program twice, linked with tests/twins/glut_headless.c on OSMesa (never
+# libGL, which would bind the gl* calls away from OSMesa; GLU static, as
+# core/ does without it) and linked with freeglut for a real window.
+# Run from the top of the tree: make -f tests/twins/Makefile
+
+include config.mk
+
+TWIN_BUILD = build/twins
+TWIN_NAMES = identity reshape_projection stencil_reshape timers_idle callbacks
+HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
+WINDOW_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-window)
+TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng) $(CFLAGS)
+
+all: $(HEADLESS_TWINS) $(WINDOW_TWINS)
+
+$(TWIN_BUILD)/%-headless: tests/twins/%.c tests/twins/glut_headless.c core/image.c core/image.h
+	@mkdir -p $(TWIN_BUILD)
+	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c \
+	  -l:libGLU.a -lstdc++ $(shell $(PKG_CONFIG) --libs osmesa libpng) -lm
+
+$(TWIN_BUILD)/%-window: tests/twins/%.c
+	@mkdir -p $(TWIN_BUILD)
+	$(CC) $(TWIN_CFLAGS) -o $@ $< -lglut -lGLU -lGL -lm
+
+.PHONY: all

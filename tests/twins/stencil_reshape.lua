@@ -1,0 +1,42 @@
+-- Twin of stencil_reshape.c: draws a stencil mask once, in reshape, and
+-- reads it in every frame without clearing it: correct GL, and no warning.
+
+function reshape(w, h)
+  glViewport(0, 0, w, h)
+  glClearStencil(0)
+  glClear(GL_STENCIL_BUFFER_BIT)
+  glEnable(GL_STENCIL_TEST)
+  glStencilFunc(GL_ALWAYS, 1, 0xFF)
+  glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)
+  glBegin(GL_TRIANGLE_FAN)
+  glVertex2d(0.0, 0.0)
+  for i = 0, 24 do
+    local a = 2 * math.pi * i / 24
+    glVertex2d(0.7 * math.cos(a), 0.7 * math.sin(a))
+  end
+  glEnd()
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)
+  glDisable(GL_STENCIL_TEST)
+end
+
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glEnable(GL_STENCIL_TEST)
+  glStencilFunc(GL_EQUAL, 1, 0xFF)
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP)
+  for i = 0, 7 do
+    glColor3d(i / 7.0, 0.5, 1.0 - i / 7.0)
+    glRectf(-1.0 + i * 0.25, -1.0, -1.0 + (i + 1) * 0.25, 1.0)
+  end
+  glDisable(GL_STENCIL_TEST)
+  glFlush()
+end
+
+glutInit()
+glutInitDisplayMode(GLUT_RGB | GLUT_SINGLE | GLUT_STENCIL)
+glutInitWindowSize(80, 80)
+glutCreateWindow("twin stencil_reshape")
+glutDisplayFunc(display)
+glutReshapeFunc(reshape)
+glutMainLoop()
