@@ -241,7 +241,7 @@ static int l_glutGetModifiers(lua_State *L)
   check_nargs(L, 0, "glutGetModifiers");
   if (!B->in_input) {
     /* freeglut warns and answers 0 outside an input callback. */
-    bind_warn(L, WARN_MODIFIERS_OUTSIDE_INPUT, "glutGetModifiers called outside keyboard, special, mouse or motion: GLUT answers 0 there");
+    bind_warn(L, WARN_MODIFIERS_OUTSIDE_INPUT, "glutGetModifiers called outside keyboard, special or mouse: GLUT answers 0 there");
     lua_pushinteger(L, 0);
     return 1;
   }

@@ -683,6 +683,23 @@ int scene_run_timers(Scene *s, double now_ms)
   return 0;
 }
 
+int scene_menu_choice(Scene *s, int menu, int value)
+{
+  lua_State *L = s->L;
+  if (glut_push_menu_function(L, menu) != LUA_TFUNCTION) {
+    lua_pop(L, 1);
+    return 0;
+  }
+  lua_pushinteger(L, value);
+  s->bind.phase = PHASE_CALLBACK;
+  budget_arm(L, &s->opt.budget, "the menu function");
+  if (sandbox_call(L, 1, 0, &s->err)) {
+    close_open_draw(s);
+    return -1;
+  }
+  return check_balanced(s, "the menu function");
+}
+
 int scene_idle(Scene *s, double now_ms)
 {
   s->bind.time_ms = now_ms;

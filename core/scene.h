@@ -84,6 +84,9 @@ int scene_has_callback(Scene *s, const char *name);
 int scene_reshape(Scene *s, int w, int h, int force);
 /* Runs every timer due at or before now_ms, earliest first. */
 int scene_run_timers(Scene *s, double now_ms);
+/* The menu function of menu (1-based) called with value, as GLUT does on
+ * a choice. */
+int scene_menu_choice(Scene *s, int menu, int value);
 /* One idle() call, if the script has one. */
 int scene_idle(Scene *s, double now_ms);
 /* The host camera on (a drag in the window), or off: off gives the script

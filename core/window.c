@@ -5,7 +5,7 @@
  * controls. The reload loop is window_live.c; the drawing over the scene,
  * window_views.c. Keys (also in scripts/glsandbox/run_help.lua):
  *   Tab  cycle the buffer view       F1  key help
- *   F2   step mode on/off            F3  reset the camera   F4  print it
+ *   F2   step mode on/off            F3  the script's own view   F4  print the camera
  *   r, c, Esc: reset, print, quit: only when the script has no keyboard(),
  *        since a script's own keys come first.
  *   In step mode: n/Right, p/Left, Home, End, Esc; the script is frozen. */
@@ -34,11 +34,16 @@ static Camera *camera(void)
   return live.scene ? &live.scene->camera : NULL;
 }
 
+/* F3 and 'r': the script's own view back, its camera{} or, without one,
+ * GL's matrices as the script leaves them. */
 static void reset_camera(void)
 {
   Scene *s = live.scene;
   if (!s) return;
-  s->camera = s->script_camera;
+  if (s->surface && !live.broken) {
+    glut_surface_make_current(s->surface);
+    if (scene_use_camera(s, 0)) live_set_broken(&s->err);
+  }
   if (live.args.has_eye) memcpy(s->camera.eye, live.args.eye, sizeof s->camera.eye);
   if (live.args.has_target) memcpy(s->camera.target, live.args.target, sizeof s->camera.target);
   if (camera_check(&s->camera)) s->camera = s->script_camera;
@@ -82,7 +87,7 @@ static void on_motion(int x, int y)
 {
   track_mouse(x, y);
   Camera *c = camera();
-  if (c && drag_button >= 0) {
+  if (c && drag_button >= 0 && live_camera_wanted()) {
     int dx = x - drag_x, dy = y - drag_y;
     drag_x = x;
     drag_y = y;
@@ -97,7 +102,6 @@ static void on_motion(int x, int y)
     } else if (drag_button == GLUT_RIGHT_BUTTON) {
       camera_zoom(c, exp(dy * ZOOM_PER_PIXEL));
     }
-    live_warn_owned_camera();
     live_redisplay();
   }
   if (!live.stepping && live_has_callback("motion")) {
@@ -110,12 +114,20 @@ static void on_motion(int x, int y)
 static void on_passive_motion(int x, int y)
 {
   track_mouse(x, y);
+  if (!live.stepping && live_has_callback("passivemotion")) {
+    lua_Integer a[2] = {x, y};
+    live_callback("passivemotion", 2, a);
+  }
   live_update_title();
 }
 
 static void on_entry(int state)
 {
   live.mouse_inside = state == GLUT_ENTERED;
+  if (!live.stepping && live_has_callback("entry")) {
+    lua_Integer a[1] = {state};
+    live_callback("entry", 1, a);
+  }
   live_update_title();
 }
 
@@ -125,9 +137,8 @@ static void on_wheel(int wheel, int direction, int x, int y)
   (void)x;
   (void)y;
   Camera *c = camera();
-  if (!c) return;
+  if (!c || !live_camera_wanted()) return;
   camera_zoom(c, direction > 0 ? ZOOM_PER_WHEEL_STEP : 1.0 / ZOOM_PER_WHEEL_STEP);
-  live_warn_owned_camera();
   live_redisplay();
 }
 
@@ -237,12 +248,7 @@ static void on_reshape(int w, int h)
   s->spec.width = s->bind.width = w;
   s->spec.height = s->bind.height = h;
   live.frames_after_resize = 2;
-  if (live_has_callback("reshape")) {
-    lua_Integer a[2] = {w, h};
-    live_callback("reshape", 2, a);
-  } else {
-    glViewport(0, 0, w, h);  /* what GLUT does when a program has no reshape */
-  }
+  live_reshape(w, h);
   if (live.stepping && !live.broken) live_enter_step(1);  /* the trace was made at the old size */
   live_redisplay();
 }
@@ -273,6 +279,7 @@ static void on_poll(int value)
     live.change_seen = monotonic_seconds();
     live_reload();
   }
+  live_run_timers();
   glutTimerFunc(WINDOW_POLL_MS, on_poll, 0);
 }
 

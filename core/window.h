@@ -140,8 +140,13 @@ int live_has_callback(const char *name);
 void live_redisplay(void);
 void live_update_title(void);
 void live_enter_step(int on);
-/* Said once per scene when the mouse moves a camera the script overrides. */
-void live_warn_owned_camera(void);
+/* The mouse asks for the host camera: whether it may move (else why is
+ * said once per scene). */
+int live_camera_wanted(void);
+/* GLUT's reshape of the scene's subwindow, for a new size. */
+void live_reshape(int w, int h);
+/* Runs the script's timers that are due. */
+void live_run_timers(void);
 double live_elapsed_ms(void);
 /* Defined in window.c: registers the input callbacks on a new window. */
 void window_register_callbacks(int window);

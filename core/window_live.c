@@ -65,6 +65,7 @@ void live_redisplay(void)
 }
 
 static void update_idle(void);
+static void prepare_surface(Scene *n, void *ud);
 
 /* A script that fails mid-glBegin or mid-glNewList leaves GL in a state
  * where the host's own drawing would be refused. */
@@ -110,6 +111,8 @@ static void idle_callback(void)
   }
 }
 
+static void build_menus(void);
+
 /* idle() runs continuously, as GLUT runs it, while the scene is healthy and
  * not frozen in step mode; without one the window sleeps between events. */
 static void update_idle(void)
@@ -123,21 +126,128 @@ int live_has_callback(const char *name)
   return live.scene && live.scene->surface && !live.broken && scene_has_callback(live.scene, name);
 }
 
+/* GLUT answers glutGetModifiers only in these. */
+static int is_input_callback(const char *name)
+{
+  return strcmp(name, "keyboard") == 0 || strcmp(name, "special") == 0 || strcmp(name, "mouse") == 0;
+}
+
+/* After any callback: it may have registered or removed idle, set timers
+ * or built menus. */
+static void after_callback(void)
+{
+  update_idle();
+  build_menus();
+}
+
 int live_callback(const char *name, int nargs, const lua_Integer *args)
 {
   Scene *s = live.scene;
   if (!s || !s->surface || live.broken || !scene_has_callback(s, name)) return -1;
   glut_surface_make_current(s->surface);
   s->bind.draw_limit = -1;
-  if (scene_callback(s, name, nargs, args) != 0) {
+  s->bind.time_ms = live_elapsed_ms();
+  int input = is_input_callback(name);
+  s->bind.in_input = input;
+  s->bind.modifiers = input ? glutGetModifiers() : 0;
+  int failed = scene_callback(s, name, nargs, args) != 0;
+  s->bind.in_input = 0;
+  if (failed) {
     live_set_broken(&s->err);
     return 0;
   }
+  after_callback();
   /* After input, redraw whether or not the script asked: forgetting
    * glutPostRedisplay should not look like a broken keyboard(). */
   if (strcmp(name, "idle") != 0) live_redisplay();
   return 0;
 }
+
+/* GLUT's reshape for the scene's subwindow: only for a new size, since
+ * scene_start already called it once for the first. */
+void live_reshape(int w, int h)
+{
+  Scene *s = live.scene;
+  if (!s || !s->surface || live.broken) return;
+  glut_surface_make_current(s->surface);
+  s->bind.time_ms = live_elapsed_ms();
+  if (scene_reshape(s, w, h, 0) != 0) {
+    live_set_broken(&s->err);
+    return;
+  }
+  after_callback();
+}
+
+/* The script's timers in real time, from the window's 10 ms poll. */
+void live_run_timers(void)
+{
+  Scene *s = live.scene;
+  if (!s || !s->surface || live.broken || live.stepping || glut_next_timer_due(s->L) < 0) return;
+  glut_surface_make_current(s->surface);
+  s->bind.draw_limit = -1;
+  if (scene_run_timers(s, live_elapsed_ms()) != 0) {
+    live_set_broken(&s->err);
+    return;
+  }
+  after_callback();
+  if (s->bind.redisplay) {
+    s->bind.redisplay = 0;
+    live_redisplay();
+  }
+}
+
+/* {====== menus: the script's, made real on the scene's subwindow */
+
+static int glut_menu_ids[MAX_MENUS];
+static int glut_menu_count;
+
+static void on_menu(int value)
+{
+  Scene *s = live.scene;
+  int id = glutGetMenu(), menu = 0;
+  for (int i = 0; i < glut_menu_count; i++)
+    if (glut_menu_ids[i] == id) menu = i + 1;
+  if (!s || !s->surface || live.broken || !menu) return;
+  glut_surface_make_current(s->surface);
+  s->bind.time_ms = live_elapsed_ms();
+  if (scene_menu_choice(s, menu, value) != 0) {
+    live_set_broken(&s->err);
+    return;
+  }
+  after_callback();
+  live_redisplay();
+}
+
+static void drop_menus(void)
+{
+  for (int i = 0; i < glut_menu_count; i++) glutDestroyMenu(glut_menu_ids[i]);
+  glut_menu_count = 0;
+}
+
+static void build_menus(void)
+{
+  Scene *s = live.scene;
+  if (!s || !s->surface || !s->bind.menus.changed) return;
+  s->bind.menus.changed = 0;
+  int cur = glutGetWindow();
+  glutSetWindow(glut_surface_window(s->surface));
+  for (int b = 0; b < 3; b++) glutDetachMenu(b);
+  drop_menus();
+  const GlutMenus *m = &s->bind.menus;
+  for (int i = 0; i < m->count; i++) {
+    glut_menu_ids[i] = glutCreateMenu(on_menu);
+    for (int e = 0; e < m->menu[i].nentries; e++) glutAddMenuEntry(m->menu[i].label[e], m->menu[i].value[e]);
+  }
+  glut_menu_count = m->count;
+  for (int b = 0; b < 3; b++) {
+    if (!m->attached[b]) continue;
+    glutSetMenu(glut_menu_ids[m->attached[b] - 1]);
+    glutAttachMenu(b);
+  }
+  if (cur > 0) glutSetWindow(cur);
+}
+
+/* }====== */
 
 /* {====== the watched files: the script and everything it required */
 
@@ -215,6 +325,7 @@ void live_reload(void)
   o.budget = live.args.budget;
   o.warn = warn_to_stderr;
   o.print = print_to_stdout;
+  o.prepare_surface = prepare_surface;
   Scene *n = scene_new(&o);
   if (!n) {
     ScriptError e;
@@ -230,13 +341,51 @@ void live_reload(void)
   int loaded = scene_load(n, live.args.path, NULL, 0) == 0;
   live.loaded_at = live.started_at = monotonic_seconds();
   watch_files(n);
-  if (!loaded) {
+  if (!loaded && !n->surface) {
     fail_before_surface(n);
     return;
   }
   /* The student's view survives unless the script moved its own camera. */
-  if (live.scene && same_camera(&live.scene->script_camera, &n->script_camera)) n->camera = live.scene->camera;
+  if (loaded && live.scene && same_camera(&live.scene->script_camera, &n->script_camera)) {
+    n->camera = live.scene->camera;
+    n->camera_on |= live.scene->camera_on;
+  }
 
+  int started = loaded && scene_start(n) == 0;
+  live.started_at = monotonic_seconds();
+  if (!n->surface) {
+    /* The old surface was handed on and not taken: without it the error
+     * shows in the top-level window, over the last good frame. */
+    glut_backend_drop_kept();
+    fail_before_surface(n);
+    return;
+  }
+  window_register_callbacks(glut_surface_window(n->surface));
+  /* The new subwindow lies over the old one, so the swap shows no gap. */
+  Scene *old = live.scene;
+  live.scene = n;
+  scene_free(old);
+  int was_broken = live.broken;
+  live.broken = 0;
+  live.warned_owned_camera = 0;
+  live.scene_t0 = monotonic_seconds();
+  if (!started) {
+    live_set_broken(&n->err);
+  } else {
+    live.recovering = was_broken;
+    if (live.stepping) live_enter_step(1);
+  }
+  drop_menus();
+  after_callback();
+  live_redisplay();
+}
+
+/* Sizes the window for the scene and hands it the old surface, just before
+ * the scene makes its own: at glutCreateWindow, or when the top level
+ * ends. */
+static void prepare_surface(Scene *n, void *ud)
+{
+  (void)ud;
   int rw = live.args.width ? live.args.width : n->bind.req_width ? n->bind.req_width : DEFAULT_SIZE;
   int rh = live.args.height ? live.args.height : n->bind.req_height ? n->bind.req_height : DEFAULT_SIZE;
   int asked_again = rw == live.req_w && rh == live.req_h;
@@ -273,33 +422,6 @@ void live_reload(void)
     surface_close(live.scene->surface);
     live.scene->surface = NULL;
   }
-
-  int started = scene_start(n) == 0;
-  live.started_at = monotonic_seconds();
-  if (!n->surface) {
-    /* The old surface was handed on and not taken: without it the error
-     * shows in the top-level window, over the last good frame. */
-    glut_backend_drop_kept();
-    fail_before_surface(n);
-    return;
-  }
-  window_register_callbacks(glut_surface_window(n->surface));
-  /* The new subwindow lies over the old one, so the swap shows no gap. */
-  Scene *old = live.scene;
-  live.scene = n;
-  scene_free(old);
-  int was_broken = live.broken;
-  live.broken = 0;
-  live.warned_owned_camera = 0;
-  live.scene_t0 = monotonic_seconds();
-  if (!started) {
-    live_set_broken(&n->err);
-  } else {
-    live.recovering = was_broken;
-    if (live.stepping) live_enter_step(1);
-  }
-  update_idle();
-  live_redisplay();
 }
 
 /* {====== step mode */
@@ -406,7 +528,7 @@ static const char *const HELP_LINES[] = {
   "left-drag orbit, right-drag or wheel zoom, middle- or shift-drag pan",
   "Tab  cycle the view: colour, stencil, depth",
   "F2   step mode: freeze the frame and step through its draws",
-  "F3   reset the camera       F4  print --eye/--target",
+  "F3   the script's own view  F4  print --eye/--target",
   "r, c, Esc: reset, print, quit (when the script has no keyboard())",
 };
 
@@ -451,14 +573,22 @@ static void report_timing(void)
   live.change_seen = 0;
 }
 
-void live_warn_owned_camera(void)
+/* A drag or the wheel asks for the host camera: it comes on unless
+ * display() loads its own modelview, which the terminal is told. Returns
+ * whether the camera may move. */
+int live_camera_wanted(void)
 {
   Scene *s = live.scene;
-  unsigned both = (1u << STACK_PROJECTION) | (1u << STACK_MODELVIEW);
-  if (!s || live.warned_owned_camera || (s->bind.owned_stacks & both) != both) return;
-  live.warned_owned_camera = 1;
-  fprintf(stderr, "glsandbox: %s loads its own projection and modelview at the base of their stacks, so the mouse "
-          "camera can't move it; set the view with camera{...} to orbit it\n", live.args.path);
+  if (!s) return 0;
+  const char *why = scene_use_camera(s, 1);
+  if (!why) return 1;
+  if (!live.warned_owned_camera) {
+    live.warned_owned_camera = 1;
+    const ScriptPos *own = scene_own_view(s);
+    fprintf(stderr, "glsandbox: the mouse camera can't move %s: %s (line %d); set the view with camera{...} "
+            "to orbit it\n", live.args.path, why, own ? own->line : 0);
+  }
+  return 0;
 }
 
 static void draw_broken(int w, int h)

@@ -174,7 +174,7 @@ function display() end
   it("glutGetModifiers outside an input callback answers 0 with a warning, as freeglut does", function()
     local _, extras = must("function display() print(glutGetModifiers()) end")
     assert.equal("0\n", extras.output)
-    assert.same({"inline.lua:1: warning: glutGetModifiers called outside keyboard, special, mouse or motion: GLUT answers 0 there"},
+    assert.same({"inline.lua:1: warning: glutGetModifiers called outside keyboard, special or mouse: GLUT answers 0 there"},
       extras.warnings)
   end)
 end)

@@ -17,14 +17,17 @@ Mouse
   middle-drag, shift+left-drag
                     pan
   A script's mouse(button, state, x, y) and motion(x, y) get the events too.
-  The camera moves the projection and modelview stacks the script leaves to
-  the host (camera{...}); a script that loads its own matrices is not moved.
+  A script without camera{...} draws with GL's own matrices, as in C; a drag
+  turns the host camera on. The camera moves the projection and modelview
+  stacks the script leaves to the host; a display() that loads its own
+  modelview is not moved (the terminal says why).
 
 Keys that are always the window's (never passed to the script):
   Tab               cycle the view: colour, stencil, depth
   F1                show or hide this key list in the window
   F2                step mode: freeze the frame and step through its draws
-  F3                reset the camera to the script's (and --eye/--target)
+  F3                the script's own view: its camera{} (and --eye/--target), or with
+                    neither GL's matrices as the script sets them (a drag turns the camera on)
   F4                print the camera as --eye X,Y,Z --target X,Y,Z, ready
                     to paste into render, watch or a grading spec
 Keys that are the window's only when the script defines no keyboard(), or
