@@ -25,6 +25,7 @@ int main(int argc, char **argv)
   glutInit(&argc, argv);
   glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
   glutInitWindowSize(96, 96);
+  glutInitWindowPosition(0, 0);
   glutCreateWindow("twin identity");
   glutDisplayFunc(display);
   glutMainLoop();

@@ -21,6 +21,7 @@ end
 glutInit()
 glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH)
 glutInitWindowSize(96, 96)
+glutInitWindowPosition(0, 0)
 glutCreateWindow("twin identity")
 glutDisplayFunc(display)
 glutMainLoop()

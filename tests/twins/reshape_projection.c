@@ -59,6 +59,7 @@ int main(int argc, char **argv)
   glutInit(&argc, argv);
   glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
   glutInitWindowSize(120, 90);
+  glutInitWindowPosition(0, 0);
   glutCreateWindow("twin reshape_projection");
   init();
   glutDisplayFunc(display);

@@ -51,6 +51,7 @@ end
 glutInit()
 glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH)
 glutInitWindowSize(120, 90)
+glutInitWindowPosition(0, 0)
 glutCreateWindow("twin reshape_projection")
 init()
 glutDisplayFunc(display)

@@ -42,6 +42,7 @@ int main(int argc, char **argv)
   glutInit(&argc, argv);
   glutInitDisplayMode(GLUT_RGB | GLUT_SINGLE | GLUT_STENCIL);
   glutInitWindowSize(80, 80);
+  glutInitWindowPosition(0, 0);
   glutCreateWindow("twin stencil_reshape");
   glutDisplayFunc(display);
   glutReshapeFunc(reshape);

@@ -36,6 +36,7 @@ end
 glutInit()
 glutInitDisplayMode(GLUT_RGB | GLUT_SINGLE | GLUT_STENCIL)
 glutInitWindowSize(80, 80)
+glutInitWindowPosition(0, 0)
 glutCreateWindow("twin stencil_reshape")
 glutDisplayFunc(display)
 glutReshapeFunc(reshape)

@@ -38,6 +38,7 @@ int main(int argc, char **argv)
   glutInit(&argc, argv);
   glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE);
   glutInitWindowSize(96, 96);
+  glutInitWindowPosition(0, 0);
   glutCreateWindow("twin timers_idle");
   glutDisplayFunc(display);
   glutIdleFunc(idle);

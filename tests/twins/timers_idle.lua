@@ -32,6 +32,7 @@ end
 glutInit()
 glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE)
 glutInitWindowSize(96, 96)
+glutInitWindowPosition(0, 0)
 glutCreateWindow("twin timers_idle")
 glutDisplayFunc(display)
 glutIdleFunc(idle)
