@@ -159,6 +159,7 @@ local function restore()
 end
 
 fuzz(NCALLS // 10, "the top level")
+restore()  -- after a random glutCreateWindow, the top level may hold pushes too
 function init()
   fuzz(NCALLS // 10, "init()")
   restore()
@@ -202,7 +203,7 @@ describe("random calls to every function of the sandbox", function()
         for line in err:gmatch("[^\n]+") do
           if not line:match(": warning: ") then first = line break end
         end
-        assert.is_truthy(first:find(script .. ":%d+: "), ("seed %d: %s"):format(seed, first))
+        assert.is_truthy(first:find(script:gsub("%p", "%%%0") .. ":%d+: "), ("seed %d: %s"):format(seed, first))
       end
       for n in out:gmatch("calls (%d+)") do total = total + tonumber(n) end
       assert.are.same({}, (function()

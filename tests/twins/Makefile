@@ -10,14 +10,14 @@ TWIN_BUILD = build/twins
 TWIN_NAMES = identity reshape_projection stencil_reshape timers_idle callbacks
 HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
 WINDOW_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-window)
-TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng) $(CFLAGS)
+TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) $(CFLAGS)
 
 all: $(HEADLESS_TWINS) $(WINDOW_TWINS)
 
-$(TWIN_BUILD)/%-headless: tests/twins/%.c tests/twins/glut_headless.c core/image.c core/image.h
+$(TWIN_BUILD)/%-headless: tests/twins/%.c tests/twins/glut_headless.c core/image.c core/image.h core/output_file.c
 	@mkdir -p $(TWIN_BUILD)
-	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c \
-	  -l:libGLU.a -lstdc++ $(shell $(PKG_CONFIG) --libs osmesa libpng) -lm
+	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c core/output_file.c \
+	  -l:libGLU.a -lstdc++ $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 
 $(TWIN_BUILD)/%-window: tests/twins/%.c
 	@mkdir -p $(TWIN_BUILD)
