@@ -151,6 +151,30 @@ describe("the lifecycle twins under Xvfb", function()
     if tmp then sh("rm -rf " .. q(tmp)) end
   end)
 
+  it("a drag turns the host camera on for a script without camera{}, and F3 gives its own view back", function()
+    local dir = tmp .. "/drag"
+    assert(sh("mkdir -p " .. q(dir)))
+    local path = dir .. "/identity.lua"
+    assert(sh(("cp %s %s"):format(q(ROOT .. "/tests/twins/identity.lua"), q(path))))
+    local own = assert(gs.render(path))
+    local w = open("drag", q(BIN) .. " run " .. q(path), "^glsandbox: identity[.]lua")
+    local ok, last = shows(w, own)
+    local moved
+    if ok then
+      assert(sh(x(("xdotool mousemove --window %s 40 40 mousedown 1 mousemove --window %s 70 50 mouseup 1")
+        :format(w.id, w.id))))
+      moved = poll(function()
+        local s = screenshot(w)
+        return s and not same(s, own) and s
+      end)
+      assert(sh(x(("xdotool mousemove --window %s 10 10 key F3"):format(w.id))))
+      ok, last = shows(w, own)
+    end
+    close(w)
+    assert.is_truthy(moved, "the drag did not move a camera")
+    assert.is_true(ok, "F3 did not give the script's own view back: " .. differing(last, own))
+  end)
+
   for _, case in ipairs(CASES) do
     local name, what = case[1], case[2]
     local how = case.compare or EXACT
