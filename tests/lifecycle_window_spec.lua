@@ -108,8 +108,18 @@ local function shows(w, want, how)
   return ok, last
 end
 
-local function key(w, k)
-  assert(sh(x(("xdotool mousemove --window %s 10 10 key %s"):format(w.id, k))))
+-- A key, or "menu": the right button held at (20, 20), released 30 pixels
+-- lower, on the menu's second entry.
+local function act(w, k)
+  if k == "menu" then
+    assert(sh(x(("xdotool mousemove --window %s 20 20 mousedown 3"):format(w.id))))
+    sh("sleep 0.5")
+    assert(sh(x("xdotool mousemove_relative 10 30")))
+    sh("sleep 0.3")
+    assert(sh(x("xdotool mouseup 3")))
+  else
+    assert(sh(x(("xdotool mousemove --window %s 10 10 key %s"):format(w.id, k))))
+  end
 end
 
 local function differing(a, b, how)
@@ -126,7 +136,7 @@ local CASES = {
   {"reshape_projection", "sets its projection in reshape"},
   {"stencil_reshape", "draws a stencil mask in reshape"},
   {"timers_idle", "animates with timers and idle"},
-  {"callbacks", "registers its callbacks and answers a key", keys = {"c", "c"}, compare = ONE_LEVEL},
+  {"callbacks", "registers its callbacks and answers its keys", keys = {"c", "c"}, compare = ONE_LEVEL},
 }
 
 describe("the lifecycle twins under Xvfb", function()
@@ -175,6 +185,31 @@ describe("the lifecycle twins under Xvfb", function()
     assert.is_true(ok, "F3 did not give the script's own view back: " .. differing(last, own))
   end)
 
+  -- freeglut's own menu, driven by xdotool in callbacks.c, closes without
+  -- calling back (and leaves its area unpainted) under Xvfb, so the menu is
+  -- checked against the key that picks the same colour: 'c' once is green,
+  -- the menu's second entry.
+  it("callbacks.lua's menu is real in glsandbox's window: its second entry shows what callbacks.c shows after 'c'", function()
+    local c = open("menu-c", q(ROOT .. "/build/twins/callbacks-window"), "^twin callbacks$")
+    local first = settled(c)
+    act(c, "c")
+    local changed = poll(function() return not same(screenshot(c), first) end)
+    local green = settled(c)
+    close(c)
+    assert.is_truthy(changed, "callbacks.c did not answer the key")
+    local dir = tmp .. "/menu"
+    assert(sh("mkdir -p " .. q(dir)))
+    assert(sh(("cp %s %s"):format(q(ROOT .. "/tests/twins/callbacks.lua"), q(dir .. "/callbacks.lua"))))
+    local lua = open("menu-lua", q(BIN) .. " run " .. q(dir .. "/callbacks.lua"), "^glsandbox: callbacks[.]lua")
+    local ok, last = shows(lua, first, ONE_LEVEL)
+    if ok then
+      act(lua, "menu")
+      ok, last = shows(lua, green, ONE_LEVEL)
+    end
+    close(lua)
+    assert.is_true(ok, "the menu's second entry did not show green: " .. differing(last, green, ONE_LEVEL))
+  end)
+
   for _, case in ipairs(CASES) do
     local name, what = case[1], case[2]
     local how = case.compare or EXACT
@@ -184,12 +219,10 @@ describe("the lifecycle twins under Xvfb", function()
       local c = open(name .. "-c", q(ROOT .. "/build/twins/" .. name .. "-window"), "^twin " .. name .. "$")
       local want = {settled(c)}
       for i, k in ipairs(case.keys or {}) do
-        key(c, k)
-        want[i + 1] = poll(function()
-          local s = screenshot(c)
-          return not same(s, want[i]) and s
-        end)
-        assert.is_truthy(want[i + 1], name .. ".c did not change after the key " .. k)
+        act(c, k)
+        local changed = poll(function() return not same(screenshot(c), want[i]) end)
+        assert.is_truthy(changed, name .. ".c did not change after " .. k)
+        want[i + 1] = settled(c)  -- not a look with the menu still open
       end
       close(c)
       assert.is_truthy(want[1], name .. ".c never settled")
@@ -203,14 +236,14 @@ describe("the lifecycle twins under Xvfb", function()
       local step = 1
       for i, k in ipairs(case.keys or {}) do
         if not ok then break end
-        key(lua, k)
+        act(lua, k)
         step = i + 1
         ok, last = shows(lua, want[step], how)
       end
       local log = read(lua.log)
       close(lua)
       assert.is_true(ok, ("%s: the window never showed what the C program shows%s: %s\n%s"):format(name,
-        step > 1 and (" after key " .. (step - 1)) or "", differing(last, want[step], how), log))
+        step > 1 and (" after " .. case.keys[step - 1]) or "", differing(last, want[step], how), log))
       assert.is_falsy(log:find("warning"), log)
     end)
   end
