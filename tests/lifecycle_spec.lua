@@ -9,6 +9,7 @@ local gs = require "glsandbox"
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 
 local ROOT = scene.ROOT
 local TWINS = ROOT .. "/tests/twins"
@@ -266,10 +267,9 @@ end)
 local built, build_log
 local function build_twins()
   if built ~= nil then return built end
-  local log = os.tmpname()
+  local log = temp.path("build.log")
   built = os.execute(("cd %s && make -s -f tests/twins/Makefile >%s 2>&1"):format(q(ROOT), q(log))) == true
   build_log = scene.read(log) or ""
-  os.remove(log)
   return built
 end
 
@@ -290,12 +290,7 @@ local TWIN_CASES = {
 
 describe("the C twins, headless", function()
   local tmp
-  setup(function()
-    tmp = os.tmpname()
-    os.remove(tmp)
-    assert(os.execute("mkdir -p " .. q(tmp)))
-  end)
-  teardown(function() os.execute("rm -rf " .. q(tmp)) end)
+  setup(function() tmp = temp.dir() end)
 
   it("build from tests/twins with the headless GLUT", function()
     assert(build_twins(), build_log)
@@ -339,3 +334,30 @@ describe("the C twins, headless", function()
 end)
 
 -- }======
+
+describe("the grader and a reference without a camera", function()
+  local json = require "dkjson"
+
+  it("grades the script's own view, one colour compare, and says why the default views don't apply", function()
+    local dir = temp.dir()
+    local ref = temp.file("ref.lua", [[
+glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH)
+function display() glClear(GL_COLOR_BUFFER_BIT) glColor3f(1, 0, 0) glRectf(-0.5, -0.5, 0.5, 0.5) end
+]])
+    local good = temp.file("good.lua", scene.read(ref))
+    local bad = temp.file("bad.lua", (scene.read(ref):gsub("glColor3f%(1, 0, 0%)", "glColor3f(0, 1, 0)")))
+    local errf = temp.path("stderr")
+    local cmd = ("%s grade --reference %s %s %s --out %s >/dev/null 2>%s"):format(q(ROOT .. "/build/glsandbox"), q(ref),
+      q(good), q(bad), q(dir), q(errf))
+    assert.is_true(os.execute(cmd) == true, scene.read(errf))
+    assert.matches(ref .. ": the reference asks for no camera{}, so it draws with its own matrices (GL's identity "
+      .. "where it sets none, as in C); views placed around the scene move that camera, so the grader grades the "
+      .. "script's own view instead. Add camera{} to the reference for the default views, or give views with an "
+      .. "eye in a spec", scene.read(errf), 1, true)
+    local function result(name) return json.decode(scene.read(dir .. "/" .. name .. "/results.json")) end
+    local g, b = result("good"), result("bad")
+    assert.same({1, 1, true}, {#g.tests, g.score, g.passed})
+    assert.equal("Colour the script's own view", g.tests[1].name)
+    assert.same({0, false}, {b.score, b.passed})
+  end)
+end)

@@ -10,6 +10,7 @@ local gs = require "glsandbox"
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 
 local ROOT = scene.ROOT
 local BIN = ROOT .. "/build/glsandbox"
@@ -39,9 +40,7 @@ end
 local tmp, display, xvfb_pid
 
 local function start_xvfb()
-  tmp = os.tmpname()
-  os.remove(tmp)
-  assert(sh("mkdir -p " .. q(tmp)))
+  tmp = temp.dir()
   assert(sh(("Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp -noreset 3>%s 2>%s & echo $! >%s")
     :format(q(tmp .. "/display"), q(tmp .. "/xvfb.log"), q(tmp .. "/xvfb.pid"))))
   xvfb_pid = read(tmp .. "/xvfb.pid"):match("%d+")
@@ -149,16 +148,14 @@ describe("the lifecycle twins under Xvfb", function()
     for _, tool in ipairs{"xdotool", "import"} do
       assert(have(tool), tool .. " is missing: sudo apt-get install xdotool imagemagick")
     end
-    local log = os.tmpname()
+    local log = temp.path("build.log")
     local built = sh(("cd %s && make -s -f tests/twins/Makefile >%s 2>&1"):format(q(ROOT), q(log)))
     local text = read(log)
-    os.remove(log)
     assert(built, "the twins did not build: " .. text)
     start_xvfb()
   end)
   lazy_teardown(function()
     if xvfb_pid then sh("kill " .. xvfb_pid .. " 2>/dev/null") end
-    if tmp then sh("rm -rf " .. q(tmp)) end
   end)
 
   it("a drag turns the host camera on for a script without camera{}, and F3 gives its own view back", function()
