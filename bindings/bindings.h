@@ -107,6 +107,7 @@ typedef struct BindState {
   int mode_set;
   int req_width, req_height;
   int init_x, init_y;       /* glutInitWindowPosition */
+  ScriptPos window_size_pos;  /* the glutInitWindowSize call, for the surface budget's message */
   int redisplay;            /* glutPostRedisplay was called */
 
   /* GLUT's lifecycle called from the script's top level (C's main). */
@@ -204,6 +205,7 @@ void open_gl_draw(lua_State *L);
 void open_gl_get(lua_State *L);
 void open_gl_light(lua_State *L);
 void open_glut(lua_State *L);
+void open_glut_shapes(lua_State *L);
 void open_glut_callbacks(lua_State *L);
 
 /* {====== GLUT's callbacks (glut_callbacks.c) */
