@@ -15,17 +15,6 @@
 #define MAX_TIMERS 1024
 #define MAX_TITLE 256
 
-/* The lifecycle's constants, freeglut's values. */
-#define LIFECYCLE_CONSTANTS(X) \
-  X(GLUT_NOT_VISIBLE, 0) X(GLUT_VISIBLE, 1) X(GLUT_LEFT, 0) X(GLUT_ENTERED, 1) \
-  X(GLUT_ACTIVE_SHIFT, 1) X(GLUT_ACTIVE_CTRL, 2) X(GLUT_ACTIVE_ALT, 4) \
-  X(GLUT_WINDOW_X, 100) X(GLUT_WINDOW_Y, 101) X(GLUT_WINDOW_BUFFER_SIZE, 104) \
-  X(GLUT_WINDOW_STENCIL_SIZE, 105) X(GLUT_WINDOW_DEPTH_SIZE, 106) X(GLUT_WINDOW_RED_SIZE, 107) \
-  X(GLUT_WINDOW_GREEN_SIZE, 108) X(GLUT_WINDOW_BLUE_SIZE, 109) X(GLUT_WINDOW_ALPHA_SIZE, 110) \
-  X(GLUT_WINDOW_DOUBLEBUFFER, 115) X(GLUT_WINDOW_RGBA, 116) X(GLUT_SCREEN_WIDTH, 200) \
-  X(GLUT_SCREEN_HEIGHT, 201) X(GLUT_INIT_WINDOW_X, 500) X(GLUT_INIT_WINDOW_Y, 501) \
-  X(GLUT_INIT_WINDOW_WIDTH, 502) X(GLUT_INIT_WINDOW_HEIGHT, 503) X(GLUT_INIT_DISPLAY_MODE, 504)
-
 /* Pushes the registry's GLUT table, field `field` of it (a table). */
 static void push_glut_table(lua_State *L, const char *field)
 {
@@ -375,9 +364,6 @@ void open_glut_callbacks(lua_State *L)
   lua_setfield(L, -2, "menus");
   lua_setfield(L, LUA_REGISTRYINDEX, GLUT_REGISTRY);
   lua_pushglobaltable(L);
-  luaL_setfuncs(L, lifecycle_funcs, 0);
-#define SET_CONSTANT(name, value) lua_pushinteger(L, value); lua_setfield(L, -2, #name);
-  LIFECYCLE_CONSTANTS(SET_CONSTANT)
-#undef SET_CONSTANT
+  luaL_setfuncs(L, lifecycle_funcs, 0);  /* the GLUT_* constants are the generated table's */
   lua_pop(L, 1);
 }
