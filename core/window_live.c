@@ -375,7 +375,9 @@ void live_reload(void)
     live.recovering = was_broken;
     if (live.stepping) live_enter_step(1);
   }
-  drop_menus();
+  /* A kept subwindow still has the old scene's menus attached: rebuilt
+   * (detached, when the new script has none) before anything can open one. */
+  n->bind.menus.changed = 1;
   after_callback();
   live_redisplay();
 }
