@@ -69,11 +69,25 @@ typedef struct {
   Frame *f;
 } FrameBox;
 
+static size_t frame_bytes(const Frame *f)
+{
+  size_t px = (size_t)f->width * (size_t)f->height;
+  return px * 4 + (f->depth ? px * sizeof(float) : 0) + (f->stencil ? px : 0);
+}
+
 void frame_push(lua_State *L, Frame *f)
 {
   FrameBox *box = lua_newuserdatauv(L, sizeof *box, 1);
   box->f = f;
   luaL_setmetatable(L, FRAME_MT);
+  /* The pixels live in C memory the collector doesn't count, behind a
+   * userdata of a few bytes: without this, a loop that renders frame after
+   * frame (watch at 2048x2048: 36 MiB each) holds them all until the Lua
+   * heap itself grows enough to start a cycle. Charging the collector for
+   * them, as if they were Lua allocations, makes it finish its cycle now,
+   * so the frames nothing refers to any more are freed as the next comes. */
+  size_t kib = frame_bytes(f) >> 10;
+  lua_gc(L, LUA_GCSTEP, kib > INT_MAX ? INT_MAX : (int)kib);
 }
 
 Frame *frame_check(lua_State *L, int arg)
@@ -84,6 +98,16 @@ Frame *frame_check(lua_State *L, int arg)
 }
 
 static int frame_gc(lua_State *L)
+{
+  FrameBox *box = luaL_checkudata(L, 1, FRAME_MT);
+  frame_free(box->f);
+  box->f = NULL;
+  return 0;
+}
+
+/* frame:free(): gives the pixels back now, for a loop that is done with
+ * the frame; any later use of it raises "the frame was freed". */
+static int frame_free_method(lua_State *L)
 {
   FrameBox *box = luaL_checkudata(L, 1, FRAME_MT);
   frame_free(box->f);
@@ -363,8 +387,14 @@ static int frame_trace(lua_State *L)
 
 static int frame_index(lua_State *L)
 {
-  Frame *f = frame_check(L, 1);
   const char *key = luaL_checkstring(L, 2);
+  /* free stays callable on a freed frame: freeing twice is harmless. */
+  if (strcmp(key, "free") == 0) {
+    luaL_checkudata(L, 1, FRAME_MT);
+    lua_pushcfunction(L, frame_free_method);
+    return 1;
+  }
+  Frame *f = frame_check(L, 1);
   if (strcmp(key, "width") == 0) lua_pushinteger(L, f->width);
   else if (strcmp(key, "height") == 0) lua_pushinteger(L, f->height);
   else if (strcmp(key, "stencil_bits") == 0) lua_pushinteger(L, f->stencil_bits);
@@ -394,6 +424,7 @@ void frame_open(lua_State *L)
   static const luaL_Reg methods[] = {
     {"pixel", frame_pixel}, {"stencil", frame_stencil}, {"depth", frame_depth},
     {"count", frame_count}, {"save", frame_save}, {"trace", frame_trace},
+    {"free", frame_free_method},
     {NULL, NULL}
   };
   if (luaL_newmetatable(L, FRAME_MT)) {

@@ -18,6 +18,7 @@
 #include "render.h"
 #include "watch.h"
 #include "isolate.h"
+#include "worker.h"
 
 #include <lauxlib.h>
 #include <math.h>
@@ -242,6 +243,7 @@ int luaopen_glsandbox(lua_State *L)
   luaL_newlib(L, funcs);
   watch_open(L);
   isolate_open(L);
+  worker_open(L);
   lua_pushinteger(L, DEFAULT_SIZE);
   lua_setfield(L, -2, "DEFAULT_SIZE");
   return 1;

@@ -49,6 +49,13 @@ static void capture_print(void *ud, const char *text, size_t len)
   r->output[r->output_len] = '\0';
 }
 
+static lua_State *volatile active_script;
+
+lua_State *render_active_script(void)
+{
+  return active_script;
+}
+
 void render_request_default(RenderRequest *r)
 {
   memset(r, 0, sizeof *r);
@@ -89,6 +96,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
     script_error_set(&result->err, "gl", req->path, 0, "out of memory creating the Lua state");
     return -1;
   }
+  active_script = s->L;
   int frames = req->frames < 1 ? 1 : req->frames;
   int ok = scene_load(s, req->path, req->text, req->text_len) == 0 && scene_start(s) == 0;
   if (ok && req->timing) {
@@ -124,6 +132,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
   result->err = s->err;
   result->nfiles = s->nfiles;
   memcpy(result->files, s->files, sizeof result->files);
+  active_script = NULL;
   scene_free(s);
   result->frame = f;
   result->seconds = monotonic_seconds() - t0;

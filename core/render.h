@@ -42,5 +42,8 @@ void render_request_default(RenderRequest *r);
 /* Returns 0 with result->frame set, or -1 with result->err set. */
 int render_run(const RenderRequest *req, RenderResult *result);
 void render_result_free(RenderResult *r);
+/* The Lua state of the script render_run is running, or NULL: for a crash
+ * report, which names the line the script was at. */
+lua_State *render_active_script(void);
 
 #endif

@@ -16,6 +16,7 @@
 local gs = require "glsandbox"
 local options = require "glsandbox.options"
 local report = require "glsandbox.report"
+local renderer = require "glsandbox.renderer"
 
 local M = {}
 
@@ -42,6 +43,10 @@ content as it was does not re-render. Ctrl-C stops.
   --max-memory MIB         memory cap of the script (default 256)
   --max-seconds S          wall time per callback (default 10)
   --quiet                  don't print teaching warnings
+  --in-process             render in this process, not in a renderer process
+                           of its own: a little faster, but a crash inside
+                           Mesa or a C call stuck past its budget then ends
+                           the watch
   --polling                poll the files instead of using inotify (network
                            file systems, containers that lack inotify)
   --max-reloads N          stop after N reloads
@@ -49,6 +54,11 @@ content as it was does not re-render. Ctrl-C stops.
 
 Each reload prints how long it took from the change being seen, and from the
 file's modification time, to OUT.png being written.
+
+Every render runs in a renderer process that lives across reloads: a save
+that crashes it (a SIGSEGV inside Mesa, a C call stuck past --max-seconds)
+prints "SCRIPT:LINE: the renderer crashed ...", keeps OUT.png, and the next
+save renders in a new renderer.
 
 exit status: 0 stopped (Ctrl-C, --max-reloads, --exit-after), 2 bad usage
 ]]
@@ -60,6 +70,7 @@ M.spec = options.merge(options.scene, {
   ["--draws"] = options.int(0, 1 << 30),
   ["--quiet"] = options.flag,
   ["--polling"] = options.flag,
+  ["--in-process"] = options.flag,
   ["--max-reloads"] = options.int(0, 1 << 30),
   ["--exit-after"] = options.number(0, 1e9),
   ["--help"] = options.flag,
@@ -92,6 +103,7 @@ end
 
 -- The buffer the user asked for, and the trace: nil on success, else what
 -- went wrong and whether the scene (rather than the output path) is at fault.
+-- Runs where the frame is: in the renderer process.
 local function write_outputs(frame, script, opts)
   local buffer = opts.buffer or "color"
   if buffer == "stencil" and frame.stencil_bits == 0 then
@@ -131,10 +143,17 @@ function M.main(args)
   -- the window does: a fresh context would pay for llvmpipe compiling its
   -- shaders again on every save.
   ropts.reuse_context = true
-  -- A callback stuck inside a C function (a nested display list, a
-  -- backtracking pattern) past its time budget ends the watch with a
-  -- message instead of hanging it.
-  gs.watchdog(true)
+  local render = renderer.new(script, ropts, {
+    isolated = not opts.in_process,
+    outputs = function(frame)
+      local problem, blame = write_outputs(frame, script, opts)
+      return {problem = problem, blame = blame}
+    end,
+  })
+  -- In process, a callback stuck inside a C function (a nested display
+  -- list, a backtracking pattern) past its time budget ends the watch with
+  -- a message instead of hanging it; a renderer process arms its own.
+  if opts.in_process then gs.watchdog(true) end
 
   local started = gs.clock()
   -- Watching starts before the first render, so a save made during it is
@@ -145,18 +164,20 @@ function M.main(args)
 
   -- One render and its outputs; returns whether OUT.png now shows it.
   local function attempt()
-    local frame, err, extras = gs.render(script, ropts)
-    if not opts.quiet then report.warnings(extras and extras.warnings) end
-    watcher:set(watch_set(script, extras, err, good_files))
-    if not frame then
+    local outcome = render:render()
+    local err = outcome.err
+    if not opts.quiet then report.warnings(outcome.warnings) end
+    watcher:set(watch_set(script, outcome, err, good_files))
+    if err then
       report.script_error(err)
       return false
     end
-    good_files = watch_set(script, extras, nil, good_files)
-    local problem, blame = write_outputs(frame, script, opts)
+    good_files = watch_set(script, outcome, nil, good_files)
+    local problem, blame = outcome.problem, outcome.blame
     if problem then
       if blame == "output" and not wrote_once then
         -- The first write decides whether -o names a place we can write.
+        render:close()
         options.usage_error("watch: %s", (problem:gsub("^glsandbox watch: ", "")))
       end
       io.stderr:write(problem, "\n")
@@ -201,6 +222,7 @@ function M.main(args)
       end
     end
   end
+  render:close()
   return 0
 end
 
