@@ -87,6 +87,24 @@ function M:wait_ready()
                        "the line 'watching ...'")
 end
 
+-- The watch's renderer process (its one child), or nil between renderers.
+function M:renderer_pid()
+  local text = read(("/proc/%d/task/%d/children"):format(self.pid, self.pid))
+  return text and tonumber(text:match("(%d+)"))
+end
+
+-- Resident memory of a process in KiB, from /proc/PID/status; nil once it
+-- has ended.
+function M.rss_kib(pid)
+  local text = pid and read(("/proc/%d/status"):format(pid))
+  return text and tonumber(text:match("\nVmRSS:%s*(%d+) kB"))
+end
+
+-- The watch and its renderer together: what the session costs the machine.
+function M:total_rss_kib()
+  return (M.rss_kib(self.pid) or 0) + (M.rss_kib(self:renderer_pid()) or 0)
+end
+
 function M:reloads()
   return M.count(self:log(), "^reload %d+:")
 end
