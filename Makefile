@@ -23,7 +23,7 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps run test test-lua test-window bench install uninstall clean
+.PHONY: all deps run test test-lua test-window bench soak install uninstall clean
 
 all: build/glsandbox build/glsandbox-window
 
@@ -59,6 +59,10 @@ run: all
 
 test: all build/.deps-test
 	@build/glsandbox test tests examples/reflection/tests
+
+# The watch soak at length: 1000 mixed saves (a short one is in `make test`).
+soak: all build/.deps-test
+	@build/glsandbox exec tests/soak.lua 1000
 
 bench: all
 	@sh .ci/ensure-debs $(BENCH_DEBS)
