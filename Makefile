@@ -9,7 +9,7 @@ COMMON_SRC = \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c
-WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
+WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c core/backend_glut.c core/keep.c
 
 COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
 HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)

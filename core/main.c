@@ -68,6 +68,13 @@ static int exec_window(int argc, char **argv)
   if (!exists(path)) snprintf(path, sizeof path, "%s/../libexec/glsandbox/glsandbox-window", exe_dir);
   if (!exists(path)) snprintf(path, sizeof path, "%s/glsandbox-window", GLSANDBOX_LIBEXEC);
   (void)argc;
+  /* The window checks each save in this executable (check-server). */
+  char self[PATH_MAX];
+  ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    self[n] = '\0';
+    setenv("GLSANDBOX_HEADLESS", self, 1);
+  }
   argv[0] = path;
   execv(path, argv);
   fprintf(stderr, "glsandbox: cannot start the window (%s): %s\n"

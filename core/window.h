@@ -110,6 +110,7 @@ typedef struct {
   int nwatched;
   double scene_t0;                /* GLUT_ELAPSED_TIME counts from here */
   double change_seen;             /* monotonic time the watcher reported, or 0 */
+  double checked_at;              /* --timing: when the save's check ended */
   double loaded_at, started_at;   /* --timing: when the reload's load and start ended */
   int recovering;                 /* say so when the next frame succeeds */
   int frames_after_resize;        /* frames still to draw at a new size */
@@ -145,6 +146,18 @@ void live_warn_owned_camera(void);
 double live_elapsed_ms(void);
 /* Defined in window.c: registers the input callbacks on a new window. */
 void window_register_callbacks(int window);
+
+/* }====== */
+
+/* {====== window_check.c */
+
+/* Renders the script once in the check process (a headless process with a
+ * renderer of its own) at width x height (0 x 0: the script's size).
+ * Returns 1 when that crashed, with e filled ("path:line: the renderer
+ * crashed ..."): the save must not reach the window's context. Returns 0
+ * otherwise, including when the check process can't run (said once). */
+int live_check_save(int width, int height, ScriptError *e);
+void live_check_stop(void);
 
 /* }====== */
 

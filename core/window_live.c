@@ -203,8 +203,25 @@ static void fail_before_surface(Scene *n)
   scene_free(n);
 }
 
+/* A save whose check crashed never reaches this process's GL context: the
+ * scene on screen stays, broken, with the error over its last good frame. */
+static int reject_crashing_save(void)
+{
+  int w = live.top ? live.win_w : live.args.width, h = live.top ? live.win_h : live.args.height;
+  ScriptError crash;
+  int crashed = live_check_save(w, h, &crash) == 1;
+  live.checked_at = monotonic_seconds();
+  if (!crashed) return 0;
+  live.loaded_at = live.started_at = live.checked_at;
+  if (!live.top) create_top(live.args.width ? live.args.width : DEFAULT_SIZE,
+                            live.args.height ? live.args.height : DEFAULT_SIZE);
+  live_set_broken(&crash);
+  return 1;
+}
+
 void live_reload(void)
 {
+  if (reject_crashing_save()) return;
   SceneOptions o;
   scene_options_default(&o);
   o.has_eye = live.args.has_eye;
@@ -444,9 +461,10 @@ static void report_timing(void)
   if (!live.args.timing || live.change_seen <= 0) return;
   glFinish();
   double now = monotonic_seconds();
-  fprintf(stderr, "glsandbox: reload shown %.1f ms after the change was seen (load %.1f, surface and init %.1f, "
-          "frame %.1f ms; shown at monotonic %.6f s)\n", (now - live.change_seen) * 1000.0,
-          (live.loaded_at - live.change_seen) * 1000.0, (live.started_at - live.loaded_at) * 1000.0,
+  fprintf(stderr, "glsandbox: reload shown %.1f ms after the change was seen (check %.1f, load %.1f, surface and "
+          "init %.1f, frame %.1f ms; shown at monotonic %.6f s)\n", (now - live.change_seen) * 1000.0,
+          (live.checked_at - live.change_seen) * 1000.0, (live.loaded_at - live.checked_at) * 1000.0,
+          (live.started_at - live.loaded_at) * 1000.0,
           (now - live.started_at) * 1000.0, now);
   live.change_seen = 0;
 }

@@ -12,6 +12,8 @@ local commands = {
   test = "glsandbox.test",
   grade = "glsandbox.grade",
   exec = "glsandbox.exec",
+  -- Started by the live window, not listed for people.
+  ["check-server"] = "glsandbox.check_server",
 }
 
 local HELP = [[
@@ -44,7 +46,7 @@ local function main()
   if not module then
     local hint = ""
     for k in pairs(commands) do
-      if k:sub(1, 2) == name:sub(1, 2) then hint = " (did you mean " .. k .. "?)" end
+      if k ~= "check-server" and k:sub(1, 2) == name:sub(1, 2) then hint = " (did you mean " .. k .. "?)" end
     end
     io.stderr:write(("glsandbox: unknown command '%s'%s; see 'glsandbox --help'\n"):format(name, hint))
     return 2

@@ -117,16 +117,25 @@ function M:render(overrides)
     end
     return render_once(self.script, ro, self.outputs)
   end
-  local worker = self:ensure()
-  local ok, reply, position = worker:call(wire.encode(overrides or {}), self.timeout)
-  if ok then return wire.decode(reply) end
-  if worker:alive() then
-    -- The renderer raised outside the script (a bug of glsandbox's own):
-    -- report it as it is, and keep the renderer.
-    return {err = {message = "glsandbox: internal error in the renderer: " .. tostring(reply), source = self.script,
-                   line = 0, traceback = "", kind = "internal"}}
+  local request = wire.encode(overrides or {})
+  local ok, reply, position
+  -- A renderer killed by a signal with no script position was not running
+  -- the script: it was killed while idle, just before this request reached
+  -- it. That says nothing about the save, which gets one more try.
+  for _ = 1, 2 do
+    local worker = self:ensure()
+    ok, reply, position = worker:call(request, self.timeout)
+    if ok then return wire.decode(reply) end
+    if worker:alive() then
+      -- The renderer raised outside the script (a bug of glsandbox's own):
+      -- report it as it is, and keep the renderer.
+      return {err = {message = "glsandbox: internal error in the renderer: " .. tostring(reply),
+                     source = self.script, line = 0, traceback = "", kind = "internal"}}
+    end
+    self.worker = nil
+    if position or not tostring(reply):match("^crashed") then break end
+    self.restarts = (self.restarts or 0) + 1
   end
-  self.worker = nil
   self.crashes = (self.crashes or 0) + 1
   return {err = crash_error(self.script, reply, position), crashed = true}
 end

@@ -56,7 +56,9 @@ M.KINDS = {
             "  glVertex2f(0, 1)\n  glEnd()\n  glEndList()\nend\n-- %d\n"):format(i)
   end},
   killed = {weight = 6, kill = true, text = function(i)
-    return ("function display()\n  print('busy %d')\n  while true do glFlush() end\nend\n"):format(i)
+    -- Few instructions, long C calls: only the time budget (10 s) would
+    -- end it, long after the kill.
+    return ("function display()\n  print('busy %d')\n  while true do glutSolidSphere(1, 64, 64) end\nend\n"):format(i)
   end},
 }
 M.ORDER = {"good", "deleted", "syntax", "runtime", "truncated", "endless_loop", "memory_bomb", "mesa_crash", "killed"}
