@@ -314,6 +314,93 @@ describe("glsandbox run under Xvfb", function()
       assert.is_truthy(shows(lab, ref), "the fix should bring the scene back")
     end)
 
+    -- Each save is rendered first in the check process's renderer (the
+    -- window's child's child), so one that crashes there never reaches the
+    -- window's own GL context.
+    local function children(pid)
+      local t = read(("/proc/%s/task/%s/children"):format(pid, pid))
+      return t:match("(%d+)")
+    end
+
+    local function crash_message(path, line, signal)
+      return ("%s:%d: the renderer crashed (%s inside Mesa) in this line's call; the last good frame stays, and the "
+              .. "next save renders in a new renderer. A display list that calls a list which was never compiled, or "
+              .. "one that sets a colour after its first vertex, can crash Mesa: check the GL calls here"):format(
+              path, line, signal)
+    end
+
+    local function shows_error_box()
+      return poll(function()
+        local s = screenshot(lab)
+        return s and s:count{color = {115, 0, 0}, tolerance = 3, region = {0, 482, 511, 511}} > 512 * 30 * 0.6
+      end)
+    end
+
+    it("keeps a save whose display list crashes Mesa out of its GL context: the error over the last good frame, "
+       .. "and the fix reloads", function()
+      colour_view(lab)
+      local ref = headless(lab)
+      assert.is_truthy(shows(lab, ref))
+      local crashing = text:gsub("function display%(%)\n", "function display()\n  glNewList(1, GL_COMPILE)\n" ..
+        "  glCallList(99)\n  glBegin(GL_TRIANGLES)\n  glVertex2f(0, 0)\n  glColor3f(1, 0, 0)\n  glVertex2f(1, 0)\n" ..
+        "  glVertex2f(0, 1)\n  glEnd()\n  glEndList()\n", 1)
+      local display_line = select(2, crashing:sub(1, crashing:find("function display()", 1, true)):gsub("\n", "")) + 1
+      -- This process renders the lab headless too: it must never read the
+      -- crashing text, whatever fails here.
+      finally(function() write(lab.path, text) end)
+      write(lab.path, crashing)
+      local log = poll(function()
+        local e = read(lab.err)
+        return e:find("the renderer crashed", 1, true) or e:find(lab.path .. ":" .. (display_line + 2) .. ": ", 1, true)
+      end)
+      assert.is_truthy(log, "no error for the crashing save on stderr:\n" .. read(lab.err))
+      if read(lab.err):find("the renderer crashed", 1, true) then
+        -- Mesa crashed in the check's renderer, in glEndList.
+        assert.are.equal(1, count(read(lab.err), "\n" .. escape(crash_message(lab.path, display_line + 9, "SIGSEGV")) .. "\n"))
+      end
+      -- Otherwise the bindings refused the list at its glCallList, an
+      -- ordinary error; either way the window is alive and boxed.
+      assert.is_truthy(shows_error_box(), "no error box over the frame")
+      assert.is_true(alive(lab), "the window process ended on a save that crashes Mesa")
+      write(lab.path, text)
+      assert.is_truthy(shows(lab, ref), "the fix should bring the scene back")
+    end)
+
+    it("survives the check's renderer dying of SIGSEGV mid-render: the error names the line, and the fix reloads",
+       function()
+      colour_view(lab)
+      local ref = headless(lab)
+      assert.is_truthy(shows(lab, ref))
+      local checker = assert(children(lab.pid), "the window has no check process")
+      local renderer = assert(children(checker), "the check process has no renderer")
+      local function cpu_ticks(pid)
+        local stat = read(("/proc/%s/stat"):format(pid))
+        local utime, stime = stat:match("^%d+ %b() %a (.*)$"):match("^" .. ("%S+ "):rep(10) .. "(%d+) (%d+)")
+        return tonumber(utime) + tonumber(stime)
+      end
+      -- Few Lua instructions around long C calls: only the 10 s time budget
+      -- would end this display(), long after the signal.
+      local busy = text:gsub("function display%(%)\n", "function display()\n  while true do glutSolidSphere(1, 64, 64) end\n", 1)
+      local busy_line = select(2, busy:sub(1, busy:find("while true do glutSolidSphere", 1, true)):gsub("\n", "")) + 1
+      local before = cpu_ticks(renderer)
+      finally(function() write(lab.path, text) end)
+      write(lab.path, busy)
+      -- The renderer is in the loop once it has spent a fifth of a second
+      -- of CPU since the save: nothing else it does takes that long.
+      assert.is_truthy(poll(function() return cpu_ticks(renderer) - before >= 20 end), "the renderer never got busy")
+      assert(sh("kill -SEGV " .. renderer))
+      local log = poll(function()
+        local e = read(lab.err)
+        return e:find("\n" .. crash_message(lab.path, busy_line, "SIGSEGV") .. "\n", 1, true) and e
+      end)
+      assert.is_truthy(log, "stderr should carry '" .. crash_message(lab.path, busy_line, "SIGSEGV") .. "', got:\n" .. read(lab.err))
+      assert.is_truthy(shows_error_box(), "no error box over the frame")
+      assert.is_true(alive(lab), "the window process ended")
+      write(lab.path, text)
+      assert.is_truthy(shows(lab, ref), "the fix should bring the scene back")
+      assert.are_not.equal(renderer, children(checker), "the check process should have a new renderer")
+    end)
+
     it("steps through the frame's draws with F2 and n, naming each draw's line", function()
       colour_view(lab)
       keys("F2")
