@@ -4,6 +4,7 @@
 -- the polling fallback. The goal (issue: live lab) is p95 <= 50 ms.
 --
 --   build/glsandbox exec bench/reload.lua [N] [--patterns a,b,...] [--modes inotify,polling] [--size WxH]
+--                                          [--renderers process,in-process]
 --
 -- N saves of each pattern (default 100). Each save changes the clear colour
 -- and is timed from the moment the save is complete (the last write or
@@ -14,6 +15,11 @@
 -- (right frames), and no save may reload more or less often than the
 -- pattern should (extra / missed). The watch's own figure, from the file's
 -- mtime, is printed too: it includes the time the save itself took.
+--
+-- Each mode runs with both renderers, side by side in one run: "process",
+-- the default, where watch renders in a renderer process of its own (a
+-- crash inside Mesa can't end it), and "in-process" (watch --in-process),
+-- what it did before: the difference is the cost of the isolation.
 --
 -- From another Lua program: local reload = dofile("bench/reload.lua")
 --   local results = reload.run{n = 20, modes = {"inotify"}}; reload.print(results)
@@ -33,6 +39,7 @@ M.DELETE_PAUSE = 0.05       -- delete_recreate: seconds without the file
 M.WARMUP = 5                -- saves before the measured ones
 M.PATTERNS = saves.patterns
 M.MODES = {"inotify", "polling"}
+M.RENDERERS = {"process", "in-process"}
 
 local function shell(cmd)
   local p = assert(io.popen(cmd, "r"))
@@ -175,13 +182,16 @@ function M.run(opts)
   local results = {n = n, size = opts.size or "512x512", modes = {}}
   local ok, err = pcall(function()
     for _, mode in ipairs(opts.modes or M.MODES) do
-      local script = dir .. "/lab-" .. mode .. ".lua"
-      local png = dir .. "/lab-" .. mode .. ".png"
+     for _, renderer in ipairs(opts.renderers or M.RENDERERS) do
+      local name = mode .. "-" .. renderer
+      local script = dir .. "/lab-" .. name .. ".lua"
+      local png = dir .. "/lab-" .. name .. ".png"
       saves.write(script, scene(colour(0)))
       local args = {"--size", results.size, "--quiet", "--exit-after", "3600"}
       if mode == "polling" then args[#args + 1] = "--polling" end
+      if renderer == "in-process" then args[#args + 1] = "--in-process" end
       local w = W.start{exe = ROOT .. "/build/glsandbox", script = script, output = png, dir = dir, args = args,
-                        name = "watch-" .. mode}
+                        name = "watch-" .. name}
       local fine, why = pcall(function()
         w:wait_ready()
         local log = open_log(w.log_path)
@@ -190,7 +200,7 @@ function M.run(opts)
         -- Warm-up, not counted: the first frames after start compile
         -- llvmpipe's shaders for the scene's state.
         measure(w, log, script, png, "inplace", M.WARMUP, counter)
-        local per = {mode = mode}
+        local per = {mode = mode, renderer = renderer}
         for _, pattern in ipairs(opts.patterns or M.PATTERNS) do
           per[#per + 1] = measure(w, log, script, png, pattern, n, counter)
         end
@@ -198,11 +208,56 @@ function M.run(opts)
       end)
       w:stop()
       if not fine then error(why, 0) end
+     end
     end
   end)
   os.execute("rm -rf " .. W.quote(dir))
   if not ok then error(err, 0) end
   return results
+end
+
+-- What the renderer process costs per reload, without the watcher and the
+-- file system: the lab rendered and its PNG written n times through
+-- glsandbox.renderer (watch's own code), in a renderer process and in this
+-- process, alternately, so both see the same machine. The renderer process
+-- is started (forked) before this process makes a GL context of its own:
+-- fork after one hangs (core/isolate.h).
+function M.isolation_cost(opts)
+  opts = opts or {}
+  local n = opts.n or 100
+  local renderer = require "glsandbox.renderer"
+  local dir = shell("mktemp -d /tmp/glsandbox-bench-isolation.XXXXXX")
+  local script = dir .. "/lab.lua"
+  saves.write(script, SOLUTION)
+  local size = opts.size or 512
+  local function make(isolated, png)
+    return renderer.new(script, {size = size, reuse_context = true}, {isolated = isolated, outputs = function(frame)
+      frame:save(png)
+      return {}
+    end})
+  end
+  local remote, here_ = make(true, dir .. "/remote.png"), make(false, dir .. "/here.png")
+  local times = {process = {}, ["in-process"] = {}}
+  local ok, err = pcall(function()
+    for _ = 1, M.WARMUP do assert(not remote:render().err) end
+    for _ = 1, M.WARMUP do assert(not here_:render().err) end
+    for _ = 1, n do
+      local t0 = gs.clock()
+      local a = remote:render()
+      local t1 = gs.clock()
+      local b = here_:render()
+      local t2 = gs.clock()
+      assert(not a.err and not b.err, "the lab failed to render")
+      times.process[#times.process + 1] = t1 - t0
+      times["in-process"][#times["in-process"] + 1] = t2 - t1
+    end
+  end)
+  remote:close()
+  os.execute("rm -rf " .. W.quote(dir))
+  if not ok then error(err, 0) end
+  local r = {n = n, size = size, process = summary(times.process), ["in-process"] = summary(times["in-process"])}
+  r.added_p50 = r.process.p50 - r["in-process"].p50
+  return r
 end
 
 local function fmt(s)
@@ -214,19 +269,20 @@ function M.print(results)
     :format(results.n, results.size))
   io.write(("(log read every %.1f ms: latencies are +-%.1f ms; 'right' = PNG shows the saved colour; goal p95 <= %d ms)\n")
     :format(M.POLL * 1000, M.POLL * 1000, M.GOAL_P95_MS))
-  io.write(("%-8s %-16s %5s %7s %7s %7s  %-17s %-17s %6s %5s %6s\n"):format("mode", "pattern", "n", "p50 ms",
+  io.write(("%-8s %-10s %-16s %5s %7s %7s %7s  %-17s %-17s %6s %5s %6s\n"):format("mode", "renderer", "pattern", "n", "p50 ms",
     "p95 ms", "max ms", "watch:seen p50/95", "watch:mtime p50/95", "right", "extra", "missed"))
   for _, per in ipairs(results.modes) do
     for _, r in ipairs(per) do
       local s, a, b = r.summary, r.reported_seen_summary, r.reported_save_summary
       local unchanged = saves.expected[r.pattern].reloads == 0
-      io.write(("%-8s %-16s %5d %7s %7s %7s  %-17s %-17s %6s %5d %6d\n"):format(per.mode, r.pattern, s.n,
+      io.write(("%-8s %-10s %-16s %5d %7s %7s %7s  %-17s %-17s %6s %5d %6d\n"):format(per.mode, per.renderer, r.pattern, s.n,
         fmt(s.p50), fmt(s.p95), fmt(s.max),
         unchanged and "(no reload)" or (fmt(a.p50) .. "/" .. fmt(a.p95)),
         unchanged and "" or (fmt(b.p50) .. "/" .. fmt(b.p95)),
         unchanged and "-" or (r.right .. "/" .. s.n), r.extra, r.missed))
     end
   end
+  io.write("renderer: process = watch's default, each save rendered in a renderer process of its own; in-process = --in-process\n")
   io.write("unchanged: time to the watch's 'unchanged' line; the save must not reload (extra = 0)\n")
   io.write("truncated: from the write's completion (after the half-file's error) to the good frame\n")
 end
@@ -250,18 +306,33 @@ local function main(argv)
       i = i + 1
       opts.modes = {}
       for m in (argv[i] or ""):gmatch("[^,]+") do opts.modes[#opts.modes + 1] = m end
+    elseif a == "--renderers" then
+      i = i + 1
+      opts.renderers = {}
+      for m in (argv[i] or ""):gmatch("[^,]+") do
+        if m ~= "process" and m ~= "in-process" then
+          io.stderr:write("bench/reload.lua: the renderers are process and in-process, not '", m, "'\n")
+          return 2
+        end
+        opts.renderers[#opts.renderers + 1] = m
+      end
     elseif a == "--size" then
       i = i + 1
       opts.size = argv[i]
     elseif math.tointeger(tonumber(a)) and tonumber(a) >= 1 then
       opts.n = math.tointeger(tonumber(a))
     else
-      io.stderr:write("usage: glsandbox exec bench/reload.lua [N] [--patterns a,b] [--modes inotify,polling] [--size WxH]\n")
+      io.stderr:write("usage: glsandbox exec bench/reload.lua [N] [--patterns a,b] [--modes inotify,polling] [--size WxH] [--renderers process,in-process]\n")
       return 2
     end
     i = i + 1
   end
   M.print(M.run(opts))
+  local c = M.isolation_cost{n = opts.n}
+  io.write(("isolation cost, the lab rendered and written %d times at %dx%d, alternately: renderer process p50 %.1f / "
+            .. "p95 %.1f ms, in-process p50 %.1f / p95 %.1f ms: %+.1f ms a reload at the median\n"):format(c.n, c.size,
+            c.size, c.process.p50 * 1000, c.process.p95 * 1000, c["in-process"].p50 * 1000, c["in-process"].p95 * 1000,
+            c.added_p50 * 1000))
   return 0
 end
 

@@ -376,13 +376,18 @@ local reload = {available = file_exists("bench/reload.lua")}
 if reload.available then
   local ok, result = pcall(function()
     local R = dofile("bench/reload.lua")
-    return {module = R, results = R.run{n = RELOAD_SAVES, modes = {"inotify"}}}
+    -- Both renderers side by side: the renderer process watch uses by
+    -- default, and --in-process, to show what the isolation costs.
+    return {module = R, results = R.run{n = RELOAD_SAVES, modes = {"inotify"}},
+            isolation = R.isolation_cost and R.isolation_cost{n = RELOAD_SAVES}}
   end)
   reload.ok = ok
   if ok then
     reload.results, reload.goal_ms = result.results, result.module.GOAL_P95_MS
+    reload.isolation = result.isolation
     for _, per in ipairs(reload.results.modes) do
-      for _, r in ipairs(per) do
+      -- The goal is the default's: the renderer process.
+      for _, r in ipairs(per.renderer == "in-process" and {} or per) do
         -- "unchanged" times a save that must not reload: not a reload latency.
         if r.pattern ~= "unchanged" and r.summary.p95 and
            (not reload.worst or r.summary.p95 > reload.worst.summary.p95) then
@@ -765,13 +770,18 @@ else
   w("The polling fallback is left out to keep `make bench` within five minutes;")
   w("`build/glsandbox exec bench/reload.lua 100` measures it too.")
   w("")
-  w("| mode | pattern | n | p50 ms | p95 ms | max ms | watch's own p50 / p95 ms | right | extra | missed |")
-  w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+  w("\"renderer\": *process* is watch's default, every save rendered in a renderer process of its own (a crash")
+  w("inside Mesa ends that process, not the watch); *in-process* is `watch --in-process`, rendering as before.")
+  w("Both run in this one bench, one after the other. The goal row uses the default's worst p95.")
+  w("")
+  w("| mode | renderer | pattern | n | p50 ms | p95 ms | max ms | watch's own p50 / p95 ms | right | extra | missed |")
+  w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
   local function ms(v) return v and ("%.1f"):format(v * 1000) or "—" end
   for _, per in ipairs(r.modes) do
     for _, x in ipairs(per) do
       local unchanged = x.pattern == "unchanged"
-      w("| %s | %s | %d | %s | %s | %s | %s | %s | %d | %d |", per.mode, x.pattern, x.summary.n, ms(x.summary.p50),
+      w("| %s | %s | %s | %d | %s | %s | %s | %s | %s | %d | %d |", per.mode, per.renderer or "process", x.pattern,
+        x.summary.n, ms(x.summary.p50),
         ms(x.summary.p95), ms(x.summary.max),
         unchanged and "(no reload)" or (ms(x.reported_seen_summary.p50) .. " / " .. ms(x.reported_seen_summary.p95)),
         unchanged and "—" or (x.right .. "/" .. x.summary.n), x.extra, x.missed)
@@ -779,6 +789,16 @@ else
   end
   w("")
   w("\"unchanged\" saves the same text: the time is to the watch's 'unchanged' line, and it must not reload.")
+  local c = reload.isolation
+  if c then
+    w("")
+    w("What the renderer process costs per reload, without the watcher: the lab rendered and its PNG written %d", c.n)
+    w("times at %dx%d through watch's own code (glsandbox.renderer), in a renderer process and in this process,", c.size, c.size)
+    w("alternately: renderer process p50 %.1f / p95 %.1f ms, in-process p50 %.1f / p95 %.1f ms, so **%+.1f ms** a",
+      c.process.p50 * 1000, c.process.p95 * 1000, c["in-process"].p50 * 1000, c["in-process"].p95 * 1000, c.added_p50 * 1000)
+    w("reload at the median. After a crash, the next save also pays for a new process and GL context (llvmpipe")
+    w("compiles its shaders again): about the first render's time.")
+  end
 end
 w("")
 
