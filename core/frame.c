@@ -93,7 +93,7 @@ void frame_push(lua_State *L, Frame *f)
 Frame *frame_check(lua_State *L, int arg)
 {
   FrameBox *box = luaL_checkudata(L, arg, FRAME_MT);
-  if (!box->f) luaL_error(L, "this frame was freed with frame:free(); render again for a new one");
+  if (!box->f) luaL_error(L, "the frame was freed (frame:free()); render again for a new one");
   return box->f;
 }
 

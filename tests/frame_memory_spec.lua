@@ -48,6 +48,6 @@ describe("frame memory", function()
     frame:free()  -- twice is harmless
     local ok, err = pcall(function() return frame:pixel(0, 0) end)
     assert.is_false(ok)
-    assert.are.equal("this frame was freed with frame:free(); render again for a new one", (err:gsub("^.-:%d+: ", "")))
+    assert.are.equal("the frame was freed (frame:free()); render again for a new one", (err:gsub("^.-:%d+: ", "")))
   end)
 end)
