@@ -151,6 +151,8 @@ void window_register_callbacks(int window);
 
 /* {====== window_check.c */
 
+#define CHECK_MAX_SIDE 128        /* pixels: the save check's largest side */
+
 /* Renders the script once in the check process (a headless process with a
  * renderer of its own) at width x height (0 x 0: the script's size).
  * Returns 1 when that crashed, with e filled ("path:line: the renderer

@@ -11,8 +11,9 @@
  * shows as an error over the last good frame, and the window waits for the
  * next save.
  *
- * It checks what a render runs: the top level, init, reshape and display.
- * A crash in a later callback (keyboard, idle) still ends the window.
+ * It checks what a render runs: the top level, init, reshape and display,
+ * at a reduced size (window_live.c says why). A crash in a later callback
+ * (keyboard, idle) still ends the window.
  *
  * The checker is started with posix_spawn, not fork: fork in a process
  * whose llvmpipe threads run can hang (see isolate.h). */

@@ -208,6 +208,16 @@ static void fail_before_surface(Scene *n)
 static int reject_crashing_save(void)
 {
   int w = live.top ? live.win_w : live.args.width, h = live.top ? live.win_h : live.args.height;
+  /* The check renders the same calls at most CHECK_MAX_SIDE a side, with
+   * the window's aspect: Mesa's crashes (in glEndList) and stuck calls (a
+   * glCallList of nested lists) come from the calls, not the pixel count,
+   * and the lab checked at 512x512 took 34 ms a save against 5.7 at 128. */
+  if (w <= 0 || h <= 0) w = h = CHECK_MAX_SIDE;
+  if (w > CHECK_MAX_SIDE || h > CHECK_MAX_SIDE) {
+    double k = (double)CHECK_MAX_SIDE / (w > h ? w : h);
+    w = w * k < 1 ? 1 : (int)(w * k);
+    h = h * k < 1 ? 1 : (int)(h * k);
+  }
   ScriptError crash;
   int crashed = live_check_save(w, h, &crash) == 1;
   live.checked_at = monotonic_seconds();
