@@ -84,6 +84,7 @@ typedef struct BindState {
   unsigned display_mode;
   int mode_set;
   int req_width, req_height;
+  ScriptPos window_size_pos;  /* the glutInitWindowSize call, for the surface budget's message */
   int redisplay;            /* glutPostRedisplay was called */
   ScriptPos color_mask_off, depth_mask_off;  /* where a mask was last turned off */
   /* What this frame's glClear calls cleared, and where the last one is:
@@ -158,10 +159,12 @@ enum {
 };
 
 void open_gl_state(lua_State *L);
+void open_gl_plain(lua_State *L);  /* generated: gl_plain.c */
 void open_gl_matrix(lua_State *L);
 void open_gl_draw(lua_State *L);
 void open_gl_get(lua_State *L);
 void open_gl_light(lua_State *L);
 void open_glut(lua_State *L);
+void open_glut_shapes(lua_State *L);
 
 #endif
