@@ -18,6 +18,7 @@
 #include "render.h"
 #include "watch.h"
 #include "isolate.h"
+#include "worker.h"
 #include "output_file.h"
 
 #include <lauxlib.h>
@@ -255,6 +256,7 @@ int luaopen_glsandbox(lua_State *L)
   luaL_newlib(L, funcs);
   watch_open(L);
   isolate_open(L);
+  worker_open(L);
   output_file_lua_open(L);
   lua_pushinteger(L, DEFAULT_SIZE);
   lua_setfield(L, -2, "DEFAULT_SIZE");
