@@ -53,7 +53,7 @@ build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 # The constant, kind and glGet tables (bindings/*_list.h) from the GL
 # registry; their output is committed, so a build never needs this.
 generate: build/.deps-build
-	lua5.4 tools/gl_tables/generate.lua
+	lua5.4 bindings/generate/generate.lua
 
 # The lab in a window where there is a display, else rendered to a PNG.
 SCRIPT ?= examples/reflection/solution.lua

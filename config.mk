@@ -22,7 +22,7 @@ HEADLESS_PKGS = lua5.4 osmesa libpng
 WINDOW_PKGS = lua5.4 glut gl libpng
 
 # Debian packages: to build, to run the tests, and for the benchmark.
-# khronos-api (gl.xml), lua5.4 and lua-expat run tools/gl_tables/generate.lua,
+# khronos-api (gl.xml), lua5.4 and lua-expat run bindings/generate/generate.lua,
 # which regenerates the committed bindings/*_list.h (make generate).
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libosmesa6-dev libpng-dev freeglut3-dev lua-dkjson \
   lua-filesystem lua-basexx khronos-api lua5.4 lua-expat

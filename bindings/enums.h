@@ -1,6 +1,6 @@
 /* enums.h - the GL constants scripts see, and the checks bindings run on them.
  *
- * The tables come from X-macro lists that tools/gl_tables/generate.lua
+ * The tables come from X-macro lists that bindings/generate/generate.lua
  * generates from the OpenGL registry (gl.xml) and the GLU/GLUT headers:
  *   GL_KIND_LIST    (kind_list.h)      kinds of enum and the phrase messages use
  *   GL_ENUM_LIST    (enum_list.h)      every GL_* name with its value and kinds
@@ -20,7 +20,7 @@
 /* Kinds: what role a value plays in the API.  A name can have several (GL_ZERO
  * is a blend factor and a stencil operation), so kinds are bit flags.
  * GL_KIND_LIST (kind_list.h, generated from gl.xml's groups by
- * tools/gl_tables/generate.lua) gives each kind's phrase, which completes
+ * bindings/generate/generate.lua) gives each kind's phrase, which completes
  * "GL_GREATER is ..." and "... not ..." in error messages.  When a value has
  * to be described by one phrase the lowest bit wins, so K_GET, which almost
  * everything also is, comes last.  Values that belong to no kind (GL_EXP,
@@ -69,7 +69,7 @@ const char *kind_phrase(unsigned kind);
 const GlEnum *enum_find(lua_Integer value, unsigned kind);
 
 /* Name for messages: one having kind, else the first listed for the value
- * (tools/gl_tables/course_order.lua puts the common meaning first), else
+ * (bindings/generate/course_order.lua puts the common meaning first), else
  * NULL. */
 const char *enum_name(lua_Integer value, unsigned kind);
 

@@ -2,7 +2,7 @@
  * warnings (glEnable, glStencilFunc), state the host tracks (the masks,
  * glClear, glPopAttrib) and checks GL itself lacks (glLineWidth, the
  * viewport's size). The plain state calls are generated from gl.xml into
- * gl_plain.c (tools/gl_tables/plain_calls.lua). */
+ * gl_plain.c (bindings/generate/plain_calls.lua). */
 #include "bindings.h"
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)

@@ -3,7 +3,7 @@
 -- extension names of <GL/glext.h>, every GLU_* of <GL/glu.h> and every
 -- GLUT_* of <GL/freeglut_std.h> is a global with the header's value, and no
 -- global is a name the headers lack. The tables are generated from gl.xml
--- (tools/gl_tables/generate.lua); the committed ones must equal a fresh
+-- (bindings/generate/generate.lua); the committed ones must equal a fresh
 -- generation.
 
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
@@ -118,7 +118,7 @@ describe("GL constants", function()
   end)
 
   it("every name of glext.h's GL 1.2-1.5 blocks and of the GL 1.x extensions' blocks is a global with its value", function()
-    local extensions = dofile(ROOT .. "/tools/gl_tables/extensions.lua")
+    local extensions = dofile(ROOT .. "/bindings/generate/extensions.lua")
     local blocks = {GL_VERSION_1_2 = true, GL_VERSION_1_3 = true, GL_VERSION_1_4 = true, GL_VERSION_1_5 = true}
     for _, list in ipairs({extensions.gl_h, extensions.glext_h}) do
       for _, name in ipairs(list) do blocks[name] = true end
@@ -208,7 +208,7 @@ end)
 
 describe("the generated tables", function()
   it("the committed bindings/*_list.h and bindings/gl_plain.c equal a fresh generation from gl.xml", function()
-    local p = assert(io.popen("cd '" .. ROOT .. "' && lua5.4 tools/gl_tables/generate.lua --check 2>&1; echo \"exit $?\"", "r"))
+    local p = assert(io.popen("cd '" .. ROOT .. "' && lua5.4 bindings/generate/generate.lua --check 2>&1; echo \"exit $?\"", "r"))
     local out = p:read("a")
     p:close()
     assert.are.equal("exit 0\n", out)

@@ -65,7 +65,7 @@ describe("glGet", function()
   end)
 
   it("every GL 1.0-1.5 name of gl.xml's GetPName group answers glGet in the sandbox", function()
-    package.path = ROOT .. "/tools/gl_tables/?.lua;" .. package.path
+    package.path = ROOT .. "/bindings/generate/?.lua;" .. package.path
     local reg = require("registry").read("/usr/share/khronos-api/gl.xml")
     local names = {}
     for _, f in ipairs(reg.features) do

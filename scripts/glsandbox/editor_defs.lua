@@ -12,7 +12,7 @@
 -- The names and values come from a scene that lists its own globals, so
 -- they are what a script really sees. The kinds of each GL_* constant come
 -- from bindings/enum_list.h and their phrases from bindings/kind_list.h
--- (both generated from gl.xml by tools/gl_tables/generate.lua); the signatures and docs of the functions are
+-- (both generated from gl.xml by bindings/generate/generate.lua); the signatures and docs of the functions are
 -- below (SIGNATURES). A binding without a signature here, or a signature for
 -- a binding that is gone, stops the generator with its name. --check writes
 -- nothing and exits 1 when the files on disk differ from what it would

@@ -15,7 +15,7 @@ function M.emit(reg, calls, kind_of_group, header, fail)
   header(out, "gl_plain.c", "the bindings of the plain GL calls.")
   out[#out + 1] = [[
 
-/* One binding per call of tools/gl_tables/plain_calls.lua, from its gl.xml
+/* One binding per call of bindings/generate/plain_calls.lua, from its gl.xml
  * signature: the checks of its arguments by type and enum group, the call,
  * and GL's error reported at the script's line (bindings.h: need_context,
  * check_nargs, enum_check, bits_check, check_range, check_finite,
