@@ -5,12 +5,12 @@ include config.mk
 COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
   bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
+  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/glut_callbacks.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
-  core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
+  core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c core/surface_fbo.c
-WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
+WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c core/backend_glut.c core/keep.c
 
 COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
 HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)
@@ -25,7 +25,7 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps generate run test test-lua test-window bench install uninstall clean freeglut-ref man
+.PHONY: all deps generate run test test-lua test-window bench soak install uninstall clean freeglut-ref man
 
 all: build/glsandbox build/glsandbox-window build/glsandbox.1
 
@@ -72,7 +72,7 @@ build/glsandbox.1: build/glsandbox scripts/glsandbox/*.lua tools/man_commands.sh
 # The constant, kind and glGet tables (bindings/*_list.h) from the GL
 # registry; their output is committed, so a build never needs this.
 generate: build/.deps-build
-	lua5.4 tools/gl_tables/generate.lua
+	lua5.4 bindings/generate/generate.lua
 
 # The lab in a window where there is a display, else rendered to a PNG.
 SCRIPT ?= examples/reflection/solution.lua
@@ -84,6 +84,10 @@ run: all
 
 test: all build/.deps-test freeglut-ref
 	@build/glsandbox test tests examples/reflection/tests
+
+# The watch soak at length: 1000 mixed saves (a short one is in `make test`).
+soak: all build/.deps-test
+	@build/glsandbox exec tests/soak.lua 1000
 
 bench: all
 	@sh .ci/ensure-debs $(BENCH_DEBS)

@@ -50,6 +50,13 @@ static void capture_print(void *ud, const char *text, size_t len)
   r->output[r->output_len] = '\0';
 }
 
+static lua_State *volatile active_script;
+
+lua_State *render_active_script(void)
+{
+  return active_script;
+}
+
 void render_request_default(RenderRequest *r)
 {
   memset(r, 0, sizeof *r);
@@ -125,6 +132,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
     script_error_set(&result->err, "gl", req->path, 0, "out of memory creating the Lua state");
     return -1;
   }
+  active_script = s->L;
   int frames = req->frames < 1 ? 1 : req->frames;
   int ok = scene_load(s, req->path, req->text, req->text_len) == 0 && scene_start(s) == 0;
   if (ok && req->timing) {
@@ -138,19 +146,26 @@ int render_run(const RenderRequest *req, RenderResult *result)
   for (int i = 0; ok && i < frames; i++) {
     /* Only the last frame is traced: that is the one written. */
     if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
+    /* One pass of GLUT's main loop per frame, at 60 Hz in simulated time:
+     * the timers due, the display, then idle. */
+    double now = (req->time + i / 60.0) * 1000.0;
+    ok = scene_run_timers(s, now) == 0;
     double frame_start = req->timing ? monotonic_seconds() : 0;
-    ok = scene_frame(s, (req->time + i / 60.0) * 1000.0) == 0;
+    ok = ok && scene_frame(s, now) == 0;
     if (ok && req->timing) {
       /* llvmpipe draws when flushed: a frame's time ends when it is done. */
       surface_present(s->surface);
       result->frame_ms[result->nframe_ms++] = (monotonic_seconds() - frame_start) * 1000.0;
     }
     if (ok && req->on_frame && i % every == 0) ok = hand_over(req, s, i / every) == 0;
+    if (ok && i < frames - 1) ok = scene_idle(s, now) == 0;
   }
+  result->camera = s->script_asked_camera ? RENDER_CAMERA_SCRIPT : s->camera_on ? RENDER_CAMERA_OPTIONS : RENDER_CAMERA_NONE;
   Frame *f = ok ? capture_final(s, &s->err) : NULL;
   result->err = s->err;
   result->nfiles = s->nfiles;
   memcpy(result->files, s->files, sizeof result->files);
+  active_script = NULL;
   scene_free(s);
   result->frame = f;
   result->seconds = monotonic_seconds() - t0;

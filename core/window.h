@@ -108,6 +108,7 @@ typedef struct {
   int nwatched;
   double scene_t0;                /* GLUT_ELAPSED_TIME counts from here */
   double change_seen;             /* monotonic time the watcher reported, or 0 */
+  double checked_at;              /* --timing: when the save's check ended */
   double loaded_at, started_at;   /* --timing: when the reload's load and start ended */
   int recovering;                 /* say so when the next frame succeeds */
   int frames_after_resize;        /* frames still to draw at a new size */
@@ -138,11 +139,30 @@ int live_has_callback(const char *name);
 void live_redisplay(void);
 void live_update_title(void);
 void live_enter_step(int on);
-/* Said once per scene when the mouse moves a camera the script overrides. */
-void live_warn_owned_camera(void);
+/* The mouse asks for the host camera: whether it may move (else why is
+ * said once per scene). */
+int live_camera_wanted(void);
+/* GLUT's reshape of the scene's subwindow, for a new size. */
+void live_reshape(int w, int h);
+/* Runs the script's timers that are due. */
+void live_run_timers(void);
 double live_elapsed_ms(void);
 /* Defined in window.c: registers the input callbacks on a new window. */
 void window_register_callbacks(int window);
+
+/* }====== */
+
+/* {====== window_check.c */
+
+#define CHECK_MAX_SIDE 128        /* pixels: the save check's largest side */
+
+/* Renders the script once in the check process (a headless process with a
+ * renderer of its own) at width x height (0 x 0: the script's size).
+ * Returns 1 when that crashed, with e filled ("path:line: the renderer
+ * crashed ..."): the save must not reach the window's context. Returns 0
+ * otherwise, including when the check process can't run (said once). */
+int live_check_save(int width, int height, ScriptError *e);
+void live_check_stop(void);
 
 /* }====== */
 
