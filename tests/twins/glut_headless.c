@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "../../core/image.h"
+#include "../../core/surface_fbo.h"
 
 #define MAX_TIMERS 256
 
@@ -71,19 +72,25 @@ void glutInitWindowPosition(int x, int y)
 int glutCreateWindow(const char *title)
 {
   (void)title;
-  /* As core/backend_osmesa.c makes glsandbox's surface. */
+  /* As core/backend_osmesa.c makes glsandbox's surface: without
+   * GLUT_ALPHA, an RGB framebuffer object holds the buffers. */
+  int alpha = (display_mode & GLUT_ALPHA) != 0;
+  int depth = (display_mode & GLUT_DEPTH) ? 24 : 0, stencil = (display_mode & GLUT_STENCIL) ? 8 : 0;
   const int attribs[] = {
     OSMESA_FORMAT, OSMESA_RGBA,
-    OSMESA_DEPTH_BITS, (display_mode & GLUT_DEPTH) ? 24 : 0,
-    OSMESA_STENCIL_BITS, (display_mode & GLUT_STENCIL) ? 8 : 0,
+    OSMESA_DEPTH_BITS, alpha ? depth : 0,
+    OSMESA_STENCIL_BITS, alpha ? stencil : 0,
     OSMESA_ACCUM_BITS, 0,
     OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
     0
   };
   context = OSMesaCreateContextAttribs(attribs, NULL);
   pixels = malloc((size_t)width * (size_t)height * 4);
-  if (!context || !pixels || !OSMesaMakeCurrent(context, pixels, GL_UNSIGNED_BYTE, width, height))
+  if (!context || !pixels || !OSMesaMakeCurrent(context, pixels, GL_UNSIGNED_BYTE, alpha ? width : 1, alpha ? height : 1))
     fail("cannot make the OSMesa context");
+  static SurfaceFbo fbo;
+  char err[256];
+  if (!alpha && surface_fbo_create(&fbo, width, height, depth, stencil, err, sizeof err) != 0) fail(err);
   /* glsandbox starts every surface from the default clear values. */
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   return 1;
