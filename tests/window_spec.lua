@@ -535,6 +535,26 @@ describe("glsandbox run under Xvfb", function()
       assert(ok, e)
     end)
 
+    it("has an alpha buffer only with GLUT_ALPHA, as headless", function()
+      local function source(mode)
+        return ("glutInitDisplayMode(%s)\nglutInitWindowSize(32, 32)\nfunction init()\n"
+          .. "  print('alpha', glGetIntegerv(GL_ALPHA_BITS))\nend\n"
+          .. "function display() glClear(GL_COLOR_BUFFER_BIT) end\n"):format(mode)
+      end
+      local w = open_window("alpha", source("GLUT_RGB | GLUT_DOUBLE"))
+      local ok, e = pcall(function()
+        assert.is_truthy(poll(function() return read(w.out):find("alpha\t0\n", 1, true) end),
+          "without GLUT_ALPHA the window has no alpha bits: " .. read(w.out))
+        assert.equal("alpha\t0\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
+        write(w.path, source("GLUT_RGB | GLUT_ALPHA | GLUT_DOUBLE"))
+        assert.is_truthy(poll(function() return read(w.out):find("alpha\t8\n", 1, true) end),
+          "with GLUT_ALPHA the window has 8: " .. read(w.out))
+        assert.equal("alpha\t8\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+
     it("carries keep's plain data into the new Lua state and says what it left behind", function()
       local src = [[
 glutInitWindowSize(32, 32)
