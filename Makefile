@@ -8,7 +8,7 @@ COMMON_SRC = \
   bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
-  core/output_file.c
+  core/output_file.c core/c_habits.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
 

@@ -1,5 +1,6 @@
 #include "sandbox.h"
 #include "../bindings/names.h"
+#include "c_habits.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -856,6 +857,8 @@ static int has_position(const char *msg)
   return 0;
 }
 
+static int runtime_habit(lua_State *L, const char *msg, char *out, size_t size);
+
 static int message_handler(lua_State *L)
 {
   ScriptError *err = lua_touserdata(L, lua_upvalueindex(1));
@@ -870,13 +873,15 @@ static int message_handler(lua_State *L)
                                luaL_typename(L, 1));
   }
   msg = skip_repeated_position(msg);
-  const char *hint = suggest_for_nil_global(L, msg);
+  char habit[512];
+  int has_habit = !budget_of(L)->killed && runtime_habit(L, msg, habit, sizeof habit);
+  const char *hint = has_habit ? NULL : suggest_for_nil_global(L, msg);
   /* Errors raised inside a C function (math.max, table.concat, a yield
    * across a binding) carry no position: give them the script's. */
   char where[sizeof err->source + 16] = "";
   if (err->line > 0 && !has_position(msg)) snprintf(where, sizeof where, "%s:%d: ", err->source, err->line);
-  const char *full = lua_pushfstring(L, "%s%s%s%s%s", where, msg, hint ? "; did you mean " : "", hint ? hint : "",
-                                     hint ? "?" : "");
+  const char *full = lua_pushfstring(L, "%s%s%s%s%s%s%s", where, msg, hint ? "; did you mean " : "", hint ? hint : "",
+                                     hint ? "?" : "", has_habit ? ": " : "", has_habit ? habit : "");
   snprintf(err->message, sizeof err->message, "%s", full);
   snprintf(err->kind, sizeof err->kind, "%s", strstr(full, "budget exceeded") ? "budget" : "runtime");
   if (strstr(full, "not enough memory")) snprintf(err->kind, sizeof err->kind, "budget");
@@ -933,16 +938,107 @@ int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err)
   return -1;
 }
 
-static void parse_syntax_error(ScriptError *err, const char *msg, const char *path)
+/* Lua's message, kept whole (students and instructors search its words),
+ * and the C habit that explains it, if one does. */
+static void parse_syntax_error(ScriptError *err, const char *msg, const char *path, const char *text, size_t len)
 {
   snprintf(err->kind, sizeof err->kind, "syntax");
   snprintf(err->message, sizeof err->message, "%s", msg);
   snprintf(err->source, sizeof err->source, "%s", path);
   err->line = 0;
   size_t n = strlen(path);
-  if (strncmp(msg, path, n) == 0 && msg[n] == ':') err->line = atoi(msg + n + 1);
+  if (strncmp(msg, path, n) == 0 && msg[n] == ':') {
+    err->line = atoi(msg + n + 1);
+    const char *words = strstr(msg + n + 1, ": ");
+    char habit[512];
+    if (words && c_habit_syntax(text, len, err->line, words + 2, habit, sizeof habit)) {
+      size_t used = strlen(err->message);
+      snprintf(err->message + used, sizeof err->message - used, ": %s", habit);
+    }
+  }
   err->traceback[0] = '\0';
 }
+
+/* {====== the scripts' text, kept for the messages of run-time errors
+ *
+ * registry["glsandbox.sources"][path] is the text of each file loaded, as
+ * the parser saw it (lines keep their numbers), so a run-time error can be
+ * read against its line. */
+
+#define SOURCES_KEY "glsandbox.sources"
+
+static void keep_source(lua_State *L, const char *path, const char *text, size_t len)
+{
+  sandbox_host_allocs(L, 1);
+  if (lua_getfield(L, LUA_REGISTRYINDEX, SOURCES_KEY) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, SOURCES_KEY);
+  }
+  lua_pushlstring(L, text, len);
+  lua_setfield(L, -2, path);
+  lua_pop(L, 1);
+  sandbox_host_allocs(L, 0);
+}
+
+/* The kept text of path, or NULL; the string stays in the registry. */
+static const char *kept_source(lua_State *L, const char *path, size_t *len)
+{
+  const char *text = NULL;
+  sandbox_host_allocs(L, 1);
+  if (lua_getfield(L, LUA_REGISTRYINDEX, SOURCES_KEY) == LUA_TTABLE &&
+      lua_getfield(L, -1, path) == LUA_TSTRING) {
+    text = lua_tolstring(L, -1, len);
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  sandbox_host_allocs(L, 0);
+  return text;
+}
+
+typedef struct {
+  void (*warn)(void *ud, const char *source, int line, const char *msg);
+  void *ud;
+  const char *path;
+} LintSink;
+
+static void lint_found(void *ud, int line, const char *msg)
+{
+  LintSink *sink = ud;
+  sink->warn(sink->ud, sink->path, line, msg);
+}
+
+void sandbox_lint(lua_State *L, const char *path, void (*warn)(void *ud, const char *source, int line, const char *msg),
+                  void *ud)
+{
+  size_t len;
+  const char *text = warn ? kept_source(L, path, &len) : NULL;
+  if (!text) return;
+  LintSink sink = {warn, ud, path};
+  c_habit_lint(text, len, lint_found, &sink);
+}
+
+/* The C habit behind a run-time error at the script's position `level`
+ * up the stack, into out; 0 if none. */
+static int runtime_habit(lua_State *L, const char *msg, char *out, size_t size)
+{
+  lua_Debug ar;
+  int level = 1;
+  while (lua_getstack(L, level, &ar) && lua_getinfo(L, "Sl", &ar) && ar.currentline <= 0) level++;
+  size_t len = 0;
+  const char *text = NULL;
+  int line = 0;
+  if (lua_getstack(L, level, &ar) && lua_getinfo(L, "Sl", &ar) && ar.currentline > 0 && ar.source[0] == '@') {
+    text = kept_source(L, ar.source + 1, &len);
+    line = ar.currentline;
+  }
+  int null_defined = sandbox_get_global(L, "NULL") != LUA_TNIL;
+  lua_pop(L, 1);
+  return c_habit_runtime(text, len, line, msg, null_defined, out, size);
+}
+
+/* }====== */
 
 /* Lua's parser raises "C stack overflow" from inside load, where no line
  * is known. The line is the last of the shortest run of whole lines from
@@ -986,6 +1082,8 @@ int sandbox_load_buffer(lua_State *L, const char *text, size_t len, const char *
     text += 3;
     len -= 3;
   }
+  const char *whole = text;
+  size_t whole_len = len;
   if (len > 0 && text[0] == '#') {
     const char *nl = memchr(text, '\n', len);
     size_t skip = nl ? (size_t)(nl - text) : len;
@@ -995,7 +1093,10 @@ int sandbox_load_buffer(lua_State *L, const char *text, size_t len, const char *
   char chunkname[520];
   snprintf(chunkname, sizeof chunkname, "@%s", path);
   int status = luaL_loadbufferx(L, text, len, chunkname, "t");
-  if (status == LUA_OK) return 0;
+  if (status == LUA_OK) {
+    keep_source(L, path, whole, whole_len);
+    return 0;
+  }
   if (status == LUA_ERRMEM) {
     script_error_set(err, "budget", path, 0, "memory budget exceeded while compiling the script");
   } else if (!has_position(lua_tostring(L, -1))) {
@@ -1008,7 +1109,7 @@ int sandbox_load_buffer(lua_State *L, const char *text, size_t len, const char *
     else
       script_error_set(err, "syntax", path, line, "%s", msg);
   } else {
-    parse_syntax_error(err, lua_tostring(L, -1), path);
+    parse_syntax_error(err, lua_tostring(L, -1), path, text, len);
   }
   lua_pop(L, 1);
   return -1;

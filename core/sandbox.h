@@ -78,6 +78,10 @@ int sandbox_call(lua_State *L, int nargs, int nresults, ScriptError *err);
 #define MAX_SCRIPT_BYTES ((size_t)16 << 20)
 int sandbox_load_file(lua_State *L, const char *path, ScriptError *err);
 int sandbox_load_buffer(lua_State *L, const char *text, size_t len, const char *path, ScriptError *err);
+/* Warns of the valid Lua in the file loaded from path that a C habit
+ * gives another meaning (`i--;`, `glIsEnabled(x) == 1`), once per line. */
+void sandbox_lint(lua_State *L, const char *path, void (*warn)(void *ud, const char *source, int line, const char *msg),
+                  void *ud);
 /* Fills err from a plain message with no Lua position. */
 void script_error_set(ScriptError *err, const char *kind, const char *source, int line, const char *fmt, ...);
 

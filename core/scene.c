@@ -244,6 +244,7 @@ int scene_load(Scene *s, const char *path, const char *text, size_t len)
   lua_State *L = s->L;
   int r = text ? sandbox_load_buffer(L, text, len, path, &s->err) : sandbox_load_file(L, path, &s->err);
   if (r) return -1;
+  sandbox_lint(L, path, s->bind.warn, s->bind.warn_ud);
   s->bind.phase = PHASE_LOAD;
   budget_arm(L, &s->opt.budget, "the script's top level");
   if (sandbox_call(L, 0, 0, &s->err)) return -1;
