@@ -116,6 +116,10 @@ GLboolean check_glbool(lua_State *L, int arg);
 lua_Integer check_range(lua_State *L, int arg, lua_Integer lo, lua_Integer hi);
 /* Exactly n arguments; C's compiler would have said so. */
 void check_nargs(lua_State *L, int n, const char *fn);
+/* fn is a call GL refuses between glBegin and glEnd, and a glBegin is
+ * open: the mistake is the glBegin's (its glEnd is missing, or comes after
+ * fn), so the error is placed at the glBegin's line and names fn. */
+_Noreturn void begin_left_open(lua_State *L, const char *fn);
 /* Raises the pending GL error, if any, as a Lua error naming fn. */
 void gl_check(lua_State *L, const char *fn);
 const char *gl_error_words(GLenum e);

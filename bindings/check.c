@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -93,10 +94,7 @@ void gl_check(lua_State *L, const char *fn)
     /* glGetError is itself an error there, and GL would only report the
      * call at glEnd under glEnd's name. Between glBegin and glEnd GL takes
      * the per-vertex calls (which skip gl_check) and glMaterial. */
-    if (strncmp(fn, "glMaterial", 10) != 0)
-      luaL_error(L, "%s: not allowed between glBegin and glEnd (the open glBegin is at line %d); "
-                 "only glVertex, glColor, glNormal, glTexCoord and glMaterial go there: "
-                 "move this call before the glBegin or after the glEnd", fn, B->begin_pos.line);
+    if (strncmp(fn, "glMaterial", 10) != 0) begin_left_open(L, fn);
     return;
   }
   GLenum e = glGetError();
@@ -104,6 +102,25 @@ void gl_check(lua_State *L, const char *fn)
   /* Drain the rest so the next call starts clean; report the first. */
   for (int i = 0; i < 8 && glGetError() != GL_NO_ERROR; i++) {}
   luaL_error(L, "%s: %s", fn, gl_error_words(e));
+}
+
+_Noreturn void begin_left_open(lua_State *L, const char *fn)
+{
+  BindState *B = bind_state(L);
+  ScriptPos call;
+  caller_line(L, &call);
+  const char *mode = enum_name(B->begin_mode, K_PRIMITIVE);
+  char at[300];
+  if (call.line <= 0) snprintf(at, sizeof at, "when");
+  else if (strcmp(call.source, B->begin_pos.source) == 0) snprintf(at, sizeof at, "at line %d, where", call.line);
+  else snprintf(at, sizeof at, "at %s:%d, where", call.source, call.line);
+  char where[300] = "";
+  if (B->begin_pos.line > 0) snprintf(where, sizeof where, "%s:%d: ", B->begin_pos.source, B->begin_pos.line);
+  lua_pushfstring(L, "%sglBegin without glEnd: this glBegin(%s) is still open %s %s found it (only glVertex, glColor, "
+                  "glNormal, glTexCoord and glMaterial go between glBegin and glEnd); add glEnd() after its last "
+                  "vertex, before the %s", where, mode ? mode : "?", at, fn, fn);
+  lua_error(L);
+  abort();  /* lua_error does not return */
 }
 
 void check_number_table(lua_State *L, int arg, int n, GLdouble *out)

@@ -255,9 +255,7 @@ static int l_glBegin(lua_State *L)
   need_context(L, "glBegin");
   check_nargs(L, 1, "glBegin");
   GLenum mode = enum_check(L, 1, K_PRIMITIVE);
-  if (B->in_begin)
-    return luaL_error(L, "glBegin: called again before glEnd (the open glBegin is at line %d); "
-                      "close each glBegin with glEnd", B->begin_pos.line);
+  if (B->in_begin) begin_left_open(L, "glBegin");
   B->skipping = !draw_begin(L);
   caller_line(L, &B->begin_pos);
   B->begin_mode = mode;
@@ -445,7 +443,7 @@ static int rect_call(lua_State *L, const char *fn, RectType type, int vector)
   } else {
     for (int i = 0; i < 4; i++) c[i] = rect_number(L, i + 1, type);
   }
-  if (B->in_begin) return luaL_error(L, "%s: not allowed between glBegin and glEnd", fn);
+  if (B->in_begin) begin_left_open(L, fn);
   if (!draw_begin(L)) return 0;
   if (vector) {
     GLshort s[4];

@@ -33,7 +33,7 @@ static int get_as(lua_State *L, const char *fn, GLenum as)
 {
   need_context(L, fn);
   check_nargs(L, 1, fn);
-  if (bind_state(L)->in_begin) return luaL_error(L, "%s: not allowed between glBegin and glEnd", fn);
+  if (bind_state(L)->in_begin) begin_left_open(L, fn);
   GLenum pname = enum_check(L, 1, K_GET);
   const GlGet *g = get_find(pname);
   if (!g) return luaL_argerror(L, 1, "not a state name glsandbox can read");

@@ -26,7 +26,7 @@ static void shape_call(lua_State *L, const char *fn, int nargs)
 {
   need_context(L, fn);
   check_nargs(L, nargs, fn);
-  if (bind_state(L)->in_begin) luaL_error(L, "%s: not allowed between glBegin and glEnd", fn);
+  if (bind_state(L)->in_begin) begin_left_open(L, fn);
 }
 
 /* Compiled into a display list a shape is all its vertices: a 1024 x 1024

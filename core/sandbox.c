@@ -859,6 +859,30 @@ static int has_position(const char *msg)
 
 static int runtime_habit(lua_State *L, const char *msg, char *out, size_t size);
 
+/* A message that starts with a position of its own in the script's file
+ * (an unclosed glBegin, placed at the glBegin) moves the error there, so
+ * the line shown is the line the message names. */
+static void take_leading_position(lua_State *L, ScriptError *err, const char *msg)
+{
+  lua_Debug ar;
+  const char *full = NULL;
+  for (int level = 1; lua_getstack(L, level, &ar); level++) {
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+      full = ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : NULL;
+      break;
+    }
+  }
+  const char *names[2] = {err->source, full};
+  for (int i = 0; i < 2; i++) {
+    size_t n = names[i] ? strlen(names[i]) : 0;
+    if (n == 0 || strncmp(msg, names[i], n) != 0 || msg[n] != ':' || !isdigit((unsigned char)msg[n + 1])) continue;
+    char *end;
+    long line = strtol(msg + n + 1, &end, 10);
+    if (end[0] == ':' && end[1] == ' ' && line > 0 && line < 1000000000L) err->line = (int)line;
+    return;
+  }
+}
+
 static int message_handler(lua_State *L)
 {
   ScriptError *err = lua_touserdata(L, lua_upvalueindex(1));
@@ -873,6 +897,7 @@ static int message_handler(lua_State *L)
                                luaL_typename(L, 1));
   }
   msg = skip_repeated_position(msg);
+  if (err->line > 0) take_leading_position(L, err, msg);
   char habit[512];
   int has_habit = !budget_of(L)->killed && runtime_habit(L, msg, habit, sizeof habit);
   const char *hint = has_habit ? NULL : suggest_for_nil_global(L, msg);

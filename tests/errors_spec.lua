@@ -96,15 +96,19 @@ describe("GL errors", function()
       "inline.lua:4: glPushAttrib: GL_STACK_OVERFLOW: the stack is full; every push needs a pop")
   end)
 
-  it("a state call between glBegin and glEnd is reported at its own line, not at glEnd", function()
-    fails_with(in_display("glBegin(GL_QUADS)\nglEnable(GL_BLEND)\nglEnd()"),
-      "inline.lua:4: glEnable: not allowed between glBegin and glEnd (the open glBegin is at line 3); "
-      .. "only glVertex, glColor, glNormal, glTexCoord and glMaterial go there: move this call before the glBegin or after the glEnd")
+  it("a call GL refuses between glBegin and glEnd is blamed on the open glBegin's line, naming the call that found it", function()
+    local err = fails_with(in_display("glBegin(GL_QUADS)\nglEnable(GL_BLEND)\nglEnd()"),
+      "inline.lua:3: glBegin without glEnd: this glBegin(GL_QUADS) is still open at line 4, where glEnable found it "
+      .. "(only glVertex, glColor, glNormal, glTexCoord and glMaterial go between glBegin and glEnd); add glEnd() "
+      .. "after its last vertex, before the glEnable")
+    assert.are.equal(3, err.line)
   end)
 
   it("glBegin inside glBegin, glEnd or glEndList with nothing open are refused", function()
     fails_with(in_display("glBegin(GL_QUADS)\nglBegin(GL_QUADS)"),
-      "inline.lua:4: glBegin: called again before glEnd (the open glBegin is at line 3); close each glBegin with glEnd")
+      "inline.lua:3: glBegin without glEnd: this glBegin(GL_QUADS) is still open at line 4, where glBegin found it "
+      .. "(only glVertex, glColor, glNormal, glTexCoord and glMaterial go between glBegin and glEnd); add glEnd() "
+      .. "after its last vertex, before the glBegin")
     fails_with(in_display("glEnd()"), "inline.lua:3: glEnd: no glBegin is open; each glEnd closes one glBegin")
     fails_with(in_display("glEndList()"), "inline.lua:3: glEndList: no glNewList is open")
   end)

@@ -440,9 +440,9 @@ describe("GL state a failed scene leaves behind", function()
     for _, draws in ipairs({0, -1}) do
       local R = scene.state("glBegin(GL_POINTS)\nemit('refused', select(2, pcall(glPushMatrix)))\nglEnd()\n"
         .. "emit('depth', glGetIntegerv(GL_MODELVIEW_STACK_DEPTH))", {render = {draws = draws}})
-      assert.are.same({refused = "glPushMatrix: not allowed between glBegin and glEnd (the open glBegin is at line 3); "
-        .. "only glVertex, glColor, glNormal, glTexCoord and glMaterial go there: move this call before the glBegin "
-        .. "or after the glEnd", depth = 1}, R)
+      assert.are.same({refused = "inline.lua:3: glBegin without glEnd: this glBegin(GL_POINTS) is still open at line 4, "
+        .. "where glPushMatrix found it (only glVertex, glColor, glNormal, glTexCoord and glMaterial go between glBegin and "
+        .. "glEnd); add glEnd() after its last vertex, before the glPushMatrix", depth = 1}, R)
     end
   end)
 

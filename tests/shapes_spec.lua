@@ -336,8 +336,8 @@ describe("GLUT shape arguments", function()
   end)
 
   it("refuses a shape between glBegin and glEnd", function()
-    assert.matches("^shapes.lua:2: glutWireTeaspoon: not allowed between glBegin and glEnd",
-      scene_error("glBegin(GL_LINES) glutWireTeaspoon(1) glEnd()"))
+    assert.matches("^shapes.lua:2: glBegin without glEnd: this glBegin%(GL_LINES%) is still open at line 2, where "
+      .. "glutWireTeaspoon found it", scene_error("glBegin(GL_LINES) glutWireTeaspoon(1) glEnd()"))
   end)
 
   it("refuses a glRect*v corner that is not a table of two numbers of the form's type", function()
