@@ -132,6 +132,14 @@ static int has_code(const char *code)
   return 0;
 }
 
+/* Whether [from, to) holds code. */
+static int span_has_code(const char *from, const char *to)
+{
+  for (; from < to; from++)
+    if (!is_blank(*from)) return 1;
+  return 0;
+}
+
 static int is_name_char(char c)
 {
   return isalnum((unsigned char)c) || c == '_';
@@ -283,7 +291,7 @@ static int habit_compound(const char *code, char first, char *out, size_t size)
     const Compound *c = compound_at(code, p);
     if (!c) continue;
     const char *lhs = lvalue_start(code, p);
-    if (lhs == p || !has_code(lhs)) continue;
+    if (!span_has_code(lhs, p)) continue;
     const char *rhs = p + strlen(c->op), *stop = rhs;
     while (*stop && *stop != ';') stop++;
     char l[64], r[64], whole[96];
@@ -306,7 +314,7 @@ static int habit_increment(const char *code, const char *op, char *out, size_t s
   if (!p) return 0;
   const char *lhs = lvalue_start(code, p);
   char name[64], whole[96];
-  if (lhs < p && has_code(lhs) && !isdigit((unsigned char)*skip_blank(lhs))) {
+  if (span_has_code(lhs, p) && !isdigit((unsigned char)*skip_blank(lhs))) {
     snippet(name, sizeof name, lhs, p);
     snippet(whole, sizeof whole, lhs, p + 2);
   } else {
@@ -323,7 +331,7 @@ static int habit_arrow(const char *code, char *out, size_t size)
   const char *p = strstr(code, "->");
   if (!p || !is_name_char(p[2])) return 0;
   const char *lhs = lvalue_start(code, p);
-  if (lhs == p) return 0;
+  if (!span_has_code(lhs, p)) return 0;
   char l[64], f[64], whole[96];
   snippet(l, sizeof l, lhs, p);
   const char *e = p + 2;
