@@ -5,7 +5,7 @@ include config.mk
 COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
   bindings/gl_state.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
+  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/silent.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
   core/output_file.c core/c_habits.c

@@ -13,6 +13,7 @@
 #include <lauxlib.h>
 
 #include "enums.h"
+#include "silent.h"
 
 #define MAX_TRACKED_PUSHES 64
 
@@ -91,6 +92,7 @@ typedef struct BindState {
    * a stencil test reading a buffer nobody cleared sees the last frame. */
   unsigned cleared_bits;
   ScriptPos clear_pos;
+  SilentState silent;       /* what the silent-mistake warnings track */
 } BindState;
 
 enum { STACK_MODELVIEW, STACK_PROJECTION, STACK_TEXTURE };

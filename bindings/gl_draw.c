@@ -261,6 +261,7 @@ static int l_glBegin(lua_State *L)
   B->begin_mode = mode;
   if (!B->skipping) {
     gl_check(L, "glBegin");  /* anything pending belongs to earlier calls */
+    silent_draw(L, "glBegin", 0);
     glBegin(mode);
   }
   B->in_begin = 1;
@@ -282,6 +283,7 @@ static int l_glEnd(lua_State *L)
   glEnd();
   gl_check(L, "glEnd");
   draw_record(L, "glBegin", B->begin_mode);
+  silent_end(L);
   return 0;
 }
 
@@ -352,14 +354,14 @@ static int l_glVertex3i(lua_State *L) { BindState *B = vertex_call(L, 3, "glVert
 
 /* Current colour, normal and texture coordinate are state that outlives the
  * draw, so they are set even inside a skipped draw. */
-static int l_glColor3f(lua_State *L) { vertex_call(L, 3, "glColor3f"); GLfloat r = A(f, 1), g = A(f, 2), b = A(f, 3); glColor3f(r, g, b); return 0; }
-static int l_glColor4f(lua_State *L) { vertex_call(L, 4, "glColor4f"); GLfloat r = A(f, 1), g = A(f, 2), b = A(f, 3), a = A(f, 4); glColor4f(r, g, b, a); return 0; }
-static int l_glColor3d(lua_State *L) { vertex_call(L, 3, "glColor3d"); GLdouble r = A(d, 1), g = A(d, 2), b = A(d, 3); glColor3d(r, g, b); return 0; }
-static int l_glColor4d(lua_State *L) { vertex_call(L, 4, "glColor4d"); GLdouble r = A(d, 1), g = A(d, 2), b = A(d, 3), a = A(d, 4); glColor4d(r, g, b, a); return 0; }
+static int l_glColor3f(lua_State *L) { vertex_call(L, 3, "glColor3f"); GLfloat r = A(f, 1), g = A(f, 2), b = A(f, 3); silent_color(L, "glColor3f", 3, r, g, b, 1); glColor3f(r, g, b); return 0; }
+static int l_glColor4f(lua_State *L) { vertex_call(L, 4, "glColor4f"); GLfloat r = A(f, 1), g = A(f, 2), b = A(f, 3), a = A(f, 4); silent_color(L, "glColor4f", 4, r, g, b, a); glColor4f(r, g, b, a); return 0; }
+static int l_glColor3d(lua_State *L) { vertex_call(L, 3, "glColor3d"); GLdouble r = A(d, 1), g = A(d, 2), b = A(d, 3); silent_color(L, "glColor3d", 3, r, g, b, 1); glColor3d(r, g, b); return 0; }
+static int l_glColor4d(lua_State *L) { vertex_call(L, 4, "glColor4d"); GLdouble r = A(d, 1), g = A(d, 2), b = A(d, 3), a = A(d, 4); silent_color(L, "glColor4d", 4, r, g, b, a); glColor4d(r, g, b, a); return 0; }
 static int l_glColor3ub(lua_State *L) { vertex_call(L, 3, "glColor3ub"); GLubyte r = A(ub, 1), g = A(ub, 2), b = A(ub, 3); glColor3ub(r, g, b); return 0; }
 static int l_glColor4ub(lua_State *L) { vertex_call(L, 4, "glColor4ub"); GLubyte r = A(ub, 1), g = A(ub, 2), b = A(ub, 3), a = A(ub, 4); glColor4ub(r, g, b, a); return 0; }
-static int l_glNormal3f(lua_State *L) { vertex_call(L, 3, "glNormal3f"); GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3); glNormal3f(x, y, z); return 0; }
-static int l_glNormal3d(lua_State *L) { vertex_call(L, 3, "glNormal3d"); GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3); glNormal3d(x, y, z); return 0; }
+static int l_glNormal3f(lua_State *L) { vertex_call(L, 3, "glNormal3f")->silent.normals_given = 1; GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3); glNormal3f(x, y, z); return 0; }
+static int l_glNormal3d(lua_State *L) { vertex_call(L, 3, "glNormal3d")->silent.normals_given = 1; GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3); glNormal3d(x, y, z); return 0; }
 static int l_glTexCoord1f(lua_State *L) { vertex_call(L, 1, "glTexCoord1f"); GLfloat s = A(f, 1); glTexCoord1f(s); return 0; }
 static int l_glTexCoord2f(lua_State *L) { vertex_call(L, 2, "glTexCoord2f"); GLfloat s = A(f, 1), t = A(f, 2); glTexCoord2f(s, t); return 0; }
 static int l_glTexCoord3f(lua_State *L) { vertex_call(L, 3, "glTexCoord3f"); GLfloat s = A(f, 1), t = A(f, 2), r = A(f, 3); glTexCoord3f(s, t, r); return 0; }
@@ -379,9 +381,9 @@ static void vector_arg(lua_State *L, int n, const char *fn, GLfloat *out)
 
 static int l_glVertex2fv(lua_State *L) { GLfloat v[2]; vector_arg(L, 2, "glVertex2fv", v); BindState *B = bind_state(L); if (!B->skipping) { glVertex2fv(v); if (B->trace) trace_vertex(B->trace, v[0], v[1], 0, 1); } return 0; }
 static int l_glVertex3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glVertex3fv", v); BindState *B = bind_state(L); if (!B->skipping) { glVertex3fv(v); if (B->trace) trace_vertex(B->trace, v[0], v[1], v[2], 1); } return 0; }
-static int l_glColor3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glColor3fv", v); glColor3fv(v); return 0; }
-static int l_glColor4fv(lua_State *L) { GLfloat v[4]; vector_arg(L, 4, "glColor4fv", v); glColor4fv(v); return 0; }
-static int l_glNormal3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glNormal3fv", v); glNormal3fv(v); return 0; }
+static int l_glColor3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glColor3fv", v); silent_color(L, "glColor3fv", 3, v[0], v[1], v[2], 1); glColor3fv(v); return 0; }
+static int l_glColor4fv(lua_State *L) { GLfloat v[4]; vector_arg(L, 4, "glColor4fv", v); silent_color(L, "glColor4fv", 4, v[0], v[1], v[2], v[3]); glColor4fv(v); return 0; }
+static int l_glNormal3fv(lua_State *L) { GLfloat v[3]; vector_arg(L, 3, "glNormal3fv", v); bind_state(L)->silent.normals_given = 1; glNormal3fv(v); return 0; }
 
 /* glRect{s,i,f,d}(x1, y1, x2, y2) and glRect{s,i,f,d}v(v1, v2), where
  * C's two-element arrays are tables of two numbers. Each form converts as
@@ -445,6 +447,7 @@ static int rect_call(lua_State *L, const char *fn, RectType type, int vector)
   }
   if (B->in_begin) begin_left_open(L, fn);
   if (!draw_begin(L)) return 0;
+  silent_draw(L, fn, 0);
   if (vector) {
     GLshort s[4];
     GLint i4[4];

@@ -68,6 +68,7 @@ static int l_glMaterialfv(lua_State *L)
   values_arg(L, 3, pname, v);
   glMaterialfv(face, pname, v);
   gl_check(L, "glMaterialfv");
+  silent_material(L, "glMaterialfv", face, pname);
   return 0;
 }
 
@@ -79,6 +80,7 @@ static int l_glMaterialf(lua_State *L)
   scalar_only(L, pname, "glMaterialf");
   glMaterialf(face, pname, (GLfloat)check_finite(L, 3));
   gl_check(L, "glMaterialf");
+  silent_material(L, "glMaterialf", face, pname);
   return 0;
 }
 

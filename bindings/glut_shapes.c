@@ -27,6 +27,7 @@ static void shape_call(lua_State *L, const char *fn, int nargs)
   need_context(L, fn);
   check_nargs(L, nargs, fn);
   if (bind_state(L)->in_begin) begin_left_open(L, fn);
+  silent_draw(L, fn, 1);
 }
 
 /* Compiled into a display list a shape is all its vertices: a 1024 x 1024
