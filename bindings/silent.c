@@ -56,8 +56,8 @@ void silent_color_warn(lua_State *L, const char *fn, int n, const double *c)
   size_t g = 0, k = 0;
   for (int i = 0; i < n; i++) {
     double v = c[i], to = v < 0 ? 0 : v > 1 ? 1 : v;
-    g += (size_t)snprintf(given + g, sizeof given - g, "%s%.9g", i ? ", " : "", v);
-    k += (size_t)snprintf(clamped + k, sizeof clamped - k, "%s%.9g", i ? ", " : "", to);
+    g += (size_t)snprintf(given + g, sizeof given - g, "%s%.7g", i ? ", " : "", v);
+    k += (size_t)snprintf(clamped + k, sizeof clamped - k, "%s%.7g", i ? ", " : "", to);
     if (!is_byte(v)) bytes = 0;
   }
   char msg[400];

@@ -312,6 +312,34 @@ rule {
   end,
 }
 
+-- Silent mistakes: GL accepts the call and draws a wrong picture with no
+-- error. The sandbox warns of each at its line (bindings/silent.c and
+-- core/c_habits.c); each warning is a hint of its own here, in the
+-- sandbox's words: "lab.lua:12: glColor3f(255, 0, 0): ...".
+M.SILENT = {
+  {id = "color_out_of_range", text = "the float colour calls take components in [0, 1]"},
+  {id = "lighting_without_light", text = "with GL_LIGHTING on but no light enabled"},
+  {id = "light_without_normals", text = "but the script has given no normal"},
+  {id = "material_overridden", text = "has no effect: GL_COLOR_MATERIAL is enabled"},
+  {id = "boolean_compared_with_number", text = "in Lua true == 1 is false"},
+}
+
+-- The hints {id, message} for the warnings (as gs.render returns them,
+-- "path:line: warning: message") that name a silent mistake.
+function M.from_warnings(warnings)
+  local hints = {}
+  for _, w in ipairs(warnings or {}) do
+    for _, kind in ipairs(M.SILENT) do
+      if w:find(kind.text, 1, true) then
+        local where, said = w:match("^(.-): warning: (.*)$")
+        hints[#hints + 1] = {id = kind.id, message = where and (where .. ": " .. said) or w}
+        break
+      end
+    end
+  end
+  return hints
+end
+
 -- The rules worth running for this reference: those whose technique it
 -- uses and that it passes itself.
 function M.for_reference(r, ctx)

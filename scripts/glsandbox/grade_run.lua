@@ -11,6 +11,7 @@
 local gs = require "glsandbox"
 local lfs = require "lfs"
 local T = require "glsandbox.grade_trace"
+local grade_hints = require "glsandbox.grade_hints"
 
 local M = {}
 
@@ -271,6 +272,9 @@ function M.grade(job, ctx)
         end
       end
     end
+  end
+  for _, h in ipairs(grade_hints.from_warnings(res.warnings)) do
+    res.hints[#res.hints + 1] = {id = h.id, message = sentence(h.message)}
   end
   local score, max_score = 0, 0
   local rule_failures = {}
