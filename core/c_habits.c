@@ -454,11 +454,10 @@ static void parameter_names(const char *from, const char *to, char *dst, size_t 
     size_t n = (size_t)(e - s) < sizeof w - 1 ? (size_t)(e - s) : sizeof w - 1;
     memcpy(w, s, n);
     w[n] = '\0';
-    if (n > 0 && !(strcmp(w, "void") == 0 && !comma && o == 0))
-      o += (size_t)snprintf(dst + o, o < size ? size - o : 0, "%s%s", o ? ", " : "", w);
-    if (o >= size) {
-      dst[size - 1] = '\0';
-      return;
+    if (n > 0 && !(strcmp(w, "void") == 0 && !comma && o == 0)) {
+      int wrote = snprintf(dst + o, size - o, "%s%s", o ? ", " : "", w);
+      if (wrote < 0 || (size_t)wrote >= size - o) return;  /* cut: snprintf ended it */
+      o += (size_t)wrote;
     }
     from = comma ? comma + 1 : to;
   }
@@ -530,7 +529,7 @@ static int habit_for(const char *code, const char *raw, char *out, size_t size)
     snippet(step, sizeof step, s2 + 1, inside + strlen(inside));
   }
   /* init: [type] i = a */
-  char var[48] = "", type[48], first[48] = "", last[64] = "", by[48] = "";
+  char var[48] = "", type[48], first[48] = "", last[64] = "", by[64] = "";
   const char *p = init;
   for (;;) {
     const char *after = word_at(p, type, sizeof type);
