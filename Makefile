@@ -4,7 +4,7 @@ include config.mk
 
 COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
-  bindings/gl_state.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
+  bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
   bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/silent.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
@@ -24,7 +24,7 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps run test test-lua test-window bench install uninstall clean freeglut-ref
+.PHONY: all deps generate run test test-lua test-window bench install uninstall clean freeglut-ref
 
 all: build/glsandbox build/glsandbox-window
 
@@ -49,6 +49,11 @@ build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ)
 
 build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $^ $(WINDOW_LIBS)
+
+# The constant, kind and glGet tables (bindings/*_list.h) from the GL
+# registry; their output is committed, so a build never needs this.
+generate: build/.deps-build
+	lua5.4 tools/gl_tables/generate.lua
 
 # The lab in a window where there is a display, else rendered to a PNG.
 SCRIPT ?= examples/reflection/solution.lua

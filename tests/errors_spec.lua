@@ -20,7 +20,7 @@ local function fails_with(source, message, opts)
 end
 
 local CAPS = "GL_ALPHA_TEST, GL_BLEND, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHT0, "
-  .. "GL_LIGHTING, GL_NORMALIZE, GL_POLYGON_OFFSET_FILL, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_TEXTURE_2D and 25 more"
+  .. "GL_LIGHTING, GL_NORMALIZE, GL_POLYGON_OFFSET_FILL, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_TEXTURE_2D and 56 more"
 
 describe("arguments", function()
   it("a wrong argument type names the call, the argument and what it takes", function()
@@ -301,6 +301,29 @@ describe("the command line", function()
     assert.are.equal(1, code)
     assert.are.equal(script .. ":2: bad argument #1 to 'glEnable' (GL_GREATER is a comparison function, not a "
       .. "capability for glEnable/glDisable/glIsEnabled; expected one of " .. CAPS .. ")", err:match("^[^\n]*"))
+  end)
+
+  it("a misspelling with several equally close names gets the same suggestion in every fresh process", function()
+    -- Lua seeds its string hashes per process, so the order pairs() visits
+    -- the globals in differs from run to run; the suggestion must not.
+    local cases = {
+      {"function display()\n  glEnable(GL_LIGHT8)\nend\n", ":2: GL_LIGHT8 is not defined; did you mean GL_LIGHT0?"},
+      {"function drawWall1() end\nfunction drawWall2() end\nfunction drawWall3() end\n"
+        .. "function display()\n  drawWall4()\nend\n",
+       ":5: attempt to call a nil value (global 'drawWall4'); did you mean drawWall1?"},
+    }
+    for _, case in ipairs(cases) do
+      local script = temp_script(case[1])
+      local seen = {}
+      for _ = 1, 6 do
+        local code, _, err = run({"render", script, "-o", png})
+        assert.are.equal(1, code)
+        seen[#seen + 1] = err:match("^[^\n]*")
+      end
+      os.remove(script)
+      local want = script .. case[2]
+      assert.are.same({want, want, want, want, want, want}, seen)
+    end
   end)
 
   it("bad usage exits 2 with a one-line hint: unknown option, bad --size, missing -o, missing script file", function()
