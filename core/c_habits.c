@@ -397,7 +397,11 @@ static int habit_directive(const char *code, char *out, size_t size)
     snippet(value, sizeof value, v, code + strlen(code));
     if (*name) return say(out, size, "`#define` is C; Lua writes `local %s = %s`", name, *value ? value : "true");
   }
-  return say(out, size, "`#%s` is C; Lua has no preprocessor: use a `local` or an `if`", w);
+  static const char *const others[] = {"if", "ifdef", "ifndef", "else", "elif", "endif", "undef", "pragma", "error", NULL};
+  for (int i = 0; others[i]; i++)
+    if (strcmp(w, others[i]) == 0)
+      return say(out, size, "`#%s` is C; Lua has no preprocessor: use a `local` or an `if`", w);
+  return 0;
 }
 
 static int habit_ternary(const char *code, char *out, size_t size)

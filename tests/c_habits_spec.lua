@@ -134,9 +134,14 @@ describe("a parse error a C habit explains", function()
       .. "glsandbox provides GL, GLU and GLUT already; delete the line (a module of your own is `require \"name\"`)")
     parse_fails_with("x = 1\n#define HALF 1.5",
       "inline.lua:2: unexpected symbol near '#': `#define` is C; Lua writes `local HALF = 1.5`")
-    local frame, err, extras = scene.render("#!/usr/bin/env glsandbox\nfunction display() end\n")
-    assert.is_truthy(frame, err and err.message)
-    assert.are.same({}, extras.warnings)
+    parse_fails_with("x = 1\n#ifdef DEBUG",
+      "inline.lua:2: unexpected symbol near '#': `#ifdef` is C; Lua has no preprocessor: use a `local` or an `if`")
+    for _, first in ipairs({"#!/usr/bin/env glsandbox", "# a comment line"}) do
+      local frame, err, extras = scene.render(first .. "\nfunction display() end\n")
+      assert.is_truthy(frame, err and err.message)
+      assert.are.same({}, extras.warnings)
+    end
+    parse_fails_with("function display() end\n#!/usr/bin/env lua5.4\n", "inline.lua:2: unexpected symbol near '#'")
   end)
 
   it("an `#include` first line, which Lua skips, is a warning", function()
