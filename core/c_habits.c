@@ -602,13 +602,12 @@ static int habit_header(const char *code, const char *keyword, char *out, size_t
   const char *c = skip_blank(k + strlen(keyword));
   char cond[64], whole[96];
   const char *stop;
-  if (*c == '(') {
-    const char *close = matching(c);
-    if (!close) return 0;
+  const char *close = *c == '(' ? matching(c) : NULL;
+  const char *rest = close ? skip_blank(close + 1) : NULL;
+  if (close && (!has_code(rest) || (*rest == '{' && !has_code(rest + 1)))) {
+    /* `if (x) {` or `if (x)` alone: the parentheses are C's */
     snippet(cond, sizeof cond, c + 1, close);
-    stop = skip_blank(close + 1);
-    if (*stop == '{') stop++;
-    else stop = close + 1;
+    stop = *rest == '{' ? rest + 1 : close + 1;
   } else {
     const char *brace = strrchr(c, '{');
     if (!brace || has_code(brace + 1)) return 0;
