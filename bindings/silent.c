@@ -96,9 +96,10 @@ void silent_draw(lua_State *L, const char *fn, int gives_normals)
   BindState *B = bind_state(L);
   B->silent.lit_begin = 0;
   if (B->in_list || !glIsEnabled(GL_LIGHTING)) return;
+  int light = first_light_on();
+  if (light >= 0 && (gives_normals || B->silent.normals_given)) return;
   ScriptPos pos;
   caller_line(L, &pos);
-  int light = first_light_on();
   if (light < 0) {
     char msg[400];
     snprintf(msg, sizeof msg, "%s draws with GL_LIGHTING on but no light enabled, so lit faces get only the "
@@ -107,7 +108,6 @@ void silent_draw(lua_State *L, const char *fn, int gives_normals)
     warn_at(L, "no light", &pos, msg);
     return;
   }
-  if (gives_normals || B->silent.normals_given) return;
   if (strcmp(fn, "glBegin") == 0) B->silent.lit_begin = light + 1;  /* its glNormal calls may follow */
   else warn_no_normals(L, &pos, light);
 }

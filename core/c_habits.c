@@ -907,12 +907,22 @@ static int lint_decrement(const char *code, const char *raw, char *out, size_t s
              "decremented here)", name, name, name);
 }
 
+/* The calls that return GL booleans, Lua's true and false here: glIsEnabled,
+ * glIsList, ... and glGetBooleanv of one value. */
+static int returns_boolean(const char *p)
+{
+  char w[48];
+  const char *after = word_at(p, w, sizeof w);
+  if (*skip_blank(after) != '(') return 0;
+  return (strncmp(w, "glIs", 4) == 0 && isupper((unsigned char)w[4])) || strcmp(w, "glGetBooleanv") == 0;
+}
+
 /* `glIsEnabled(x) == 1`: GL's booleans are Lua's true and false here,
  * and true == 1 is false. */
 static int lint_boolean_compare(const char *code, char *out, size_t size)
 {
-  for (const char *p = strstr(code, "glIs"); p; p = strstr(p + 4, "glIs")) {
-    if (p > code && is_name_char(p[-1])) continue;
+  for (const char *p = strstr(code, "gl"); p; p = strstr(p + 2, "gl")) {
+    if ((p > code && is_name_char(p[-1])) || !returns_boolean(p)) continue;
     const char *e = operand_end(p);
     const char *op = skip_blank(e);
     const char *num = NULL, *left = p;

@@ -217,6 +217,17 @@ describe("valid Lua that a C habit gives another meaning", function()
       .. "  if 0 ~= glIsEnabled(GL_BLEND) then end\nend"))
   end)
 
+  it("comparing glGetBooleanv's or glIsList's result with a number warns too", function()
+    assert.are.same({
+      "inline.lua:2: warning: `glGetBooleanv(GL_DEPTH_WRITEMASK) == 0` is C; Lua writes "
+        .. "`glGetBooleanv(GL_DEPTH_WRITEMASK)` or `not glGetBooleanv(GL_DEPTH_WRITEMASK)` (glGetBooleanv returns "
+        .. "true or false here, and in Lua true == 1 is false)",
+      "inline.lua:3: warning: `glIsList(1) ~= 0` is C; Lua writes `glIsList(1)` or `not glIsList(1)` (glIsList "
+        .. "returns true or false here, and in Lua true == 1 is false)",
+    }, warnings_of("function display()\n  if glGetBooleanv(GL_DEPTH_WRITEMASK) == 0 then end\n"
+      .. "  if glIsList(1) ~= 0 then end\n  if glGetError() == 0 then end\nend"))
+  end)
+
   it("Lua comments, strings and real comparisons don't warn", function()
     assert.are.same({}, warnings_of("function display() -- draws nothing\n  local s = \"i--;\" -- i++\n"
       .. "  local on = glIsEnabled(GL_BLEND) == true\n  local n = 3 --[[ n-- ]]\nend--\n"))
