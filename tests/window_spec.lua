@@ -463,6 +463,28 @@ function display() end
     end)
   end)
 
+  describe("a student's mistakes", function()
+    it("a silent mistake warns once in the window's terminal over many frames; a C habit gets its Lua form", function()
+      local src = "glutInitWindowSize(32, 32)\nlocal frames = 0\nfunction display()\n  glColor3f(255, 0, 0)\n"
+        .. "  frames = frames + 1\n  if frames <= 5 then print('frame ' .. frames) end\n  glutPostRedisplay()\nend\n"
+      local w = open_window("silent", src)
+      local ok, e = pcall(function()
+        assert.is_truthy(poll(function() return read(w.out):find("frame 5\n", 1, true) end), read(w.err))
+        local warning = w.path .. ":4: warning: glColor3f(255, 0, 0): the float colour calls take components in "
+          .. "[0, 1] and GL clamps the rest, so this colour is (1, 0, 0); did you mean glColor3ub(255, 0, 0), which "
+          .. "takes 0 to 255?\n"
+        assert.are.equal(1, count(read(w.err), escape(warning)), read(w.err))
+        write(w.path, src:gsub("frames = frames %+ 1", "frames++", 1))
+        assert.is_truthy(poll(function()
+          return read(w.err):find(w.path .. ":5: syntax error near '+': `frames++` is C; Lua writes "
+            .. "`frames = frames + 1`\n", 1, true)
+        end), read(w.err))
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+  end)
+
   describe("a hostile script", function()
     it("can't make the window's own look-ups of idle and keyboard raise: they read the globals raw", function()
       -- Trusted, so it can reach _G's metatable; a sandboxed script can't.
