@@ -644,9 +644,9 @@ static int habit_brace(const char *code, char brace, char *out, size_t size)
   }
   const char *d = find_word(code, "do");
   if (d && skip_blank(d + 2) == p) return say(out, size, "`do {` is C; Lua writes `repeat` ... `until not (cond)`");
-  /* A brace after `)` or alone on its line opens a block; after `=` or
-   * `(` it is a Lua table. */
-  if (before == code || before[-1] == ')')
+  /* A brace after `)` opens a block; after `=` or `(` it is a Lua table,
+   * and alone on its line it may be either. */
+  if (before > code && before[-1] == ')')
     return say(out, size, "`{` opening a block is C; Lua writes `then`, `do` or nothing, and `end` to close it");
   return 0;
 }
@@ -768,7 +768,16 @@ static int habit_opened_at(const View *v, const char *words, char *out, size_t s
   if (!p) return 0;
   int k = atoi(p + 22);
   char code[LINE_MAX_SHOWN], raw[LINE_MAX_SHOWN];
-  if (k < 1 || line_of(v, k, 0, code, sizeof code) < 0 || line_of(v, k, 1, raw, sizeof raw) < 0) return 0;
+  if (k < 1 || line_of(v, k, 0, code, sizeof code) < 0) return 0;
+  /* A brace alone on its line: the header, if any, is the line above. */
+  if (*skip_blank(code) == '{' && !has_code(skip_blank(code) + 1)) {
+    k = previous_code_line(v, k, code, sizeof code);
+    if (k < 1) return 0;
+    if (!find_word(code, "for") && !find_word(code, "if") && !find_word(code, "while") &&
+        !habit_declaration(code, out, size))
+      return 0;
+  }
+  if (line_of(v, k, 1, raw, sizeof raw) < 0) return 0;
   *found = k;
   if (find_word(code, "for")) return habit_for(code, raw, out, size);
   if (find_word(code, "if")) return habit_header(code, "if", out, size);

@@ -109,6 +109,9 @@ describe("a parse error a C habit explains", function()
       .. "Lua writes `if x then` ... `end`")
     parse_fails_with("if (x)\n  y()\n",
       "inline.lua:2: 'then' expected near 'y': on line 1, `if (x)` is C; Lua writes `if x then` ... `end`")
+    parse_fails_with("if (x > 1)\n{\n  glBegin(GL_QUADS)\n  glEnd()\n}",
+      "inline.lua:4: '}' expected (to close '{' at line 2) near 'glEnd': on line 1, `if (x > 1)` is C; "
+      .. "Lua writes `if x > 1 then` ... `end`")
     parse_fails_with("while (going) {\n}",
       "inline.lua:2: 'do' expected near <eof>: on line 1, `while (going) {` is C; Lua writes `while going do` ... `end`")
   end)
@@ -164,6 +167,7 @@ describe("a parse error a C habit explains", function()
     parse_fails_with("if x then\n  y = 1\n", "inline.lua:3: 'end' expected (to close 'if' at line 1) near <eof>")
     parse_fails_with("t = \"a != b\" y", "inline.lua:1: syntax error near <eof>")
     parse_fails_with("if (a > b) and c\n  x()\nend", "inline.lua:2: 'then' expected near 'x'")
+    parse_fails_with("local faces =\n{\n  a = 1\n  b = 2\n}", "inline.lua:4: '}' expected (to close '{' at line 2) near 'b'")
   end)
 end)
 
