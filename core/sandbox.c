@@ -1012,9 +1012,8 @@ static const char *kept_source(lua_State *L, const char *path, size_t *len)
 {
   const char *text = NULL;
   sandbox_host_allocs(L, 1);
-  if (lua_getfield(L, LUA_REGISTRYINDEX, SOURCES_KEY) == LUA_TTABLE &&
-      lua_getfield(L, -1, path) == LUA_TSTRING) {
-    text = lua_tolstring(L, -1, len);
+  if (lua_getfield(L, LUA_REGISTRYINDEX, SOURCES_KEY) == LUA_TTABLE) {
+    if (lua_getfield(L, -1, path) == LUA_TSTRING) text = lua_tolstring(L, -1, len);
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
@@ -1044,8 +1043,8 @@ void sandbox_lint(lua_State *L, const char *path, void (*warn)(void *ud, const c
   c_habit_lint(text, len, lint_found, &sink);
 }
 
-/* The C habit behind a run-time error at the script's position `level`
- * up the stack, into out; 0 if none. */
+/* The C habit behind a run-time error, read against the line of the
+ * script's first frame up the stack, into out; 0 if none. */
 static int runtime_habit(lua_State *L, const char *msg, char *out, size_t size)
 {
   lua_Debug ar;
