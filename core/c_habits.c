@@ -493,20 +493,48 @@ static int habit_declaration(const char *code, char *out, size_t size)
     snippet(whole, sizeof whole, skip_blank(code), close + 1);
     return say(out, size, "`%s` is C; Lua writes `function %s(%s)` ... `end`", whole, name, params);
   }
-  while (*q == '[') {
-    const char *close = matching(q);
-    if (!close) break;
-    q = skip_blank(close + 1);
+  /* `int a = 1, b[2], *c;`: each declarator's name, and its value if any. */
+  char names[96] = "", values[96] = "";
+  size_t nn = 0, nv = 0;
+  int any_value = 0, count = 0;
+  const char *d = name_at;
+  while (*d && *d != ';') {
+    char w2[48];
+    d = skip_blank(d);
+    while (*d == '*') d = skip_blank(d + 1);
+    d = skip_blank(word_at(d, w2, sizeof w2));
+    while (*d == '[') {
+      const char *close = matching(d);
+      d = close ? skip_blank(close + 1) : d + strlen(d);
+    }
+    const char *value = NULL, *value_end = NULL;
+    if (*d == '=') {
+      value = d + 1;
+      int depth = 0;
+      for (; *d && *d != ';' && !(*d == ',' && depth == 0); d++) {
+        if (*d == '{' || *d == '(' || *d == '[') depth++;
+        else if ((*d == '}' || *d == ')' || *d == ']') && depth > 0) depth--;
+      }
+      value_end = d;
+      any_value = 1;
+    }
+    static const char nil[] = "nil";
+    char v[64];
+    snippet(v, sizeof v, value ? value : nil, value ? value_end : nil + 3);
+    if (*w2) {
+      nn += (size_t)snprintf(names + nn, nn < sizeof names ? sizeof names - nn : 0, "%s%s", count ? ", " : "", w2);
+      nv += (size_t)snprintf(values + nv, nv < sizeof values ? sizeof values - nv : 0, "%s%s", count ? ", " : "", v);
+      if (nn >= sizeof names || nv >= sizeof values) return 0;
+      count++;
+    }
+    if (*d != ',') break;
+    d++;
   }
-  const char *stop = q + strlen(q);
-  while (stop > q && (is_blank(stop[-1]) || stop[-1] == ';')) stop--;
-  char whole[96], rest[64];
+  if (count == 0) return 0;
+  char whole[96];
   snippet(whole, sizeof whole, skip_blank(code), code + strlen(code));
-  if (*q == '=') {
-    snippet(rest, sizeof rest, q + 1, stop);
-    return say(out, size, "`%s` is C; Lua writes `local %s = %s`", whole, name, rest);
-  }
-  return say(out, size, "`%s` is C; Lua writes `local %s`", whole, name);
+  if (any_value) return say(out, size, "`%s` is C; Lua writes `local %s = %s`", whole, names, values);
+  return say(out, size, "`%s` is C; Lua writes `local %s`", whole, names);
 }
 
 /* `for (int i = 0; i < 10; i++)`: the Lua loop when the three parts have
@@ -592,6 +620,19 @@ static int habit_for(const char *code, const char *raw, char *out, size_t size)
              whole);
 }
 
+/* Whether the code at p starts a statement (`return`, `y = 1`, `f()`)
+ * rather than going on with an expression (`and c`, `== 1`, `.. s`). */
+static int starts_statement(const char *p)
+{
+  char w[16];
+  word_at(p, w, sizeof w);
+  if (!*w || isdigit((unsigned char)*w)) return 0;
+  static const char *const ops[] = {"and", "or", "then", "do", NULL};
+  for (int i = 0; ops[i]; i++)
+    if (strcmp(w, ops[i]) == 0) return 0;
+  return 1;
+}
+
 /* `if (x) {`, `} else if (x) {` and `while (x) {`: keyword is "if" or "while". */
 static int habit_header(const char *code, const char *keyword, char *out, size_t size)
 {
@@ -604,8 +645,8 @@ static int habit_header(const char *code, const char *keyword, char *out, size_t
   const char *stop;
   const char *close = *c == '(' ? matching(c) : NULL;
   const char *rest = close ? skip_blank(close + 1) : NULL;
-  if (close && (!has_code(rest) || (*rest == '{' && !has_code(rest + 1)))) {
-    /* `if (x) {` or `if (x)` alone: the parentheses are C's */
+  if (close && (!has_code(rest) || *rest == '{' || starts_statement(rest))) {
+    /* `if (x) {`, `if (x) return;` or `if (x)` alone: the parentheses are C's */
     snippet(cond, sizeof cond, c + 1, close);
     stop = *rest == '{' ? rest + 1 : close + 1;
   } else {
@@ -746,13 +787,18 @@ static int habit_at_token(const char *code, const char *raw, const char *tok, co
 
 /* A C `if`/`while` header up to 30 lines above the error that Lua read as
  * a call: Lua says "'then' expected" at whatever comes after its braces. */
-static int habit_header_above(const View *v, int line, const char *keyword, char *out, size_t size, int *found)
+static int habit_header_above(const View *v, int line, const char *tok, const char *keyword, char *out, size_t size,
+                              int *found)
 {
   char code[LINE_MAX_SHOWN];
   const char *lua_word = strcmp(keyword, "while") == 0 ? "do" : "then";
   for (int k = line; k >= 1 && k > line - 30; k--) {
     if (line_of(v, k, 0, code, sizeof code) < 0) continue;
-    if (!find_word(code, keyword)) continue;
+    const char *at = find_word(code, keyword);
+    if (!at) continue;
+    /* On Lua's line, a header after its token is one Lua has not read yet. */
+    const char *t = k == line && is_name_char(*tok) ? find_word(code, tok) : NULL;
+    if (t && t < at) continue;
     if (find_word(code, lua_word)) return 0;
     *found = k;
     return habit_header(code, keyword, out, size);
@@ -798,10 +844,10 @@ int c_habit_syntax(const char *text, size_t len, int line, const char *words, ch
   if (!have_line) code[0] = '\0';
   if (have_line && line_of(&v, line, 1, raw, sizeof raw) >= 0)
     ok = habit_at_token(code, raw, tok, words, sentence, sizeof sentence);
-  if (!ok && strstr(words, "'then' expected")) ok = habit_header_above(&v, line, "if", sentence, sizeof sentence, &where);
+  if (!ok && strstr(words, "'then' expected")) ok = habit_header_above(&v, line, tok, "if", sentence, sizeof sentence, &where);
   if (!ok && strstr(words, "'do' expected")) {
-    ok = habit_header_above(&v, line, "while", sentence, sizeof sentence, &where);
-    if (!ok) ok = habit_header_above(&v, line, "for", sentence, sizeof sentence, &where);
+    ok = habit_header_above(&v, line, tok, "while", sentence, sizeof sentence, &where);
+    if (!ok) ok = habit_header_above(&v, line, tok, "for", sentence, sizeof sentence, &where);
   }
   if (!ok) ok = habit_opened_at(&v, words, sentence, sizeof sentence, &where);
   /* The statement that went wrong began on an earlier line when Lua's

@@ -112,6 +112,12 @@ describe("a parse error a C habit explains", function()
     parse_fails_with("if (x > 1)\n{\n  glBegin(GL_QUADS)\n  glEnd()\n}",
       "inline.lua:4: '}' expected (to close '{' at line 2) near 'glEnd': on line 1, `if (x > 1)` is C; "
       .. "Lua writes `if x > 1 then` ... `end`")
+    parse_fails_with("if (x) { y = 1; }",
+      "inline.lua:1: 'then' expected near <eof>: `if (x) {` is C; Lua writes `if x then` ... `end`")
+    parse_fails_with("if (done) return;",
+      "inline.lua:1: 'then' expected near 'return': `if (done)` is C; Lua writes `if done then` ... `end`")
+    parse_fails_with("if (x) {\n  y = 1;\n} else if (z) {\n  y = 2;\n}",
+      "inline.lua:3: 'then' expected near 'else': on line 1, `if (x) {` is C; Lua writes `if x then` ... `end`")
     parse_fails_with("while (going) {\n}",
       "inline.lua:2: 'do' expected near <eof>: on line 1, `while (going) {` is C; Lua writes `while going do` ... `end`")
   end)
@@ -130,6 +136,9 @@ describe("a parse error a C habit explains", function()
       .. "Lua writes `function drawFloor(n, half)` ... `end`")
     parse_fails_with("int count = 3;", "inline.lua:1: syntax error near 'count': `int count = 3;` is C; Lua writes `local count = 3`")
     parse_fails_with("float half;", "inline.lua:1: syntax error near 'half': `float half;` is C; Lua writes `local half`")
+    parse_fails_with("int i, j;", "inline.lua:1: syntax error near 'i': `int i, j;` is C; Lua writes `local i, j`")
+    parse_fails_with("int a = 1, b[2] = {1, 2}, *c;", "inline.lua:1: syntax error near 'a': "
+      .. "`int a = 1, b[2] = {1, 2}, *c;` is C; Lua writes `local a, b, c = 1, {1, 2}, nil`")
     parse_fails_with("GLfloat white[4] = {1, 1, 1, 1};", "inline.lua:1: syntax error near 'white': "
       .. "`GLfloat white[4] = {1, 1, 1, 1};` is C; Lua writes `local white = {1, 1, 1, 1}`")
   end)
