@@ -247,6 +247,30 @@ describe("valid Lua that a C habit gives another meaning", function()
   end)
 end)
 
+describe("text made of C and Lua tokens", function()
+  it("always ends in a frame or a message that names the script's line", function()
+    local tokens = {"x", "i", "(", ")", "{", "}", "[", "]", "!", "=", "==", "!=", "&&", "||", "&", "|", "+", "++",
+      "+=", "-", "--", "-=", "->", ">", "<", "<<=", "*", "/", "//", "/*", "*/", "%", "^", "#", "#include", "#define",
+      "?", ":", ";", ",", ".", "\"", "'", "[[", "]]", "--[[", "1.0f", "10L", "for", "if", "while", "else", "do",
+      "then", "end", "function", "void", "int", "float", "GLfloat", "NULL", "printf", "glIsEnabled", "\n", "\n",
+      " ", "\t", "1", "0", "cells", "local", "return", "\\", "x--;", "display"}
+    local seed = 1
+    local function rand(n)  -- a fixed sequence, the same every run
+      seed = (seed * 1103515245 + 12345) % 2147483648
+      return seed % n + 1
+    end
+    for _ = 1, 300 do
+      local parts = {}
+      for k = 1, rand(30) do parts[k] = tokens[rand(#tokens)] .. (rand(3) == 1 and " " or "") end
+      local text = table.concat(parts)
+      local frame, err = scene.render(text .. "\nfunction display() end\n", {max_instructions = 100000})
+      if not frame then
+        assert.is_truthy(err.message:match("^inline%.lua:"), text .. "\n=> " .. err.message)
+      end
+    end
+  end)
+end)
+
 -- Every script of the tree: no habit sentence in its warnings, or in its
 -- error if it has one (the corpus has scripts that fail on purpose).
 local function lua_files(dir, out)
