@@ -281,11 +281,12 @@ local function lua_files(dir, out)
 end
 
 describe("no false habit sentences", function()
-  it("in any example, lab step, corpus script or test data script", function()
+  it("in any example, lab step, corpus script, test data script or C twin's Lua script", function()
     local files = {}
     lua_files(scene.ROOT .. "/examples", files)
     lua_files(scene.TESTS .. "/corpus", files)
     lua_files(scene.TESTS .. "/data", files)
+    lua_files(scene.TESTS .. "/twins", files)
     assert.is_true(#files >= 40, "found " .. #files .. " scripts")
     local rendered = 0
     for _, path in ipairs(files) do

@@ -139,9 +139,10 @@ end)
 -- warning. tests/data/state_dirty.lua is left out: it sets every state it
 -- can on purpose, a material under GL_COLOR_MATERIAL among them.
 describe("no false warnings", function()
-  it("on the examples, the corpus and the test data scenes", function()
+  it("on the examples, the corpus, the test data scenes and the C twins' Lua scripts", function()
     local ls = assert(io.popen("find '" .. scene.ROOT .. "/examples' '" .. scene.TESTS .. "/corpus' '"
-      .. scene.TESTS .. "/data' -name '*.lua' -not -name '*_spec.lua' -not -name 'state_dirty.lua' | sort"))
+      .. scene.TESTS .. "/data' '" .. scene.TESTS .. "/twins' -name '*.lua' -not -name '*_spec.lua' "
+      .. "-not -name 'state_dirty.lua' | sort"))
     local rendered = 0
     for path in ls:lines() do
       local frame, _, extras = gs.render(path, {size = 16, frames = 2, max_instructions = 2000000, max_seconds = 2})
