@@ -5,10 +5,10 @@ include config.mk
 COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
   bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/glut_callbacks.c \
+  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/glut_callbacks.c bindings/silent.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
-  core/output_file.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c
+  core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c core/surface_fbo.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c core/backend_glut.c core/keep.c
 
