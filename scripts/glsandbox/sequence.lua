@@ -8,12 +8,12 @@ local buffer_output = require "glsandbox.buffer_output"
 local M = {}
 
 M.HELP = [[
-  --every K                with --frames N: write frames 0, K, 2K, ... (default 1)
-                           as a sequence, numbered 0, 1, 2, ... in OUT's name:
-                           -o 'frame%03d.png' writes frame000.png, frame001.png...
-                           (exactly one %d, or %03d for a width up to 9; %% for
-                           a literal %); -o anim.gif writes an
-                           animated GIF (K/60 s a frame, at least 2/100 s)
+  --every K                with --frames N, write frames 0, K, 2K, ... (default
+                           every frame) as a sequence numbered 0, 1, 2, ...:
+                           -o 'frame%03d.png' writes frame000.png, frame001.png
+                           and on (one %d, or %03d for a width up to 9; %% for
+                           a literal %); -o anim.gif writes an animated GIF,
+                           K/60 s a frame (at least 2/100 s), looping
 ]]
 
 local function is_gif(path) return path:lower():match("%.gif$") ~= nil end
