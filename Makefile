@@ -3,9 +3,9 @@
 include config.mk
 
 COMMON_SRC = \
-  bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
-  bindings/gl_state.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c \
+  bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c bindings/warn_log.c \
+  bindings/gl_state.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_lists.c bindings/list_graph.c \
+  bindings/gl_get.c bindings/gl_light.c bindings/glut.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c
 HEADLESS_SRC = core/main.c core/backend_osmesa.c

@@ -13,10 +13,12 @@ void bind_state_init(BindState *B)
   B->draw_limit = -1;
 }
 
+/* The sink is the scene's caller's, still there while the scene is freed:
+ * the closing count of held-back warnings goes out last. */
 void bind_state_free(BindState *B)
 {
-  free(B->items_of_list);
-  B->items_of_list = NULL;
+  warn_log_close(&B->warn_log, B->warn, B->warn_ud);
+  list_book_free(B);
 }
 
 void bindings_open(lua_State *L)
@@ -34,6 +36,7 @@ void bindings_open(lua_State *L)
   open_gl_state(L);
   open_gl_matrix(L);
   open_gl_draw(L);
+  open_gl_lists(L);
   open_gl_get(L);
   open_gl_light(L);
   open_glut(L);

@@ -13,6 +13,7 @@
 #include <lauxlib.h>
 
 #include "enums.h"
+#include "warn_log.h"
 
 #define MAX_TRACKED_PUSHES 64
 
@@ -25,6 +26,7 @@
 #define MAX_LIST_ITEMS (1 << 22)
 
 typedef struct Trace Trace;
+typedef struct ListGraph ListGraph;
 
 typedef enum { PHASE_LOAD, PHASE_INIT, PHASE_DISPLAY, PHASE_CALLBACK } Phase;
 
@@ -53,7 +55,8 @@ typedef struct BindState {
   ScriptPos begin_pos;
   GLenum begin_mode;
   int in_list;              /* between glNewList and glEndList */
-  GLenum list_mode;
+  GLenum list_mode;         /* as GL compiles it: always GL_COMPILE */
+  int list_execute;         /* GL_COMPILE_AND_EXECUTE: called at its glEndList */
   GLuint list_name;
   GLuint list_max;          /* the highest list name this scene used */
   ScriptPos list_pos;
@@ -61,6 +64,7 @@ typedef struct BindState {
    * list's share, and each name's share (NULL until the first list). */
   long list_items, compiling_items;
   int *items_of_list;       /* MAX_LIST_NAME + 1 entries */
+  ListGraph *list_graph;    /* which lists call which (NULL until the first list) */
 
   GLenum matrix_mode;
   PushStack stacks[3];      /* modelview, projection, texture */
@@ -74,10 +78,12 @@ typedef struct BindState {
   int skipping;             /* inside a skipped glBegin/glEnd */
   Trace *trace;             /* NULL unless the caller asked for a trace */
 
-  /* Teaching warnings, each printed once per scene. */
+  /* Teaching warnings: some once per scene (the `warned` bits), all
+   * through the log, which drops repeats and caps them. */
   unsigned warned;
-  void (*warn)(void *ud, const char *source, int line, const char *msg);
+  WarnSink warn;
   void *warn_ud;
+  WarnLog warn_log;
   double time_ms;           /* glutGet(GLUT_ELAPSED_TIME) */
 
   /* What the top level asked for with glutInitDisplayMode/WindowSize. */
@@ -129,20 +135,27 @@ int opt_vec3_field(lua_State *L, int t, const char *key, double out[3], const ch
  * where, copied. */
 int caller_line(lua_State *L, ScriptPos *pos);
 void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...);
+/* A warning placed at a position of its own (where a mask was turned off). */
+void bind_warn_at(BindState *B, const char *source, int line, const char *msg);
 /* }====== */
 
 /* {====== draws (gl_draw.c): counted for step mode and the trace */
 int draw_begin(lua_State *L);  /* 0: skip this draw */
 void draw_end(lua_State *L, const char *call);
+/* }====== */
+
+/* {====== display lists (gl_lists.c) */
 /* A call that GL records into the open display list, if one is open,
  * costing n items of MAX_LIST_ITEMS; raises the error when full. */
 void list_charge(lua_State *L, BindState *B, long n);
-/* glEndList, with the open list's items booked to its name. */
+/* glEndList, with the open list's items and calls booked to its name. */
 void list_close(BindState *B);
-/* Reads back what glCallList or glPopAttrib may have changed behind the
- * bindings: the matrix mode and the stack depths. */
-void resync_matrix_state(lua_State *L, BindState *B);
+void list_book_free(BindState *B);
 /* }====== */
+
+/* Reads back what glCallList or glPopAttrib may have changed behind the
+ * bindings: the matrix mode and the stack depths (gl_matrix.c). */
+void resync_matrix_state(lua_State *L, BindState *B);
 
 enum {
   WARN_STENCIL_NO_BUFFER = 1u << 0,
@@ -160,6 +173,7 @@ enum {
 void open_gl_state(lua_State *L);
 void open_gl_matrix(lua_State *L);
 void open_gl_draw(lua_State *L);
+void open_gl_lists(lua_State *L);
 void open_gl_get(lua_State *L);
 void open_gl_light(lua_State *L);
 void open_glut(lua_State *L);

@@ -204,5 +204,10 @@ void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
   va_end(ap);
   ScriptPos pos;
   caller_line(L, &pos);
-  if (B->warn) B->warn(B->warn_ud, pos.source, pos.line, msg);
+  bind_warn_at(B, pos.source, pos.line, msg);
+}
+
+void bind_warn_at(BindState *B, const char *source, int line, const char *msg)
+{
+  warn_log_emit(&B->warn_log, B->warn, B->warn_ud, source, line, msg);
 }

@@ -1,17 +1,14 @@
-/* Drawing: glBegin/glEnd with the per-vertex calls, glRect and display
- * lists. Every glBegin/glEnd pair, glCallList and GLUT shape is one "draw":
+/* Drawing: glBegin/glEnd with the per-vertex calls, and glRect (display
+ * lists are gl_lists.c). Every glBegin/glEnd pair, glCallList and GLUT shape is one "draw":
  * counted for step mode (draws past the limit are skipped while state calls
  * still run), and recorded in the trace when one is asked for. */
 #include "bindings.h"
 #include "trace.h"
-#include "../core/gl_defaults.h"
-#include "../core/sandbox.h"
 
 #include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 /* {====== draws */
@@ -102,7 +99,7 @@ static void warn_stencil_not_cleared(lua_State *L)
              "this glClear does not clear the stencil buffer, but %s uses the stencil test: "
              "it reads the values the last frame left. Add GL_STENCIL_BUFFER_BIT to this glClear",
              where);
-    B->warn(B->warn_ud, B->clear_pos.source, B->clear_pos.line, msg);
+    bind_warn_at(B, B->clear_pos.source, B->clear_pos.line, msg);
     return;
   }
   draw_warn(L, WARN_STENCIL_NOT_CLEARED,
@@ -405,181 +402,6 @@ static int l_glRectf(lua_State *L)
 
 /* }====== */
 
-/* {====== display lists */
-
-void list_charge(lua_State *L, BindState *B, long n)
-{
-  if (B->list_items + B->compiling_items + n > MAX_LIST_ITEMS)
-    luaL_error(L, "display list %d is full: the scene's lists hold %d calls and vertices, the most glsandbox "
-               "keeps (GL stores them outside the script's memory budget). Compile geometry once, in init(), "
-               "and free lists no longer called with glDeleteLists", (int)B->list_name, MAX_LIST_ITEMS);
-  B->compiling_items += n;
-}
-
-/* What a list holds is known when it ends: its items replace the name's old ones. */
-void list_close(BindState *B)
-{
-  glEndList();
-  B->in_list = 0;
-  int *held = &B->items_of_list[B->list_name];
-  B->list_items += B->compiling_items - *held;
-  *held = (int)B->compiling_items;
-  B->compiling_items = 0;
-}
-
-/* The first of range free names in 1..MAX_LIST_NAME, or 0: the search
- * Mesa makes when its quick answer doesn't fit. */
-static GLuint lowest_free_names(GLsizei range)
-{
-  GLsizei run = 0;
-  for (GLuint name = 1; name <= MAX_LIST_NAME; name++) {
-    run = glIsList(name) ? 0 : run + 1;
-    if (run == range) return name - (GLuint)range + 1;
-  }
-  return 0;
-}
-
-/* Mesa answers one past the highest name the context ever used, and a
- * context kept from an earlier scene remembers that scene's names too. The
- * answer is made here from this scene's names alone, so a kept context
- * gives what a fresh one would; the names are taken as Mesa takes them,
- * with empty lists. */
-static int l_glGenLists(lua_State *L)
-{
-  BindState *B = bind_state(L);
-  need_context(L, "glGenLists");
-  check_nargs(L, 1, "glGenLists");
-  GLsizei range = (GLsizei)check_range(L, 1, 1, MAX_LIST_NAME);
-  GLuint first;
-  if (B->in_list) {
-    /* No glNewList while compiling: GL's own answer, which must still fit. */
-    first = glGenLists(range);
-    if (first != 0 && first + (GLuint)range - 1 > MAX_LIST_NAME) {
-      glDeleteLists(first, range);
-      first = 0;
-    }
-  } else {
-    first = B->list_max + (GLuint)range <= MAX_LIST_NAME ? B->list_max + 1 : lowest_free_names(range);
-    for (GLsizei i = 0; first != 0 && i < range; i++) {
-      glNewList(first + (GLuint)i, GL_COMPILE);
-      glEndList();
-    }
-  }
-  gl_check(L, "glGenLists");
-  if (first == 0)
-    return luaL_error(L, "glGenLists: no %d consecutive list names are free in 1..%d, the names glsandbox "
-                      "allows; delete lists no longer needed with glDeleteLists", (int)range, MAX_LIST_NAME);
-  gl_defaults_note_lists(first, (unsigned)range);
-  if (first + (GLuint)range - 1 > B->list_max) B->list_max = first + (GLuint)range - 1;
-  lua_pushinteger(L, first);
-  return 1;
-}
-
-static int l_glNewList(lua_State *L)
-{
-  BindState *B = bind_state(L);
-  need_context(L, "glNewList");
-  check_nargs(L, 2, "glNewList");
-  GLuint list = (GLuint)check_range(L, 1, 1, MAX_LIST_NAME);
-  GLenum mode = enum_check(L, 2, K_LIST_MODE);
-  if (B->in_list) return luaL_error(L, "glNewList: a list is already being compiled; call glEndList first");
-  if (B->in_begin) return luaL_error(L, "glNewList: not allowed between glBegin and glEnd");
-  if (!B->items_of_list) {
-    B->items_of_list = calloc(MAX_LIST_NAME + 1, sizeof *B->items_of_list);
-    if (!B->items_of_list) return luaL_error(L, "glNewList: out of memory");
-  }
-  glNewList(list, mode);
-  gl_check(L, "glNewList");
-  gl_defaults_note_lists(list, 1);
-  if (list > B->list_max) B->list_max = list;
-  B->in_list = 1;
-  B->list_mode = mode;
-  B->list_name = list;
-  B->compiling_items = 0;
-  caller_line(L, &B->list_pos);
-  return 0;
-}
-
-static int l_glEndList(lua_State *L)
-{
-  BindState *B = bind_state(L);
-  /* Not need_context: that charges the open list, and a full list must
-   * still be closable. Without a context no list can be open. */
-  if (!B->has_context) need_context(L, "glEndList");
-  check_nargs(L, 0, "glEndList");
-  if (!B->in_list) return luaL_error(L, "glEndList: no glNewList is open");
-  if (B->in_begin) return luaL_error(L, "glEndList: the list's glBegin (line %d) has no glEnd", B->begin_pos.line);
-  list_close(B);
-  gl_check(L, "glEndList");
-  return 0;
-}
-
-/* A list may push or pop matrices, and glPopAttrib restores the matrix
- * mode: read them back afterwards. */
-void resync_matrix_state(lua_State *L, BindState *B)
-{
-  static const GLenum q[3] = {GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH, GL_TEXTURE_STACK_DEPTH};
-  ScriptPos here;
-  caller_line(L, &here);
-  for (int s = 0; s < 3; s++) {
-    GLint d = 1;
-    glGetIntegerv(q[s], &d);
-    /* A push made inside a list is reported at the glCallList. */
-    for (int i = B->stacks[s].depth; i < d && i < MAX_TRACKED_PUSHES; i++) B->stacks[s].pos[i] = here;
-    B->stacks[s].depth = d;
-  }
-  GLint mode = GL_MODELVIEW;
-  glGetIntegerv(GL_MATRIX_MODE, &mode);
-  B->matrix_mode = (GLenum)mode;
-}
-
-static int l_glCallList(lua_State *L)
-{
-  BindState *B = bind_state(L);
-  need_context(L, "glCallList");
-  check_nargs(L, 1, "glCallList");
-  GLuint list = (GLuint)check_range(L, 1, 1, UINT32_MAX);
-  if (B->in_begin) return luaL_error(L, "glCallList: call it outside glBegin/glEnd here, so its draws are counted");
-  if (!glIsList(list))
-    bind_warn(L, 0, "glCallList(%u): list %u was never compiled with glNewList/glEndList, so nothing is drawn",
-              list, list);
-  if (!draw_begin(L)) return 0;
-  sandbox_note_position(L);  /* nested lists can run for minutes in this one call */
-  glCallList(list);
-  gl_check(L, "glCallList");
-  if (!(B->in_list && B->list_mode == GL_COMPILE)) resync_matrix_state(L, B);
-  draw_record(L, "glCallList", 0);
-  return 0;
-}
-
-static int l_glDeleteLists(lua_State *L)
-{
-  BindState *B = bind_state(L);
-  need_context(L, "glDeleteLists");
-  check_nargs(L, 2, "glDeleteLists");
-  GLuint list = (GLuint)check_range(L, 1, 0, UINT32_MAX);
-  GLsizei range = (GLsizei)check_range(L, 2, 0, MAX_LIST_NAME);
-  glDeleteLists(list, range);
-  gl_check(L, "glDeleteLists");
-  /* GL deletes at once, even the list being compiled (its new contents
-   * still arrive at glEndList). */
-  for (lua_Integer name = list; B->items_of_list && name < (lua_Integer)list + range && name <= MAX_LIST_NAME; name++) {
-    B->list_items -= B->items_of_list[name];
-    B->items_of_list[name] = 0;
-  }
-  return 0;
-}
-
-static int l_glIsList(lua_State *L)
-{
-  need_context(L, "glIsList");
-  check_nargs(L, 1, "glIsList");
-  lua_pushboolean(L, glIsList((GLuint)check_range(L, 1, 0, UINT32_MAX)));
-  return 1;
-}
-
-/* }====== */
-
 static const luaL_Reg draw_funcs[] = {
   {"glBegin", l_glBegin}, {"glEnd", l_glEnd},
   {"glVertex2f", l_glVertex2f}, {"glVertex3f", l_glVertex3f}, {"glVertex4f", l_glVertex4f},
@@ -593,8 +415,6 @@ static const luaL_Reg draw_funcs[] = {
   {"glTexCoord1f", l_glTexCoord1f}, {"glTexCoord2f", l_glTexCoord2f},
   {"glTexCoord3f", l_glTexCoord3f}, {"glTexCoord4f", l_glTexCoord4f}, {"glTexCoord2d", l_glTexCoord2d},
   {"glRectf", l_glRectf},
-  {"glGenLists", l_glGenLists}, {"glNewList", l_glNewList}, {"glEndList", l_glEndList},
-  {"glCallList", l_glCallList}, {"glDeleteLists", l_glDeleteLists}, {"glIsList", l_glIsList},
   {NULL, NULL}
 };
 

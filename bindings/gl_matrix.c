@@ -241,6 +241,25 @@ static int l_gluLookAt(lua_State *L)
   return 0;
 }
 
+/* A list may push or pop matrices, and glPopAttrib restores the matrix
+ * mode: read them back afterwards. */
+void resync_matrix_state(lua_State *L, BindState *B)
+{
+  static const GLenum q[3] = {GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH, GL_TEXTURE_STACK_DEPTH};
+  ScriptPos here;
+  caller_line(L, &here);
+  for (int s = 0; s < 3; s++) {
+    GLint d = 1;
+    glGetIntegerv(q[s], &d);
+    /* A push made inside a list is reported at the glCallList. */
+    for (int i = B->stacks[s].depth; i < d && i < MAX_TRACKED_PUSHES; i++) B->stacks[s].pos[i] = here;
+    B->stacks[s].depth = d;
+  }
+  GLint mode = GL_MODELVIEW;
+  glGetIntegerv(GL_MATRIX_MODE, &mode);
+  B->matrix_mode = (GLenum)mode;
+}
+
 static const luaL_Reg matrix_funcs[] = {
   {"glMatrixMode", l_glMatrixMode}, {"glLoadIdentity", l_glLoadIdentity},
   {"glPushMatrix", l_glPushMatrix}, {"glPopMatrix", l_glPopMatrix},

@@ -1,7 +1,11 @@
 #include "trace.h"
 
+#include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+static int add_source(Trace *t, const char *name, size_t len);
 
 Trace *trace_new(int width, int height, int has_stencil)
 {
@@ -13,7 +17,8 @@ Trace *trace_new(int width, int height, int has_stencil)
   t->has_stencil = has_stencil;
   t->before_color = malloc(px * 4);
   t->before_stencil = has_stencil ? malloc(px) : NULL;
-  if (!t->before_color || (has_stencil && !t->before_stencil)) {
+  if (!t->before_color || (has_stencil && !t->before_stencil) ||
+      add_source(t, TRACE_UNKNOWN_SOURCE, strlen(TRACE_UNKNOWN_SOURCE)) != 0) {
     trace_free(t);
     return NULL;
   }
@@ -25,6 +30,8 @@ void trace_free(Trace *t)
   if (!t) return;
   free(t->draws);
   for (int i = 0; i < t->nsources; i++) free(t->sources[i]);
+  free(t->sources);
+  free(t->source_slots);
   free(t->before_color);
   free(t->before_stencil);
   free(t);
@@ -36,15 +43,77 @@ void trace_reset(Trace *t)
   t->truncated = 0;
 }
 
+static size_t name_hash(const char *name)
+{
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char *p = (const unsigned char *)name; *p; p++) {
+    h ^= *p;
+    h *= 0x100000001b3ull;
+  }
+  return (size_t)h;
+}
+
+/* Twice the names, so probes stay short. */
+static int grow_slots(Trace *t)
+{
+  size_t n = t->nslots ? t->nslots * 2 : 64;
+  int *slots = calloc(n, sizeof *slots);
+  if (!slots) return -1;
+  for (int i = 0; i < t->nsources; i++) {
+    size_t k = name_hash(t->sources[i]) & (n - 1);
+    while (slots[k]) k = (k + 1) & (n - 1);
+    slots[k] = i + 1;
+  }
+  free(t->source_slots);
+  t->source_slots = slots;
+  t->nslots = n;
+  return 0;
+}
+
+/* The slot that holds name, or the empty one where it would go. */
+static size_t find_slot(const Trace *t, const char *name)
+{
+  size_t k = name_hash(name) & (t->nslots - 1);
+  while (t->source_slots[k] && strcmp(t->sources[t->source_slots[k] - 1], name) != 0)
+    k = (k + 1) & (t->nslots - 1);
+  return k;
+}
+
+/* Adds the first len bytes of name (the caller has cut it); -1 when out of memory. */
+static int add_source(Trace *t, const char *name, size_t len)
+{
+  if ((size_t)(t->nsources + 1) * 2 > t->nslots && grow_slots(t) != 0) return -1;
+  if (t->nsources == t->cap_sources) {
+    int cap = t->cap_sources ? t->cap_sources * 2 : 16;
+    char **grown = realloc(t->sources, (size_t)cap * sizeof *grown);
+    if (!grown) return -1;
+    t->sources = grown;
+    t->cap_sources = cap;
+  }
+  char *copy = malloc(len + 1);
+  if (!copy) return -1;
+  memcpy(copy, name, len);
+  copy[len] = '\0';
+  size_t k = find_slot(t, copy);
+  t->sources[t->nsources] = copy;
+  t->source_slots[k] = ++t->nsources;
+  t->source_bytes += len + 1;
+  return 0;
+}
+
 int trace_source(Trace *t, const char *source)
 {
-  for (int i = 0; i < t->nsources; i++)
-    if (strcmp(t->sources[i], source) == 0) return i;
-  if (t->nsources == TRACE_MAX_SOURCES) return 0;
-  char *copy = strdup(source);
-  if (!copy) return 0;
-  t->sources[t->nsources] = copy;
-  return t->nsources++;
+  char cut[TRACE_SOURCE_CHARS + 1];
+  size_t len = strlen(source);
+  if (len > TRACE_SOURCE_CHARS) {
+    snprintf(cut, sizeof cut, "%.*s...", TRACE_SOURCE_CHARS - 3, source);
+    source = cut;
+    len = strlen(cut);
+  }
+  size_t k = find_slot(t, source);
+  if (t->source_slots[k]) return t->source_slots[k] - 1;
+  if (t->source_bytes + len + 1 > TRACE_SOURCE_BYTES || add_source(t, source, len) != 0) return 0;
+  return t->nsources - 1;
 }
 
 void trace_before_draw(Trace *t)

@@ -9,7 +9,12 @@
 
 #define TRACE_MAX_LINES 8       /* call chain kept per draw, innermost first */
 #define TRACE_MAX_DRAWS 20000   /* past this the trace is marked truncated */
-#define TRACE_MAX_SOURCES 32
+/* A draw's source is its chunk name, which a load() can make of any
+ * length: names are kept to TRACE_SOURCE_CHARS (cut ones end in "..."), and
+ * all of them to TRACE_SOURCE_BYTES, past which a new one is source 0. */
+#define TRACE_SOURCE_CHARS 1024
+#define TRACE_SOURCE_BYTES (4u << 20)
+#define TRACE_UNKNOWN_SOURCE "?"
 
 typedef struct {
   GLboolean stencil_test, depth_test, cull_face, blend, lighting;
@@ -22,7 +27,7 @@ typedef struct {
 } TraceState;
 
 typedef struct {
-  int source;               /* index into Trace.sources */
+  int source;               /* index into Trace.sources; 0 is TRACE_UNKNOWN_SOURCE */
   int lines[TRACE_MAX_LINES];
   int nlines;
   char call[24];            /* "glBegin(GL_QUADS)" is cut to the call name */
@@ -39,8 +44,13 @@ typedef struct Trace {
   TraceDraw *draws;
   size_t count, cap;
   int truncated;
-  char *sources[TRACE_MAX_SOURCES];
-  int nsources;
+  /* Every source named by a draw, as many as there are; sources[0] is
+   * TRACE_UNKNOWN_SOURCE, for a draw with no script line or a name past
+   * TRACE_SOURCE_BYTES. Found through a hash of the names. */
+  char **sources;
+  int nsources, cap_sources;
+  int *source_slots;        /* index + 1 into sources, 0 empty; nslots a power of two */
+  size_t nslots, source_bytes;
   /* Pixels before the current draw, for the change counts. */
   unsigned char *before_color, *before_stencil;
   int width, height, has_stencil;
@@ -52,6 +62,7 @@ typedef struct Trace {
 Trace *trace_new(int width, int height, int has_stencil);
 void trace_free(Trace *t);
 void trace_reset(Trace *t);           /* start of a traced frame */
+/* The index of source in t->sources, added if new (0 when it can't be). */
 int trace_source(Trace *t, const char *source);
 void trace_before_draw(Trace *t);     /* reads the buffers */
 /* Appends a draw with the state in force now; returns NULL when full. */

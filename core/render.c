@@ -17,14 +17,13 @@ static void list_add(StringList *l, const char *s)
   if (copy) l->items[l->count++] = copy;
 }
 
+/* The bindings' warning log has dropped repeats and capped the count. */
 static void collect_warning(void *ud, const char *source, int line, const char *msg)
 {
   RenderResult *r = ud;
   char text[1024];
   if (line > 0) snprintf(text, sizeof text, "%s:%d: warning: %s", source, line, msg);
   else snprintf(text, sizeof text, "%s: warning: %s", source, msg);
-  for (int i = 0; i < r->warnings.count; i++)
-    if (strcmp(r->warnings.items[i], text) == 0) return;
   list_add(&r->warnings, text);
 }
 

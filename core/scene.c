@@ -347,15 +347,15 @@ static void frame_end_warnings(Scene *s)
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth);
   if (B->color_mask_off.line && !(color[0] && color[1] && color[2]) && !(B->warned & WARN_COLOR_MASK_OFF)) {
     B->warned |= WARN_COLOR_MASK_OFF;
-    B->warn(B->warn_ud, B->color_mask_off.source, B->color_mask_off.line,
-            "the colour mask set off here is still off when display() returns, so later frames draw no colour; "
-            "restore it with glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)");
+    bind_warn_at(B, B->color_mask_off.source, B->color_mask_off.line,
+                 "the colour mask set off here is still off when display() returns, so later frames draw no colour; "
+                 "restore it with glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)");
   }
   if (B->depth_mask_off.line && !depth && !(B->warned & WARN_DEPTH_MASK_OFF)) {
     B->warned |= WARN_DEPTH_MASK_OFF;
-    B->warn(B->warn_ud, B->depth_mask_off.source, B->depth_mask_off.line,
-            "the depth mask set off here is still off when display() returns, so glClear can't clear depth next frame; "
-            "restore it with glDepthMask(GL_TRUE)");
+    bind_warn_at(B, B->depth_mask_off.source, B->depth_mask_off.line,
+                 "the depth mask set off here is still off when display() returns, so glClear can't clear depth next frame; "
+                 "restore it with glDepthMask(GL_TRUE)");
   }
 }
 
