@@ -23,7 +23,7 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps run test test-lua test-window bench install uninstall clean
+.PHONY: all deps run test test-lua test-window test-sanitize sanitize fuzz bench install uninstall clean
 
 all: build/glsandbox build/glsandbox-window
 
@@ -60,6 +60,37 @@ run: all
 test: all build/.deps-test
 	@build/glsandbox test tests examples/reflection/tests
 
+# The structured display-list fuzzer, long (knobs: FUZZ_ITERATIONS,
+# FUZZ_SECONDS, FUZZ_SEED, FUZZ_EXE; tests/fuzz_lists_run.lua says more).
+fuzz: all
+	@build/glsandbox exec tests/fuzz_lists_run.lua
+
+# Both executables under AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a tree of their own (objects never mix with the plain build's), and
+# the whole suite run against them: .ci/test-sanitize says how.
+SANITIZE_DIR = build/sanitize
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+SANITIZE_COMMON_OBJ = $(COMMON_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+SANITIZE_HEADLESS_OBJ = $(HEADLESS_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+SANITIZE_WINDOW_OBJ = $(WINDOW_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+
+$(SANITIZE_DIR)/obj/%.o: %.c $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(SANITIZE_FLAGS) -c $< -o $@
+
+$(SANITIZE_DIR)/build/glsandbox: $(SANITIZE_COMMON_OBJ) $(SANITIZE_HEADLESS_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^ $(HEADLESS_LIBS)
+
+$(SANITIZE_DIR)/build/glsandbox-window: $(SANITIZE_COMMON_OBJ) $(SANITIZE_WINDOW_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^ $(WINDOW_LIBS)
+
+sanitize: $(SANITIZE_DIR)/build/glsandbox $(SANITIZE_DIR)/build/glsandbox-window
+
+test-sanitize: sanitize build/.deps-test
+	@sh .ci/test-sanitize $(SANITIZE_DIR)
+
 bench: all
 	@sh .ci/ensure-debs $(BENCH_DEBS)
 	@build/glsandbox exec bench/run.lua
@@ -76,4 +107,4 @@ uninstall:
 	rm -rf $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)
 
 clean:
-	rm -rf build/obj build/glsandbox build/glsandbox-window
+	rm -rf build/obj build/glsandbox build/glsandbox-window $(SANITIZE_DIR)

@@ -192,7 +192,7 @@ static int l_parallel(lua_State *L)
       running++;
       next++;
     }
-    if (running == 0) continue;
+    if (running <= 0) continue;  /* none to wait for; also tells the compiler poll gets 1..jobs */
     struct pollfd pfd[ISOLATE_MAX_JOBS];
     for (int i = 0; i < running; i++) pfd[i] = (struct pollfd){kids[i].fd, POLLIN, 0};
     poll(pfd, (nfds_t)running, 50);
