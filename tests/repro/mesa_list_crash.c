@@ -1,11 +1,18 @@
-/* Mesa 22.3.6 (OSMesa, llvmpipe) faults in glEndList on a list that calls a
- * list that does not exist and holds a glBegin/glEnd in which a colour,
+/* Mesa 22.3.6 (OSMesa, llvmpipe) faults in glEndList on a list that reaches,
+ * through its glCallList calls at any depth, a name that is not a list (never
+ * compiled, or deleted), and holds a glBegin/glEnd in which a colour,
  * normal or texture coordinate first comes after a vertex. It also sets a
  * false GL_INVALID_OPERATION on such a glBegin/glEnd compiled with
- * GL_COMPILE_AND_EXECUTE. Plain C, no glsandbox: the bug is Mesa's.
+ * GL_COMPILE_AND_EXECUTE, once anything asks glGetError before the
+ * glEndList (as a program checking every call does). Plain C, no
+ * glsandbox: the bugs are Mesa's.
  *
  *   cc -o /tmp/mesa_list_crash tests/repro/mesa_list_crash.c -lOSMesa
- *   /tmp/mesa_list_crash CASE     (CASE: missing self nested cae cae-called)
+ *   LP_NUM_THREADS=0 /tmp/mesa_list_crash CASE
+ *
+ * CASE: missing, self, nested, deep, deleted-while-compiling (each faults in
+ * glEndList); cae (GL_INVALID_OPERATION at glEndList); cae-called (the same
+ * calls compiled, then called: no error).
  *
  * Exit status: 0 the case ran, 1 a GL error was set (printed), a signal for
  * the crash. glsandbox refuses the crashing cases in its bindings (see
@@ -47,23 +54,46 @@ int main(int argc, char **argv)
     attribute_after_vertex();
     glEndList();
   } else if (strcmp(which, "nested") == 0) {
-    glNewList(3, GL_COMPILE);  /* 3 calls 2, which is then deleted */
-    glCallList(2);
+    glNewList(2, GL_COMPILE);  /* 3 calls 2, which is then deleted */
     glEndList();
-    glNewList(2, GL_COMPILE);
+    glNewList(3, GL_COMPILE);
+    glCallList(2);
     glEndList();
     glDeleteLists(2, 1);
     glNewList(1, GL_COMPILE);
     glCallList(3);
     attribute_after_vertex();
     glEndList();
+  } else if (strcmp(which, "deep") == 0) {
+    glNewList(2, GL_COMPILE);  /* 12 calls 11 ... calls 2, which is then deleted */
+    glEndList();
+    for (GLuint i = 3; i <= 12; i++) {
+      glNewList(i, GL_COMPILE);
+      glCallList(i - 1);
+      glEndList();
+    }
+    glDeleteLists(2, 1);
+    glNewList(1, GL_COMPILE);
+    glCallList(12);
+    attribute_after_vertex();
+    glEndList();
+  } else if (strcmp(which, "deleted-while-compiling") == 0) {
+    glNewList(2, GL_COMPILE);
+    glEndList();
+    glNewList(1, GL_COMPILE);
+    glCallList(2);
+    glDeleteLists(2, 1);       /* executed at once, not compiled */
+    attribute_after_vertex();
+    glEndList();
   } else if (strcmp(which, "cae") == 0) {
     glNewList(1, GL_COMPILE_AND_EXECUTE);
     attribute_after_vertex();
+    printf("inside the list: glGetError 0x%04x\n", glGetError());
     glEndList();
   } else if (strcmp(which, "cae-called") == 0) {
     glNewList(1, GL_COMPILE);
     attribute_after_vertex();
+    printf("inside the list: glGetError 0x%04x\n", glGetError());
     glEndList();
     glCallList(1);
   } else {
