@@ -12,7 +12,8 @@
  *
  * CASE: missing, self, nested, deep, deleted-while-compiling (each faults in
  * glEndList); cae (GL_INVALID_OPERATION at glEndList); cae-called (the same
- * calls compiled, then called: no error).
+ * calls compiled, then called: no error); late-attribute (valid GL: built
+ * with -fsanitize=address, ASan reports Mesa's heap-buffer-overflow read).
  *
  * Exit status: 0 the case ran, 1 a GL error was set (printed), a signal for
  * the crash. glsandbox refuses the crashing cases in its bindings (see
@@ -85,6 +86,14 @@ int main(int argc, char **argv)
     glDeleteLists(2, 1);       /* executed at once, not compiled */
     attribute_after_vertex();
     glEndList();
+  } else if (strcmp(which, "late-attribute") == 0) {
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_QUAD_STRIP);
+    glVertex3f(0, -1, 0);
+    glTexCoord2f(1, -1);       /* first texture coordinate, after a vertex */
+    glEnd();
+    glEndList();
+    glCallList(1);
   } else if (strcmp(which, "cae") == 0) {
     glNewList(1, GL_COMPILE_AND_EXECUTE);
     attribute_after_vertex();
