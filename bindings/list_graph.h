@@ -11,7 +11,10 @@
  * glDeleteLists, while compiling, of a list the open list reaches.
  *
  * Names are 1..MAX_LIST_NAME. The graph is the lists' own calls as
- * compiled; whether a name is a list is asked of GL when needed. */
+ * compiled; whether a name is a list is asked of GL when needed. It costs
+ * about 3 MiB per scene from the first glNewList (a node per name, so no
+ * walk allocates), plus 4 bytes per distinct call a list holds, which
+ * MAX_LIST_ITEMS bounds. A walk visits each name at most once. */
 #ifndef GLSANDBOX_LIST_GRAPH_H
 #define GLSANDBOX_LIST_GRAPH_H
 

@@ -478,19 +478,23 @@ describe("display lists live outside the memory budget, so they are bounded", fu
     .. "glsandbox keeps (GL stores them outside the script's memory budget). Compile geometry once, in init(), and "
     .. "free lists no longer called with glDeleteLists"
 
+  -- Millions of vertices: the time budget is raised so a slow machine (or a
+  -- sanitized build) meets the cap, which is what these check, first.
+  local SLOW = {max_seconds = 120}
+
   it("the calls and vertices all lists hold stop at 4194304, at the line that passes it", function()
     fails_with(in_display("glNewList(1, GL_COMPILE)\nglutSolidSphere(1, 1024, 1024)\nglutSolidSphere(1, 1024, 1024)"),
-      FULL:format(5, 1))
+      FULL:format(5, 1), SLOW)
     fails_with(in_display("glNewList(2, GL_COMPILE)\nglBegin(GL_POINTS)\nfor i = 1, 5000000 do glVertex2f(i, 0) end"),
-      FULL:format(5, 2))
+      FULL:format(5, 2), SLOW)
   end)
 
   it("glDeleteLists gives the room back", function()
     local frame, err = scene.render(in_display("for i = 1, 8 do\n  glNewList(1, GL_COMPILE)\n"
-      .. "  glutSolidSphere(1, 512, 512)\n  glEndList()\n  glDeleteLists(1, 1)\nend"))
+      .. "  glutSolidSphere(1, 512, 512)\n  glEndList()\n  glDeleteLists(1, 1)\nend"), SLOW)
     assert.is_nil(err)
     fails_with(in_display("for i = 1, 8 do\n  glNewList(i, GL_COMPILE)\n  glutSolidSphere(1, 512, 512)\n  glEndList()\nend"),
-      FULL:format(5, 8))
+      FULL:format(5, 8), SLOW)
   end)
 end)
 
