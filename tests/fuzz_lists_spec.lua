@@ -7,6 +7,7 @@
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 local fuzz = require "helpers.fuzz_lists"
 
 local EXE = scene.ROOT .. "/build/glsandbox"
@@ -15,12 +16,7 @@ local SEEDS = 16
 local function q(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
 
 local DIR
-setup(function()
-  local p = assert(io.popen("mktemp -d"))
-  DIR = p:read("l")
-  p:close()
-end)
-teardown(function() os.execute("rm -rf " .. q(DIR)) end)
+setup(function() DIR = temp.dir() end)
 
 describe("the structured display-list fuzzer", function()
   it("renders " .. SEEDS .. " seeds with no crash, hang, false GL error or message without file:line", function()
@@ -62,7 +58,7 @@ describe("the structured display-list fuzzer", function()
     return path
   end
 
-  it("reports a crash, a hang, a bad exit, an error without file:line and a GL error, and passes a placed error", function()
+  it("reports a crash, a hang, a bad exit, an unplaced error and a GL error; passes a placed error", function()
     local script = DIR .. "/seed3.lua"
     local cases = {
       {stand_in("segv", "kill -SEGV $$"), "seed 3 died of signal 11 (script kept: " .. script .. ")"},
@@ -75,7 +71,8 @@ describe("the structured display-list fuzzer", function()
        .. "(script kept: " .. script .. ")"},
     }
     for _, c in ipairs(cases) do assert.are.equal(c[2], fuzz.check(c[1], DIR, 3, 1)) end
-    local placed = stand_in("placed", "echo \"$2:1: warning: w\" >&2; echo \"$2:4: glCallList(9) inside glNewList(1): no\" >&2; exit 1")
+    local placed = stand_in("placed",
+      "echo \"$2:1: warning: w\" >&2; echo \"$2:4: glCallList(9) inside glNewList(1): no\" >&2; exit 1")
     assert.is_nil(fuzz.check(placed, DIR, 3, 1))
   end)
 end)

@@ -13,18 +13,12 @@
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local temp = require "helpers.temp"
 local gs = require "glsandbox"
 
 local EXE = scene.ROOT .. "/build/glsandbox"
 
 local function q(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
-
-local function temp_dir()
-  local p = assert(io.popen("mktemp -d"))
-  local dir = p:read("l")
-  p:close()
-  return dir
-end
 
 local DIR
 
@@ -84,8 +78,7 @@ local VARIANTS = {
 }
 
 describe("a glCallList inside glNewList that would make Mesa crash in glEndList", function()
-  setup(function() DIR = temp_dir() end)
-  teardown(function() os.execute("rm -rf " .. q(DIR)) end)
+  setup(function() DIR = temp.dir() end)
 
   for _, v in ipairs(VARIANTS) do
     it("is refused at its line: " .. v.name, function()
@@ -100,11 +93,12 @@ describe("a glCallList inside glNewList that would make Mesa crash in glEndList"
   end
 
   it("a list whose callee calls a list never compiled is refused, naming the missing list", function()
-    local how, code, lines, script = render("inner", "function init()\n  glNewList(3, GL_COMPILE)\n"
+    local how, code, lines = render("inner", "function init()\n  glNewList(3, GL_COMPILE)\n"
       .. "  pcall(glCallList, 50)\n  glEndList()\n  glNewList(1, GL_COMPILE)\n  glCallList(3)\n  glEndList()\nend\n"
       .. "function display() end\n")
     -- list 3's own call of 50 was refused, so list 3 is empty and safe
     assert.are.same({"exit", 0, {}}, {how, code, lines})
+    local script
     how, code, lines, script = render("inner2", "function init()\n  glNewList(2, GL_COMPILE)\n  glEndList()\n"
       .. "  glNewList(3, GL_COMPILE)\n  glCallList(2)\n  glEndList()\n  glDeleteLists(2, 1)\n"
       .. "  glNewList(4, GL_COMPILE)\n  glCallList(3)\n  glEndList()\nend\nfunction display() end\n")
@@ -189,7 +183,7 @@ describe("GL_COMPILE_AND_EXECUTE", function()
     end
   end)
 
-  it("draws the list at its glEndList: state after the glEndList doesn't reach it, the next draw sees its colour", function()
+  it("draws the list at its glEndList: later state doesn't reach it, the next draw sees its colour", function()
     local executed = frame_of("  glNewList(1, GL_COMPILE_AND_EXECUTE)\n  glColor3f(0, 1, 0)\n"
       .. "  glRectf(-1, -1, 0, 1)\n  glEndList()\n  glRectf(0, -1, 1, 1)\n  glColor3f(1, 0, 0)\n")
     assert.are.equal(64 * 64, executed:count{color = {0, 255, 0}, tolerance = 0})
@@ -261,8 +255,8 @@ describe("the trace's sources", function()
   end)
 
   it("keep a very long chunk name cut, ending in ...", function()
-    local frame, err = scene.render("function display()\n  load('glRectf(-1, -1, 1, 1)', '=' .. ('n'):rep(5000))()\nend\n",
-      {size = 8, trace = true})
+    local frame, err = scene.render("function display()\n"
+      .. "  load('glRectf(-1, -1, 1, 1)', '=' .. ('n'):rep(5000))()\nend\n", {size = 8, trace = true})
     assert.is_nil(err and err.message)
     assert.are.equal(("n"):rep(1021) .. "...", frame:trace().draws[1].source)
   end)
