@@ -69,7 +69,7 @@ fuzz: all
 # Both executables under AddressSanitizer and UndefinedBehaviorSanitizer,
 # in a tree of their own (objects never mix with the plain build's), and
 # the whole suite run against them: .ci/test-sanitize says how.
-SANITIZE_DIR = build/sanitize
+SANITIZE_DIR = build/asan
 SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 SANITIZE_COMMON_OBJ = $(COMMON_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
 SANITIZE_HEADLESS_OBJ = $(HEADLESS_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
