@@ -34,11 +34,13 @@ void bindings_open(lua_State *L)
   lua_setfield(L, -2, "GL_FALSE");
   lua_pop(L, 1);
   open_gl_state(L);
+  open_gl_plain(L);
   open_gl_matrix(L);
   open_gl_draw(L);
   open_gl_lists(L);
   open_gl_get(L);
   open_gl_light(L);
   open_glut(L);
+  open_glut_shapes(L);
   names_install(L);
 }
