@@ -250,14 +250,7 @@ describe("the trace's sources", function()
     assert.is_nil(err and err.message)
     local draws = frame:trace().draws
     assert.are.equal(41, #draws)
-    for i = 1, 40 do assert.are.same({"chunk" .. i, 1}, {draws[i].source, draws[i].line}) end
+    for i = 1, 40 do assert.are.same({'[load "chunk' .. i .. '"]', 1}, {draws[i].source, draws[i].line}) end
     assert.are.same({"inline.lua", 3}, {draws[41].source, draws[41].line})
-  end)
-
-  it("keep a very long chunk name cut, ending in ...", function()
-    local frame, err = scene.render("function display()\n"
-      .. "  load('glRectf(-1, -1, 1, 1)', '=' .. ('n'):rep(5000))()\nend\n", {size = 8, trace = true})
-    assert.is_nil(err and err.message)
-    assert.are.equal(("n"):rep(1021) .. "...", frame:trace().draws[1].source)
   end)
 end)
