@@ -95,7 +95,7 @@ $(SANITIZE_DIR)/build/glsandbox-window: $(SANITIZE_COMMON_OBJ) $(SANITIZE_WINDOW
 
 sanitize: $(SANITIZE_DIR)/build/glsandbox $(SANITIZE_DIR)/build/glsandbox-window
 
-test-sanitize: sanitize build/.deps-test
+test-sanitize: sanitize build/.deps-test freeglut-ref
 	@sh .ci/test-sanitize $(SANITIZE_DIR)
 
 bench: all
