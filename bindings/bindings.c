@@ -42,5 +42,6 @@ void bindings_open(lua_State *L)
   open_gl_light(L);
   open_glut(L);
   open_glut_shapes(L);
+  open_glut_callbacks(L);
   names_install(L);
 }

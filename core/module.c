@@ -18,6 +18,7 @@
 #include "render.h"
 #include "watch.h"
 #include "isolate.h"
+#include "worker.h"
 #include "output_file.h"
 
 #include <lauxlib.h>
@@ -126,6 +127,11 @@ static void push_result_extras(lua_State *L, const RenderResult *r)
     lua_rawseti(L, -2, i + 1);
   }
   lua_setfield(L, -2, "files");
+  /* "script": camera{...} at its top level; "options": only eye/target
+   * asked for it; "none": GL's own matrices. */
+  static const char *const cameras[] = {"none", "script", "options"};
+  lua_pushstring(L, cameras[r->camera]);
+  lua_setfield(L, -2, "camera");
   if (r->frame_ms) {
     lua_createtable(L, r->nframe_ms, 0);
     for (int i = 0; i < r->nframe_ms; i++) {
@@ -250,6 +256,7 @@ int luaopen_glsandbox(lua_State *L)
   luaL_newlib(L, funcs);
   watch_open(L);
   isolate_open(L);
+  worker_open(L);
   output_file_lua_open(L);
   lua_pushinteger(L, DEFAULT_SIZE);
   lua_setfield(L, -2, "DEFAULT_SIZE");

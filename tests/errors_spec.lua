@@ -96,15 +96,19 @@ describe("GL errors", function()
       "inline.lua:4: glPushAttrib: GL_STACK_OVERFLOW: the stack is full; every push needs a pop")
   end)
 
-  it("a state call between glBegin and glEnd is reported at its own line, not at glEnd", function()
-    fails_with(in_display("glBegin(GL_QUADS)\nglEnable(GL_BLEND)\nglEnd()"),
-      "inline.lua:4: glEnable: not allowed between glBegin and glEnd (the open glBegin is at line 3); "
-      .. "only glVertex, glColor, glNormal, glTexCoord and glMaterial go there: move this call before the glBegin or after the glEnd")
+  it("a call GL refuses between glBegin and glEnd is blamed on the open glBegin's line, naming the call that found it", function()
+    local err = fails_with(in_display("glBegin(GL_QUADS)\nglEnable(GL_BLEND)\nglEnd()"),
+      "inline.lua:3: glBegin without glEnd: this glBegin(GL_QUADS) is still open at line 4, where glEnable found it "
+      .. "(only glVertex, glColor, glNormal, glTexCoord and glMaterial go between glBegin and glEnd); add glEnd() "
+      .. "after its last vertex, before the glEnable")
+    assert.are.equal(3, err.line)
   end)
 
   it("glBegin inside glBegin, glEnd or glEndList with nothing open are refused", function()
     fails_with(in_display("glBegin(GL_QUADS)\nglBegin(GL_QUADS)"),
-      "inline.lua:4: glBegin: called again before glEnd (the open glBegin is at line 3); close each glBegin with glEnd")
+      "inline.lua:3: glBegin without glEnd: this glBegin(GL_QUADS) is still open at line 4, where glBegin found it "
+      .. "(only glVertex, glColor, glNormal, glTexCoord and glMaterial go between glBegin and glEnd); add glEnd() "
+      .. "after its last vertex, before the glBegin")
     fails_with(in_display("glEnd()"), "inline.lua:3: glEnd: no glBegin is open; each glEnd closes one glBegin")
     fails_with(in_display("glEndList()"), "inline.lua:3: glEndList: no glNewList is open")
   end)
@@ -180,18 +184,18 @@ describe("runtime errors", function()
 end)
 
 describe("the script's shape", function()
-  it("a GL call at the top level says where GL calls belong", function()
+  it("a GL call at the top level before glutCreateWindow says to make the window first", function()
     local err = fails_with("glEnable(GL_BLEND)\nfunction display() end\n",
-      "inline.lua:1: glEnable called at the top level of the script: OpenGL calls belong in init() or display(), "
-      .. "which run once the window and its buffers exist (the top level may only call glutInitDisplayMode, "
-      .. "glutInitWindowSize and camera)")
+      "inline.lua:1: glEnable called at the top level of the script before the window exists: OpenGL calls "
+      .. "need the window's buffers. Call glutCreateWindow(title) first (as C's main() does before init()), "
+      .. "or put the call in init() or display()")
     assert.are.equal(1, err.line)
   end)
 
   it("glutInitWindowSize inside a callback says it belongs at the top level", function()
     fails_with("function display()\n  glutInitWindowSize(10, 10)\nend\n",
-      "inline.lua:2: glutInitWindowSize must be called at the top level of the script, before init(): "
-      .. "the buffers are made from it once, when the scene starts")
+      "inline.lua:2: glutInitWindowSize must be called at the top level of the script, before glutCreateWindow "
+      .. "and init(): the buffers are made from it once, when the window is")
   end)
 
   it("syntax errors give Lua's message at the line, as kind 'syntax'", function()
@@ -204,7 +208,8 @@ describe("the script's shape", function()
 
   it("a script without display() is told how to write one", function()
     fails_with("function init() end\n",
-      "inline.lua: the script defines no display() function: a scene draws its frame in function display() ... end")
+      "inline.lua: the script defines no display() function: a scene draws its frame in function display() ... end, "
+      .. "or in the function it registers with glutDisplayFunc")
     fails_with("display = 5\n", "inline.lua: display is a number, not a function")
   end)
 end)
