@@ -3,9 +3,10 @@
 include config.mk
 
 COMMON_SRC = \
-  bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
-  bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/glut_callbacks.c bindings/silent.c \
+  bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c bindings/warn_log.c \
+  bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_lists.c \
+  bindings/list_graph.c bindings/gl_get.c bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
+  bindings/glut_callbacks.c bindings/silent.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c
@@ -25,7 +26,8 @@ ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
 HEADERS = $(wildcard core/*.h bindings/*.h)
 
-.PHONY: all deps generate run test test-lua test-window bench soak install uninstall clean freeglut-ref man
+.PHONY: all deps generate run test test-lua test-window test-sanitize sanitize fuzz bench soak install uninstall \
+  clean freeglut-ref man
 
 all: build/glsandbox build/glsandbox-window build/glsandbox.1
 
@@ -85,6 +87,37 @@ run: all
 test: all build/.deps-test freeglut-ref
 	@build/glsandbox test tests examples/reflection/tests
 
+# The structured display-list fuzzer, long (knobs: FUZZ_ITERATIONS,
+# FUZZ_SECONDS, FUZZ_SEED, FUZZ_EXE; tests/fuzz_lists_run.lua says more).
+fuzz: all
+	@build/glsandbox exec tests/fuzz_lists_run.lua
+
+# Both executables under AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a tree of their own (objects never mix with the plain build's), and
+# the whole suite run against them: .ci/test-sanitize says how.
+SANITIZE_DIR = build/asan
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+SANITIZE_COMMON_OBJ = $(COMMON_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+SANITIZE_HEADLESS_OBJ = $(HEADLESS_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+SANITIZE_WINDOW_OBJ = $(WINDOW_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+
+$(SANITIZE_DIR)/obj/%.o: %.c $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(SANITIZE_FLAGS) -c $< -o $@
+
+$(SANITIZE_DIR)/build/glsandbox: $(SANITIZE_COMMON_OBJ) $(SANITIZE_HEADLESS_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^ $(HEADLESS_LIBS)
+
+$(SANITIZE_DIR)/build/glsandbox-window: $(SANITIZE_COMMON_OBJ) $(SANITIZE_WINDOW_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^ $(WINDOW_LIBS)
+
+sanitize: $(SANITIZE_DIR)/build/glsandbox $(SANITIZE_DIR)/build/glsandbox-window
+
+test-sanitize: sanitize build/.deps-test freeglut-ref
+	@sh .ci/test-sanitize $(SANITIZE_DIR)
+
 # The watch soak at length: 1000 mixed saves (a short one is in `make test`).
 soak: all build/.deps-test
 	@build/glsandbox exec tests/soak.lua 1000
@@ -109,7 +142,8 @@ uninstall:
 	rm -f $(DESTDIR)$(MANDIR)/man1/glsandbox.1 $(DESTDIR)$(BASH_COMPLETION_DIR)/glsandbox
 
 clean:
-	rm -rf build/obj build/glsandbox build/glsandbox-window build/glsandbox.1 build/man-include.txt build/gen build/tools
+	rm -rf build/obj build/glsandbox build/glsandbox-window build/glsandbox.1 build/man-include.txt build/gen build/tools \
+	  $(SANITIZE_DIR)
 
 # The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
 # a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*
