@@ -101,6 +101,9 @@ SANITIZE_COMMON_OBJ = $(COMMON_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
 SANITIZE_HEADLESS_OBJ = $(HEADLESS_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
 SANITIZE_WINDOW_OBJ = $(WINDOW_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
 
+$(SANITIZE_DIR)/obj/core/bitmap_font.o: build/gen/font_8x13.h
+$(SANITIZE_DIR)/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
+
 $(SANITIZE_DIR)/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(SANITIZE_FLAGS) -c $< -o $@
