@@ -392,11 +392,13 @@ static void frame_end_warnings(Scene *s)
 }
 
 /* init() is the host's convention alone: GLUT has no glutInitFunc. */
-static int call_global(Scene *s, const char *name, Phase phase, const char *label, int nargs)
+/* Calls the value just pushed above nargs arguments, of Lua type `type`
+ * (get_callback's or push_callback's answer): nothing when it is not a
+ * function, as GLUT calls nothing that was not registered. */
+static int call_pushed(Scene *s, int type, Phase phase, const char *label, int nargs)
 {
   lua_State *L = s->L;
-  int t = get_callback(s, name);
-  if (t != LUA_TFUNCTION) {
+  if (type != LUA_TFUNCTION) {
     lua_pop(L, 1 + nargs);
     return 0;
   }
@@ -467,19 +469,7 @@ static int push_callback(Scene *s, const char *name)
  * script has it. */
 static int call_callback(Scene *s, const char *name, Phase phase, const char *label, int nargs)
 {
-  lua_State *L = s->L;
-  if (push_callback(s, name) != LUA_TFUNCTION) {
-    lua_pop(L, 1 + nargs);
-    return 0;
-  }
-  if (nargs) lua_insert(L, -1 - nargs);
-  s->bind.phase = phase;
-  budget_arm(L, &s->opt.budget, label);
-  if (sandbox_call(L, nargs, 0, &s->err)) {
-    close_open_draw(s);
-    return -1;
-  }
-  return 0;
+  return call_pushed(s, push_callback(s, name), phase, label, nargs);
 }
 
 /* The surface, with the display mode asked for so far: at glutCreateWindow,
@@ -582,7 +572,7 @@ int scene_start(Scene *s)
   if (B->window_made) {
     warn_init_not_called(s);
   } else {
-    if (call_global(s, "init", PHASE_INIT, "init()", 0)) return -1;
+    if (call_pushed(s, get_callback(s, "init"), PHASE_INIT, "init()", 0)) return -1;
     if (check_balanced(s, "init()")) return -1;
   }
   /* GLUT's first reshape comes before the first display, then the window
