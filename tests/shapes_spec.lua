@@ -13,6 +13,7 @@ local gs = require "glsandbox"
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
+local xvfb = require "helpers.xvfb"
 
 local ROOT = scene.ROOT
 local REF_GLX = ROOT .. "/build/tests/freeglut-shapes-glx"
@@ -177,15 +178,7 @@ end
 local tmp, display, xvfb_pid
 
 local function start_xvfb()
-  assert(sh(("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>%s 2>%s & echo $! >%s")
-    :format(q(tmp .. "/display"), q(tmp .. "/xvfb.log"), q(tmp .. "/xvfb.pid"))))
-  xvfb_pid = read(tmp .. "/xvfb.pid"):match("%d+")
-  local deadline = gs.clock() + 10
-  repeat
-    display = read(tmp .. "/display"):match("^(%d+)\n")
-    if not display then sh("sleep 0.05") end
-  until display or gs.clock() > deadline
-  assert(display, "Xvfb did not start: " .. read(tmp .. "/xvfb.log"))
+  display, xvfb_pid = xvfb.start(tmp, "1024x768x24")
 end
 
 -- Runs one reference program on a cases file; its PNGs go to tmp/DIR.

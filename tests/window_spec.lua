@@ -14,6 +14,7 @@ local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
 package.path = here .. "/?.lua;" .. package.path
 local scene = require "helpers.scene"
 local temp = require "helpers.temp"
+local xvfb = require "helpers.xvfb"
 
 local ROOT = scene.ROOT
 local BIN = ROOT .. "/build/glsandbox"
@@ -57,15 +58,10 @@ local function escape(s) return (s:gsub("%p", "%%%0")) end
 
 local tmp, display, xvfb_pid
 
--- One X server for the file. -displayfd makes Xvfb choose a free display
--- number itself and report it, so parallel runs never race for one.
+-- One X server for the file (helpers/xvfb.lua).
 local function start_xvfb()
   tmp = temp.dir()
-  assert(sh(("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>%s 2>%s & echo $! >%s")
-    :format(q(tmp .. "/display"), q(tmp .. "/xvfb.log"), q(tmp .. "/xvfb.pid"))))
-  xvfb_pid = read(tmp .. "/xvfb.pid"):match("%d+")
-  display = poll(function() return read(tmp .. "/display"):match("^(%d+)\n") end, 10)
-  assert(display, "Xvfb did not start: " .. read(tmp .. "/xvfb.log"))
+  display, xvfb_pid = xvfb.start(tmp, "1024x768x24")
 end
 
 local function x(cmd) return "DISPLAY=:" .. display .. " " .. cmd end
