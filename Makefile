@@ -8,30 +8,48 @@ COMMON_SRC = \
   bindings/gl_light.c bindings/glut.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
-  core/output_file.c
-HEADLESS_SRC = core/main.c core/backend_osmesa.c
-WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backend_glut.c core/keep.c
+  core/output_file.c core/backends/backend_choice.c
+HEADLESS_SRC = core/main.c
+WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backends/backend_glut.c \
+  core/keep.c
 
 COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
 HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)
 WINDOW_OBJ = $(WINDOW_SRC:%.c=build/obj/%.o)
 
-HEADLESS_LIBS = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) 2>/dev/null) -lm
+# The headless backends are those pkg-config finds, OSMesa first: the first
+# is build/glsandbox, each other one build/glsandbox-NAME (one executable per
+# backend: each needs the gl* symbols of its own library).
+BACKENDS ?= $(strip $(if $(shell $(PKG_CONFIG) --exists $(OSMESA_PKGS) 2>/dev/null && echo y),osmesa) \
+  $(if $(shell $(PKG_CONFIG) --exists $(EGL_PKGS) 2>/dev/null && echo y),egl))
+OTHER_BACKENDS = $(wordlist 2,9,$(BACKENDS))
+HEADLESS_EXES = build/glsandbox $(OTHER_BACKENDS:%=build/glsandbox-%)
+BACKEND_OBJ_osmesa = build/obj/core/backends/backend_osmesa.o
+BACKEND_OBJ_egl = build/obj/core/backends/backend_egl.o build/obj/core/backends/egl_platform.o
+BACKEND_PKGS_osmesa = $(OSMESA_PKGS)
+BACKEND_PKGS_egl = $(EGL_PKGS)
+headless_libs = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) $(BACKEND_PKGS_$(1)) 2>/dev/null) -lm
+
 WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lm
 PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags lua5.4 libpng 2>/dev/null)
 
-ALL_CFLAGS = $(GS_CFLAGS) $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
+ALL_CFLAGS = $(GS_CFLAGS) -Icore -Icore/backends $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
 
-HEADERS = $(wildcard core/*.h bindings/*.h)
+HEADERS = $(wildcard core/*.h core/backends/*.h bindings/*.h)
 
-.PHONY: all deps run test test-lua test-window bench install uninstall clean
+.PHONY: all executables deps run test test-lua test-window bench install uninstall clean FORCE
 
-all: build/glsandbox build/glsandbox-window
+# The backends are found once the packages are there: a second make.
+all: build/.deps-build
+	@$(MAKE) --no-print-directory executables
+
+executables: $(HEADLESS_EXES) build/glsandbox-window
 
 # Missing Debian packages are installed here, as root or through sudo;
 # where neither works, the exact command is printed and make stops.
 build/.deps-build: config.mk
 	@sh .ci/ensure-debs $(BUILD_DEBS)
+	@sh .ci/ensure-debs --if-available $(BACKEND_DEBS)
 	@mkdir -p build && touch $@
 
 build/.deps-test: config.mk
@@ -44,8 +62,23 @@ build/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ)
-	$(CC) $(LDFLAGS) -o $@ $^ $(HEADLESS_LIBS)
+# The backends built in, for --version and --backend; the object is rebuilt
+# when they change.
+build/.backends: FORCE
+	@mkdir -p build && echo '$(BACKENDS)' | cmp -s - $@ || echo '$(BACKENDS)' > $@
+build/obj/core/backends/backend_choice.o: build/.backends
+build/obj/core/backends/backend_choice.o: ALL_CFLAGS += -DGLSANDBOX_BACKENDS='"$(BACKENDS)"' \
+  -DGLSANDBOX_BIN='"$(BINDIR)"'
+
+# Kept: make would delete them as intermediates of the pattern rule.
+.SECONDARY: $(BACKEND_OBJ_osmesa) $(BACKEND_OBJ_egl)
+.SECONDEXPANSION:
+build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$(firstword $$(BACKENDS)))
+	$(if $(BACKENDS),,$(error no headless backend: pkg-config finds neither $(OSMESA_PKGS) nor $(EGL_PKGS)))
+	$(CC) $(LDFLAGS) -o $@ $^ $(call headless_libs,$(firstword $(BACKENDS)))
+
+build/glsandbox-%: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$*)
+	$(CC) $(LDFLAGS) -o $@ $^ $(call headless_libs,$*)
 
 build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $^ $(WINDOW_LIBS)
@@ -69,6 +102,7 @@ install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)/scripts/glsandbox
 	install -m 755 build/glsandbox $(DESTDIR)$(BINDIR)/glsandbox
 	install -m 755 build/glsandbox-window $(DESTDIR)$(LIBEXECDIR)/glsandbox-window
+	for b in $(OTHER_BACKENDS); do install -m 755 build/glsandbox-$$b $(DESTDIR)$(LIBEXECDIR)/; done
 	install -m 644 scripts/glsandbox/*.lua $(DESTDIR)$(SHAREDIR)/scripts/glsandbox/
 	cp -R examples editor $(DESTDIR)$(SHAREDIR)/
 
@@ -77,4 +111,4 @@ uninstall:
 	rm -rf $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)
 
 clean:
-	rm -rf build/obj build/glsandbox build/glsandbox-window
+	rm -rf build/obj build/glsandbox build/glsandbox-* build/.backends

@@ -15,14 +15,19 @@ GS_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -DGL_GLEXT_PROTOTYPES $(GS_WARNINGS) \
   -DGLSANDBOX_SHARE='"$(SHAREDIR)"' -DGLSANDBOX_LIBEXEC='"$(LIBEXECDIR)"'
 CFLAGS ?= -O2 -g
 
-# The headless executable: OSMesa only. Never -lGL here: with libGL ahead of
-# libOSMesa the gl* symbols bind to libGL and OSMesa renders nothing.
-HEADLESS_PKGS = lua5.4 osmesa libpng
+# The headless executables: one per backend found (see the Makefile). Never
+# -lGL or -lOpenGL with OSMesa: with either ahead of libOSMesa the gl* symbols
+# bind to glvnd and OSMesa renders nothing. EGL's gl* come from libOpenGL.
+HEADLESS_PKGS = lua5.4 libpng
+OSMESA_PKGS = osmesa
+EGL_PKGS = egl opengl
 # The window executable: freeglut on libGL, no OSMesa.
 WINDOW_PKGS = lua5.4 glut gl libpng
 
 # Debian packages: to build, to run the tests, and for the benchmark.
-BUILD_DEBS = gcc make pkg-config liblua5.4-dev libosmesa6-dev libpng-dev freeglut3-dev lua-dkjson \
-  lua-filesystem lua-basexx
+BUILD_DEBS = gcc make pkg-config liblua5.4-dev libpng-dev freeglut3-dev lua-dkjson \
+  lua-filesystem lua-basexx libegl-dev libegl1-mesa-dev libopengl-dev
+# Installed where the distribution still has them (Mesa 25.1 removed OSMesa).
+BACKEND_DEBS = libosmesa6-dev
 TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick
 BENCH_DEBS = lua-system python3-opengl python3-numpy python3-pil gnuplot-nox

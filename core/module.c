@@ -19,6 +19,7 @@
 #include "watch.h"
 #include "isolate.h"
 #include "output_file.h"
+#include "backend_choice.h"
 
 #include <lauxlib.h>
 #include <math.h>
@@ -244,6 +245,7 @@ int luaopen_glsandbox(lua_State *L)
   luaL_newlib(L, funcs);
   watch_open(L);
   isolate_open(L);
+  backend_choice_open(L);
   output_file_lua_open(L);
   lua_pushinteger(L, DEFAULT_SIZE);
   lua_setfield(L, -2, "DEFAULT_SIZE");

@@ -5,6 +5,7 @@
 
 local args = ...
 local options = require "glsandbox.options"
+local backend = require "glsandbox.backend"
 
 local commands = {
   render = "glsandbox.render",
@@ -26,6 +27,10 @@ commands:
                              grade student variants of a lab
   exec FILE [ARGS...]        run a trusted Lua program with require "glsandbox"
                              (benchmarks, an instructor's tooling)
+  --version                  the backends built in, and the one in use
+
+Every command but run takes --backend osmesa|egl (default: GLSANDBOX_BACKEND,
+else the first backend built in).
 
 'glsandbox COMMAND --help' describes a command's options.
 ]]
@@ -40,6 +45,19 @@ local function main()
     io.write(require("glsandbox.run_help"))
     return 0
   end
+  if backend.COMMANDS[name] then
+    local ok, rest = pcall(backend.choose, name, {table.unpack(args, 2)})
+    if not ok then
+      if options.is_usage_error(rest) then
+        io.stderr:write("glsandbox ", rest.message, "\n")
+        return 2
+      end
+      io.stderr:write("glsandbox: ", tostring(rest), "\n")
+      return 3
+    end
+    args = {name, table.unpack(rest)}
+  end
+  if name == "--version" then return backend.version() end
   local module = commands[name]
   if not module then
     local hint = ""

@@ -38,6 +38,11 @@ const char *surface_backend_name(void)
   return "osmesa";
 }
 
+const char *surface_backend_where(void)
+{
+  return "";
+}
+
 int surface_max_size(void)
 {
   /* OSMesa answers OSMESA_MAX_WIDTH only with a current context; Mesa's

@@ -65,6 +65,11 @@ const char *surface_backend_name(void)
   return "freeglut";
 }
 
+const char *surface_backend_where(void)
+{
+  return "";
+}
+
 int surface_max_size(void)
 {
   /* llvmpipe's and most drivers' renderbuffer limit; X itself allows 32767. */

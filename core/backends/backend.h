@@ -1,8 +1,8 @@
 /* The context backend: where a scene's pixels live. Each backend is one file
  * implementing these functions (raylib's platform split), chosen at link
- * time: backend_osmesa.c for the headless executable, backend_glut.c for the
- * window. An EGL surfaceless backend (Mesa 25.1 removed OSMesa) is one more
- * file of the same shape; the bindings never see which one is in use. */
+ * time: backend_osmesa.c or backend_egl.c for a headless executable (one
+ * executable per backend, see the Makefile), backend_glut.c for the window.
+ * The bindings never see which one is in use. */
 #ifndef GLSANDBOX_BACKEND_H
 #define GLSANDBOX_BACKEND_H
 
@@ -31,6 +31,9 @@ void surface_close(Surface *s);
 /* Shows the frame: a buffer swap in a window, nothing headless. */
 void surface_present(Surface *s);
 const char *surface_backend_name(void);
+/* Where it renders, once a surface was opened ("surfaceless platform,
+ * software"), or "" where there is only one place. */
+const char *surface_backend_where(void);
 /* Largest width and height the backend accepts (OSMESA_MAX_WIDTH). */
 int surface_max_size(void);
 
