@@ -23,6 +23,11 @@ WINDOW_OBJ = $(WINDOW_SRC:%.c=build/obj/%.o)
 BACKENDS ?= $(strip $(if $(shell $(PKG_CONFIG) --exists $(OSMESA_PKGS) 2>/dev/null && echo y),osmesa) \
   $(if $(shell $(PKG_CONFIG) --exists $(EGL_PKGS) 2>/dev/null && echo y),egl))
 OTHER_BACKENDS = $(wordlist 2,9,$(BACKENDS))
+ifneq ($(filter executables build/glsandbox build/glsandbox-%,$(MAKECMDGOALS)),)
+ifeq ($(BACKENDS),)
+$(error no headless backend: pkg-config finds neither $(OSMESA_PKGS) nor $(EGL_PKGS))
+endif
+endif
 HEADLESS_EXES = build/glsandbox $(OTHER_BACKENDS:%=build/glsandbox-%)
 BACKEND_OBJ_osmesa = build/obj/core/backends/backend_osmesa.o
 BACKEND_OBJ_egl = build/obj/core/backends/backend_egl.o build/obj/core/backends/egl_platform.o
@@ -74,7 +79,6 @@ build/obj/core/backends/backend_choice.o: ALL_CFLAGS += -DGLSANDBOX_BACKENDS='"$
 .SECONDARY: $(BACKEND_OBJ_osmesa) $(BACKEND_OBJ_egl)
 .SECONDEXPANSION:
 build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$(firstword $$(BACKENDS)))
-	$(if $(BACKENDS),,$(error no headless backend: pkg-config finds neither $(OSMESA_PKGS) nor $(EGL_PKGS)))
 	$(CC) $(LDFLAGS) -o $@ $^ $(call headless_libs,$(firstword $(BACKENDS)))
 
 build/glsandbox-%: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$*)

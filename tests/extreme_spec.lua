@@ -669,7 +669,8 @@ describe("sizes", function()
   it("refuses a supersampled size past the limit with exit status 2", function()
     local status, out = render_cli("--size", "16384x16", "--supersample", "2")
     assert.equal(2, status)
-    assert.equal(SOLUTION .. ": 16384x16 supersampled is larger than the osmesa backend's limit of 16384\n", out)
+    assert.equal(SOLUTION .. ": 16384x16 supersampled is larger than the " .. gs.backend() ..
+                 " backend's limit of 16384\n", out)
   end)
 
   it("refuses glutInitWindowSize past the limit at the script's line", function()
