@@ -14,6 +14,7 @@ local gs = require "glsandbox"
 local measure = require "lib.measure"
 local image_error = require "lib.image_error"
 local grading = require "lib.grading"
+local backends = require "lib.backends"
 
 local RUNS = 5
 local SIZES = {256, 512, 1024}
@@ -460,6 +461,12 @@ local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = T
 
 -- }======
 
+-- {====== 8: the headless backends side by side
+
+local backend_cmp = backends.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = TMP, say = say})
+
+-- }======
+
 -- {====== the report
 
 local total_s = gs.clock() - started
@@ -819,6 +826,11 @@ end
 if far_harmless then
   w("Growing far at a fixed near changes no pixel: the depth resolution near the camera is set by near.")
 end
+w("")
+
+w("## 8. Headless backends: OSMesa and EGL")
+w("")
+for _, line in ipairs(backend_cmp.lines) do w("%s", line) end
 w("")
 
 local report = table.concat(L, "\n") .. "\n"

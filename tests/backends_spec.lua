@@ -73,8 +73,8 @@ describe("choosing a backend", function()
   it("names GLSANDBOX_BACKEND in the refusal when the environment asked", function()
     local status, out = glsandbox({"render", SOLUTION, "-o", temp.path("x.png")}, {GLSANDBOX_BACKEND = "vk"})
     assert.equal(2, status)
-    assert.equal(("glsandbox render: GLSANDBOX_BACKEND 'vk' is not a backend built into this glsandbox (built in: %s)\n")
-      :format(table.concat(BUILT, ", ")), out)
+    assert.equal("glsandbox render: GLSANDBOX_BACKEND 'vk' is not a backend built into this glsandbox (built in: " ..
+                 table.concat(BUILT, ", ") .. ")\n", out)
   end)
 
   it("says that --backend needs a value", function()
@@ -84,7 +84,8 @@ describe("choosing a backend", function()
   end)
 
   for _, name in ipairs(BUILT) do
-    it("exec --backend " .. name .. " runs the program on " .. name .. ", and the choice reaches child processes", function()
+    it("exec --backend " .. name .. " runs the program on " .. name .. ", and the choice reaches child processes",
+       function()
       local prog = temp.file("which.lua", [[
 local gs = require "glsandbox"
 local p = io.popen("build/glsandbox exec " .. arg[1])
@@ -195,28 +196,9 @@ describe("the egl backend's platform", function()
     assert.equal(0, status, out)
     status, out = run(quote(exe))
     assert.equal(0, status)
-    assert.equal([[
-auto surfaceless=software devices=sw needs_devices=1 -> surfaceless
-auto surfaceless=software devices=sw,hw needs_devices=1 -> device 1
-auto surfaceless=hardware devices=hw,hw needs_devices=0 -> surfaceless
-auto surfaceless=none devices=sw,hw needs_devices=1 -> device 1
-auto surfaceless=none devices=none needs_devices=1 -> none: neither the surfaceless platform nor any EGL device initialised
-surfaceless surfaceless=software devices=sw needs_devices=0 -> surfaceless
-surfaceless surfaceless=software devices=sw,hw needs_devices=0 -> surfaceless
-surfaceless surfaceless=hardware devices=hw,hw needs_devices=0 -> surfaceless
-surfaceless surfaceless=none devices=sw,hw needs_devices=0 -> none: the surfaceless platform (EGL_MESA_platform_surfaceless) did not initialise
-surfaceless surfaceless=none devices=none needs_devices=0 -> none: the surfaceless platform (EGL_MESA_platform_surfaceless) did not initialise
-device surfaceless=software devices=sw needs_devices=1 -> device 0
-device surfaceless=software devices=sw,hw needs_devices=1 -> device 1
-device surfaceless=hardware devices=hw,hw needs_devices=1 -> device 0
-device surfaceless=none devices=sw,hw needs_devices=1 -> device 1
-device surfaceless=none devices=none needs_devices=1 -> none: the device platform (EGL_EXT_platform_device) lists no device
-parse (unset) -> auto
-parse auto -> auto
-parse surfaceless -> surfaceless
-parse device -> device
-parse gpu -> unknown
-]], out)
+    local f = assert(io.open("tests/c/egl_platform_test.expected"))
+    assert.equal(f:read("a"), out)
+    f:close()
   end)
 
   local has_egl = false
@@ -291,6 +273,20 @@ local function diff(a, b, opts)
   assert(fa and fb, "missing " .. (fa and b or a))
   return gs.compare(fa, fb, opts)
 end
+
+describe("an install", function()
+  it("under any prefix runs every backend built in, the others from libexec", function()
+    local prefix = temp.dir()
+    local status, out = run("make -s install PREFIX=" .. quote(prefix))
+    assert.equal(0, status, out)
+    for _, name in ipairs(BUILT) do
+      status, out = run(("env -u GLSANDBOX_BACKEND -u GLSANDBOX_SCRIPTS %s/bin/glsandbox --version --backend %s")
+        :format(quote(prefix), name))
+      assert.equal(0, status, out)
+      assert.truthy(out:find("\nbackend in use: " .. name, 1, true), out)
+    end
+  end)
+end)
 
 if BOTH then
   describe("OSMesa and EGL", function()
@@ -387,11 +383,12 @@ describe("building without OSMesa", function()
     local _, libs = run("ldd " .. quote(exe))
     assert.falsy(libs:find("libOSMesa", 1, true), libs)
     assert.truthy(libs:find("libEGL", 1, true), libs)
-    local _, version = run(quote(exe) .. " --version")
-    assert.truthy(version:find("^glsandbox\nbackends built in: egl\nbackend in use: egl %(surfaceless platform, software%): "),
-                  version)
+    local _, version = run("env -u GLSANDBOX_BACKEND " .. quote(exe) .. " --version")
+    local want = "^glsandbox\nbackends built in: egl\nbackend in use: egl %(surfaceless platform, software%): "
+    assert.truthy(version:find(want), version)
     local theirs, ours = temp.path("egl_only.png"), temp.path("ours.png")
-    status, out = run(("env -u GLSANDBOX_BACKEND %s render %s -o %s --size 128"):format(quote(exe), SOLUTION, quote(theirs)))
+    status, out = run(("env -u GLSANDBOX_BACKEND %s render %s -o %s --size 128")
+      :format(quote(exe), SOLUTION, quote(theirs)))
     assert.equal(0, status, out)
     status, out = glsandbox({"render", SOLUTION, "-o", ours, "--size", "128"})
     assert.equal(0, status, out)

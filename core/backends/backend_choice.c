@@ -58,8 +58,9 @@ static int is_default(const char *name)
   return strlen(name) == len && strncmp(name, GLSANDBOX_BACKENDS, len) == 0;
 }
 
-/* The executable of backend `name`: beside this one (the build tree, or
- * bin/ for the default), else the install's libexec or bin folder. */
+/* The executable of backend `name`: beside this one (the build tree), else
+ * the install's libexec or bin folder. Returns 0 beside, 1 elsewhere, -1
+ * where there is none. */
 static int find_executable(const char *name, char *out, size_t n)
 {
   char self[PATH_MAX];
@@ -73,10 +74,10 @@ static int find_executable(const char *name, char *out, size_t n)
   const char *const places[] = {"%s/%s", "%s/../libexec/glsandbox/%s", "%s/../../bin/%s"};
   for (size_t i = 0; i < sizeof places / sizeof places[0]; i++) {
     snprintf(out, n, places[i], self, file);
-    if (access(out, X_OK) == 0) return 0;
+    if (access(out, X_OK) == 0) return i == 0 ? 0 : 1;
   }
   snprintf(out, n, "%s/%s", is_default(name) ? GLSANDBOX_BIN : GLSANDBOX_LIBEXEC, file);
-  return access(out, X_OK) == 0 ? 0 : -1;
+  return access(out, X_OK) == 0 ? 1 : -1;
 }
 
 static int l_use_backend(lua_State *L)
@@ -87,15 +88,16 @@ static int l_use_backend(lua_State *L)
   if (setenv("GLSANDBOX_BACKEND", name, 1) != 0) return luaL_error(L, "setenv: %s", strerror(errno));
   if (strcmp(name, surface_backend_name()) == 0) return 0;
   char path[PATH_MAX + 96];
-  if (find_executable(name, path, sizeof path) != 0) {
+  int place = find_executable(name, path, sizeof path);
+  if (place < 0) {
     lua_pushnil(L);
     lua_pushfstring(L, "the %s backend is built in but its executable is missing (last looked for %s); "
                     "rebuild with 'make'", name, path);
     return 2;
   }
-  /* The other executable may sit where it can't find the scripts itself
-   * (libexec); hand it these. */
-  if (scripts && setenv("GLSANDBOX_SCRIPTS", scripts, 0) != 0) return luaL_error(L, "setenv: %s", strerror(errno));
+  /* Installed, the other executable sits in libexec, where it can't find
+   * the scripts itself; hand it these. */
+  if (place > 0 && scripts && setenv("GLSANDBOX_SCRIPTS", scripts, 0) != 0) return luaL_error(L, "setenv: %s", strerror(errno));
   lua_Integer argc = luaL_len(L, 2);
   if (argc < 0 || argc > 100000) return luaL_error(L, "use_backend: bad argument count");
   char **argv = lua_newuserdatauv(L, sizeof(char *) * (size_t)(argc + 2), 0);
