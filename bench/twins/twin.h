@@ -4,7 +4,7 @@
  * time is the floor the Lua host is measured against.
  *
  * Each twin defines one TwinScene; twin.c holds the harness: the context
- * (as core/backend_osmesa.c makes it), the frame loop (as core/render.c runs
+ * (as core/backends/backend_osmesa.c makes it), the frame loop (as core/render.c runs
  * it with timing on: camera load, display(), glFinish) and the PNG
  * (core/image.c, as frame:save writes it). */
 #ifndef GLSANDBOX_BENCH_TWIN_H
