@@ -8,7 +8,7 @@ COMMON_SRC = \
   bindings/gl_light.c bindings/glut.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
-  core/output_file.c core/backends/backend_choice.c
+  core/output_file.c core/backends/backend_choice.c core/backends/backend_exe.c
 HEADLESS_SRC = core/main.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_views.c core/backends/backend_glut.c \
   core/keep.c
@@ -17,18 +17,17 @@ COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
 HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)
 WINDOW_OBJ = $(WINDOW_SRC:%.c=build/obj/%.o)
 
-# The headless backends are those pkg-config finds, OSMesa first: the first
-# is build/glsandbox, each other one build/glsandbox-NAME (one executable per
-# backend: each needs the gl* symbols of its own library).
+# The headless backends are those pkg-config finds, OSMesa first (the
+# default). Each is its own executable, build/glsandbox-NAME (each needs the
+# gl* symbols of its own library); build/glsandbox picks one and execs it.
 BACKENDS ?= $(strip $(if $(shell $(PKG_CONFIG) --exists $(OSMESA_PKGS) 2>/dev/null && echo y),osmesa) \
   $(if $(shell $(PKG_CONFIG) --exists $(EGL_PKGS) 2>/dev/null && echo y),egl))
-OTHER_BACKENDS = $(wordlist 2,9,$(BACKENDS))
 ifneq ($(filter executables build/glsandbox build/glsandbox-%,$(MAKECMDGOALS)),)
 ifeq ($(BACKENDS),)
 $(error no headless backend: pkg-config finds neither $(OSMESA_PKGS) nor $(EGL_PKGS))
 endif
 endif
-HEADLESS_EXES = build/glsandbox $(OTHER_BACKENDS:%=build/glsandbox-%)
+HEADLESS_EXES = build/glsandbox $(BACKENDS:%=build/glsandbox-%)
 BACKEND_OBJ_osmesa = build/obj/core/backends/backend_osmesa.o
 BACKEND_OBJ_egl = build/obj/core/backends/backend_egl.o build/obj/core/backends/egl_platform.o
 BACKEND_PKGS_osmesa = $(OSMESA_PKGS)
@@ -67,20 +66,20 @@ build/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-# The backends built in, for --version and --backend; the object is rebuilt
-# when they change.
+# The backends built in, for the launcher, --version and --backend; the
+# object is rebuilt when they change.
 build/.backends: FORCE
 	@mkdir -p build && echo '$(BACKENDS)' | cmp -s - $@ || echo '$(BACKENDS)' > $@
-build/obj/core/backends/backend_choice.o: build/.backends
-build/obj/core/backends/backend_choice.o: ALL_CFLAGS += -DGLSANDBOX_BACKENDS='"$(BACKENDS)"' \
-  -DGLSANDBOX_BIN='"$(BINDIR)"'
+build/obj/core/backends/backend_exe.o: build/.backends
+build/obj/core/backends/backend_exe.o: ALL_CFLAGS += -DGLSANDBOX_BACKENDS='"$(BACKENDS)"'
+
+# No library beyond libc: choosing a backend loads none of the other's.
+build/glsandbox: build/obj/core/launcher.o build/obj/core/backends/backend_exe.o
+	$(CC) $(LDFLAGS) -o $@ $^
 
 # Kept: make would delete them as intermediates of the pattern rule.
 .SECONDARY: $(BACKEND_OBJ_osmesa) $(BACKEND_OBJ_egl)
 .SECONDEXPANSION:
-build/glsandbox: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$(firstword $$(BACKENDS)))
-	$(CC) $(LDFLAGS) -o $@ $^ $(call headless_libs,$(firstword $(BACKENDS)))
-
 build/glsandbox-%: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$*)
 	$(CC) $(LDFLAGS) -o $@ $^ $(call headless_libs,$*)
 
@@ -106,7 +105,7 @@ install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)/scripts/glsandbox
 	install -m 755 build/glsandbox $(DESTDIR)$(BINDIR)/glsandbox
 	install -m 755 build/glsandbox-window $(DESTDIR)$(LIBEXECDIR)/glsandbox-window
-	for b in $(OTHER_BACKENDS); do install -m 755 build/glsandbox-$$b $(DESTDIR)$(LIBEXECDIR)/; done
+	for b in $(BACKENDS); do install -m 755 build/glsandbox-$$b $(DESTDIR)$(LIBEXECDIR)/; done
 	install -m 644 scripts/glsandbox/*.lua $(DESTDIR)$(SHAREDIR)/scripts/glsandbox/
 	cp -R examples editor $(DESTDIR)$(SHAREDIR)/
 

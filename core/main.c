@@ -49,9 +49,10 @@ static void scripts_dir(char *out, size_t n)
     return;
   }
   /* The build tree, then an install under any prefix (found from the
-   * executable, so `make install PREFIX=...` needs no rebuild), then the
-   * prefix compiled in. */
-  static const char *const beside[] = {"%s/../scripts", "%s/../share/glsandbox/scripts"};
+   * executable in bin/ or libexec/glsandbox/, so `make install PREFIX=...`
+   * needs no rebuild), then the prefix compiled in. */
+  static const char *const beside[] = {"%s/../scripts", "%s/../share/glsandbox/scripts",
+                                       "%s/../../share/glsandbox/scripts"};
   char probe[PATH_MAX + 96];
   for (size_t i = 0; i < sizeof beside / sizeof beside[0]; i++) {
     snprintf(out, n, beside[i], exe_dir);

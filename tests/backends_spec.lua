@@ -34,7 +34,7 @@ local function glsandbox(words, env)
 end
 
 local function executable(name)
-  return name == BUILT[1] and "build/glsandbox" or "build/glsandbox-" .. name
+  return "build/glsandbox-" .. name
 end
 
 local function renderer_line()
@@ -142,13 +142,23 @@ end) end)
       local exe = p:read("l")
       p:close()
       w:stop()
-      local want = name == BUILT[1] and "/glsandbox" or "/glsandbox-" .. name
+      local want = "/build/glsandbox-" .. name
       assert.equal(want, exe:sub(-#want))
     end)
   end
 end)
 
 describe("the headless executables", function()
+  it("build/glsandbox, which picks the backend, links nothing but libc", function()
+    local status, out = run("ldd build/glsandbox")
+    assert.equal(0, status)
+    local libs = {}
+    for lib in out:gmatch("\t(%S+)") do
+      if not lib:match("^linux%-vdso") and not lib:match("ld%-linux") then libs[#libs + 1] = lib end
+    end
+    assert.same({"libc.so.6"}, libs)
+  end)
+
   for _, name in ipairs(BUILT) do
     it(name .. "'s executable links no X11, xcb, GLX, libGL or freeglut, and no other backend's library", function()
       local status, out = run("ldd " .. executable(name))
@@ -376,11 +386,13 @@ describe("building without OSMesa", function()
     local dir = temp.dir()
     local src = copy_tree(dir)
     local pc = hidden_pkg_config(dir, {"osmesa"})
-    local status, out = run(("make -s -C %s -j2 build/glsandbox PKG_CONFIG=%s CFLAGS='-O0 -g0'")
+    local status, out = run(("make -s -C %s -j2 build/glsandbox build/glsandbox-egl PKG_CONFIG=%s CFLAGS='-O0 -g0'")
       :format(quote(src), quote(pc)))
     assert.equal(0, status, out)
     local exe = src .. "/build/glsandbox"
-    local _, libs = run("ldd " .. quote(exe))
+    local _, built = run("ls " .. quote(src .. "/build"))
+    assert.equal("glsandbox\nglsandbox-egl\nobj\n", built:gsub("%.%S+\n", ""))
+    local _, libs = run("ldd " .. quote(src .. "/build/glsandbox-egl"))
     assert.falsy(libs:find("libOSMesa", 1, true), libs)
     assert.truthy(libs:find("libEGL", 1, true), libs)
     local _, version = run("env -u GLSANDBOX_BACKEND " .. quote(exe) .. " --version")

@@ -1,7 +1,6 @@
 -- Section 8: the headless backends side by side, OSMesa and EGL, in one
 -- run: the lab's frame time at 512², start-up to PNG at 256² (the user's
--- path: `glsandbox render --backend NAME`, which for EGL includes the exec
--- into build/glsandbox-egl) and the 300 × 4-view grading run at 256², each
+-- path: `glsandbox render --backend NAME`, the launcher's exec included) and the 300 × 4-view grading run at 256², each
 -- beside its pixel difference from the other backend. Rounds interleave
 -- the backends (ABBA), so a noisy neighbour hits both alike.
 --
@@ -81,8 +80,7 @@ function M.run(ctx)
   local res = {}
   for _, b in ipairs(names) do res[b] = {frame = {}, startup = {}, grade = {}} end
   -- The second backend's own executable, started directly: what the
-  -- exec from the first one costs (the loader maps libOSMesa and libLLVM
-  -- before main() can choose).
+  -- launcher's exec costs.
   local direct = {}
 
   for round = 1, M.FRAME_ROUNDS do
@@ -140,9 +138,9 @@ function M.run(ctx)
   local L = {}
   local function w(f, ...) L[#L + 1] = select("#", ...) > 0 and f:format(...) or f end
   w("The same build's two headless executables, rounds interleaved: the lab's steady frame (frames 6–60, median")
-  w("of %d runs), start-up to PNG (`glsandbox render --backend NAME`, wall, %d runs; EGL's includes the exec",
+  w("of %d runs), start-up to PNG (`glsandbox render --backend NAME`, wall, %d runs, with build/glsandbox's exec",
     M.FRAME_ROUNDS, M.STARTUP_ROUNDS)
-  w("from build/glsandbox into build/glsandbox-egl) and grading %d submissions with the default 4 views (%d run%s",
+  w("into build/glsandbox-NAME) and grading %d submissions with the default 4 views (%d run%s",
     M.CLASS, M.GRADE_ROUNDS, M.GRADE_ROUNDS == 1 and "" or "s")
   w("each, to keep make bench short). \"Pixels differing\" compares the two backends' outputs exactly.")
   w("")
@@ -152,7 +150,7 @@ function M.run(ctx)
     s[b].frame.median / s[a].frame.median, px(d_frame))
   w("| start-up to PNG, 256², ms | %s | %s | %.2f | %s |", measure.fmt(s[a].startup, 1), measure.fmt(s[b].startup, 1),
     s[b].startup.median / s[a].startup.median, px(d_start))
-  w("| start-up, %s run directly, ms | | %s | %.2f | |", second_exe, measure.fmt(s.direct, 1),
+  w("| start-up, %s started directly, ms | | %s | %.2f | |", second_exe, measure.fmt(s.direct, 1),
     s.direct.median / s[a].startup.median)
   w("| grade %d × 4 views, 256², s | %s | %s | %.2f | %d in %d of %d PNGs; summary.csv %s |", M.CLASS,
     measure.fmt(s[a].grade, 2), measure.fmt(s[b].grade, 2), s[b].grade.median / s[a].grade.median, d_grade.pixels,

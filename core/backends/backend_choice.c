@@ -1,13 +1,10 @@
-/* Choosing the headless backend: each one is its own executable, because
- * each needs the gl* symbols from its own library (libOSMesa's reach only
- * OSMesa and Mesa's own EGL; libOpenGL's reach no OSMesa context). The
- * first backend built in is `glsandbox`, any other `glsandbox-NAME` beside
- * it (or in the libexec folder once installed); switching execs that one,
- * so the backend not used is never loaded.
+/* Choosing the headless backend inside one backend's executable (see
+ * backend_exe.h): build/glsandbox has chosen already, so this only records
+ * the choice and, for an executable started directly with another
+ * backend's name, execs that one.
  *
  * gs.backends()              names built in, the default first
- * gs.use_backend(name, args, scripts)
- *                            records the choice in GLSANDBOX_BACKEND for
+ * gs.use_backend(name, args) records the choice in GLSANDBOX_BACKEND for
  *                            child processes, and execs the executable of
  *                            another backend with args; returns nil and a
  *                            message when that one isn't there
@@ -15,6 +12,7 @@
  *                            1x1 surface, or nil and a message */
 #include "backend_choice.h"
 #include "backend.h"
+#include "backend_exe.h"
 
 #include <GL/gl.h>
 #include <errno.h>
@@ -25,20 +23,10 @@
 #include <string.h>
 #include <unistd.h>
 
-#ifndef GLSANDBOX_BACKENDS
-#define GLSANDBOX_BACKENDS "osmesa"
-#endif
-#ifndef GLSANDBOX_LIBEXEC
-#define GLSANDBOX_LIBEXEC "/usr/local/libexec/glsandbox"
-#endif
-#ifndef GLSANDBOX_BIN
-#define GLSANDBOX_BIN "/usr/local/bin"
-#endif
-
 static int l_backends(lua_State *L)
 {
   lua_newtable(L);
-  const char *p = GLSANDBOX_BACKENDS;
+  const char *p = backend_exe_list();
   int n = 0;
   while (*p) {
     size_t len = strcspn(p, " ");
@@ -52,52 +40,19 @@ static int l_backends(lua_State *L)
   return 1;
 }
 
-static int is_default(const char *name)
-{
-  size_t len = strcspn(GLSANDBOX_BACKENDS, " ");
-  return strlen(name) == len && strncmp(name, GLSANDBOX_BACKENDS, len) == 0;
-}
-
-/* The executable of backend `name`: beside this one (the build tree), else
- * the install's libexec or bin folder. Returns 0 beside, 1 elsewhere, -1
- * where there is none. */
-static int find_executable(const char *name, char *out, size_t n)
-{
-  char self[PATH_MAX];
-  ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (len <= 0) return -1;
-  self[len] = '\0';
-  char *slash = strrchr(self, '/');
-  if (slash) *slash = '\0';
-  char file[64];
-  snprintf(file, sizeof file, is_default(name) ? "glsandbox" : "glsandbox-%s", name);
-  const char *const places[] = {"%s/%s", "%s/../libexec/glsandbox/%s", "%s/../../bin/%s"};
-  for (size_t i = 0; i < sizeof places / sizeof places[0]; i++) {
-    snprintf(out, n, places[i], self, file);
-    if (access(out, X_OK) == 0) return i == 0 ? 0 : 1;
-  }
-  snprintf(out, n, "%s/%s", is_default(name) ? GLSANDBOX_BIN : GLSANDBOX_LIBEXEC, file);
-  return access(out, X_OK) == 0 ? 1 : -1;
-}
-
 static int l_use_backend(lua_State *L)
 {
   const char *name = luaL_checkstring(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
-  const char *scripts = luaL_optstring(L, 3, NULL);
   if (setenv("GLSANDBOX_BACKEND", name, 1) != 0) return luaL_error(L, "setenv: %s", strerror(errno));
   if (strcmp(name, surface_backend_name()) == 0) return 0;
   char path[PATH_MAX + 96];
-  int place = find_executable(name, path, sizeof path);
-  if (place < 0) {
+  if (backend_exe_path(name, path, sizeof path) != 0) {
     lua_pushnil(L);
     lua_pushfstring(L, "the %s backend is built in but its executable is missing (last looked for %s); "
                     "rebuild with 'make'", name, path);
     return 2;
   }
-  /* Installed, the other executable sits in libexec, where it can't find
-   * the scripts itself; hand it these. */
-  if (place > 0 && scripts && setenv("GLSANDBOX_SCRIPTS", scripts, 0) != 0) return luaL_error(L, "setenv: %s", strerror(errno));
   lua_Integer argc = luaL_len(L, 2);
   if (argc < 0 || argc > 100000) return luaL_error(L, "use_backend: bad argument count");
   char **argv = lua_newuserdatauv(L, sizeof(char *) * (size_t)(argc + 2), 0);

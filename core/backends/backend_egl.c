@@ -100,10 +100,6 @@ static int init_display(void)
 {
   if (egl.tried) return egl.ok;
   egl.tried = 1;
-  /* Mesa's EGL drivers keep a shader cache in the user's home, which
-   * OSMesa never writes: a grader must not leave files there, and the
-   * cache's writer thread is one more thread a fork() would lose. */
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
   EglPlatformAsk ask;
   const char *asked = getenv("GLSANDBOX_EGL_PLATFORM");
   if (egl_platform_parse(asked, &ask) != 0) {

@@ -1,8 +1,10 @@
 -- Which headless backend renders: `--backend NAME` on render, watch, test,
 -- grade, exec and --version, else GLSANDBOX_BACKEND, else the first built
--- in (OSMesa where it was built). Each backend is its own executable
--- (core/backends/backend_choice.c), so choosing another one execs it; the
--- choice goes on in GLSANDBOX_BACKEND to the processes a command starts.
+-- in (OSMesa where it was built). Each backend is its own executable and
+-- build/glsandbox (core/launcher.c) has started the chosen one; here the
+-- option is checked and taken out of the arguments, the choice goes on in
+-- GLSANDBOX_BACKEND to the processes a command starts, and an executable
+-- started directly with another backend's name execs that one.
 
 local gs = require "glsandbox"
 local options = require "glsandbox.options"
@@ -34,11 +36,6 @@ function M.take(command, args)
   return name, rest
 end
 
-local function scripts_dir()
-  local cli = package.searchpath("glsandbox.cli", package.path)
-  return cli and cli:match("^(.*)/glsandbox/cli%.lua$")
-end
-
 -- Applies the choice for `command args...`: returns args without --backend
 -- when this executable's backend is the one, else execs the other's.
 function M.choose(command, args)
@@ -55,7 +52,7 @@ function M.choose(command, args)
       flag and "--backend" or "GLSANDBOX_BACKEND", name, table.concat(built, ", "))
   end
   local argv = {command, table.unpack(rest)}
-  local ok, err = gs.use_backend(name, argv, scripts_dir())
+  local ok, err = gs.use_backend(name, argv)
   if ok == nil and err then error(err, 0) end
   return rest
 end
