@@ -4,9 +4,9 @@ include config.mk
 
 COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
-  bindings/gl_state.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c \
-  core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/sandbox.c core/scene.c core/image.c \
+  bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
+  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
+  core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/module.c \
   core/output_file.c core/backends/backend_choice.c core/backends/backend_exe.c
 HEADLESS_SRC = core/main.c
@@ -41,7 +41,8 @@ ALL_CFLAGS = $(GS_CFLAGS) -Icore -Icore/backends $(PKG_CFLAGS) $(CFLAGS) $(CPPFL
 
 HEADERS = $(wildcard core/*.h core/backends/*.h bindings/*.h)
 
-.PHONY: all executables deps run test test-lua test-window bench install uninstall clean FORCE
+.PHONY: all executables deps generate run test test-lua test-window bench install uninstall clean freeglut-ref \
+  FORCE
 
 # The backends are found once the packages are there: a second make.
 all: build/.deps-build
@@ -86,6 +87,11 @@ build/glsandbox-%: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$*)
 build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $^ $(WINDOW_LIBS)
 
+# The constant, kind and glGet tables (bindings/*_list.h) from the GL
+# registry; their output is committed, so a build never needs this.
+generate: build/.deps-build
+	lua5.4 tools/gl_tables/generate.lua
+
 # The lab in a window where there is a display, else rendered to a PNG.
 SCRIPT ?= examples/reflection/solution.lua
 run: all
@@ -94,7 +100,7 @@ run: all
 	  echo "no display: rendered $(SCRIPT) to build/reflection.png"; \
 	fi
 
-test: all build/.deps-test
+test: all build/.deps-test freeglut-ref
 	@build/glsandbox test tests examples/reflection/tests
 
 bench: all
@@ -115,3 +121,19 @@ uninstall:
 
 clean:
 	rm -rf build/obj build/glsandbox build/glsandbox-* build/.backends
+
+# The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
+# a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*
+# calls bind to it). core/image.c writes through core/output_file.c, which
+# also carries its Lua binding, hence lua5.4.
+FREEGLUT_REF_SRC = tests/freeglut/shapes.c core/image.c core/output_file.c
+build/tests/freeglut-shapes-glx: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -o $@ $(FREEGLUT_REF_SRC) $(shell $(PKG_CONFIG) --libs glut gl libpng lua5.4) -lm
+
+build/tests/freeglut-shapes-osmesa: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -DSHAPES_OSMESA -o $@ $(FREEGLUT_REF_SRC) \
+	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng lua5.4) -lm
+
+freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa

@@ -25,8 +25,10 @@ EGL_PKGS = egl opengl
 WINDOW_PKGS = lua5.4 glut gl libpng
 
 # Debian packages: to build, to run the tests, and for the benchmark.
+# khronos-api (gl.xml), lua5.4 and lua-expat run tools/gl_tables/generate.lua,
+# which regenerates the committed bindings/*_list.h (make generate).
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libpng-dev freeglut3-dev lua-dkjson \
-  lua-filesystem lua-basexx libegl-dev libegl1-mesa-dev libopengl-dev
+  lua-filesystem lua-basexx khronos-api lua5.4 lua-expat libegl-dev libegl1-mesa-dev libopengl-dev
 # Installed where the distribution still has them (Mesa 25.1 removed OSMesa).
 BACKEND_DEBS = libosmesa6-dev
 TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick

@@ -1,5 +1,5 @@
 -- build/glsandbox exec bench/backends.lua [GRADE_ROUNDS]: only make bench's
--- section 8, OSMesa against EGL (bench/lib/backends.lua), printed.
+-- section 9, OSMesa against EGL (bench/lib/backends.lua), printed.
 package.path = "bench/?.lua;" .. package.path
 local gs = require "glsandbox"
 local measure = require "lib.measure"

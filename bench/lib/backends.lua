@@ -1,4 +1,4 @@
--- Section 8: the headless backends side by side, OSMesa and EGL, in one
+-- Section 9: the headless backends side by side, OSMesa and EGL, in one
 -- run: the lab's frame time at 512², start-up to PNG at 256² (the user's
 -- path: `glsandbox render --backend NAME`, the launcher's exec included) and the 300 × 4-view grading run at 256², each
 -- beside its pixel difference from the other backend. Rounds interleave

@@ -1,0 +1,23 @@
+/* shape_emit.c - freeglut's client-array setup for its shapes; see
+ * shape_emit.h. */
+#include "shape_emit.h"
+
+void shape_arrays_begin(const GLfloat *v, const GLfloat *n, const GLfloat *t)
+{
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, v);
+  glNormalPointer(GL_FLOAT, 0, n);
+  if (t) {
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, t);
+  }
+}
+
+void shape_arrays_end(const GLfloat *t)
+{
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  if (t)
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+}
