@@ -49,6 +49,13 @@ static void capture_print(void *ud, const char *text, size_t len)
   r->output[r->output_len] = '\0';
 }
 
+static lua_State *volatile active_script;
+
+lua_State *render_active_script(void)
+{
+  return active_script;
+}
+
 void render_request_default(RenderRequest *r)
 {
   memset(r, 0, sizeof *r);
@@ -89,6 +96,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
     script_error_set(&result->err, "gl", req->path, 0, "out of memory creating the Lua state");
     return -1;
   }
+  active_script = s->L;
   int frames = req->frames < 1 ? 1 : req->frames;
   int ok = scene_load(s, req->path, req->text, req->text_len) == 0 && scene_start(s) == 0;
   if (ok && req->timing) {
@@ -101,14 +109,20 @@ int render_run(const RenderRequest *req, RenderResult *result)
   for (int i = 0; ok && i < frames; i++) {
     /* Only the last frame is traced: that is the one written. */
     if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
+    /* One pass of GLUT's main loop per frame, at 60 Hz in simulated time:
+     * the timers due, the display, then idle. */
+    double now = (req->time + i / 60.0) * 1000.0;
+    ok = scene_run_timers(s, now) == 0;
     double frame_start = req->timing ? monotonic_seconds() : 0;
-    ok = scene_frame(s, (req->time + i / 60.0) * 1000.0) == 0;
+    ok = ok && scene_frame(s, now) == 0;
     if (ok && req->timing) {
       /* llvmpipe draws when flushed: a frame's time ends when it is done. */
       surface_present(s->surface);
       result->frame_ms[result->nframe_ms++] = (monotonic_seconds() - frame_start) * 1000.0;
     }
+    if (ok && i < frames - 1) ok = scene_idle(s, now) == 0;
   }
+  result->camera = s->script_asked_camera ? RENDER_CAMERA_SCRIPT : s->camera_on ? RENDER_CAMERA_OPTIONS : RENDER_CAMERA_NONE;
   Frame *f = ok ? capture(s, &s->err) : NULL;
   if (f && s->trace) {
     f->trace = s->trace;
@@ -124,6 +138,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
   result->err = s->err;
   result->nfiles = s->nfiles;
   memcpy(result->files, s->files, sizeof result->files);
+  active_script = NULL;
   scene_free(s);
   result->frame = f;
   result->seconds = monotonic_seconds() - t0;

@@ -16,8 +16,10 @@
 ---@field near? number distance to the near plane (> 0)
 ---@field far? number distance to the far plane (> near)
 
---- At the top level: the scene's starting camera. In a callback: moves the
---- camera. With no argument: returns the camera in force.
+--- Turns the host's orbit camera on (without it, GL's identity matrices
+--- hold, as in C). At the top level: the scene's starting camera, camera{}
+--- for the default one. In a callback: moves the camera. With no argument:
+--- returns the camera.
 ---@param view? glsandbox.Camera
 ---@return glsandbox.Camera
 function camera(view) end
@@ -699,7 +701,99 @@ function glutInitDisplayMode(mode) end
 ---@param height integer
 function glutInitWindowSize(width, height) end
 
---- GLUT_ELAPSED_TIME (milliseconds; 1/60 s steps when rendering headless), GLUT_WINDOW_WIDTH or GLUT_WINDOW_HEIGHT.
+--- At the top level: where the window would open (recorded; the host places it).
+---@param x integer
+---@param y integer
+function glutInitWindowPosition(x, y) end
+
+--- As C's glutInit(&argc, argv): accepted, with any arguments.
+function glutInit() end
+
+--- Makes the window with the display mode so far; from here the top level may call GL, as C's main() calls init().
+---@param title string
+---@return integer
+function glutCreateWindow(title) end
+
+--- Hands over to the host, which then calls reshape and display; nothing after it may run.
+function glutMainLoop() end
+
+--- Registers the function that draws each frame.
+---@param func function
+function glutDisplayFunc(func) end
+
+--- Registers reshape(width, height): once before the first display, then on each resize.
+---@param func function|nil
+function glutReshapeFunc(func) end
+
+--- Registers keyboard(key, x, y): key is the character.
+---@param func function|nil
+function glutKeyboardFunc(func) end
+
+--- Registers special(key, x, y) for GLUT_KEY_F1 ... GLUT_KEY_INSERT.
+---@param func function|nil
+function glutSpecialFunc(func) end
+
+--- Registers mouse(button, state, x, y).
+---@param func function|nil
+function glutMouseFunc(func) end
+
+--- Registers motion(x, y): the mouse moved with a button down.
+---@param func function|nil
+function glutMotionFunc(func) end
+
+--- Registers passive(x, y): the mouse moved with no button down.
+---@param func function|nil
+function glutPassiveMotionFunc(func) end
+
+--- Registers idle(): between frames (once a frame headless); nil stops it.
+---@param func function|nil
+function glutIdleFunc(func) end
+
+--- Registers visibility(state): GLUT_VISIBLE once the window shows, GLUT_NOT_VISIBLE.
+---@param func function|nil
+function glutVisibilityFunc(func) end
+
+--- Registers entry(state): the mouse entered (GLUT_ENTERED) or left (GLUT_LEFT).
+---@param func function|nil
+function glutEntryFunc(func) end
+
+--- Calls func(value) once, msecs from now (simulated 60 Hz frames headless, real time in the window).
+---@param msecs integer
+---@param func function
+---@param value integer
+function glutTimerFunc(msecs, func, value) end
+
+--- In an input callback: GLUT_ACTIVE_SHIFT | GLUT_ACTIVE_CTRL | GLUT_ACTIVE_ALT held; 0 elsewhere.
+---@return integer
+function glutGetModifiers() end
+
+--- Makes a menu, current from now, calling func(value) on a choice; returns its id.
+---@param func function
+---@return integer
+function glutCreateMenu(func) end
+
+--- Makes a menu current.
+---@param menu integer
+function glutSetMenu(menu) end
+
+--- The current menu's id, 0 if none.
+---@return integer
+function glutGetMenu() end
+
+--- Adds an entry to the current menu.
+---@param label string
+---@param value integer
+function glutAddMenuEntry(label, value) end
+
+--- Opens the current menu on this mouse button in the window (recorded headless).
+---@param button integer
+function glutAttachMenu(button) end
+
+--- Frees the button again.
+---@param button integer
+function glutDetachMenu(button) end
+
+--- GLUT_ELAPSED_TIME (milliseconds; 1/60 s steps when rendering headless), GLUT_WINDOW_WIDTH, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_*_SIZE, GLUT_INIT_*.
 ---@param state integer
 ---@return integer
 function glutGet(state) end
@@ -4481,13 +4575,13 @@ GLU_V_STEP = 100207
 --- a display-mode bit for glutInitDisplayMode
 GLUT_ACCUM = 4
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a modifier bit of glutGetModifiers()
 GLUT_ACTIVE_ALT = 4
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a modifier bit of glutGetModifiers()
 GLUT_ACTIVE_CTRL = 2
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a modifier bit of glutGetModifiers()
 GLUT_ACTIVE_SHIFT = 1
 
 --- a display-mode bit for glutInitDisplayMode
@@ -4589,7 +4683,7 @@ GLUT_DOWN = 0
 --- a state for glutGet: milliseconds since the start
 GLUT_ELAPSED_TIME = 700
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state passed to entry(state)
 GLUT_ENTERED = 1
 
 --- a GLUT constant, with <GL/freeglut_std.h>'s value
@@ -4649,19 +4743,19 @@ GLUT_HIDDEN = 0
 --- a display-mode bit for glutInitDisplayMode
 GLUT_INDEX = 1
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_INIT_DISPLAY_MODE = 504
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_INIT_WINDOW_HEIGHT = 503
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_INIT_WINDOW_WIDTH = 502
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_INIT_WINDOW_X = 500
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_INIT_WINDOW_Y = 501
 
 --- a GLUT constant, with <GL/freeglut_std.h>'s value
@@ -4760,7 +4854,7 @@ GLUT_KEY_UP = 101
 --- a GLUT constant, with <GL/freeglut_std.h>'s value
 GLUT_LAYER_IN_USE = 801
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state passed to entry(state)
 GLUT_LEFT = 0
 
 --- a mouse button, passed to mouse(button, state, x, y)
@@ -4790,7 +4884,7 @@ GLUT_NORMAL = 0
 --- a GLUT constant, with <GL/freeglut_std.h>'s value
 GLUT_NORMAL_DAMAGED = 804
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state passed to visibility(state)
 GLUT_NOT_VISIBLE = 0
 
 --- a GLUT constant, with <GL/freeglut_std.h>'s value
@@ -4835,16 +4929,16 @@ GLUT_RGBA = 0
 --- a mouse button, passed to mouse(button, state, x, y)
 GLUT_RIGHT_BUTTON = 2
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_SCREEN_HEIGHT = 201
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_SCREEN_HEIGHT_MM = 203
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_SCREEN_WIDTH = 200
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state for glutGet
 GLUT_SCREEN_WIDTH_MM = 202
 
 --- a display-mode bit for glutInitDisplayMode
@@ -4892,7 +4986,7 @@ GLUT_VIDEO_RESIZE_Y = 907
 --- a GLUT constant, with <GL/freeglut_std.h>'s value
 GLUT_VIDEO_RESIZE_Y_DELTA = 903
 
---- a GLUT constant, with <GL/freeglut_std.h>'s value
+--- a state passed to visibility(state)
 GLUT_VISIBLE = 1
 
 --- a state for glutGet
