@@ -71,7 +71,7 @@ void glutInitWindowPosition(int x, int y)
 int glutCreateWindow(const char *title)
 {
   (void)title;
-  /* As core/backend_osmesa.c makes glsandbox's surface. */
+  /* As core/backends/backend_osmesa.c makes glsandbox's surface. */
   const int attribs[] = {
     OSMESA_FORMAT, OSMESA_RGBA,
     OSMESA_DEPTH_BITS, (display_mode & GLUT_DEPTH) ? 24 : 0,
