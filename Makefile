@@ -8,8 +8,9 @@ COMMON_SRC = \
   bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/glut_callbacks.c bindings/silent.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
-  core/output_file.c core/c_habits.c core/backends/backend_choice.c core/backends/backend_exe.c
-HEADLESS_SRC = core/main.c
+  core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
+  core/backends/backend_choice.c core/backends/backend_exe.c
+HEADLESS_SRC = core/main.c core/surface_fbo.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c \
   core/backends/backend_glut.c core/keep.c
 
@@ -32,9 +33,10 @@ BACKEND_OBJ_osmesa = build/obj/core/backends/backend_osmesa.o
 BACKEND_OBJ_egl = build/obj/core/backends/backend_egl.o build/obj/core/backends/egl_platform.o
 BACKEND_PKGS_osmesa = $(OSMESA_PKGS)
 BACKEND_PKGS_egl = $(EGL_PKGS)
-headless_libs = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) $(BACKEND_PKGS_$(1)) 2>/dev/null) -lm
+# giflib ships no pkg-config file.
+headless_libs = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) $(BACKEND_PKGS_$(1)) 2>/dev/null) -lgif -lm
 
-WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lm
+WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lgif -lm
 PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags lua5.4 libpng 2>/dev/null)
 
 ALL_CFLAGS = $(GS_CFLAGS) -Icore -Icore/backends $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)
@@ -42,13 +44,13 @@ ALL_CFLAGS = $(GS_CFLAGS) -Icore -Icore/backends $(PKG_CFLAGS) $(CFLAGS) $(CPPFL
 HEADERS = $(wildcard core/*.h core/backends/*.h bindings/*.h)
 
 .PHONY: all executables deps generate run test test-lua test-window bench soak install uninstall clean \
-  freeglut-ref FORCE
+  freeglut-ref man FORCE
 
 # The backends are found once the packages are there: a second make.
 all: build/.deps-build
 	@$(MAKE) --no-print-directory executables
 
-executables: $(HEADLESS_EXES) build/glsandbox-window
+executables: $(HEADLESS_EXES) build/glsandbox-window build/glsandbox.1
 
 # Missing Debian packages are installed here, as root or through sudo;
 # where neither works, the exact command is printed and make stops.
@@ -62,6 +64,16 @@ build/.deps-test: config.mk
 	@mkdir -p build && touch $@
 
 deps: build/.deps-build build/.deps-test
+
+# The window's font as data for the headless executable, read from the
+# installed freeglut (the headless executable links no freeglut).
+build/gen/font_8x13.h: tools/font_from_freeglut.c | build/.deps-build
+	@mkdir -p build/gen build/tools
+	$(CC) $(ALL_CFLAGS) -o build/tools/font_from_freeglut $< $(shell $(PKG_CONFIG) --libs glut)
+	build/tools/font_from_freeglut $@
+
+build/obj/core/bitmap_font.o: build/gen/font_8x13.h
+build/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
 
 build/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
@@ -86,6 +98,14 @@ build/glsandbox-%: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$*)
 
 build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $^ $(WINDOW_LIBS)
+
+# The man page, from the --help texts: the command list, then each command's own.
+man: build/glsandbox.1
+build/glsandbox.1: build/glsandbox scripts/glsandbox/*.lua tools/man_commands.sh
+	sh tools/man_commands.sh build/glsandbox > build/man-include.txt
+	help2man --no-info --name="fixed-function OpenGL labs in Lua, headless or in a window" \
+	  --version-string="$$(build/glsandbox --version 2>/dev/null || echo unreleased)" \
+	  --include=build/man-include.txt -o $@ build/glsandbox
 
 # The constant, kind and glGet tables (bindings/*_list.h) from the GL
 # registry; their output is committed, so a build never needs this.
@@ -117,14 +137,18 @@ install: all
 	install -m 755 build/glsandbox-window $(DESTDIR)$(LIBEXECDIR)/glsandbox-window
 	for b in $(BACKENDS); do install -m 755 build/glsandbox-$$b $(DESTDIR)$(LIBEXECDIR)/; done
 	install -m 644 scripts/glsandbox/*.lua $(DESTDIR)$(SHAREDIR)/scripts/glsandbox/
-	cp -R examples editor $(DESTDIR)$(SHAREDIR)/
+	cp -R examples editor docs $(DESTDIR)$(SHAREDIR)/
+	install -d $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASH_COMPLETION_DIR)
+	install -m 644 build/glsandbox.1 $(DESTDIR)$(MANDIR)/man1/glsandbox.1
+	install -m 644 completions/glsandbox $(DESTDIR)$(BASH_COMPLETION_DIR)/glsandbox
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/glsandbox
 	rm -rf $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)
+	rm -f $(DESTDIR)$(MANDIR)/man1/glsandbox.1 $(DESTDIR)$(BASH_COMPLETION_DIR)/glsandbox
 
 clean:
-	rm -rf build/obj build/glsandbox build/glsandbox-* build/.backends
+	rm -rf build/obj build/glsandbox build/glsandbox-* build/.backends build/glsandbox.1 build/man-include.txt build/gen build/tools
 
 # The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
 # a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*

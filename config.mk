@@ -5,6 +5,9 @@ DESTDIR ?=
 BINDIR = $(PREFIX)/bin
 SHAREDIR = $(PREFIX)/share/glsandbox
 LIBEXECDIR = $(PREFIX)/libexec/glsandbox
+MANDIR = $(PREFIX)/share/man
+# Where bash-completion looks for a command's completion.
+BASH_COMPLETION_DIR ?= $(or $(shell pkg-config --variable=completionsdir bash-completion 2>/dev/null),/usr/share/bash-completion/completions)
 
 CC ?= cc
 PKG_CONFIG ?= pkg-config
@@ -28,8 +31,8 @@ WINDOW_PKGS = lua5.4 glut gl libpng
 # khronos-api (gl.xml), lua5.4 and lua-expat run bindings/generate/generate.lua,
 # which regenerates the committed bindings/*_list.h (make generate).
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libpng-dev freeglut3-dev lua-dkjson \
-  lua-filesystem lua-basexx khronos-api lua5.4 lua-expat libegl-dev libegl1-mesa-dev libopengl-dev
+  lua-filesystem lua-basexx khronos-api lua5.4 lua-expat libgif-dev help2man libegl-dev libegl1-mesa-dev libopengl-dev
 # Installed where the distribution still has them (Mesa 25.1 removed OSMesa).
 BACKEND_DEBS = libosmesa6-dev
-TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick
+TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick man-db bash-completion
 BENCH_DEBS = lua-system python3-opengl python3-numpy python3-pil gnuplot-nox

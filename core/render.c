@@ -1,5 +1,6 @@
 #include "render.h"
 
+#include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,6 +73,7 @@ static Frame *capture(Scene *s, ScriptError *err)
   }
   f->depth_bits = s->bind.depth_bits;
   f->stencil_bits = s->bind.stencil_bits;
+  glGetFloatv(GL_DEPTH_CLEAR_VALUE, &f->depth_clear);
   if (scene_read_rgba(s, f->rgba) || (f->depth && scene_read_depth(s, f->depth)) ||
       (f->stencil && scene_read_stencil(s, f->stencil))) {
     frame_free(f);
@@ -79,6 +81,40 @@ static Frame *capture(Scene *s, ScriptError *err)
     return NULL;
   }
   return f;
+}
+
+/* The frame at the scene's own size: supersampled renders box-filtered. */
+static Frame *capture_sized(Scene *s, ScriptError *err)
+{
+  Frame *f = capture(s, err);
+  if (f && s->opt.supersample > 1) {
+    Frame *small = frame_downsample(f, s->opt.supersample);
+    frame_free(f);
+    f = small;
+    if (!f) script_error_set(err, "gl", s->path, 0, "out of memory downsampling");
+  }
+  return f;
+}
+
+static Frame *capture_final(Scene *s, ScriptError *err)
+{
+  Frame *f = capture_sized(s, err);
+  if (f && s->trace) {
+    f->trace = s->trace;
+    s->trace = NULL;
+    s->bind.trace = NULL;
+  }
+  return f;
+}
+
+static int hand_over(const RenderRequest *req, Scene *s, int index)
+{
+  Frame *f = capture_sized(s, &s->err);
+  if (!f) return -1;
+  char why[1024] = "";
+  if (req->on_frame(req->on_frame_ud, index, f, why, sizeof why) == 0) return 0;
+  script_error_set(&s->err, "output", s->path, 0, "%s", why[0] ? why : "writing a frame of the sequence failed");
+  return -1;
 }
 
 int render_run(const RenderRequest *req, RenderResult *result)
@@ -106,6 +142,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
       ok = 0;
     }
   }
+  int every = req->every < 1 ? 1 : req->every;
   for (int i = 0; ok && i < frames; i++) {
     /* Only the last frame is traced: that is the one written. */
     if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
@@ -120,21 +157,11 @@ int render_run(const RenderRequest *req, RenderResult *result)
       surface_present(s->surface);
       result->frame_ms[result->nframe_ms++] = (monotonic_seconds() - frame_start) * 1000.0;
     }
+    if (ok && req->on_frame && i % every == 0) ok = hand_over(req, s, i / every) == 0;
     if (ok && i < frames - 1) ok = scene_idle(s, now) == 0;
   }
   result->camera = s->script_asked_camera ? RENDER_CAMERA_SCRIPT : s->camera_on ? RENDER_CAMERA_OPTIONS : RENDER_CAMERA_NONE;
-  Frame *f = ok ? capture(s, &s->err) : NULL;
-  if (f && s->trace) {
-    f->trace = s->trace;
-    s->trace = NULL;
-    s->bind.trace = NULL;
-  }
-  if (f && s->opt.supersample > 1) {
-    Frame *small = frame_downsample(f, s->opt.supersample);
-    frame_free(f);
-    f = small;
-    if (!f) script_error_set(&s->err, "gl", s->path, 0, "out of memory downsampling");
-  }
+  Frame *f = ok ? capture_final(s, &s->err) : NULL;
   result->err = s->err;
   result->nfiles = s->nfiles;
   memcpy(result->files, s->files, sizeof result->files);

@@ -376,7 +376,7 @@ describe("building without OSMesa", function()
   end
 
   local function copy_tree(dir)
-    local status, out = run(("mkdir -p %s/src && cp -R Makefile config.mk .ci core bindings scripts %s/src/")
+    local status, out = run(("mkdir -p %s/src && cp -R Makefile config.mk .ci core bindings scripts tools %s/src/")
       :format(quote(dir), quote(dir)))
     assert.equal(0, status, out)
     return dir .. "/src"
@@ -390,8 +390,8 @@ describe("building without OSMesa", function()
       :format(quote(src), quote(pc)))
     assert.equal(0, status, out)
     local exe = src .. "/build/glsandbox"
-    local _, built = run("ls " .. quote(src .. "/build"))
-    assert.equal("glsandbox\nglsandbox-egl\nobj\n", built:gsub("%.%S+\n", ""))
+    local _, built = run("cd " .. quote(src .. "/build") .. " && ls -d glsandbox*")
+    assert.equal("glsandbox\nglsandbox-egl\n", built)
     local _, libs = run("ldd " .. quote(src .. "/build/glsandbox-egl"))
     assert.falsy(libs:find("libOSMesa", 1, true), libs)
     assert.truthy(libs:find("libEGL", 1, true), libs)

@@ -237,23 +237,34 @@ describe("glsandbox run under Xvfb", function()
       end)
       assert.is_truthy(shot, ("%s pixels are not in the stencil view's colours"):format(tostring(bad)))
       assert.is_true(ref:count{stencil = 1} > 10000, "the floor's top should tag many pixels")
+      -- The legend is painted as render --buffer stencil paints it: its
+      -- title row and its swatches, pixel for pixel (the counts beside the
+      -- swatches may differ by the few pixels the two renders differ by).
+      local png = temp.path("stencil-view.png")
+      ref:save_view(png, "stencil")
+      local view = assert(gs.load_png(png))
+      for _, region in ipairs({{0, 34, 207, 50}, {0, 0, 21, 33}}) do
+        local r = gs.compare(shot, view, {threshold = 0, slack = 0, allowed = 0, region = region})
+        assert.is_true(r.passed, "legend region " .. table.concat(region, " ") .. ": " .. describe_result(r))
+      end
       assert.matches("| stencil view", title(lab), 1, true)
 
       keys("Tab")
-      local depth = poll(function()
-        local s = screenshot(lab)
-        return s and title(lab):find("| depth view", 1, true) and s
-      end)
-      assert.is_truthy(depth, "the title never said depth view")
       -- The drawn pixels span the whole grey ramp, nearest white to farthest
       -- dark grey; the background, where nothing was drawn, is black.
-      local function grey(lo, hi)
-        return depth:count{where = function(r, g, b, _, px, py)
+      local function grey(shot, lo, hi)
+        return shot:count{where = function(r, g, b, _, px, py)
           return r == g and g == b and r >= lo and r <= hi and not (px <= 330 and py <= 50)  -- the legend
         end}
       end
-      assert.is_true(grey(250, 255) > 50, "no pixels at the near end of the ramp")
-      assert.is_true(grey(55, 70) > 50, "no pixels at the far end of the ramp")
+      -- The title changes with the key; the picture with the next frame.
+      local depth = poll(function()
+        if not title(lab):find("| depth view", 1, true) then return nil end
+        local s = screenshot(lab)
+        return s and grey(s, 250, 255) > 50 and s
+      end)
+      assert.is_truthy(depth, "the title never said depth view, or no pixels at the near end of the ramp")
+      assert.is_true(grey(depth, 55, 70) > 50, "no pixels at the far end of the ramp")
       local bg = {depth:pixel(256, 480)}
       assert.are.same({0, 0, 0}, {bg[1], bg[2], bg[3]})
       keys("Tab")
@@ -519,6 +530,26 @@ describe("glsandbox run under Xvfb", function()
           "without GLUT_STENCIL and GLUT_DEPTH the reloaded scene has neither: " .. read(w.out))
         write(w.path, source("GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL") .. "-- again\n")
         assert.is_truthy(poll(function() return count(read(w.out), "bits\t8\ttrue\n") == 2 end))
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+
+    it("has an alpha buffer only with GLUT_ALPHA, as headless", function()
+      local function source(mode)
+        return ("glutInitDisplayMode(%s)\nglutInitWindowSize(32, 32)\nfunction init()\n"
+          .. "  print('alpha', glGetIntegerv(GL_ALPHA_BITS))\nend\n"
+          .. "function display() glClear(GL_COLOR_BUFFER_BIT) end\n"):format(mode)
+      end
+      local w = open_window("alpha", source("GLUT_RGB | GLUT_DOUBLE"))
+      local ok, e = pcall(function()
+        assert.is_truthy(poll(function() return read(w.out):find("alpha\t0\n", 1, true) end),
+          "without GLUT_ALPHA the window has no alpha bits: " .. read(w.out))
+        assert.equal("alpha\t0\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
+        write(w.path, source("GLUT_RGB | GLUT_ALPHA | GLUT_DOUBLE"))
+        assert.is_truthy(poll(function() return read(w.out):find("alpha\t8\n", 1, true) end),
+          "with GLUT_ALPHA the window has 8: " .. read(w.out))
+        assert.equal("alpha\t8\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
       end)
       close_window(w)
       assert(ok, e)
