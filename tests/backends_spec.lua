@@ -251,7 +251,7 @@ local function scenes()
 end
 
 local STENCIL_ONLY = [[
-glutInitDisplayMode(GLUT_RGBA | GLUT_STENCIL)
+glutInitDisplayMode(GLUT_RGBA | GLUT_ALPHA | GLUT_STENCIL)
 camera{eye = {0, 2.5, 5}, target = {0, 0, 0}}
 function display()
   glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)
@@ -325,11 +325,11 @@ if BOTH then
       assert(#differing == 0, "pixels differ:\n" .. table.concat(differing, "\n"))
     end)
 
-    it("stencil without depth: EGL's framebuffer object has exact stencil, colour within 1 level of OSMesa", function()
+    it("alpha and stencil without depth: EGL's FBO has exact stencil, colour within 1 level of OSMesa", function()
       -- No EGL config has stencil without depth, so EGL renders it into an
-      -- FBO, which Mesa stores bottom row first (its window-system buffers,
-      -- and OSMesa's, top row first): the rasteriser walks the triangles
-      -- the other way and interpolated colours may round one level apart.
+      -- FBO, which Mesa stores bottom row first (OSMesa's RGBA buffer is
+      -- top row first): the rasteriser walks the triangles the other way
+      -- and interpolated colours may round one level apart.
       local scene = temp.file("stencil_only.lua", STENCIL_ONLY)
       local d1, o1 = render_each("osmesa", {scene})
       local d2, o2 = render_each("egl", {scene})
