@@ -3,9 +3,10 @@
 include config.mk
 
 COMMON_SRC = \
-  bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c \
-  bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_get.c \
-  bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c bindings/glut_callbacks.c bindings/silent.c \
+  bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c bindings/warn_log.c \
+  bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_lists.c \
+  bindings/list_graph.c bindings/gl_get.c bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
+  bindings/glut_callbacks.c bindings/silent.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
@@ -43,8 +44,8 @@ ALL_CFLAGS = $(GS_CFLAGS) -Icore -Icore/backends $(PKG_CFLAGS) $(CFLAGS) $(CPPFL
 
 HEADERS = $(wildcard core/*.h core/backends/*.h bindings/*.h)
 
-.PHONY: all executables deps generate run test test-lua test-window bench soak install uninstall clean \
-  freeglut-ref man FORCE
+.PHONY: all executables deps generate run test test-lua test-window test-sanitize sanitize fuzz bench soak install \
+  uninstall clean freeglut-ref man FORCE
 
 # The backends are found once the packages are there: a second make.
 all: build/.deps-build
@@ -101,7 +102,7 @@ build/glsandbox-window: $(COMMON_OBJ) $(WINDOW_OBJ)
 
 # The man page, from the --help texts: the command list, then each command's own.
 man: build/glsandbox.1
-build/glsandbox.1: build/glsandbox scripts/glsandbox/*.lua tools/man_commands.sh
+build/glsandbox.1: $(HEADLESS_EXES) scripts/glsandbox/*.lua tools/man_commands.sh
 	sh tools/man_commands.sh build/glsandbox > build/man-include.txt
 	help2man --no-info --name="fixed-function OpenGL labs in Lua, headless or in a window" \
 	  --version-string="$$(build/glsandbox --version 2>/dev/null || echo unreleased)" \
@@ -122,6 +123,52 @@ run: all
 
 test: all build/.deps-test freeglut-ref
 	@build/glsandbox test tests examples/reflection/tests
+
+# The structured display-list fuzzer, long (knobs: FUZZ_ITERATIONS,
+# FUZZ_SECONDS, FUZZ_SEED, FUZZ_EXE; tests/fuzz_lists_run.lua says more).
+fuzz: all
+	@build/glsandbox exec tests/fuzz_lists_run.lua
+
+# Both executables under AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a tree of their own (objects never mix with the plain build's), and
+# the whole suite run against them: .ci/test-sanitize says how.
+SANITIZE_DIR = build/asan
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+SANITIZE_COMMON_OBJ = $(COMMON_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+SANITIZE_HEADLESS_OBJ = $(HEADLESS_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+SANITIZE_WINDOW_OBJ = $(WINDOW_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
+
+$(SANITIZE_DIR)/obj/core/bitmap_font.o: build/gen/font_8x13.h
+$(SANITIZE_DIR)/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
+
+$(SANITIZE_DIR)/obj/%.o: %.c $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(SANITIZE_FLAGS) -c $< -o $@
+
+# The same layout as the plain build: the launcher, one executable per backend.
+$(SANITIZE_DIR)/obj/core/backends/backend_exe.o: build/.backends
+$(SANITIZE_DIR)/obj/core/backends/backend_exe.o: ALL_CFLAGS += -DGLSANDBOX_BACKENDS='"$(BACKENDS)"'
+
+$(SANITIZE_DIR)/build/glsandbox: $(SANITIZE_DIR)/obj/core/launcher.o $(SANITIZE_DIR)/obj/core/backends/backend_exe.o
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^
+
+$(SANITIZE_DIR)/build/glsandbox-window: $(SANITIZE_COMMON_OBJ) $(SANITIZE_WINDOW_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^ $(WINDOW_LIBS)
+
+SANITIZE_BACKEND_OBJ_osmesa = $(BACKEND_OBJ_osmesa:build/obj/%=$(SANITIZE_DIR)/obj/%)
+SANITIZE_BACKEND_OBJ_egl = $(BACKEND_OBJ_egl:build/obj/%=$(SANITIZE_DIR)/obj/%)
+.SECONDARY: $(SANITIZE_BACKEND_OBJ_osmesa) $(SANITIZE_BACKEND_OBJ_egl)
+$(SANITIZE_DIR)/build/glsandbox-%: $(SANITIZE_COMMON_OBJ) $(SANITIZE_HEADLESS_OBJ) $$(SANITIZE_BACKEND_OBJ_$$*)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^ $(call headless_libs,$*)
+
+sanitize: $(SANITIZE_DIR)/build/glsandbox $(BACKENDS:%=$(SANITIZE_DIR)/build/glsandbox-%) \
+  $(SANITIZE_DIR)/build/glsandbox-window
+
+test-sanitize: sanitize build/.deps-test freeglut-ref
+	@sh .ci/test-sanitize $(SANITIZE_DIR)
 
 # The watch soak at length: 1000 mixed saves (a short one is in `make test`).
 soak: all build/.deps-test
@@ -148,7 +195,8 @@ uninstall:
 	rm -f $(DESTDIR)$(MANDIR)/man1/glsandbox.1 $(DESTDIR)$(BASH_COMPLETION_DIR)/glsandbox
 
 clean:
-	rm -rf build/obj build/glsandbox build/glsandbox-* build/.backends build/glsandbox.1 build/man-include.txt build/gen build/tools
+	rm -rf build/obj build/glsandbox build/glsandbox-* build/.backends build/glsandbox.1 build/man-include.txt build/gen build/tools \
+	  $(SANITIZE_DIR)
 
 # The freeglut reference for tests/shapes_spec.lua: libglut's own shapes in
 # a GLX window, and through OSMesa (libOSMesa linked first, so libglut's gl*

@@ -35,7 +35,7 @@ static int first_time(lua_State *L, const char *kind, const ScriptPos *pos)
 static void warn_at(lua_State *L, const char *kind, const ScriptPos *pos, const char *msg)
 {
   BindState *B = bind_state(L);
-  if (B->warn && first_time(L, kind, pos)) B->warn(B->warn_ud, pos->source, pos->line, msg);
+  if (B->warn && first_time(L, kind, pos)) bind_warn_at(B, pos->source, pos->line, msg);
 }
 
 /* }====== */

@@ -379,15 +379,15 @@ static void frame_end_warnings(Scene *s)
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth);
   if (B->color_mask_off.line && !(color[0] && color[1] && color[2]) && !(B->warned & WARN_COLOR_MASK_OFF)) {
     B->warned |= WARN_COLOR_MASK_OFF;
-    B->warn(B->warn_ud, B->color_mask_off.source, B->color_mask_off.line,
-            "the colour mask set off here is still off when display() returns, so later frames draw no colour; "
-            "restore it with glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)");
+    bind_warn_at(B, B->color_mask_off.source, B->color_mask_off.line,
+                 "the colour mask set off here is still off when display() returns, so later frames draw no colour; "
+                 "restore it with glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)");
   }
   if (B->depth_mask_off.line && !depth && !(B->warned & WARN_DEPTH_MASK_OFF)) {
     B->warned |= WARN_DEPTH_MASK_OFF;
-    B->warn(B->warn_ud, B->depth_mask_off.source, B->depth_mask_off.line,
-            "the depth mask set off here is still off when display() returns, so glClear can't clear depth next frame; "
-            "restore it with glDepthMask(GL_TRUE)");
+    bind_warn_at(B, B->depth_mask_off.source, B->depth_mask_off.line,
+                 "the depth mask set off here is still off when display() returns, so glClear can't clear depth next frame; "
+                 "restore it with glDepthMask(GL_TRUE)");
   }
 }
 
@@ -442,7 +442,7 @@ static void warn_both_conventions(Scene *s, const char *name)
   char msg[400];
   snprintf(msg, sizeof msg, "%s() is a global function and %s registered another one: the registered function "
            "runs, as GLUT calls only what was registered; remove one of them", name, registrar_of(name));
-  s->bind.warn(s->bind.warn_ud, s->path, 0, msg);
+  bind_warn_at(&s->bind, s->path, 0, msg);
 }
 
 /* The one place a callback is looked up: the function registered with
@@ -570,9 +570,9 @@ static void warn_init_not_called(Scene *s)
   lua_pop(s->L, 1);
   if (t != LUA_TFUNCTION || B->top_level_gl > 0 || !B->warn || (B->warned & WARN_INIT_NOT_CALLED)) return;
   B->warned |= WARN_INIT_NOT_CALLED;
-  B->warn(B->warn_ud, B->window_pos.source, B->window_pos.line,
-          "the top level calls glutCreateWindow, so it is C's main() and the host calls no init(); "
-          "init() is defined but never called: call init() after glutCreateWindow, as main() does in C");
+  bind_warn_at(B, B->window_pos.source, B->window_pos.line,
+               "the top level calls glutCreateWindow, so it is C's main() and the host calls no init(); "
+               "init() is defined but never called: call init() after glutCreateWindow, as main() does in C");
 }
 
 int scene_start(Scene *s)
