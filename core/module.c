@@ -20,6 +20,7 @@
 #include "isolate.h"
 #include "worker.h"
 #include "output_file.h"
+#include "backend_choice.h"
 #include "gif_writer.h"
 
 #include <lauxlib.h>
@@ -302,6 +303,7 @@ int luaopen_glsandbox(lua_State *L)
   luaL_newlib(L, funcs);
   watch_open(L);
   isolate_open(L);
+  backend_choice_open(L);
   worker_open(L);
   output_file_lua_open(L);
   gif_writer_lua_open(L);

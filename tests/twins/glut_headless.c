@@ -72,7 +72,7 @@ void glutInitWindowPosition(int x, int y)
 int glutCreateWindow(const char *title)
 {
   (void)title;
-  /* As core/backend_osmesa.c makes glsandbox's surface: without
+  /* As core/backends/backend_osmesa.c makes glsandbox's surface: without
    * GLUT_ALPHA, an RGB framebuffer object holds the buffers. */
   int alpha = (display_mode & GLUT_ALPHA) != 0;
   int depth = (display_mode & GLUT_DEPTH) ? 24 : 0, stencil = (display_mode & GLUT_STENCIL) ? 8 : 0;
