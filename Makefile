@@ -92,7 +92,7 @@ build/glsandbox: build/obj/core/launcher.o build/obj/core/backends/backend_exe.o
 	$(CC) $(LDFLAGS) -o $@ $^
 
 # Kept: make would delete them as intermediates of the pattern rule.
-.SECONDARY: $(BACKEND_OBJ_osmesa) $(BACKEND_OBJ_egl)
+.SECONDARY: $(HEADLESS_OBJ) $(BACKEND_OBJ_osmesa) $(BACKEND_OBJ_egl)
 .SECONDEXPANSION:
 build/glsandbox-%: $(COMMON_OBJ) $(HEADLESS_OBJ) $$(BACKEND_OBJ_$$*)
 	$(CC) $(LDFLAGS) -o $@ $^ $(call headless_libs,$*)
@@ -159,7 +159,7 @@ $(SANITIZE_DIR)/build/glsandbox-window: $(SANITIZE_COMMON_OBJ) $(SANITIZE_WINDOW
 
 SANITIZE_BACKEND_OBJ_osmesa = $(BACKEND_OBJ_osmesa:build/obj/%=$(SANITIZE_DIR)/obj/%)
 SANITIZE_BACKEND_OBJ_egl = $(BACKEND_OBJ_egl:build/obj/%=$(SANITIZE_DIR)/obj/%)
-.SECONDARY: $(SANITIZE_BACKEND_OBJ_osmesa) $(SANITIZE_BACKEND_OBJ_egl)
+.SECONDARY: $(SANITIZE_HEADLESS_OBJ) $(SANITIZE_BACKEND_OBJ_osmesa) $(SANITIZE_BACKEND_OBJ_egl)
 $(SANITIZE_DIR)/build/glsandbox-%: $(SANITIZE_COMMON_OBJ) $(SANITIZE_HEADLESS_OBJ) $$(SANITIZE_BACKEND_OBJ_$$*)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(SANITIZE_FLAGS) -o $@ $^ $(call headless_libs,$*)
