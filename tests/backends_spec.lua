@@ -11,6 +11,13 @@ local W = dofile(here .. "/helpers/watch_process.lua")
 
 local SOLUTION = "examples/reflection/solution.lua"
 local BUILT = gs.backends()
+-- make test-sanitize runs this spec in a tree of sanitized executables
+-- with no plain build (.ci/test-sanitize): the build tests run in make test.
+local SANITIZED = os.getenv("GLSANDBOX_SANITIZED") == "1"
+local function plain_build_only()
+  if SANITIZED then pending("builds the tree: runs in make test, not in the sanitized tree") end
+  return SANITIZED
+end
 local BOTH = #BUILT == 2
 
 local function quote(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
@@ -153,8 +160,11 @@ describe("the headless executables", function()
     local status, out = run("ldd build/glsandbox")
     assert.equal(0, status)
     local libs = {}
+    -- The sanitizer runtimes and what they pull in, in the sanitized build.
+    local runtime = SANITIZED and {["libasan.so.8"] = true, ["libubsan.so.1"] = true, ["libm.so.6"] = true,
+                                   ["libgcc_s.so.1"] = true, ["libstdc++.so.6"] = true} or {}
     for lib in out:gmatch("\t(%S+)") do
-      if not lib:match("^linux%-vdso") and not lib:match("ld%-linux") then libs[#libs + 1] = lib end
+      if not lib:match("^linux%-vdso") and not lib:match("ld%-linux") and not runtime[lib] then libs[#libs + 1] = lib end
     end
     assert.same({"libc.so.6"}, libs)
   end)
@@ -286,6 +296,7 @@ end
 
 describe("an install", function()
   it("under any prefix runs every backend built in, the others from libexec", function()
+    if plain_build_only() then return end
     local prefix = temp.dir()
     local status, out = run("make -s install PREFIX=" .. quote(prefix))
     assert.equal(0, status, out)
@@ -383,6 +394,7 @@ describe("building without OSMesa", function()
   end
 
   it("with pkg-config finding no osmesa, builds an EGL-only glsandbox that renders what this one renders", function()
+    if plain_build_only() then return end
     local dir = temp.dir()
     local src = copy_tree(dir)
     local pc = hidden_pkg_config(dir, {"osmesa"})
@@ -408,6 +420,7 @@ describe("building without OSMesa", function()
   end)
 
   it("with pkg-config finding neither backend, stops at once and says which packages it looked for", function()
+    if plain_build_only() then return end
     local dir = temp.dir()
     local src = copy_tree(dir)
     local pc = hidden_pkg_config(dir, {"osmesa", "egl"})

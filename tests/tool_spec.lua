@@ -85,6 +85,11 @@ end)
 
 describe("make install", function()
   it("installs the executables, docs, lab handout, man page and completion where bash-completion looks", function()
+    -- make test-sanitize's tree has no plain build to install (.ci/test-sanitize).
+    if os.getenv("GLSANDBOX_SANITIZED") == "1" then
+      pending("installs the tree: runs in make test, not in the sanitized tree")
+      return
+    end
     local dest = temp.dir()
     local code, out = sh("make -s -C " .. q(ROOT) .. " install DESTDIR=" .. q(dest))
     assert.equal(0, code, out)
