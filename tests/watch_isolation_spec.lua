@@ -102,20 +102,7 @@ local function crash_message(script, line, signal)
           .. "here"):format(script, line, signal, what, NEXT_SAVE)
 end
 
-local function corner(png)
-  local frame = assert(gs.load_png(png))
-  local r, g, b = frame:pixel(0, frame.height - 1)
-  return {r, g, b}
-end
-
-local function assert_corner(png, want)
-  local got = corner(png)
-  for i = 1, 3 do
-    assert(math.abs(got[i] - want[i]) <= TOLERANCE,
-      ("%s: the top-left pixel is %d,%d,%d; the scene cleared to %d,%d,%d"):format(png, got[1], got[2], got[3],
-        want[1], want[2], want[3]))
-  end
-end
+local function assert_corner(png, want) W.assert_corner(png, want, TOLERANCE) end
 
 local function wait_until(pred, what, timeout)
   local deadline = gs.clock() + (timeout or W.TIMEOUT)

@@ -26,6 +26,24 @@ M.quote = quote
 local read = require("glsandbox.report").read_file
 M.read = read
 
+-- The top-left pixel of a PNG watch wrote, as {r, g, b}: the scenes the
+-- reload tests save clear the whole frame to one colour.
+function M.corner(png)
+  local frame = assert(gs.load_png(png))
+  local r, g, b = frame:pixel(0, frame.height - 1)
+  return {r, g, b}
+end
+
+-- Fails unless the PNG's top-left pixel is want within tolerance levels.
+function M.assert_corner(png, want, tolerance)
+  local got = M.corner(png)
+  for i = 1, 3 do
+    assert(math.abs(got[i] - want[i]) <= tolerance,
+      ("%s: the top-left pixel is %d,%d,%d; the scene cleared to %d,%d,%d"):format(png, got[1], got[2], got[3],
+        want[1], want[2], want[3]))
+  end
+end
+
 -- Lines of text matching pattern.
 function M.count(text, pattern)
   local n = 0
