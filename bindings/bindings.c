@@ -1,25 +1,7 @@
-/* The one entry point that gives a scene's Lua state its OpenGL. */
+/* The registry: the one entry point that gives a scene's Lua state its
+ * OpenGL. It is the only file that knows the area files (areas.h). */
 #include "bindings.h"
 #include "names.h"
-
-#include <stdlib.h>
-#include <string.h>
-
-void bind_state_init(BindState *B)
-{
-  memset(B, 0, sizeof *B);
-  B->matrix_mode = GL_MODELVIEW;
-  for (int s = 0; s < 3; s++) B->stacks[s].depth = 1;
-  B->draw_limit = -1;
-}
-
-/* The sink is the scene's caller's, still there while the scene is freed:
- * the closing count of held-back warnings goes out last. */
-void bind_state_free(BindState *B)
-{
-  warn_log_close(&B->warn_log, B->warn, B->warn_ud);
-  list_book_free(B);
-}
 
 void bindings_open(lua_State *L)
 {
@@ -33,15 +15,8 @@ void bindings_open(lua_State *L)
   lua_pushboolean(L, 0);
   lua_setfield(L, -2, "GL_FALSE");
   lua_pop(L, 1);
-  open_gl_state(L);
-  open_gl_plain(L);
-  open_gl_matrix(L);
-  open_gl_draw(L);
-  open_gl_lists(L);
-  open_gl_get(L);
-  open_gl_light(L);
-  open_glut(L);
-  open_glut_shapes(L);
-  open_glut_callbacks(L);
+#define AREA(name) open_##name(L);
+#include "areas.h"
+#undef AREA
   names_install(L);
 }

@@ -1,7 +1,8 @@
 /* Argument and error checks shared by every binding. Each ends in
  * luaL_argerror or luaL_error, so the message starts with the script's
  * file:line (luaL_where) and names the call. */
-#include "bindings.h"
+#include "check.h"
+#include "list_book.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -234,3 +235,4 @@ void bind_warn_at(BindState *B, const char *source, int line, const char *msg)
 {
   warn_log_emit(&B->warn_log, B->warn, B->warn_ud, source, line, msg);
 }
+

@@ -1,7 +1,7 @@
 /* glGet* returning Lua values, glGetError and glGetString.
  * One value comes back as itself, several as a table (a matrix is 16
  * numbers, column-major, as GL returns it). */
-#include "bindings.h"
+#include "check.h"
 
 /* glGetBooleanv converts as C does (any non-zero value is GL_TRUE). The
  * other three return the state in its own Lua type, whichever is called:
@@ -100,7 +100,5 @@ static const luaL_Reg get_funcs[] = {
 
 void open_gl_get(lua_State *L)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, get_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, get_funcs);
 }

@@ -1,7 +1,7 @@
 /* Basic lighting and material. The "v" calls take a table where C takes an
  * array; the scalar forms take a number. glColorMaterial is a plain call,
  * generated into gl_plain.c. */
-#include "bindings.h"
+#include "check.h"
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
 
@@ -158,7 +158,5 @@ static const luaL_Reg light_funcs[] = {
 
 void open_gl_light(lua_State *L)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, light_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, light_funcs);
 }

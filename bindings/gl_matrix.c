@@ -3,7 +3,7 @@
  * The bindings track each stack's depth and the line of every open
  * glPushMatrix, so an overflow, an underflow or a push left open at the end
  * of display() is reported at the script line that caused it. */
-#include "bindings.h"
+#include "check.h"
 #include "../core/camera.h"
 #include "../core/glu.h"
 
@@ -248,25 +248,6 @@ static int l_gluLookAt(lua_State *L)
   return 0;
 }
 
-/* A list may push or pop matrices, and glPopAttrib restores the matrix
- * mode: read them back afterwards. */
-void resync_matrix_state(lua_State *L, BindState *B)
-{
-  static const GLenum q[3] = {GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH, GL_TEXTURE_STACK_DEPTH};
-  ScriptPos here;
-  caller_line(L, &here);
-  for (int s = 0; s < 3; s++) {
-    GLint d = 1;
-    glGetIntegerv(q[s], &d);
-    /* A push made inside a list is reported at the glCallList. */
-    for (int i = B->stacks[s].depth; i < d && i < MAX_TRACKED_PUSHES; i++) B->stacks[s].pos[i] = here;
-    B->stacks[s].depth = d;
-  }
-  GLint mode = GL_MODELVIEW;
-  glGetIntegerv(GL_MATRIX_MODE, &mode);
-  B->matrix_mode = (GLenum)mode;
-}
-
 static const luaL_Reg matrix_funcs[] = {
   {"glMatrixMode", l_glMatrixMode}, {"glLoadIdentity", l_glLoadIdentity},
   {"glPushMatrix", l_glPushMatrix}, {"glPopMatrix", l_glPopMatrix},
@@ -282,7 +263,5 @@ static const luaL_Reg matrix_funcs[] = {
 
 void open_gl_matrix(lua_State *L)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, matrix_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, matrix_funcs);
 }

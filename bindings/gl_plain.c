@@ -9,10 +9,10 @@
 
 /* One binding per call of bindings/generate/plain_calls.lua, from its gl.xml
  * signature: the checks of its arguments by type and enum group, the call,
- * and GL's error reported at the script's line (bindings.h: need_context,
+ * and GL's error reported at the script's line (check.h: need_context,
  * check_nargs, enum_check, bits_check, check_range, check_finite,
  * check_glbool, gl_check). */
-#include "bindings.h"
+#include "check.h"
 
 #include <stdint.h>
 
@@ -314,7 +314,5 @@ static const luaL_Reg plain_funcs[] = {
 
 void open_gl_plain(lua_State *L)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, plain_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, plain_funcs);
 }

@@ -3,7 +3,7 @@
  * glClear, glPopAttrib) and checks GL itself lacks (glLineWidth, the
  * viewport's size). The plain state calls are generated from gl.xml into
  * gl_plain.c (bindings/generate/plain_calls.lua). */
-#include "bindings.h"
+#include "check.h"
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
 
@@ -157,7 +157,5 @@ static const luaL_Reg state_funcs[] = {
 
 void open_gl_state(lua_State *L)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, state_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, state_funcs);
 }

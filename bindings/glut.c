@@ -1,7 +1,7 @@
 /* The GLUT calls a lab uses: display-mode and window-size requests at the
  * top level and glutGet (the shapes are in glut_shapes.c). The window, the
  * callbacks and the main loop are glut_callbacks.c's. */
-#include "bindings.h"
+#include "check.h"
 #include "../core/sandbox.h"
 
 #define KNOWN_MODE_BITS (2u | 4u | 8u | 16u | 32u | 128u)
@@ -96,7 +96,5 @@ static const luaL_Reg glut_funcs[] = {
 
 void open_glut(lua_State *L)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, glut_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, glut_funcs);
 }

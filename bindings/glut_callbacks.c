@@ -7,7 +7,8 @@
  * in the registry, and core/scene.c calls them in GLUT's order. glutMainLoop
  * marks the top level as done and returns (in C it never returns, so
  * anything after it is refused rather than run). */
-#include "bindings.h"
+#include "check.h"
+#include "glut_callbacks.h"
 
 #include <string.h>
 
@@ -363,7 +364,5 @@ void open_glut_callbacks(lua_State *L)
   lua_newtable(L);
   lua_setfield(L, -2, "menus");
   lua_setfield(L, LUA_REGISTRYINDEX, GLUT_REGISTRY);
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, lifecycle_funcs, 0);  /* the GLUT_* constants are the generated table's */
-  lua_pop(L, 1);
+  bind_register(L, lifecycle_funcs);  /* the GLUT_* constants are the generated table's */
 }

@@ -1,7 +1,9 @@
 /* GLUT's solid and wire shapes, under their C names and C argument lists,
  * drawn by core/shapes.c as freeglut computes them (so they need no window
  * system). Each shape is one draw for step mode and the trace. */
-#include "bindings.h"
+#include "check.h"
+#include "draws.h"
+#include "list_book.h"
 #include "../core/sandbox.h"
 #include "../core/shapes.h"
 
@@ -188,7 +190,5 @@ void open_glut_shapes(lua_State *L)
 {
   /* A scene is one run of a C program: freeglut's teaset caches start empty. */
   shape_teaset_forget();
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, shape_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, shape_funcs);
 }

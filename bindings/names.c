@@ -3,7 +3,7 @@
  * has them, so `count = count or 0` still works; their "attempt to call a
  * nil value" errors get the same suggestion from the host's message
  * handler (names_suggest). */
-#include "bindings.h"
+#include "check.h"
 #include "names.h"
 
 #include <ctype.h>

@@ -1,5 +1,5 @@
 #include "silent.h"
-#include "bindings.h"
+#include "check.h"
 
 #include <math.h>
 #include <stdio.h>

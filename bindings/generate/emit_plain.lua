@@ -17,10 +17,10 @@ function M.emit(reg, calls, kind_of_group, header, fail)
 
 /* One binding per call of bindings/generate/plain_calls.lua, from its gl.xml
  * signature: the checks of its arguments by type and enum group, the call,
- * and GL's error reported at the script's line (bindings.h: need_context,
+ * and GL's error reported at the script's line (check.h: need_context,
  * check_nargs, enum_check, bits_check, check_range, check_finite,
  * check_glbool, gl_check). */
-#include "bindings.h"
+#include "check.h"
 
 #include <stdint.h>]]
   local regs = {}
@@ -75,9 +75,7 @@ function M.emit(reg, calls, kind_of_group, header, fail)
 
 void open_gl_plain(lua_State *L)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, plain_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, plain_funcs);
 }]]
   return table.concat(out, "\n") .. "\n"
 end

@@ -1,0 +1,16 @@
+/* The area files: one per part of GL or GLUT, each with one luaL_Reg table
+ * of its calls and an opener, void open_NAME(lua_State *L), that registers
+ * them (bind_register). The registry (bindings.c) opens them in this order;
+ * a new area file adds its line here and nothing else includes it.
+ *
+ * AREA(name) is defined by the includer. */
+AREA(gl_state)
+AREA(gl_plain)      /* generated: gl_plain.c */
+AREA(gl_matrix)
+AREA(gl_draw)
+AREA(gl_lists)
+AREA(gl_get)
+AREA(gl_light)
+AREA(glut)
+AREA(glut_shapes)
+AREA(glut_callbacks)

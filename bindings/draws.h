@@ -1,0 +1,14 @@
+/* Draws, counted for step mode and the trace (draws.c). */
+#ifndef GLSANDBOX_DRAWS_H
+#define GLSANDBOX_DRAWS_H
+
+#include "bind_state.h"
+
+/* Before a draw: 0 when step mode skips it. Compiling a list draws nothing. */
+int draw_begin(lua_State *L);
+/* After a draw that draw_begin let through: records it in the trace under
+ * the call's name (a glBegin/glEnd is named by its glBegin's line). */
+void draw_record(lua_State *L, const char *call, GLenum primitive);
+void draw_end(lua_State *L, const char *call);  /* draw_record with no primitive */
+
+#endif
