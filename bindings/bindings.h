@@ -188,6 +188,8 @@ void bind_warn_at(BindState *B, const char *source, int line, const char *msg);
 /* {====== draws (gl_draw.c): counted for step mode and the trace */
 int draw_begin(lua_State *L);  /* 0: skip this draw */
 void draw_end(lua_State *L, const char *call);
+/* A glClear, into the trace when one is recorded. */
+void draw_trace_clear(lua_State *L, GLbitfield bits);
 /* }====== */
 
 /* {====== display lists (gl_lists.c) */

@@ -13,19 +13,27 @@
 
 /* {====== draws */
 
-static void trace_where(lua_State *L, Trace *t, TraceDraw *d)
+static void trace_where(lua_State *L, Trace *t, int *source, int lines[TRACE_MAX_LINES], int *nlines)
 {
   lua_Debug ar;
   int first = 1;
-  for (int level = 1; d->nlines < TRACE_MAX_LINES && lua_getstack(L, level, &ar); level++) {
+  for (int level = 1; *nlines < TRACE_MAX_LINES && lua_getstack(L, level, &ar); level++) {
     if (!lua_getinfo(L, "Sl", &ar) || ar.currentline <= 0) continue;
     if (first) {
       const char *src = ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
-      d->source = trace_source(t, src);
+      *source = trace_source(t, src);
       first = 0;
     }
-    d->lines[d->nlines++] = ar.currentline;
+    lines[(*nlines)++] = ar.currentline;
   }
+}
+
+void draw_trace_clear(lua_State *L, GLbitfield bits)
+{
+  BindState *B = bind_state(L);
+  if (!B->trace || (B->in_list && B->list_mode == GL_COMPILE)) return;
+  TraceClear *c = trace_clear(B->trace, bits);
+  if (c) trace_where(L, B->trace, &c->source, c->lines, &c->nlines);
 }
 
 /* {====== teaching warnings: state mistakes a draw reveals, each once a scene */
@@ -253,7 +261,7 @@ static void draw_record(lua_State *L, const char *call, GLenum primitive)
   if (!d) return;
   snprintf(d->call, sizeof d->call, "%s", call);
   d->primitive = primitive;
-  trace_where(L, B->trace, d);
+  trace_where(L, B->trace, &d->source, d->lines, &d->nlines);
   /* A glBegin/glEnd draw is named by its glBegin, where a student looks
    * for it; the rest of the call chain is the same for both. */
   if (strcmp(call, "glBegin") == 0 && d->nlines > 0 && B->begin_pos.line > 0) d->lines[0] = B->begin_pos.line;

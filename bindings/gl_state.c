@@ -96,6 +96,7 @@ static int l_glClear(lua_State *L)
     caller_line(L, &B->clear_pos);
     if (B->phase != PHASE_DISPLAY && (bits & GL_STENCIL_BUFFER_BIT)) B->stencil_kept = 1;
   }
+  draw_trace_clear(L, bits);
   return 0;
 }
 

@@ -41,6 +41,26 @@ void trace_reset(Trace *t)
 {
   t->count = 0;
   t->truncated = 0;
+  t->nclears = 0;
+  t->clears_truncated = 0;
+}
+
+TraceClear *trace_clear(Trace *t, GLbitfield bits)
+{
+  if (t->nclears == TRACE_MAX_CLEARS) {
+    t->clears_truncated = 1;
+    return NULL;
+  }
+  TraceClear *c = &t->clears[t->nclears++];
+  memset(c, 0, sizeof *c);
+  c->bits = bits;
+  c->draws_before = t->count;
+  glGetBooleanv(GL_COLOR_WRITEMASK, c->color_writemask);
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &c->depth_writemask);
+  GLdouble mask;  /* unsigned: see trace_snapshot */
+  glGetDoublev(GL_STENCIL_WRITEMASK, &mask);
+  c->stencil_writemask = (GLint)(GLuint)mask;
+  return c;
 }
 
 static size_t name_hash(const char *name)

@@ -40,10 +40,26 @@ typedef struct {
   long vertices;
 } TraceDraw;
 
+/* A glClear of the traced frame: which buffers it asked for and the write
+ * masks in force, which decide what it really clears (glClear honours
+ * glColorMask, glDepthMask and glStencilMask). */
+#define TRACE_MAX_CLEARS 16
+typedef struct {
+  int source;
+  int lines[TRACE_MAX_LINES];
+  int nlines;
+  GLbitfield bits;
+  GLboolean color_writemask[4], depth_writemask;
+  GLint stencil_writemask;
+  size_t draws_before;      /* how many draws of the frame came first */
+} TraceClear;
+
 typedef struct Trace {
   TraceDraw *draws;
   size_t count, cap;
   int truncated;
+  TraceClear clears[TRACE_MAX_CLEARS];
+  int nclears, clears_truncated;
   /* Every source named by a draw, as many as there are; sources[0] is
    * TRACE_UNKNOWN_SOURCE, for a draw with no script line or a name past
    * TRACE_SOURCE_BYTES. Found through a hash of the names. */
@@ -67,6 +83,9 @@ int trace_source(Trace *t, const char *source);
 void trace_before_draw(Trace *t);     /* reads the buffers */
 /* Appends a draw with the state in force now; returns NULL when full. */
 TraceDraw *trace_after_draw(Trace *t);
+/* Appends a glClear of bits with the write masks in force now; returns
+ * NULL when TRACE_MAX_CLEARS are recorded. */
+TraceClear *trace_clear(Trace *t, GLbitfield bits);
 void trace_snapshot(TraceState *s);
 double trace_det3(const GLfloat m[16]);
 

@@ -335,6 +335,55 @@ static void push_state(lua_State *L, const TraceState *s)
   set_floats(L, "GL_PROJECTION_MATRIX", s->projection, 16);
 }
 
+static const struct { GLbitfield bit; const char *name; } CLEAR_BITS[] = {
+  {GL_COLOR_BUFFER_BIT, "GL_COLOR_BUFFER_BIT"}, {GL_DEPTH_BUFFER_BIT, "GL_DEPTH_BUFFER_BIT"},
+  {GL_STENCIL_BUFFER_BIT, "GL_STENCIL_BUFFER_BIT"}, {GL_ACCUM_BUFFER_BIT, "GL_ACCUM_BUFFER_BIT"},
+};
+
+/* trace.clears: each glClear of the frame, {line, lines, source, bits =
+ * {GL_..._BUFFER_BIT = true}, draws_before, and the write masks in force}. */
+static void push_clears(lua_State *L, const Trace *t)
+{
+  lua_createtable(L, t->nclears, 0);
+  for (int i = 0; i < t->nclears; i++) {
+    const TraceClear *c = &t->clears[i];
+    lua_createtable(L, 0, 8);
+    lua_pushstring(L, t->nsources ? t->sources[c->source] : "?");
+    lua_setfield(L, -2, "source");
+    lua_pushinteger(L, c->nlines ? c->lines[0] : 0);
+    lua_setfield(L, -2, "line");
+    lua_createtable(L, c->nlines, 0);
+    for (int j = 0; j < c->nlines; j++) {
+      lua_pushinteger(L, c->lines[j]);
+      lua_rawseti(L, -2, j + 1);
+    }
+    lua_setfield(L, -2, "lines");
+    lua_newtable(L);
+    for (size_t k = 0; k < sizeof CLEAR_BITS / sizeof CLEAR_BITS[0]; k++) {
+      if (!(c->bits & CLEAR_BITS[k].bit)) continue;
+      lua_pushboolean(L, 1);
+      lua_setfield(L, -2, CLEAR_BITS[k].name);
+    }
+    lua_setfield(L, -2, "bits");
+    lua_pushinteger(L, (lua_Integer)c->draws_before);
+    lua_setfield(L, -2, "draws_before");
+    lua_createtable(L, 4, 0);
+    for (int j = 0; j < 4; j++) {
+      lua_pushboolean(L, c->color_writemask[j]);
+      lua_rawseti(L, -2, j + 1);
+    }
+    lua_setfield(L, -2, "GL_COLOR_WRITEMASK");
+    lua_pushboolean(L, c->depth_writemask);
+    lua_setfield(L, -2, "GL_DEPTH_WRITEMASK");
+    lua_pushinteger(L, (lua_Integer)(GLuint)c->stencil_writemask);
+    lua_setfield(L, -2, "GL_STENCIL_WRITEMASK");
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "clears");
+  lua_pushboolean(L, t->clears_truncated);
+  lua_setfield(L, -2, "clears_truncated");
+}
+
 void trace_push(lua_State *L, const Trace *t)
 {
   lua_createtable(L, 0, 2);
@@ -377,6 +426,7 @@ void trace_push(lua_State *L, const Trace *t)
   lua_setfield(L, -2, "draws");
   lua_pushboolean(L, t->truncated);
   lua_setfield(L, -2, "truncated");
+  push_clears(L, t);
 }
 
 static int frame_trace(lua_State *L)

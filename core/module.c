@@ -180,6 +180,31 @@ static int call_on_frame(void *ud, int index, Frame *f, char *err, size_t errlen
 
 /* }====== */
 
+/* path = {{eye = {x, y, z}, target = {x, y, z}}, ...}: the host camera
+ * of the frames before the last (see RenderRequest.path). */
+static void get_path(lua_State *L, int t, RenderRequest *req)
+{
+  int type = lua_getfield(L, t, "path");
+  if (type == LUA_TNIL) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (type != LUA_TTABLE) luaL_error(L, "render: path must be a list of {eye = {x, y, z}, target = {x, y, z}}");
+  lua_Integer n = luaL_len(L, -1);
+  if (n > RENDER_MAX_PATH) luaL_error(L, "render: path has %I cameras, at most %d", n, RENDER_MAX_PATH);
+  for (lua_Integer i = 1; i <= n; i++) {
+    if (lua_geti(L, -1, i) != LUA_TTABLE) luaL_error(L, "render: path[%I] must be {eye = {x, y, z}, target = {x, y, z}}", i);
+    int at = lua_gettop(L);
+    if (!opt_vec3_field(L, at, "eye", req->camera_path[i - 1][0], "render: path", 1) ||
+        !opt_vec3_field(L, at, "target", req->camera_path[i - 1][1], "render: path", 1))
+      luaL_error(L, "render: path[%I] needs both eye and target", i);
+    lua_pop(L, 1);
+  }
+  req->npath = (int)n;
+  if (req->frames < req->npath + 1) req->frames = req->npath + 1;
+  lua_pop(L, 1);
+}
+
 static int l_render(lua_State *L)
 {
   FrameSink sink = {L, 2};
@@ -193,6 +218,7 @@ static int l_render(lua_State *L)
     req.scene.has_eye = opt_vec3_field(L, 2, "eye", req.scene.eye, "render", 1);
     req.scene.has_target = opt_vec3_field(L, 2, "target", req.scene.target, "render", 1);
     req.frames = (int)get_int(L, 2, "frames", 1, 1, MAX_FRAMES);
+    get_path(L, 2, &req);
     req.time = get_num(L, 2, "time", 0);
     req.scene.trace = get_bool(L, 2, "trace");
     req.scene.draw_limit = (int)get_int(L, 2, "draws", -1, -1, 1 << 30);

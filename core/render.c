@@ -116,6 +116,23 @@ static int hand_over(const RenderRequest *req, Scene *s, int index)
   return -1;
 }
 
+static int move_camera(Scene *s, const RenderRequest *req, int i)
+{
+  Camera c = s->camera;
+  memcpy(c.eye, req->camera_path[i][0], sizeof c.eye);
+  memcpy(c.target, req->camera_path[i][1], sizeof c.target);
+  const char *err = camera_check(&c);
+  if (err) {
+    script_error_set(&s->err, "usage", s->path, 0, "the camera path's frame %d is degenerate: %s (eye %g,%g,%g, "
+                     "target %g,%g,%g)", i + 1, err, c.eye[0], c.eye[1], c.eye[2], c.target[0], c.target[1],
+                     c.target[2]);
+    return -1;
+  }
+  s->camera = c;
+  s->camera_on = 1;
+  return 0;
+}
+
 int render_run(const RenderRequest *req, RenderResult *result)
 {
   memset(result, 0, sizeof *result);
@@ -133,6 +150,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
   }
   active_script = s->L;
   int frames = req->frames < 1 ? 1 : req->frames;
+  if (frames < req->npath + 1) frames = req->npath + 1;
   int ok = scene_load(s, req->path, req->text, req->text_len) == 0 && scene_start(s) == 0;
   if (ok && req->timing) {
     result->frame_ms = calloc((size_t)frames, sizeof *result->frame_ms);
@@ -142,13 +160,20 @@ int render_run(const RenderRequest *req, RenderResult *result)
     }
   }
   int every = req->every < 1 ? 1 : req->every;
+  Camera final_camera = s->camera;
+  int final_on = s->camera_on;
   for (int i = 0; ok && i < frames; i++) {
+    if (i < req->npath) ok = move_camera(s, req, i) == 0;
+    else if (i == req->npath && i > 0) {
+      s->camera = final_camera;
+      s->camera_on = final_on;
+    }
     /* Only the last frame is traced: that is the one written. */
     if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
     /* One pass of GLUT's main loop per frame, at 60 Hz in simulated time:
      * the timers due, the display, then idle. */
     double now = (req->time + i / 60.0) * 1000.0;
-    ok = scene_run_timers(s, now) == 0;
+    ok = ok && scene_run_timers(s, now) == 0;
     double frame_start = req->timing ? monotonic_seconds() : 0;
     ok = ok && scene_frame(s, now) == 0;
     if (ok && req->timing) {

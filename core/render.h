@@ -7,6 +7,8 @@
 #include "scene.h"
 
 #define MAX_FRAMES 100000
+/* A camera path: where the host's camera is for the frames before the last. */
+#define RENDER_MAX_PATH 16
 #define MAX_CAPTURED_OUTPUT 65536
 
 typedef struct {
@@ -19,6 +21,12 @@ typedef struct {
   int echo;                  /* print() goes to stdout as well */
   int echo_to_stderr;        /* ... to stderr instead: stdout carries the PNG (-o -) */
   int timing;                /* time each frame, glFinish included, into frame_ms */
+  /* Frames 1..npath are drawn with the host's camera at camera_path[i] (eye,
+   * target), the later ones from the scene's own camera (or eye/target),
+   * in the same context: what a frame leaves in the buffers shows in the
+   * next, as when a student orbits in the window. */
+  int npath;                 /* cameras in camera_path */
+  double camera_path[RENDER_MAX_PATH][2][3];
   /* A sequence: frames 0, every, 2 * every, ... (counted from 0) are read
    * back and handed to on_frame, which owns the frame it gets. It returns 0,
    * or -1 with a sentence in err, which stops the render (error kind "output"). */

@@ -99,6 +99,13 @@ local EXPECT = {
     text = "blends with glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)"},
   bug_no_reflection = {hint = "has_reflection", text = "Your scene has no mirrored draw"},
   bug_marking_draws_color = {hint = "marking_writes_no_color", text = "also draws into the colour buffer"},
+  -- Bugs only a later frame shows: each view's first frame comes from another camera.
+  bug_no_stencil_clear = {hint = "buffers_cleared", text = "Your glClear at line 64 does not clear the stencil buffer " ..
+    "(it has no GL_STENCIL_BUFFER_BIT), so each frame starts with the stencil marks of the frame before"},
+  bug_no_depth_clear = {hint = "buffers_cleared", text = "Your glClear at line 64 does not clear the depth buffer " ..
+    "(it has no GL_DEPTH_BUFFER_BIT), so each frame is depth-tested against the depths the frame before left"},
+  bug_stencil_mask_left_off = {hint = "buffers_cleared", text = "Your glClear at line 65 asks for the stencil buffer, " ..
+    "but glStencilMask(0) is still in force from the frame before"},
   bug_floor_before_reflection = {hint = "blend_over_reflection",
     text = "The floor is not drawn over your reflection after it", lab = "The floor is not drawn over your reflected cube"},
   err_syntax = {reason = "err_syntax.lua:62: ')' expected near ';'", graded = false, status = "ungradable"},
@@ -111,8 +118,12 @@ local EXPECT = {
   -- string faults in fresh pages, and the timer counts wall time.
   err_memory_bomb = {reason = "err_memory_bomb.lua:63: ", also = "budget exceeded", status = "error"},
   err_os_exit = {reason = "err_os_exit.lua:63: attempt to call a nil value (field 'exit')", status = "error"},
-  err_hang_in_c = {reason = "it ran past the " .. TIMEOUT .. " s time limit (a hang, or an endless loop inside a GL call)",
-                   status = "timeout"},
+  -- Killed at the wall-time limit inside Mesa, or stopped by the time
+  -- budget when Lua runs again between its two frames.
+  err_hang_in_c = {reason = "", one_of = {
+    {reason = "it ran past the " .. TIMEOUT .. " s time limit (a hang, or an endless loop inside a GL call)",
+     status = "timeout"},
+    {reason = "err_hang_in_c.lua:114: time budget exceeded: display() ran longer than", status = "error"}}},
 }
 
 local function find(s, text) return s:find(text, 1, true) ~= nil end
@@ -201,6 +212,9 @@ describe("glsandbox grade on the corpus, default spec", function()
     for n, e in pairs(EXPECT) do
       if type(e) == "table" and e.reason then
         local r = results(out, n)
+        for _, alt in ipairs(e.one_of or {}) do
+          if find(r.reason or "", alt.reason) then e = alt end
+        end
         assert.are.equal(0, r.score, n)
         assert.are.equal(8, r.max_score, n)
         assert.are.equal(e.status, r.status, n)
@@ -558,5 +572,79 @@ describe("the Gradescope autograder folder", function()
     assert.are.equal(0, r.score)
     assert.are.equal("The autograder could not grade this submission (glsandbox exited with status 1). Your " ..
       "instructor can see the log; please tell them.", r.output)
+  end)
+end)
+
+describe("frames after the first", function()
+  local gs = require "glsandbox"
+  local AWAY = {eye = {4, 3, 0}, target = {0, 0, 0}}
+  local function view(path) return {size = 64, eye = {0, 3, 5}, target = {0, 0, 0}, path = path} end
+
+  it("renders the camera path's frames first, in the same context, so stale buffers show", function()
+    local plain = assert(gs.render(SOLUTION, view()))
+    local after = assert(gs.render(SOLUTION, view({AWAY})))
+    assert.is_true(gs.compare(plain, after, {buffer = "stencil", stencil = "mask"}).passed)
+    assert.is_true(gs.compare(plain, after).passed)
+    local stale = assert(gs.render(CORPUS .. "/bug_no_stencil_clear.lua", view({AWAY})))
+    assert.is_true(gs.compare(assert(gs.render(CORPUS .. "/bug_no_stencil_clear.lua", view())), plain).passed)
+    assert.is_false(gs.compare(stale, after, {buffer = "stencil", stencil = "mask"}).passed)
+  end)
+
+  it("records each glClear of the traced frame with its bits and the write masks in force", function()
+    local o = view({AWAY})
+    o.trace = true
+    local clears = assert(gs.render(CORPUS .. "/bug_stencil_mask_left_off.lua", o)):trace().clears
+    assert.are.equal(1, #clears)
+    assert.are.equal(65, clears[1].line)
+    assert.are.same({GL_COLOR_BUFFER_BIT = true, GL_DEPTH_BUFFER_BIT = true, GL_STENCIL_BUFFER_BIT = true},
+      clears[1].bits)
+    assert.are.equal(0, clears[1].draws_before)
+    assert.are.equal(0, clears[1].GL_STENCIL_WRITEMASK)   -- left by the frame before
+    assert.is_true(clears[1].GL_DEPTH_WRITEMASK)
+  end)
+
+  it("says which camera of the path is degenerate", function()
+    local _, err = gs.render(SOLUTION, view({{eye = {0, 0, 0}, target = {0, 0, 0}}}))
+    assert.is_true(find(err.message, "the camera path's frame 1 is degenerate"), err.message)
+  end)
+
+  it("grades a script without a camera on two frames of its own view, and a spec's frames and path", function()
+    local dir = tmpdir()
+    local scene = [[
+glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH)
+function display()
+  glClear(GL_COLOR_BUFFER_BIT%s)
+  glEnable(GL_DEPTH_TEST)
+  glColor3f(0, 0, 1)
+  glBegin(GL_TRIANGLES)
+  glVertex3f(-0.8, -0.8, 0) glVertex3f(0.8, -0.8, 0) glVertex3f(0, 0.8, 0)
+  glEnd()
+end
+]]
+    write(dir .. "/ref.lua", scene:format(" | GL_DEPTH_BUFFER_BIT"))
+    write(dir .. "/stale.lua", scene:format(""))
+    local code, _, err = grade(("--reference %s --out %s --size 64x64 --quiet %s %s"):format(q(dir .. "/ref.lua"),
+      q(dir .. "/out"), q(dir .. "/ref.lua"), q(dir .. "/stale.lua")))
+    assert.are.equal(0, code, err)
+    assert.are.equal(1, results(dir .. "/out", "ref").score)
+    local stale = results(dir .. "/out", "stale")
+    assert.are.equal(0, stale.score)
+    assert.are.equal("buffers_cleared", stale.hints[1].id)
+    assert.is_true(find(stale.hints[1].message, "does not clear the depth buffer"), stale.hints[1].message)
+    -- frames = 1 grades the first frame only, where the bug can't show;
+    -- frames and path must agree.
+    write(dir .. "/one.lua", "return {views = {{name = 'v', own = true, frames = 1}}, hints = false, " ..
+      "tests = {{name = 't', view = 'v'}}}\n")
+    code, _, err = grade(("--reference %s --spec %s --out %s --size 64x64 --quiet %s"):format(q(dir .. "/ref.lua"),
+      q(dir .. "/one.lua"), q(dir .. "/out1"), q(dir .. "/stale.lua")))
+    assert.are.equal(0, code, err)
+    assert.are.equal(1, results(dir .. "/out1", "stale").score)
+    write(dir .. "/bad.lua", "return {views = {{name = 'v', elevation = 30, frames = 3, path = {{elevation = 60}}}}, " ..
+      "tests = {{name = 't', view = 'v'}}}\n")
+    code, _, err = grade(("--reference %s --spec %s --out %s %s"):format(q(SOLUTION), q(dir .. "/bad.lua"),
+      q(dir .. "/out2"), q(SOLUTION)))
+    assert.are.equal(2, code)
+    assert.is_true(find(err, "views[1]: frames = 3, but the path has 1 cameras"), err)
+    rm_rf(dir)
   end)
 end)

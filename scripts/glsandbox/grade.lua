@@ -50,7 +50,9 @@ in its own sandboxed worker against REF.lua rendered in the same run.
                            views around the reference's draws (two above, one
                            grazing the floor, one below), each with a colour and
                            a stencil compare worth a point, and hints from the
-                           state trace
+                           state trace; each view is graded on its second
+                           frame, the first drawn from the view before it in
+                           the same context, so buffers left uncleared show
   --out DIR                DIR/<name>/results.json and its pictures, and
                            DIR/summary.csv; <name> is the file's name without
                            .lua, or the folder's name, made file-safe
@@ -111,7 +113,7 @@ local function usage_exit(fmt, ...)
   return 2
 end
 
--- The eye, target and size of every view.
+-- The eye, target, size and camera path of every view.
 local function place_views(spec, info)
   local placed = {}
   for i, v in ipairs(spec.views) do
@@ -123,7 +125,22 @@ local function place_views(spec, info)
       if info.own_view then return nil, v.name end
       out.eye, out.target = views.place(v, info, v.size[1], v.size[2])
     end
+    if v.path then
+      out.path = {}
+      for k, c in ipairs(v.path) do
+        if c.eye then
+          out.path[k] = {eye = c.eye, target = c.target or out.target or {0, 0, 0}}
+        else
+          if info.own_view then return nil, v.name end
+          local eye, target = views.place(c, info, v.size[1], v.size[2])
+          out.path[k] = {eye = eye, target = target}
+        end
+      end
+    end
     placed[i] = out
+  end
+  for i, v in ipairs(placed) do
+    if not v.path then v.path = views.path_before(placed, i) end
   end
   return placed
 end
@@ -256,7 +273,7 @@ function M.main(args)
   for _, v in ipairs(placed) do
     local o = {}
     for k, x in pairs(render) do o[k] = x end
-    o.size, o.eye, o.target, o.time = v.size, v.eye, v.target, v.time
+    o.size, o.eye, o.target, o.time, o.frames, o.path = v.size, v.eye, v.target, v.time, v.frames, v.path
     o.trace = v.name == spec.trace_view
     local frame, e = gs.render(opts.reference, o)
     if not frame then

@@ -72,6 +72,59 @@ local function rule(r)
   return r
 end
 
+-- What a buffer left uncleared does to the next frame, seen from a camera
+-- that moved.
+local STALE = {
+  stencil = "each frame starts with the stencil marks of the frame before: once the camera moves, the " ..
+    "{reflection} also shows where the {floor} used to be",
+  depth = "each frame is depth-tested against the depths the frame before left: once the camera moves, parts " ..
+    "of the scene hide behind things no longer there",
+}
+local MASK_CALL = {stencil = "glStencilMask(0xFF)", depth = "glDepthMask(GL_TRUE)"}
+local MASK_OFF = {stencil = "glStencilMask(0)", depth = "glDepthMask(GL_FALSE)"}
+
+-- The buffers the reference clears before its first draw that the
+-- student's frame does not: the bug shows only from the second frame on.
+local function cleared_buffers(r)
+  local list = {}
+  for _, b in ipairs({"depth", "stencil"}) do
+    if r:clear_of(b) == "cleared" then list[#list + 1] = b end
+  end
+  return list
+end
+
+-- A buffer no draw of the frame reads can stay stale harmlessly (the lab
+-- before its stencil step).
+local READS = {
+  stencil = function(d) return d.state.GL_STENCIL_TEST end,
+  depth = function(d) return d.state.GL_DEPTH_TEST end,
+}
+
+rule {
+  id = "buffers_cleared",
+  applies = function(r) return #cleared_buffers(r) > 0 end,
+  check = function(s, r, ctx)
+    for _, b in ipairs(cleared_buffers(r)) do
+      local how, c = s:clear_of(b)
+      if #s:select(READS[b]) == 0 then how = "cleared" end
+      local bit = T.BUFFERS[b].bit
+      if how == "no_clear" then
+        return false, fill(("display() calls no glClear before it draws, so the %s buffer is never cleared and " ..
+          "%s. Start display() with glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)")
+          :format(b, STALE[b]), ctx)
+      elseif how == "not_asked" then
+        return false, fill(("%s does not clear the %s buffer (it has no %s), so %s. Add %s to it")
+          :format(s:where_clear(c), b, bit, STALE[b], bit), ctx)
+      elseif how == "masked" then
+        return false, fill(("%s asks for the %s buffer, but %s is still in force from the frame before and " ..
+          "glClear writes only what the mask lets through, so %s. Call %s again before the glClear (or at the " ..
+          "end of display())"):format(s:where_clear(c), b, MASK_OFF[b], STALE[b], MASK_CALL[b]), ctx)
+      end
+    end
+    return true
+  end,
+}
+
 rule {
   id = "has_reflection",
   applies = function(r) return #r:mirrored() > 0 end,
@@ -139,6 +192,9 @@ rule {
       if T.writes_color(d) then
         local where = s:where(d)
         if not marked then
+          -- A stencil mask left off from the frame before stops the marking
+          -- too: buffers_cleared names that cause.
+          if s:clear_of("stencil") == "masked" then return true end
           return false, fill(("nothing marks the stencil buffer before your {reflection} (%s), so no stencil " ..
             "test can keep it on the {floor}: draw the {floor} first with the stencil test on and " ..
             "glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)"):format(where), ctx)

@@ -227,7 +227,8 @@ function M.grade(job, ctx)
   local frames, err, seen = {}, nil, {}
   for i, view in ipairs(moved and ctx.views or {}) do
     local o = copy(ctx.render)
-    o.size, o.eye, o.target, o.time = view.size, view.eye, view.target, view.time
+    o.size, o.eye, o.target, o.time, o.frames, o.path = view.size, view.eye, view.target, view.time, view.frames,
+      view.path
     o.trace = view.name == ctx.spec.trace_view
     local f, e, extras = gs.render(job.script, o)
     for _, w in ipairs(extras and extras.warnings or {}) do

@@ -14,6 +14,10 @@
 --       {name = "above", elevation = 35, azimuth = 30},  -- placed around the reference
 --       {name = "side", eye = {4, 1, 0}, target = {0, 0, 0}, size = 128, time = 0.5},
 --       {name = "mine", own = true},   -- the script's own view: no host camera
+--       {name = "orbit", elevation = 20, azimuth = 0, frames = 3,       -- graded on frame 3; frames 1
+--        path = {{elevation = 60, azimuth = 90}, {eye = {0, -2, 5}, target = {0, 0, 0}}}},  -- and 2 from here
+--       -- without path: frames = 2 (default), frame 1 from the view listed before this one
+--       -- (frames = 1: a first frame only; own views: frames of the same view)
 --     },
 --     trace_view = "above",            -- the view whose trace rules read (default: the first)
 --     hints = "default",               -- grade.hints rules shown with failing tests; false for none
@@ -44,6 +48,8 @@ local M = {}
 M.VISIBILITY = {visible = true, hidden = true, after_due_date = true, after_published = true}
 M.COMPARE = {color = true, stencil = true, depth = true}
 M.DEFAULT_SIZE = 256
+M.DEFAULT_FRAMES = 2
+M.MAX_PATH = 16   -- core/render.h RENDER_MAX_PATH
 
 -- What a spec file receives as `...`.
 M.helpers = {hints = hints, trace = trace, views = views}
@@ -62,7 +68,8 @@ function M.is_spec_error(e) return getmetatable(e) == SpecError end
 local KNOWN = {
   spec = {title = 1, size = 1, words = 1, visibility = 1, views = 1, trace_view = 1, hints = 1, groups = 1, tests = 1},
   view = {name = 1, label = 1, eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1, size = 1, time = 1,
-          own = 1},
+          own = 1, frames = 1, path = 1},
+  camera = {eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1},
   group = {name = 1, tests = 1},
   test = {name = 1, view = 1, compare = 1, points = 1, threshold = 1, slack = 1, allowed = 1, region = 1,
           ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1},
@@ -135,6 +142,46 @@ local function check_view(path, where, v, spec_size)
   if out.own and (out.eye or out.elevation or out.azimuth or out.distance) then
     fail(path, where, "own = true is the script's own view: give it no eye, elevation, azimuth or distance")
   end
+  if v.frames ~= nil and (math.type(v.frames) ~= "integer" or v.frames < 1 or v.frames > M.MAX_PATH + 1) then
+    fail(path, where, "frames must be a whole number in 1..%d", M.MAX_PATH + 1)
+  end
+  if v.path ~= nil then
+    if out.own then
+      fail(path, where, "path moves the host's camera, which the script's own view (own = true) has none of; give " ..
+        "frames alone")
+    end
+    if type(v.path) ~= "table" or #v.path < 1 or #v.path > M.MAX_PATH then
+      fail(path, where, "path must be a list of 1..%d cameras {eye =, target =} or {elevation =, azimuth =}", M.MAX_PATH)
+    end
+    out.path = {}
+    for i, c in ipairs(v.path) do
+      local at = ("%s.path[%d]"):format(where, i)
+      if type(c) ~= "table" then fail(path, at, "a camera is {eye =, target =} or {elevation =, azimuth =}") end
+      check_keys(path, at, c, "camera")
+      local cam = {eye = vec3(path, at, c.eye, "eye"), target = vec3(path, at, c.target, "target")}
+      for _, k in ipairs({"elevation", "azimuth", "distance"}) do
+        if c[k] ~= nil and not finite(c[k]) then fail(path, at, "%s must be a finite number", k) end
+        cam[k] = c[k]
+      end
+      if cam.eye and (cam.elevation or cam.azimuth) then
+        fail(path, at, "give either eye (and target) or elevation/azimuth, not both")
+      end
+      if not cam.eye and not cam.elevation and not cam.azimuth then
+        fail(path, at, "a camera needs an eye, or an elevation and azimuth")
+      end
+      if cam.elevation and (cam.elevation <= -90 or cam.elevation >= 90) then
+        fail(path, at, "elevation must be between -90 and 90 degrees, exclusive")
+      end
+      out.path[i] = cam
+    end
+    if v.frames ~= nil and v.frames ~= #v.path + 1 then
+      fail(path, where, "frames = %d, but the path has %d cameras: the path is the frames before the graded one, " ..
+        "so frames must be %d", v.frames, #v.path, #v.path + 1)
+    end
+  end
+  -- By default a view is graded on its second frame: what the first left
+  -- in the buffers shows, as in the window (see grade_views.path_before).
+  out.frames = v.frames or (out.path and #out.path + 1) or M.DEFAULT_FRAMES
   if out.own then
     out.label = out.label or "the script's own view"
     return out

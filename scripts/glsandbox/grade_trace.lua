@@ -165,7 +165,8 @@ Trace.__index = Trace
 -- trace: frame:trace(); view: {eye=, target=} it was rendered from (world
 -- boxes need it); lines: the script's source lines, to name call sites.
 function M.wrap(trace, view, lines)
-  local t = setmetatable({draws = trace.draws or {}, truncated = trace.truncated, lines = lines or {}}, Trace)
+  local t = setmetatable({draws = trace.draws or {}, clears = trace.clears or {}, truncated = trace.truncated,
+                          lines = lines or {}}, Trace)
   if view and view.eye and view.target then t.to_world = M.inverse_look_at(view.eye, view.target) end
   return t
 end
@@ -231,6 +232,53 @@ function Trace:where(d)
     return ("%s() at line %d"):format(call, line)
   end
   return ("the draw at line %d"):format(line)
+end
+
+-- }======
+
+-- {====== what the frame's glClear calls really clear
+
+M.BUFFERS = {
+  stencil = {bit = "GL_STENCIL_BUFFER_BIT", mask_off = function(c) return c.GL_STENCIL_WRITEMASK & STENCIL_MAX == 0 end},
+  depth = {bit = "GL_DEPTH_BUFFER_BIT", mask_off = function(c) return not c.GL_DEPTH_WRITEMASK end},
+  color = {bit = "GL_COLOR_BUFFER_BIT", mask_off = function(c)
+    local m = c.GL_COLOR_WRITEMASK
+    return not (m[1] or m[2] or m[3])
+  end},
+}
+
+-- How the frame treats a buffer before its first draw: "cleared", "masked"
+-- (a glClear asked for it, but the write mask in force kept it from being
+-- written), "not_asked" (glClear calls, none with its bit) or "no_clear".
+-- The second result is the glClear that matters (the one that tried, or
+-- the first one).
+function Trace:clear_of(buffer)
+  local b = M.BUFFERS[buffer]
+  local masked
+  for _, c in ipairs(self.clears) do
+    if c.draws_before == 0 or #self.draws == 0 then
+      if c.bits[b.bit] then
+        if not b.mask_off(c) then return "cleared", c end
+        masked = masked or c
+      end
+    end
+  end
+  if masked then return "masked", masked end
+  if #self.clears == 0 then return "no_clear" end
+  return "not_asked", self.clears[1]
+end
+
+-- "the glClear at line 67", or "glClear in clearAll() at line 12".
+function Trace:where_clear(c)
+  local lines = c.lines or {}
+  local line = lines[#lines] or c.line
+  if not line or line == 0 then return "your glClear" end
+  local text = self.lines[line]
+  local call = text and text:match("^%s*([%a_][%w_%.:]*)%s*%(")
+  if #lines > 1 and call and not call:match("^gl") then
+    return ("the glClear in %s() at line %d"):format(call, line)
+  end
+  return ("your glClear at line %d"):format(line)
 end
 
 -- }======

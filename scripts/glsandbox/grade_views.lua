@@ -205,4 +205,35 @@ function M.place(view, info, width, height)
   return eye, {table.unpack(info.target)}
 end
 
+-- The eye rotated by `degrees` about the vertical (+y) through the target:
+-- another camera position for a spec with a single view.
+local function orbit(eye, target, degrees)
+  local a = math.rad(degrees)
+  local x, z = eye[1] - target[1], eye[3] - target[3]
+  return {target[1] + x * math.cos(a) + z * math.sin(a), eye[2], target[3] - x * math.sin(a) + z * math.cos(a)}
+end
+
+-- The cameras of the frames before view i is graded, when its spec gives
+-- no path: the views listed before it (cyclically), as a student orbiting
+-- in the window comes to a view from another one. A lone view comes from
+-- itself turned a quarter around the vertical. Own views have no host
+-- camera to move: their earlier frames are the same view (no path).
+function M.path_before(placed, i)
+  local v = placed[i]
+  if v.own or (v.frames or 1) <= 1 then return nil end
+  local n, path = #placed, {}
+  local target = v.target or {0, 0, 0}   -- an eye without a target looks at the origin (camera{}'s default)
+  for k = 1, v.frames - 1 do
+    local back = v.frames - k             -- frames before the graded one
+    local j = ((i - 1 - back) % n) + 1
+    local from = placed[j]
+    if j == i or from.own or not from.eye then
+      path[k] = {eye = orbit(v.eye, target, 90 * back), target = {table.unpack(target)}}
+    else
+      path[k] = {eye = {table.unpack(from.eye)}, target = {table.unpack(from.target or {0, 0, 0})}}
+    end
+  end
+  return path
+end
+
 return M
