@@ -164,6 +164,7 @@ void trace_snapshot(TraceState *s)
   glGetIntegerv(GL_FRONT_FACE, &s->front_face);
   glGetIntegerv(GL_BLEND_SRC, &s->blend_src);
   glGetIntegerv(GL_BLEND_DST, &s->blend_dst);
+  glGetIntegerv(GL_MATRIX_MODE, &s->matrix_mode);
   glGetFloatv(GL_CURRENT_COLOR, s->current_color);
   glGetFloatv(GL_MODELVIEW_MATRIX, s->modelview);
   glGetFloatv(GL_PROJECTION_MATRIX, s->projection);

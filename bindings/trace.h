@@ -22,6 +22,7 @@ typedef struct {
   GLint stencil_fail, stencil_pass_depth_fail, stencil_pass_depth_pass;
   GLboolean color_writemask[4], depth_writemask;
   GLint depth_func, cull_face_mode, front_face, blend_src, blend_dst;
+  GLint matrix_mode;
   GLfloat current_color[4];
   GLfloat modelview[16], projection[16];
 } TraceState;

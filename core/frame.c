@@ -277,7 +277,7 @@ static int frame_save(lua_State *L)
 
 static void set_enum(lua_State *L, const char *key, GLint v)
 {
-  const char *name = enum_name(v, K_FUNC | K_STENCIL_OP | K_BLEND_FACTOR | K_FACE | K_WINDING);
+  const char *name = enum_name(v, K_FUNC | K_STENCIL_OP | K_BLEND_FACTOR | K_FACE | K_WINDING | K_MATRIX_MODE);
   if (name) lua_pushstring(L, name);
   else lua_pushinteger(L, v);
   lua_setfield(L, -2, key);
@@ -329,6 +329,7 @@ static void push_state(lua_State *L, const TraceState *s)
   set_bool(L, "GL_BLEND", s->blend);
   set_enum(L, "GL_BLEND_SRC", s->blend_src);
   set_enum(L, "GL_BLEND_DST", s->blend_dst);
+  set_enum(L, "GL_MATRIX_MODE", s->matrix_mode);
   set_bool(L, "GL_LIGHTING", s->lighting);
   set_floats(L, "GL_CURRENT_COLOR", s->current_color, 4);
   set_floats(L, "GL_MODELVIEW_MATRIX", s->modelview, 16);

@@ -8,7 +8,8 @@
  *   F2   step mode on/off            F3  the script's own view   F4  print the camera
  *   r, c, Esc: reset, print, quit: only when the script has no keyboard(),
  *        since a script's own keys come first.
- *   In step mode: n/Right, p/Left, Home, End, Esc; the script is frozen. */
+ *   In step mode: n/Right, p/Left, Home, End, Esc, s (the draw's state);
+ *   the script is frozen. */
 #include "window.h"
 #include "sandbox.h"
 #include "backend_glut.h"
@@ -175,6 +176,10 @@ static void on_keyboard(unsigned char key, int x, int y)
     case 27: live_enter_step(0); break;
     case 'r': reset_camera(); break;
     case 'c': print_camera(); break;
+    case 's':
+      live.hide_state = !live.hide_state;
+      live_redisplay();
+      break;
     default: break;
     }
     return;
@@ -321,6 +326,7 @@ int main(int argc, char **argv)
             "glsandbox watch %s -o out.png\n", live.args.path, live.args.path);
     return 2;
   }
+  overlay_log_enable(live.args.print_overlay);
   glutInitErrorFunc(on_glut_error);
   glutInitWarningFunc(on_glut_warning);
   /* GLUT's own options (-display, -geometry) are not glsandbox's. */

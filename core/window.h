@@ -26,6 +26,7 @@ typedef struct {
   Budget budget;                  /* --max-instructions, --max-memory, --max-seconds */
   int polling;                    /* --polling: stat the files instead of inotify */
   int timing;                     /* --timing: print when each reload's frame is shown */
+  int print_overlay;              /* --print-overlay: print the text drawn over the scene */
 } WindowArgs;
 
 /* Returns -1 when the window should open, else the exit status (0 after
@@ -80,9 +81,19 @@ void host_draw_takeover(int width, int height);
 void draw_image(const Image *im, int width, int height);
 void draw_view(const ViewBuffer *v, int width, int height);
 void draw_error(const ScriptError *e, int have_frame, int width, int height);
-/* Lines of text in a dark box, from the top-left (top != 0) or the
- * bottom-left corner. */
-void draw_text_box(const char *const *lines, int n, int top, int width, int height);
+/* Lines of text in a dark, framed box, from the top-left (top != 0) or the
+ * bottom-left corner, wrapped to the window's width; kind names the box
+ * for the overlay log. */
+/* The characters of the font that fit across a box in a window this wide. */
+int box_columns(int width);
+void draw_text_box(const char *kind, const char *const *lines, int n, int top, int width, int height);
+/* The overlay log (run --print-overlay): each frame's boxes, their place
+ * in window pixels (x0 y0 x1 y1, y up from the bottom row) and each line
+ * with its baseline, printed to stdout when it differs from the last:
+ *   overlay WxH / box KIND x0 y0 x1 y1 / line BASELINE TEXT / end */
+void overlay_log_enable(int on);
+void overlay_frame_begin(int width, int height);
+void overlay_frame_end(void);
 /* The error as the overlay shows it: message, then the first traceback
  * lines. Returns the number of lines written into out. */
 int error_lines(const ScriptError *e, char out[][160], int max, int columns);
@@ -118,6 +129,7 @@ typedef struct {
   double step_time;
   Trace *step_trace;              /* the frozen frame's draws, for their lines */
   int show_help;
+  int hide_state;                 /* step mode without the draw's GL state ('s') */
   int mouse_x, mouse_y, mouse_inside;
   char title[512];
 } Live;

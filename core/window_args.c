@@ -94,7 +94,8 @@ int window_args_parse(int argc, char **argv, WindowArgs *a)
       printf("see 'glsandbox run --help'\n");
       return 0;
     }
-    int is_flag = strcmp(flag, "--trusted") == 0 || strcmp(flag, "--polling") == 0 || strcmp(flag, "--timing") == 0;
+    int is_flag = strcmp(flag, "--trusted") == 0 || strcmp(flag, "--polling") == 0 || strcmp(flag, "--timing") == 0 ||
+                  strcmp(flag, "--print-overlay") == 0;
     int takes_value = strcmp(flag, "--size") == 0 || strcmp(flag, "--eye") == 0 || strcmp(flag, "--target") == 0 ||
                       strcmp(flag, "--max-instructions") == 0 || strcmp(flag, "--max-memory") == 0 ||
                       strcmp(flag, "--max-seconds") == 0 || strcmp(flag, "--max-surface") == 0;
@@ -113,6 +114,7 @@ int window_args_parse(int argc, char **argv, WindowArgs *a)
     if (strcmp(flag, "--trusted") == 0) a->trusted = 1;
     else if (strcmp(flag, "--polling") == 0) a->polling = 1;
     else if (strcmp(flag, "--timing") == 0) a->timing = 1;
+    else if (strcmp(flag, "--print-overlay") == 0) a->print_overlay = 1;
     else if (strcmp(flag, "--size") == 0) r = parse_size(value, flag, a);
     else if (strcmp(flag, "--eye") == 0) r = parse_vec3(value, flag, a->eye), a->has_eye = 1;
     else if (strcmp(flag, "--target") == 0) r = parse_vec3(value, flag, a->target), a->has_target = 1;

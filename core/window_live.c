@@ -519,8 +519,80 @@ static void draw_call_name(const TraceDraw *d, char *out, size_t n)
   else snprintf(out, n, "%s", d->call);
 }
 
-/* The step-mode lines: which draw, where it was issued, what it changed. */
-static int step_lines(char out[][200])
+static const char *gl_name(GLint v, unsigned kind, char *buf, size_t n)
+{
+  const char *name = enum_name((lua_Integer)v, kind);
+  if (name) return name;
+  snprintf(buf, n, "0x%x", (unsigned)v);
+  return buf;
+}
+
+static const char *on_off(GLboolean b)
+{
+  return b ? "on" : "off";
+}
+
+/* Joins items into lines of at most columns characters, "; " between the
+ * items of a line; an item longer than a line has one of its own (the box
+ * wraps it). Returns the lines written. */
+static int pack_items(char items[][128], int nitems, int columns, char out[][200], int max)
+{
+  int n = 0;
+  for (int i = 0; i < nitems && n < max; i++) {
+    size_t len = strlen(items[i]);
+    if (i > 0 && n > 0 && strlen(out[n - 1]) + 2 + len <= (size_t)columns) {
+      size_t used = strlen(out[n - 1]);
+      snprintf(out[n - 1] + used, 200 - used, "; %s", items[i]);
+    } else {
+      snprintf(out[n++], 200, "%s", items[i]);
+    }
+  }
+  return n;
+}
+
+/* The state of the draw that decides which pixels it writes, as the trace
+ * recorded it just after the draw: what a student compares against the
+ * lab's steps. Short items, packed to the box's width. */
+static int state_lines(const TraceState *st, int has_stencil, int columns, char out[][200], int max)
+{
+  char items[12][128], a[32], b[32], c[32];
+  int k = 0;
+  if (!has_stencil) {
+    snprintf(items[k++], 128, "no stencil buffer");
+  } else {
+    if (st->stencil_test)
+      snprintf(items[k++], 128, "stencil %s ref %d mask 0x%x", gl_name(st->stencil_func, K_FUNC, a, sizeof a),
+               st->stencil_ref, (unsigned)st->stencil_value_mask);
+    else
+      snprintf(items[k++], 128, "stencil test off");
+    snprintf(items[k++], 128, "op %s %s %s", gl_name(st->stencil_fail, K_STENCIL_OP, a, sizeof a),
+             gl_name(st->stencil_pass_depth_fail, K_STENCIL_OP, b, sizeof b),
+             gl_name(st->stencil_pass_depth_pass, K_STENCIL_OP, c, sizeof c));
+    snprintf(items[k++], 128, "stencil mask 0x%x", (unsigned)st->stencil_writemask);
+  }
+  const GLboolean *m = st->color_writemask;
+  snprintf(items[k++], 128, "colour mask %c%c%c%c", m[0] ? 'R' : '-', m[1] ? 'G' : '-', m[2] ? 'B' : '-',
+           m[3] ? 'A' : '-');
+  snprintf(items[k++], 128, "depth mask %s", on_off(st->depth_writemask));
+  if (st->depth_test) snprintf(items[k++], 128, "depth %s", gl_name(st->depth_func, K_FUNC, a, sizeof a));
+  else snprintf(items[k++], 128, "depth test off");
+  if (st->blend)
+    snprintf(items[k++], 128, "blend %s %s", gl_name(st->blend_src, K_BLEND_FACTOR, a, sizeof a),
+             gl_name(st->blend_dst, K_BLEND_FACTOR, b, sizeof b));
+  else snprintf(items[k++], 128, "blend off");
+  if (st->cull_face)
+    snprintf(items[k++], 128, "cull %s front %s", gl_name(st->cull_face_mode, K_FACE, a, sizeof a),
+             gl_name(st->front_face, K_WINDING, b, sizeof b));
+  else snprintf(items[k++], 128, "cull off");
+  snprintf(items[k++], 128, "matrix %s", gl_name(st->matrix_mode, K_MATRIX_MODE, a, sizeof a));
+  return pack_items(items, k, columns, out, max);
+}
+
+#define STEP_MAX_LINES 16
+
+/* The step-mode lines: which draw, where it was issued, what it changed,
+ * and (unless hidden with 's') the state it drew with. */
+static int step_lines(char out[][200], int columns)
 {
   int n = 0;
   const Trace *t = live.step_trace;
@@ -542,11 +614,12 @@ static int step_lines(char out[][200])
       snprintf(out[n++], 200, "this draw changed %ld colour and %ld stencil pixels", d->changed_color, d->changed_stencil);
     else
       snprintf(out[n++], 200, "this draw changed %ld colour pixels", d->changed_color);
+    if (!live.hide_state) n += state_lines(&d->state, t->has_stencil, columns, out + n, STEP_MAX_LINES - 2 - n);
   } else {
     snprintf(out[n++], 200, "step %d of %d (lines not recorded: the frame has more than %d draws)", live.step,
              live.step_total, STEP_TRACE_MAX_DRAWS);
   }
-  snprintf(out[n++], 200, "n/p: next/back  Home/End  Tab: view  F2/Esc: leave");
+  snprintf(out[n++], 200, "n/p next/back, Home/End, Tab view, s state, F2/Esc leave");
   return n;
 }
 
@@ -556,7 +629,7 @@ static const char *const HELP_LINES[] = {
   "glsandbox keys (F1 hides this)",
   "left-drag orbit, right-drag or wheel zoom, middle- or shift-drag pan",
   "Tab  cycle the view: colour, stencil, depth",
-  "F2   step mode: freeze the frame and step through its draws",
+  "F2   step mode: freeze the frame and step through its draws; s shows or hides each draw's state",
   "F3   the script's own view  F4  print --eye/--target",
   "r, c, Esc: reset, print, quit (when the script has no keyboard())",
 };
@@ -644,19 +717,21 @@ void live_display(void)
     /* A partial frame in step mode is not a frame to fall back on. */
     if (have_view && !live.stepping && image_store(&live.last_good, w, h) == 0)
       memcpy(live.last_good.rgba, live.view.rgba, (size_t)w * (size_t)h * 4);
+    overlay_frame_begin(w, h);
     if (host_draw_begin(w, h)) {
       if (have_view) draw_view(&live.view, w, h);
       if (live.stepping) {
-        char lines[4][200];
-        const char *ptr[4];
-        int n = step_lines(lines);
+        char lines[STEP_MAX_LINES][200];
+        const char *ptr[STEP_MAX_LINES];
+        int n = step_lines(lines, box_columns(w));
         for (int i = 0; i < n; i++) ptr[i] = lines[i];
-        draw_text_box(ptr, n, 1, w, h);
+        draw_text_box("step", ptr, n, 1, w, h);
       } else if (live.show_help) {
-        draw_text_box(HELP_LINES, (int)(sizeof HELP_LINES / sizeof HELP_LINES[0]), 1, w, h);
+        draw_text_box("help", HELP_LINES, (int)(sizeof HELP_LINES / sizeof HELP_LINES[0]), 1, w, h);
       }
       host_draw_end();
     }
+    overlay_frame_end();
     if (live.recovering) {
       fprintf(stderr, "glsandbox: %s runs again\n", live.args.path);
       live.recovering = 0;
@@ -667,7 +742,9 @@ void live_display(void)
     }
   } else {
     host_draw_takeover(w, h);
+    overlay_frame_begin(w, h);
     draw_broken(w, h);
+    overlay_frame_end();
   }
   surface_present(s->surface);
   report_timing();
@@ -682,7 +759,9 @@ void live_display_top(void)
   if (live.top <= 0 || glutGetWindow() != live.top) return;
   host_draw_takeover(live.win_w, live.win_h);
   if (live.broken && !scene_surface()) {
+    overlay_frame_begin(live.win_w, live.win_h);
     draw_broken(live.win_w, live.win_h);
+    overlay_frame_end();
   } else {
     glClearColor(0.15f, 0.15f, 0.15f, 1);
     glClear(GL_COLOR_BUFFER_BIT);

@@ -9,6 +9,7 @@
 
 #include <GL/freeglut.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +17,7 @@
 #define FONT GLUT_BITMAP_8_BY_13
 #define CHAR_W 8
 #define LINE_H 15
+#define TIGHT_LINE_H 13  /* the font's own height, as xterm sets it: for boxes that need the room */
 #define PAD 6
 
 /* {====== images and read-backs */
@@ -229,22 +231,109 @@ static void box(int x0, int y0, int x1, int y1, const GLfloat rgba[4])
 }
 
 static const GLfloat BOX_BG[4] = {0, 0, 0, 0.72f};
+static const GLfloat BOX_EDGE[4] = {0.6f, 0.6f, 0.6f, 1};
 static const GLfloat TEXT_FG[4] = {1, 1, 1, 1};
 
-void draw_text_box(const char *const *lines, int n, int top, int width, int height)
+/* {====== the overlay's text, for reading back (run --print-overlay) */
+
+static int overlay_logging;
+static char overlay_now[16384], overlay_last[16384];
+static size_t overlay_len;
+
+void overlay_log_enable(int on)
+{
+  overlay_logging = on;
+}
+
+static void overlay_add(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+static void overlay_add(const char *fmt, ...)
+{
+  if (!overlay_logging || overlay_len >= sizeof overlay_now - 1) return;
+  va_list ap;
+  va_start(ap, fmt);
+  int k = vsnprintf(overlay_now + overlay_len, sizeof overlay_now - overlay_len, fmt, ap);
+  va_end(ap);
+  if (k > 0) overlay_len += (size_t)k;
+  if (overlay_len > sizeof overlay_now - 1) overlay_len = sizeof overlay_now - 1;
+}
+
+void overlay_frame_begin(int width, int height)
+{
+  overlay_len = 0;
+  overlay_now[0] = '\0';
+  overlay_add("overlay %dx%d\n", width, height);
+}
+
+/* Printed only when it changed, so a steady frame prints it once. */
+void overlay_frame_end(void)
+{
+  if (!overlay_logging || strcmp(overlay_now, overlay_last) == 0) return;
+  memcpy(overlay_last, overlay_now, overlay_len + 1);
+  printf("%send\n", overlay_now);
+  fflush(stdout);
+}
+
+/* }====== */
+
+static int add_wrapped(char out[][160], int n, int max, const char *text, size_t len, int columns, const char *indent);
+
+int box_columns(int width)
+{
+  int columns = (width - 2 * PAD) / CHAR_W;
+  return columns < 8 ? 8 : columns;
+}
+
+/* A 1-pixel frame inside the box's edge, so that a box cut by the window's
+ * edge shows as one with a side missing. */
+static void box_edge(int x0, int y0, int x1, int y1)
+{
+  glColor4fv(BOX_EDGE);
+  glRecti(x0, y0, x1, y0 + 1);
+  glRecti(x0, y1 - 1, x1, y1);
+  glRecti(x0, y0, x0 + 1, y1);
+  glRecti(x1 - 1, y0, x1, y1);
+}
+
+#define MAX_BOX_LINES 64
+
+void draw_text_box(const char *kind, const char *const *lines, int n, int top, int width, int height)
 {
   if (n <= 0) return;
+  /* Wrapped to the window's width, so no line runs past its right edge. */
+  char wrapped[MAX_BOX_LINES][160];
+  int columns = box_columns(width), m = 0;
+  for (int i = 0; i < n && m < MAX_BOX_LINES; i++)
+    m = add_wrapped(wrapped, m, MAX_BOX_LINES, lines[i], strlen(lines[i]), columns, "  ");
+  /* A window too short for them all keeps the first lines, and says so in
+   * its last one, rather than cutting the box at its top edge. */
+  int pitch = m * LINE_H + PAD <= height ? LINE_H : TIGHT_LINE_H;
+  int fit = (height - PAD) / pitch;
+  if (fit < 1) fit = 1;
+  if (m > fit) {
+    int hidden = m - fit + 1;
+    m = fit;
+    snprintf(wrapped[m - 1], 160, "(%d more lines: enlarge)", hidden);
+    wrapped[m - 1][columns < 159 ? columns : 159] = '\0';
+  }
   int longest = 0;
-  for (int i = 0; i < n; i++) {
-    int len = (int)strlen(lines[i]);
+  for (int i = 0; i < m; i++) {
+    int len = (int)strlen(wrapped[i]);
     if (len > longest) longest = len;
   }
-  int bw = longest * CHAR_W + 2 * PAD, bh = n * LINE_H + PAD;
+  int bw = longest * CHAR_W + 2 * PAD, bh = m * pitch + PAD;
   if (bw > width) bw = width;
+  if (bh > height) bh = height;
   int y0 = top ? height - bh : 0;
   box(0, y0, bw, y0 + bh, BOX_BG);
+  box_edge(0, y0, bw, y0 + bh);
   glColor4fv(TEXT_FG);
-  for (int i = 0; i < n; i++) text_at(PAD, y0 + bh - (i + 1) * LINE_H + 2, lines[i]);
+  overlay_add("box %s %d %d %d %d\n", kind, 0, y0, bw, y0 + bh);
+  for (int i = 0; i < m; i++) {
+    int baseline = y0 + bh - (i + 1) * pitch + 2;
+    text_at(PAD, baseline, wrapped[i]);
+    overlay_add("line %d %s\n", baseline, wrapped[i]);
+  }
 }
 
 void draw_view(const ViewBuffer *v, int width, int height)
@@ -259,7 +348,7 @@ void draw_view(const ViewBuffer *v, int width, int height)
       lines[0] = "depth view: the scene has no depth buffer";
       lines[1] = "ask for one: glutInitDisplayMode(... | GLUT_DEPTH)";
     }
-    draw_text_box(lines, 2, 0, width, height);
+    draw_text_box("view", lines, 2, 0, width, height);
     return;
   }
   static Image im;
@@ -351,16 +440,21 @@ static const GLfloat ERROR_BG[4] = {0.45f, 0, 0, 1};
 void draw_error(const ScriptError *e, int have_frame, int width, int height)
 {
   char lines[MAX_ERROR_LINES + 1][160];
-  int columns = (width - 2 * PAD) / CHAR_W;
-  int n = error_lines(e, lines, MAX_ERROR_LINES, columns < 8 ? 8 : columns);
+  /* As many as fit over the window with the reload line under them. */
+  int max = (height - PAD) / LINE_H - 1;
+  if (max > MAX_ERROR_LINES) max = MAX_ERROR_LINES;
+  if (max < 1) max = 1;
+  int n = error_lines(e, lines, max, box_columns(width));
   snprintf(lines[n++], 160, "%s", have_frame ? "save the file to reload; the last good frame is below"
                                              : "save the file to reload");
   int bh = n * LINE_H + PAD;
   box(0, height - bh, width, height, ERROR_BG);
   glColor4fv(TEXT_FG);
+  overlay_add("box error %d %d %d %d\n", 0, height - bh, width, height);
   for (int i = 0; i < n; i++) {
     if (i == n - 1) glColor4f(1, 0.8f, 0.8f, 1);
     text_at(PAD, height - (i + 1) * LINE_H + 2, lines[i]);
+    overlay_add("line %d %s\n", height - (i + 1) * LINE_H + 2, lines[i]);
   }
 }
 

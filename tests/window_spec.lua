@@ -108,7 +108,7 @@ end
 -- Keys go to the window under the pointer (no window manager: focus
 -- follows the pointer), so the pointer goes there first.
 local function keys(...)
-  assert(sh(x("xdotool mousemove 256 256 key " .. table.concat({...}, " "))))
+  assert(sh(x("xdotool mousemove 100 100 key " .. table.concat({...}, " "))))
 end
 
 local function view(w) return title(w):match("| (%a+) view") end
@@ -430,12 +430,12 @@ describe("glsandbox run under Xvfb", function()
       end)
       assert.is_truthy(t2, "title after n: " .. title(lab))
       -- After the first draw only the stencil was written: the colour view
-      -- shows the cleared frame.
+      -- shows the cleared frame below the step box.
       keys("p")
       local cleared = poll(function()
         local s = screenshot(lab)
         return s and title(lab):find("step 1 of 4", 1, true)
-          and s:count{color = {51, 102, 204}, tolerance = 2, region = {0, 0, 511, 400}} == 512 * 401
+          and s:count{color = {51, 102, 204}, tolerance = 2, region = {0, 0, 511, 300}} == 512 * 301
       end)
       assert.is_truthy(cleared, "step 1 should show only the clear colour below the step box")
       keys("F2")
@@ -470,6 +470,129 @@ describe("glsandbox run under Xvfb", function()
       keys("F3")
       assert.is_truthy(shows(lab, headless(lab)), "F3 should return to the script's camera")
     end)
+  end)
+
+  -- The text over the scene, read back through run --print-overlay (each
+  -- box's place and lines as drawn) and checked on the screen: the box's
+  -- 1-pixel frame lies whole inside the window, and its last line is drawn.
+  describe("the window's text at 256x256 and 512x512", function()
+    local GOOD = read(LAB)
+    local EDGE = {153, 153, 153}   -- the box's frame (core/window_views.c)
+    local floor_calls = {}
+    local n = 1
+    for l in GOOD:gmatch("([^\n]*)\n") do
+      if l:find("^  drawFloor%(%)") then floor_calls[#floor_calls + 1] = n end
+      n = n + 1
+    end
+
+    -- The last overlay block printed, parsed: {width, height, boxes = {kind = {x0, y0, x1, y1, lines}}}.
+    local function overlay(w)
+      local out = read(w.out)
+      local last
+      for block in out:gmatch("overlay [^\n]*\n.-end\n") do last = block end
+      if not last then return nil end
+      local o = {boxes = {}}
+      o.width, o.height = last:match("^overlay (%d+)x(%d+)")
+      o.width, o.height = tonumber(o.width), tonumber(o.height)
+      local box
+      for line in last:gmatch("[^\n]+") do
+        local kind, x0, y0, x1, y1 = line:match("^box (%a+) (%d+) (%d+) (%d+) (%d+)$")
+        if kind then
+          box = {x0 = tonumber(x0), y0 = tonumber(y0), x1 = tonumber(x1), y1 = tonumber(y1), lines = {}}
+          o.boxes[kind] = box
+        end
+        local baseline, text = line:match("^line (%d+) (.*)$")
+        if baseline then box.lines[#box.lines + 1] = {baseline = tonumber(baseline), text = text} end
+      end
+      return o
+    end
+
+    local function joined(box)
+      local parts = {}
+      for _, l in ipairs(box.lines) do parts[#parts + 1] = l.text:gsub("^%s+", "") end
+      return table.concat(parts, " ")
+    end
+
+    local function wait_box(w, kind, want)
+      return poll(function()
+        local o = overlay(w)
+        local b = o and o.boxes[kind]
+        return b and (not want or joined(b):find(want, 1, true)) and b, o
+      end)
+    end
+
+    -- Whole: inside the window, every line within its width, its frame on
+    -- all four sides on screen and its last line's pixels drawn.
+    local function assert_whole(w, size, b, what)
+      assert.is_true(b.x0 >= 0 and b.y0 >= 0 and b.x1 <= size and b.y1 <= size,
+        ("%s box %d %d %d %d is not inside the %dx%d window"):format(what, b.x0, b.y0, b.x1, b.y1, size, size))
+      local columns = (size - 12) // 8
+      for _, l in ipairs(b.lines) do
+        assert.is_true(#l.text <= columns, what .. ": line wider than the window: " .. l.text)
+        assert.is_nil(l.text:find("more lines", 1, true), what .. " had lines left out at " .. size)
+      end
+      local shot = poll(function()
+        local s = screenshot(w)
+        if not s or s.width ~= size then return nil end
+        local x1, y1 = b.x1 - 1, b.y1 - 1
+        local sides = {{b.x0, b.y0, x1, b.y0}, {b.x0, y1, x1, y1}, {b.x0, b.y0, b.x0, y1}, {x1, b.y0, x1, y1}}
+        for _, r in ipairs(sides) do
+          local len = (r[3] - r[1] + 1) * (r[4] - r[2] + 1)
+          if s:count{color = EDGE, tolerance = 2, region = r} < len - 2 then return nil end
+        end
+        local last = b.lines[#b.lines].baseline
+        local text_px = s:count{color = {255, 255, 255}, tolerance = 0, region = {b.x0 + 1, last - 2, x1 - 1, last + 10}}
+        return text_px > 20 and s
+      end)
+      assert.is_truthy(shot, what .. ": the box's frame or its last line is not on the screen at " .. size)
+    end
+
+    for _, size in ipairs{256, 512} do
+      it(("shows the whole step box with the draw's state, and the whole help, at %dx%d"):format(size, size), function()
+        local w = open_window("text" .. size, GOOD, ("--size %dx%d --print-overlay"):format(size, size))
+        local ok, e = pcall(function()
+          assert.is_truthy(poll(function() return overlay(w) end), "no overlay printed: " .. read(w.err))
+          keys("F2")
+          -- The lab's two floor draws, told apart by the line that called drawFloor().
+          local first = wait_box(w, "step", "step 1 of 4")
+          assert.is_truthy(first, "no step box: " .. read(w.out))
+          local text = joined(first)
+          assert.is_truthy(text:find("(called from line " .. floor_calls[1] .. ")", 1, true), text)
+          for _, want in ipairs{"stencil GL_GREATER ref 1 mask 0x3", "op GL_REPLACE GL_REPLACE GL_REPLACE",
+                                "stencil mask 0xff", "colour mask ----", "depth mask on", "depth test off",
+                                "blend off", "cull GL_BACK front GL_CCW", "matrix GL_MODELVIEW", "F2/Esc leave"} do
+            assert.is_truthy(text:find(want, 1, true), ("step 1 lacks %q: %s"):format(want, text))
+          end
+          assert_whole(w, size, first, "step 1")
+          keys("n", "n")
+          local third = wait_box(w, "step", "step 3 of 4")
+          assert.is_truthy(third, "no step 3: " .. read(w.out))
+          text = joined(third)
+          assert.is_truthy(text:find("(called from line " .. floor_calls[2] .. ")", 1, true), text)
+          assert.is_truthy(text:find("blend GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA", 1, true), text)
+          assert.is_truthy(text:find("stencil test off", 1, true), text)
+          assert_whole(w, size, third, "step 3")
+          -- s hides the state and shows it again.
+          keys("s")
+          local bare = poll(function()
+            local b = wait_box(w, "step", "step 3 of 4")
+            return b and not joined(b):find("matrix GL_", 1, true) and b
+          end)
+          assert.is_truthy(bare, "s should hide the state: " .. read(w.out))
+          assert_whole(w, size, bare, "step 3 without state")
+          keys("s")
+          assert.is_truthy(wait_box(w, "step", "matrix GL_MODELVIEW"), "s again should show the state")
+          keys("F2", "F1")
+          local help = wait_box(w, "help", "keyboard())")
+          assert.is_truthy(help, "no help box: " .. read(w.out))
+          assert.is_truthy(joined(help):find("glsandbox keys (F1 hides this)", 1, true), joined(help))
+          assert_whole(w, size, help, "help")
+          keys("F1")
+        end)
+        close_window(w)
+        assert(ok, e)
+      end)
+    end
   end)
 
   describe("a reload", function()

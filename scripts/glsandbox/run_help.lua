@@ -1,7 +1,7 @@
 return [[
 usage: glsandbox run SCRIPT [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--trusted]
                             [--max-instructions N] [--max-memory MiB] [--max-seconds S] [--max-surface MiB]
-                            [--polling] [--timing]
+                            [--polling] [--timing] [--print-overlay]
 
 Opens SCRIPT in a window and reloads it whenever it, or a file it required,
 is saved with new content. Each reload runs the script in a fresh Lua state
@@ -36,8 +36,13 @@ while it is broken (a script's own keys come first):
 In step mode the script is frozen and these keys are the window's:
   n or Right        next draw         p or Left   previous draw
   Home, End         first, last draw  Esc or F2   leave step mode
+  s                 show or hide the draw's state in the box: stencil func,
+                    op and masks, colour and depth masks, depth test, blend,
+                    cull face and the matrix mode, as they were at the draw
   (a draw is one glBegin..glEnd, glCallList or glut shape; the title and
   the box at the top name it with its line and what it changed)
+The help and the step box wrap to the window's width; a window too short
+for all their lines shows the first ones and says how many more there are.
 
 Views (the title shows the view and the value under the mouse)
   stencil           each value in its own colour, with a legend of the values
@@ -59,6 +64,9 @@ Options
   --polling         watch the files by polling instead of inotify
   --timing          print, for each reload, how long after the change was seen
                     its first frame was shown
+  --print-overlay   print the text drawn over the scene (help, step box, error)
+                    to stdout whenever it changes: each box's place in window
+                    pixels and each line as drawn, for reading it elsewhere
 
 The window needs a display. Without one, use 'glsandbox render SCRIPT -o
 OUT.png', or 'glsandbox watch SCRIPT -o OUT.png' to re-render on every save.
