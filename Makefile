@@ -6,7 +6,7 @@ COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c bindings/warn_log.c \
   bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_lists.c \
   bindings/list_graph.c bindings/gl_get.c bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
-  bindings/glut_callbacks.c bindings/silent.c \
+  bindings/glut_callbacks.c bindings/silent.c bindings/glu_util.c bindings/glu_quadric.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
@@ -35,9 +35,9 @@ BACKEND_OBJ_egl = build/obj/core/backends/backend_egl.o build/obj/core/backends/
 BACKEND_PKGS_osmesa = $(OSMESA_PKGS)
 BACKEND_PKGS_egl = $(EGL_PKGS)
 # giflib ships no pkg-config file.
-headless_libs = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) $(BACKEND_PKGS_$(1)) 2>/dev/null) -lgif -lm
+headless_libs = $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) $(BACKEND_PKGS_$(1)) 2>/dev/null) -lgif -lm
 
-WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lgif -lm
+WINDOW_LIBS = $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lgif -lm
 PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags lua5.4 libpng 2>/dev/null)
 
 ALL_CFLAGS = $(GS_CFLAGS) -Icore -Icore/backends $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)

@@ -24,6 +24,13 @@ CFLAGS ?= -O2 -g
 HEADLESS_PKGS = lua5.4 libpng
 OSMESA_PKGS = osmesa
 EGL_PKGS = egl opengl
+# GLU is Mesa's own, linked statically into every executable. Its gl* calls
+# then bind, at link time, to whichever library gives that executable its
+# gl* (OSMesa, libOpenGL for EGL, libGL in the window): the shared
+# libGLU.so.1 would instead bring libOpenGL into the OSMesa process, which
+# is what breaks OSMesa. Its NURBS code is C++, hence libstdc++.
+GLU_LIBS = -l:libGLU.a -lstdc++
+
 # The window executable: freeglut on libGL, no OSMesa.
 WINDOW_PKGS = lua5.4 glut gl libpng
 
@@ -31,7 +38,8 @@ WINDOW_PKGS = lua5.4 glut gl libpng
 # khronos-api (gl.xml), lua5.4 and lua-expat run bindings/generate/generate.lua,
 # which regenerates the committed bindings/*_list.h (make generate).
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libpng-dev freeglut3-dev lua-dkjson \
-  lua-filesystem lua-basexx khronos-api lua5.4 lua-expat libgif-dev help2man libegl-dev libegl1-mesa-dev libopengl-dev
+  lua-filesystem lua-basexx khronos-api lua5.4 lua-expat libgif-dev help2man libegl-dev libegl1-mesa-dev libopengl-dev \
+  libglu1-mesa-dev
 # Installed where the distribution still has them (Mesa 25.1 removed OSMesa).
 BACKEND_DEBS = libosmesa6-dev
 TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick man-db bash-completion

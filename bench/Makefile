@@ -8,7 +8,7 @@ include config.mk
 
 BENCH_BUILD = build/bench
 TWIN_COMMON = bench/twins/twin.c core/glu.c core/camera.c core/image.c core/output_file.c
-TWIN_LIBS = $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
+TWIN_LIBS = $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) $(CFLAGS)
 
 TWINS = $(BENCH_BUILD)/reflection $(BENCH_BUILD)/points

@@ -43,5 +43,6 @@ void bindings_open(lua_State *L)
   open_glut(L);
   open_glut_shapes(L);
   open_glut_callbacks(L);
+  open_glu_quadric(L);
   names_install(L);
 }

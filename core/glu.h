@@ -1,11 +1,7 @@
-/* gluPerspective, gluLookAt and gluOrtho2D, issuing the very GL calls SGI's
- * GLU (Mesa's libGLU) issues, with the same float and double arithmetic, so
- * a script renders bit for bit what a C program linking libGLU renders.
- * libGLU itself can't be linked: it pulls in libOpenGL, and that silently
- * breaks OSMesa in the same process.
- *
- * Unlike GLU, degenerate arguments are refused: each returns NULL after
- * issuing its calls, or a sentence saying why it issued none. */
+/* gluPerspective, gluLookAt and gluOrtho2D from Mesa's own libGLU, behind
+ * the checks GLU lacks: unlike GLU, degenerate arguments are refused. Each
+ * returns NULL after issuing GLU's calls, or a sentence saying why it
+ * issued none. */
 #ifndef GLSANDBOX_GLU_H
 #define GLSANDBOX_GLU_H
 

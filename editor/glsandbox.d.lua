@@ -690,6 +690,82 @@ function glColorMaterial(face, mode) end
 
 -- }======
 
+-- {====== GLU quadrics
+
+--- A new quadric object (Mesa's libGLU); the collector deletes it when the script drops it.
+---@return userdata
+function gluNewQuadric() end
+
+--- Deletes a quadric; using it afterwards is an error.
+---@param quad userdata
+function gluDeleteQuadric(quad) end
+
+--- How the quadric draws: GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT.
+---@param quad userdata
+---@param draw integer
+function gluQuadricDrawStyle(quad, draw) end
+
+--- The normals it gives: GLU_NONE, GLU_FLAT or GLU_SMOOTH.
+---@param quad userdata
+---@param normal integer
+function gluQuadricNormals(quad, normal) end
+
+--- Which way its normals point: GLU_OUTSIDE or GLU_INSIDE.
+---@param quad userdata
+---@param orientation integer
+function gluQuadricOrientation(quad, orientation) end
+
+--- Whether it gives texture coordinates.
+---@param quad userdata
+---@param texture boolean|integer GL_TRUE or GL_FALSE (1 and 0 work too)
+function gluQuadricTexture(quad, texture) end
+
+--- A sphere centred on the origin: one draw.
+---@param quad userdata
+---@param radius number
+---@param slices integer
+---@param stacks integer
+function gluSphere(quad, radius, slices, stacks) end
+
+--- A cylinder (a cone when top is 0) along +z from the origin, open at both ends: one draw.
+---@param quad userdata
+---@param base number
+---@param top number
+---@param height number
+---@param slices integer
+---@param stacks integer
+function gluCylinder(quad, base, top, height, slices, stacks) end
+
+--- A disk (a ring when inner > 0) in the z = 0 plane: one draw.
+---@param quad userdata
+---@param inner number
+---@param outer number
+---@param slices integer
+---@param loops integer
+function gluDisk(quad, inner, outer, slices, loops) end
+
+--- A sector of a disk, start and sweep in degrees clockwise from +y: one draw.
+---@param quad userdata
+---@param inner number
+---@param outer number
+---@param slices integer
+---@param loops integer
+---@param start number
+---@param sweep number
+function gluPartialDisk(quad, inner, outer, slices, loops, start, sweep) end
+
+--- GLU's words for a GL or GLU error code, or nil for an unknown one.
+---@param error integer
+---@return string|nil
+function gluErrorString(error) end
+
+--- GLU_VERSION or GLU_EXTENSIONS of the libGLU in use.
+---@param name integer
+---@return string|nil
+function gluGetString(name) end
+
+-- }======
+
 -- {====== GLUT
 
 --- At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL.

@@ -489,6 +489,16 @@ local NUMERIC = {
                 {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
   {"gluOrtho2D", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"gluPerspective", {"f", "45.0"}, {"f", "1.0"}, {"f", "0.1"}, {"f", "10.0"}},
+  {"gluErrorString", {"i", "GLU_INVALID_ENUM"}},
+  {"gluGetString", {"i", "GLU_VERSION"}},
+  {"gluQuadricDrawStyle", {"x", "gluNewQuadric()"}, {"i", "GLU_FILL"}},
+  {"gluQuadricNormals", {"x", "gluNewQuadric()"}, {"i", "GLU_SMOOTH"}},
+  {"gluQuadricOrientation", {"x", "gluNewQuadric()"}, {"i", "GLU_OUTSIDE"}},
+  {"gluSphere", {"x", "gluNewQuadric()"}, {"f", "1.0"}, {"i", "8"}, {"i", "8"}},
+  {"gluCylinder", {"x", "gluNewQuadric()"}, {"f", "1.0"}, {"f", "1.0"}, {"f", "1.0"}, {"i", "8"}, {"i", "2"}},
+  {"gluDisk", {"x", "gluNewQuadric()"}, {"f", "0.5"}, {"f", "1.0"}, {"i", "8"}, {"i", "2"}},
+  {"gluPartialDisk", {"x", "gluNewQuadric()"}, {"f", "0.5"}, {"f", "1.0"}, {"i", "8"}, {"i", "2"}, {"f", "0.0"},
+                     {"f", "90.0"}},
   {"glutGet", {"i", "GLUT_ELAPSED_TIME"}},
   {"glutSolidCone", {"f", "1.0"}, {"f", "1.0"}, {"i", "8"}, {"i", "8"}},
   {"glutSolidCube", {"f", "1.0"}},
@@ -532,6 +542,7 @@ local NOT_NUMERIC = {
   glutSolidTetrahedron = true, glutWireTetrahedron = true, glutSolidOctahedron = true, glutWireOctahedron = true,
   glutSolidDodecahedron = true, glutWireDodecahedron = true, glutSolidIcosahedron = true, glutWireIcosahedron = true,
   glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
+  gluNewQuadric = true, gluDeleteQuadric = true, gluQuadricTexture = "a boolean",
 }
 
 local POISONS = {{"0/0", "NaN"}, {"1/0", "infinite"}, {"-1/0", "infinite"}}

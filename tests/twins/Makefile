@@ -1,14 +1,16 @@
 # The lifecycle twins (tests/lifecycle_spec.lua builds them): each C GLUT
 # program twice, linked with tests/twins/glut_headless.c on OSMesa (never
 # libGL, which would bind the gl* calls away from OSMesa; GLU static, as
-# core/ does without it) and linked with freeglut for a real window.
+# the executables link it) and linked with freeglut for a real window.
 # Run from the top of the tree: make -f tests/twins/Makefile
 
 include config.mk
 
 TWIN_BUILD = build/twins
 TWIN_NAMES = identity reshape_projection stencil_reshape timers_idle callbacks
-HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
+# The GLU twins (tests/glu_spec.lua).
+GLU_TWIN_NAMES = quadrics
+HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(GLU_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
 WINDOW_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-window)
 TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) $(CFLAGS)
 
@@ -18,7 +20,7 @@ $(TWIN_BUILD)/%-headless: tests/twins/%.c tests/twins/glut_headless.c core/image
   core/surface_fbo.c core/surface_fbo.h
 	@mkdir -p $(TWIN_BUILD)
 	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c core/output_file.c core/surface_fbo.c \
-	  -l:libGLU.a -lstdc++ $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
+	  $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 
 $(TWIN_BUILD)/%-window: tests/twins/%.c
 	@mkdir -p $(TWIN_BUILD)

@@ -1,0 +1,122 @@
+-- GLU from Mesa's own libGLU: the quadrics, and later selection, feedback,
+-- tessellation, NURBS and the evaluators beside it. Each area has a C twin
+-- in tests/twins, linked with the same static libGLU and run headless on
+-- OSMesa by tests/twins/glut_headless.c; its Lua translation must render the
+-- same frame bit for bit, and print the same values.
+
+local gs = require "glsandbox"
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
+package.path = here .. "/?.lua;" .. package.path
+local scene = require "helpers.scene"
+local temp = require "helpers.temp"
+
+local ROOT = scene.ROOT
+local TWINS = ROOT .. "/tests/twins"
+local EXACT = {threshold = 0, slack = 0, allowed = 0, ignore_alpha = false}
+
+local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
+
+local tmp
+local function dir()
+  tmp = tmp or temp.dir()
+  return tmp
+end
+
+local built, build_log
+local function build_twins()
+  if built ~= nil then return built end
+  local log = dir() .. "/build.log"
+  built = os.execute(("cd %s && make -s -f tests/twins/Makefile >%s 2>&1"):format(q(ROOT), q(log))) == true
+  build_log = scene.read(log) or ""
+  return built
+end
+
+-- Runs the C twin: its last frame and what it printed.
+local function c_twin(name)
+  assert(build_twins(), build_log)
+  local png, out = dir() .. "/" .. name .. "-c.png", dir() .. "/" .. name .. "-c.txt"
+  local ok = os.execute(("TWIN_FRAMES=1 TWIN_OUT=%s %s/build/twins/%s-headless >%s"):format(q(png), q(ROOT), name, q(out)))
+  assert(ok == true, name .. "-headless failed: " .. (scene.read(out) or ""))
+  return assert(gs.load_png(png)), scene.read(out) or ""
+end
+
+local function lua_twin(name)
+  local got, err, extras = gs.render(TWINS .. "/" .. name .. ".lua", {frames = 1})
+  assert(got, err and err.message)
+  assert.same({}, extras.warnings)
+  return got, extras.output
+end
+
+local function colours(frame)
+  local seen, n = {}, 0
+  for y = 0, frame.height - 1, 2 do
+    for x = 0, frame.width - 1, 2 do
+      local key = table.concat({frame:pixel(x, y)}, ",")
+      if not seen[key] then seen[key], n = true, n + 1 end
+    end
+  end
+  return n
+end
+
+-- The twin's frames are identical, its printed values equal, and the frame
+-- is not one colour (which would match anything drawn wrongly the same way).
+local function same_as_c(name)
+  local want, c_out = c_twin(name)
+  local got, lua_out = lua_twin(name)
+  assert.same({want.width, want.height}, {got.width, got.height})
+  local r = gs.compare(got, want, EXACT)
+  assert.equal(0, r.mismatched, name .. ": max difference " .. tostring(r.max_diff))
+  assert(colours(got) > 2, name .. " draws more than its clear colour")
+  assert.equal(c_out, lua_out)
+  return got, lua_out
+end
+
+local function fails(body, header)
+  local err = scene.fail(scene.source(body, header and {header = header}))
+  return err.message
+end
+
+describe("GLU quadrics", function()
+  it("quadrics.lua renders bit for bit what quadrics.c renders with Mesa's libGLU", function()
+    same_as_c("quadrics")
+  end)
+
+  it("gluGetString and gluErrorString are GLU's own", function()
+    local R = scene.state([[
+emit("version", gluGetString(GLU_VERSION))
+emit("glu", gluErrorString(GLU_INVALID_ENUM))
+emit("gl", gluErrorString(GL_INVALID_OPERATION))
+emit("unknown", gluErrorString(12345) == nil)]])
+    assert.matches("^1%.3", R.version)
+    assert.equal("invalid enumerant", R.glu)
+    assert.equal("invalid operation", R.gl)
+    assert.is_true(R.unknown)
+  end)
+
+  it("refuse a deleted quadric, a negative size, too few slices and a wrong enum at the line", function()
+    assert.equal("inline.lua:5: gluSphere: this quadric was deleted with gluDeleteQuadric; make another with gluNewQuadric()",
+      fails("local q = gluNewQuadric()\ngluDeleteQuadric(q)\ngluSphere(q, 1, 8, 8)"))
+    assert.equal("inline.lua:3: bad argument #2 to 'gluSphere' (the radius is negative (GLU would draw nothing))",
+      fails("gluSphere(gluNewQuadric(), -1, 8, 8)"))
+    assert.equal("inline.lua:3: bad argument #4 to 'gluDisk' (slices must be 3 to 1024, got 2 (GLU draws nothing below 3))",
+      fails("gluDisk(gluNewQuadric(), 0, 1, 2, 1)"))
+    assert.equal("inline.lua:3: gluQuadricDrawStyle: argument 2 is 7, which this call does not take; "
+      .. "pass GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT", fails("gluQuadricDrawStyle(gluNewQuadric(), 7)"))
+    assert.equal("inline.lua:3: gluCylinder: argument 1 must be a quadric from gluNewQuadric(), got table",
+      fails("gluCylinder({}, 1, 1, 1, 8, 1)"))
+  end)
+
+  it("a quadric the script drops is collected, and one compiled into a list draws from the list", function()
+    local frame = scene.render(scene.source([[
+for _ = 1, 200 do gluNewQuadric() end
+collectgarbage()
+local q = gluNewQuadric()
+glNewList(1, GL_COMPILE) gluSphere(q, 0.8, 12, 6) glEndList()
+gluDeleteQuadric(q)
+collectgarbage()
+glClear(GL_COLOR_BUFFER_BIT)
+glCallList(1)]]))
+    assert(frame)
+    assert(frame:count{color = {255, 255, 255}} > 50, "the list's sphere is drawn")
+  end)
+end)
