@@ -32,9 +32,9 @@ BACKEND_OBJ_egl = build/obj/core/backends/backend_egl.o build/obj/core/backends/
 BACKEND_PKGS_osmesa = $(OSMESA_PKGS)
 BACKEND_PKGS_egl = $(EGL_PKGS)
 # giflib ships no pkg-config file.
-headless_libs = $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) $(BACKEND_PKGS_$(1)) 2>/dev/null) -lgif -lm
+headless_libs = $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs $(HEADLESS_PKGS) $(BACKEND_PKGS_$(1)) 2>/dev/null) -lgif -lm
 
-WINDOW_LIBS = $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lgif -lm
+WINDOW_LIBS = $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs $(WINDOW_PKGS) 2>/dev/null) -lgif -lm
 PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags lua5.4 libpng 2>/dev/null)
 
 ALL_CFLAGS = $(GS_CFLAGS) -Icore -Icore/backends $(PKG_CFLAGS) $(CFLAGS) $(CPPFLAGS)

@@ -4,6 +4,7 @@
  * viewport's size). The plain state calls are generated from gl.xml into
  * gl_plain.c (bindings/generate/plain_calls.lua). */
 #include "check.h"
+#include "draws.h"
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
 
