@@ -44,5 +44,6 @@ void bindings_open(lua_State *L)
   open_glut_shapes(L);
   open_glut_callbacks(L);
   open_glu_quadric(L);
+  open_gl_select(L);
   names_install(L);
 }

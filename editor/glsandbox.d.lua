@@ -766,6 +766,70 @@ function gluGetString(name) end
 
 -- }======
 
+-- {====== Selection and feedback
+
+--- Gives GL a host buffer of size values for the hit records of GL_SELECT mode.
+---@param size integer
+function glSelectBuffer(size) end
+
+--- Gives GL a host buffer of size values for GL_FEEDBACK mode: GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE or GL_4D_COLOR_TEXTURE.
+---@param size integer
+---@param type integer
+function glFeedbackBuffer(size, type) end
+
+--- GL_RENDER, GL_SELECT or GL_FEEDBACK. Leaving a mode returns GL's count (-1 on overflow) and the buffer's values as C reads them.
+---@param mode integer
+---@return integer, table
+function glRenderMode(mode) end
+
+--- Empties the name stack.
+function glInitNames() end
+
+--- Pushes a name for the hit records.
+---@param name integer
+function glPushName(name) end
+
+--- Pops the top name.
+function glPopName() end
+
+--- Replaces the top name.
+---@param name integer
+function glLoadName(name) end
+
+--- Puts a GL_PASS_THROUGH_TOKEN and token into the feedback.
+---@param token number
+function glPassThrough(token) end
+
+--- Narrows the projection to a pick region around (x, y) in window pixels.
+---@param x number
+---@param y number
+---@param width number
+---@param height number
+---@param viewport integer[]
+function gluPickMatrix(x, y, width, height, viewport) end
+
+--- Window coordinates of an object point, or false when GLU fails.
+---@param objX number
+---@param objY number
+---@param objZ number
+---@param model number[]
+---@param proj number[]
+---@param viewport integer[]
+---@return number|boolean, number, number
+function gluProject(objX, objY, objZ, model, proj, viewport) end
+
+--- Object coordinates of a window point, or false for a singular matrix.
+---@param winX number
+---@param winY number
+---@param winZ number
+---@param model number[]
+---@param proj number[]
+---@param viewport integer[]
+---@return number|boolean, number, number
+function gluUnProject(winX, winY, winZ, model, proj, viewport) end
+
+-- }======
+
 -- {====== GLUT
 
 --- At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL.

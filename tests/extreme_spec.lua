@@ -490,6 +490,15 @@ local NUMERIC = {
   {"gluOrtho2D", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"gluPerspective", {"f", "45.0"}, {"f", "1.0"}, {"f", "0.1"}, {"f", "10.0"}},
   {"gluErrorString", {"i", "GLU_INVALID_ENUM"}},
+  {"glSelectBuffer", {"i", "8"}},
+  {"glFeedbackBuffer", {"i", "8"}, {"i", "GL_2D"}},
+  {"glRenderMode", {"i", "GL_RENDER"}},
+  {"glPushName", {"i", "1"}},
+  {"glLoadName", {"i", "1"}},
+  {"glPassThrough", {"f", "1.0"}},
+  {"gluPickMatrix", {"f", "8.0"}, {"f", "8.0"}, {"f", "2.0"}, {"f", "2.0"}, {"t", "{0.0, 0, 16, 16}"}},
+  {"gluProject", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}, {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}, {"t", "{0.0, 0, 16, 16}"}},
+  {"gluUnProject", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}, {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}, {"t", "{0.0, 0, 16, 16}"}},
   {"gluGetString", {"i", "GLU_VERSION"}},
   {"gluQuadricDrawStyle", {"x", "gluNewQuadric()"}, {"i", "GLU_FILL"}},
   {"gluQuadricNormals", {"x", "gluNewQuadric()"}, {"i", "GLU_SMOOTH"}},
@@ -543,6 +552,7 @@ local NOT_NUMERIC = {
   glutSolidDodecahedron = true, glutWireDodecahedron = true, glutSolidIcosahedron = true, glutWireIcosahedron = true,
   glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
   gluNewQuadric = true, gluDeleteQuadric = true, gluQuadricTexture = "a boolean",
+  glInitNames = true, glPopName = true,
 }
 
 local POISONS = {{"0/0", "NaN"}, {"1/0", "infinite"}, {"-1/0", "infinite"}}

@@ -120,3 +120,79 @@ glCallList(1)]]))
     assert(frame:count{color = {255, 255, 255}} > 50, "the list's sphere is drawn")
   end)
 end)
+
+describe("selection and feedback", function()
+  it("select.lua picks the square select.c picks: the same frame and the same hit records, value for value", function()
+    local _, out = same_as_c("select")
+    assert.matches("hits 2\n", out)
+  end)
+
+  it("feedback.lua prints the tokens feedback.c reads from its buffer", function()
+    local _, out = same_as_c("feedback")
+    assert.matches("GL_POLYGON_TOKEN 3\n", out)
+  end)
+
+  local OVERFLOW = [[
+glSelectBuffer(SIZE)
+glRenderMode(GL_SELECT)
+glInitNames() glPushName(0)
+for i = 1, 4 do glLoadName(i) glRectf(-1, -1, 1, 1) end
+local hits, buf = glRenderMode(GL_RENDER)
+emit("hits", hits) emit("n", #buf) emit("first", buf[1])]]
+
+  it("a select buffer too small for its hits gives GL's -1, the values that fitted, and a warning", function()
+    local R, _, extras = scene.state((OVERFLOW:gsub("SIZE", "6")))
+    assert.equal(-1, R.hits)
+    assert.equal(6, R.n)
+    assert.equal(1, R.first)
+    assert.same({"inline.lua:7: warning: glRenderMode: the selection buffer overflowed, so GL returned -1 and the "
+      .. "values are only those that fitted in its 6; ask glSelectBuffer for more"}, extras.warnings)
+    R = scene.state((OVERFLOW:gsub("SIZE", "16")))
+    assert.equal(4, R.hits)
+    assert.equal(16, R.n)
+  end)
+
+  it("refuse a mode without its buffer, a new buffer while GL writes the old, and a bad size, at the line", function()
+    assert.equal("inline.lua:3: glRenderMode(GL_SELECT) before glSelectBuffer: GL has no buffer to write into "
+      .. "(GL_INVALID_OPERATION); call glSelectBuffer(size) first", fails("glRenderMode(GL_SELECT)"))
+    assert.equal("inline.lua:4: glSelectBuffer: GL is in GL_SELECT mode and writing the buffer it has "
+      .. "(GL_INVALID_OPERATION); call glRenderMode(GL_RENDER) first",
+      fails("glSelectBuffer(8) glRenderMode(GL_SELECT)\nglSelectBuffer(8)"))
+    assert.equal("inline.lua:3: bad argument #1 to 'glSelectBuffer' (the size must be 1 to 16777216 values, got 0)",
+      fails("glSelectBuffer(0)"))
+    assert.equal("inline.lua:4: glPopName: GL_STACK_UNDERFLOW: the stack is empty; a pop without its push",
+      fails("glSelectBuffer(8) glRenderMode(GL_SELECT) glInitNames()\nglPopName()"))
+    assert.equal("inline.lua:4: glLoadName: the name stack is empty, so there is no name to replace "
+      .. "(GL_INVALID_OPERATION); call glPushName first (glInitNames empties the stack)",
+      fails("glSelectBuffer(8) glRenderMode(GL_SELECT) glInitNames()\nglLoadName(1)"))
+  end)
+
+  it("a buffer bigger than the memory budget is refused by it", function()
+    local err = scene.fail(scene.source("glSelectBuffer(16000000)"), {max_memory = 32})
+    assert.matches("memory", err.message)
+  end)
+
+  it("a scene that ends in GL_SELECT mode leaves GL no pointer into its freed buffer", function()
+    for _ = 1, 3 do
+      local frame, err = scene.render(scene.source("glSelectBuffer(4) glRenderMode(GL_SELECT) glRectf(-1, -1, 1, 1)"))
+      assert(frame, err and err.message)
+    end
+    local R = scene.state("emit('mode', glGetIntegerv(GL_RENDER_MODE) == GL_RENDER)")
+    assert.is_true(R.mode)
+  end)
+
+  it("gluProject and gluUnProject return the window and object coordinates, or GLU's GL_FALSE", function()
+    local R = scene.state([[
+local m = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.5, 0, -3, 1}
+glMatrixMode(GL_PROJECTION) glLoadIdentity() gluPerspective(60, 1, 1, 10)
+local p = glGetDoublev(GL_PROJECTION_MATRIX)
+local v = {0, 0, 16, 16}
+local wx, wy, wz = gluProject(0.25, -0.5, 0.75, m, p, v)
+emit("win", {wx, wy, wz})
+emit("back", {gluUnProject(wx, wy, wz, m, p, v)})
+emit("singular", {gluUnProject(1, 1, 0.5, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, p, v)})]])
+    assert(R.win[1] > 8 and R.win[2] < 8 and R.win[3] > 0 and R.win[3] < 1, "inside the viewport")
+    for i, want in ipairs{0.25, -0.5, 0.75} do assert(math.abs(R.back[i] - want) < 1e-9, "round trip " .. i) end
+    assert.same({false}, R.singular)
+  end)
+end)
