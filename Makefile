@@ -122,7 +122,7 @@ run: all
 	fi
 
 test: all build/.deps-test freeglut-ref
-	@build/glsandbox test tests examples/reflection/tests
+	@build/glsandbox test tests $(wildcard examples/*/tests)
 
 # The structured display-list fuzzer, long (knobs: FUZZ_ITERATIONS,
 # FUZZ_SECONDS, FUZZ_SEED, FUZZ_EXE; tests/fuzz_lists_run.lua says more).

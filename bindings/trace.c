@@ -167,6 +167,18 @@ void trace_snapshot(TraceState *s)
   glGetFloatv(GL_CURRENT_COLOR, s->current_color);
   glGetFloatv(GL_MODELVIEW_MATRIX, s->modelview);
   glGetFloatv(GL_PROJECTION_MATRIX, s->projection);
+  s->normalize = glIsEnabled(GL_NORMALIZE);
+  s->rescale_normal = glIsEnabled(GL_RESCALE_NORMAL);
+  s->color_material = glIsEnabled(GL_COLOR_MATERIAL);
+  s->polygon_offset_fill = glIsEnabled(GL_POLYGON_OFFSET_FILL);
+  s->texture_2d = glIsEnabled(GL_TEXTURE_2D);
+  glGetIntegerv(GL_SHADE_MODEL, &s->shade_model);
+  glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &s->polygon_offset_factor);
+  glGetFloatv(GL_POLYGON_OFFSET_UNITS, &s->polygon_offset_units);
+  for (int i = 0; i < 8; i++) {
+    s->light_enabled[i] = glIsEnabled((GLenum)(GL_LIGHT0 + i));
+    glGetLightfv((GLenum)(GL_LIGHT0 + i), GL_POSITION, s->light_position[i]);
+  }
 }
 
 TraceDraw *trace_after_draw(Trace *t)

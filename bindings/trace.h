@@ -24,6 +24,13 @@ typedef struct {
   GLint depth_func, cull_face_mode, front_face, blend_src, blend_dst;
   GLfloat current_color[4];
   GLfloat modelview[16], projection[16];
+  /* Lighting, shading and polygon offset, for the labs that teach them.
+   * Light positions are in eye coordinates, as GL keeps them. */
+  GLboolean normalize, rescale_normal, color_material, polygon_offset_fill, texture_2d;
+  GLint shade_model;
+  GLfloat polygon_offset_factor, polygon_offset_units;
+  GLboolean light_enabled[8];
+  GLfloat light_position[8][4];
 } TraceState;
 
 typedef struct {

@@ -6,6 +6,7 @@
 
 #include <lauxlib.h>
 #include <limits.h>
+#include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -302,7 +303,7 @@ static void set_floats(lua_State *L, const char *key, const GLfloat *v, int n)
 /* The state of one draw keyed by glGet names, enums as their names. */
 static void push_state(lua_State *L, const TraceState *s)
 {
-  lua_createtable(L, 0, 24);
+  lua_createtable(L, 0, 40);
   set_bool(L, "GL_STENCIL_TEST", s->stencil_test);
   set_enum(L, "GL_STENCIL_FUNC", s->stencil_func);
   lua_pushinteger(L, s->stencil_ref);
@@ -333,6 +334,32 @@ static void push_state(lua_State *L, const TraceState *s)
   set_floats(L, "GL_CURRENT_COLOR", s->current_color, 4);
   set_floats(L, "GL_MODELVIEW_MATRIX", s->modelview, 16);
   set_floats(L, "GL_PROJECTION_MATRIX", s->projection, 16);
+  set_bool(L, "GL_NORMALIZE", s->normalize);
+  set_bool(L, "GL_RESCALE_NORMAL", s->rescale_normal);
+  set_bool(L, "GL_COLOR_MATERIAL", s->color_material);
+  set_bool(L, "GL_POLYGON_OFFSET_FILL", s->polygon_offset_fill);
+  set_bool(L, "GL_TEXTURE_2D", s->texture_2d);
+  lua_pushstring(L, s->shade_model == GL_FLAT ? "GL_FLAT" : "GL_SMOOTH");
+  lua_setfield(L, -2, "GL_SHADE_MODEL");
+  lua_pushnumber(L, s->polygon_offset_factor);
+  lua_setfield(L, -2, "GL_POLYGON_OFFSET_FACTOR");
+  lua_pushnumber(L, s->polygon_offset_units);
+  lua_setfield(L, -2, "GL_POLYGON_OFFSET_UNITS");
+  /* GL_LIGHT0..7 as glIsEnabled names them; their positions, which glGet
+   * has no name for, as lights[1..8].position (eye coordinates). */
+  lua_createtable(L, 8, 0);
+  for (int i = 0; i < 8; i++) {
+    char name[16];
+    snprintf(name, sizeof name, "GL_LIGHT%d", i);
+    lua_pushboolean(L, s->light_enabled[i]);
+    lua_setfield(L, -3, name);
+    lua_createtable(L, 0, 2);
+    lua_pushboolean(L, s->light_enabled[i]);
+    lua_setfield(L, -2, "enabled");
+    set_floats(L, "position", s->light_position[i], 4);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "lights");
 }
 
 void trace_push(lua_State *L, const Trace *t)
