@@ -269,6 +269,37 @@ end
     assert.same({4294967295, 4294967295}, {s.GL_STENCIL_VALUE_MASK, s.GL_STENCIL_WRITEMASK})
   end)
 
+  it("keeps the shading, normal, polygon offset and light state of each draw, lights in eye coordinates", function()
+    local frame = render("lights.lua", [[
+function display()
+  glMatrixMode(GL_MODELVIEW)
+  glLoadIdentity()
+  glLightfv(GL_LIGHT1, GL_POSITION, {1, 2, 3, 0})
+  glTranslatef(0, 0, -5)
+  glLightfv(GL_LIGHT0, GL_POSITION, {1, 0, 0, 1})
+  glEnable(GL_LIGHT0)
+  glShadeModel(GL_FLAT)
+  glEnable(GL_NORMALIZE)
+  glEnable(GL_POLYGON_OFFSET_FILL)
+  glPolygonOffset(-1, -2)
+  glRectf(-1, -1, 1, 1)
+  glShadeModel(GL_SMOOTH)
+  glRectf(-1, -1, 1, 1)
+end
+]], {trace = true})
+    local d = frame:trace().draws
+    local s = d[1].state
+    assert.same({"GL_FLAT", true, false, true, -1, -2}, {s.GL_SHADE_MODEL, s.GL_NORMALIZE, s.GL_RESCALE_NORMAL,
+      s.GL_POLYGON_OFFSET_FILL, s.GL_POLYGON_OFFSET_FACTOR, s.GL_POLYGON_OFFSET_UNITS})
+    assert.same({true, false}, {s.GL_LIGHT0, s.GL_LIGHT1})
+    assert.same({1, 0, -5, 1}, s.lights[1].position)
+    assert.is_true(s.lights[1].enabled)
+    -- Set before the translate: a direction, which no translate moves.
+    assert.same({1, 2, 3, 0}, s.lights[2].position)
+    assert.are.equal(8, #s.lights)
+    assert.are.equal("GL_SMOOTH", d[2].state.GL_SHADE_MODEL)
+  end)
+
   it("stops at 20000 draws and says it was truncated", function()
     local frame = render("many.lua", "function display() for i = 1, 20001 do glRectf(-1, -1, 1, 1) end end",
                          {trace = true, size = 4})

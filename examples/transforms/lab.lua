@@ -67,10 +67,9 @@ end
 
 function display()
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-  local a = angles()
   drawOrbit(2)
   drawOrbit(3.2)
   drawSun()
-  -- Step 1 goes here: the Earth on its orbit.
+  -- Step 1 goes here: the Earth on its orbit, turned by angles().year.
 
 end
