@@ -10,7 +10,7 @@ camera{eye = {0, 5, 6}, target = {0, 0, 0}}
 keep.days = keep.days or 0
 
 -- The angles of the day shown, in degrees about the y axis.
-local function angles()
+function angles()
   local d = keep.days
   return {year = 50 + 10 * d, day = 130 + 90 * d, month = 210 + 25 * d, mars = 160 + 5 * d}
 end
