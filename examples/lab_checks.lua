@@ -42,7 +42,8 @@ function M.grade(dir, spec, files)
   local out = temp.dir()
   local args = {q(EXE), "grade", "--reference", q(dir .. "/solution.lua"), "--out", q(out), "--jobs 2 --quiet",
                 "--timeout 5"}
-  if spec then args[#args + 1] = "--spec " .. q(spec) end
+  -- The default views at the labs' own size: what they show does not need more pixels.
+  args[#args + 1] = spec and ("--spec " .. q(spec)) or "--size 128x128"
   for _, f in ipairs(files) do args[#args + 1] = q(f) end
   local log = temp.path("grade.log")
   local started = require("glsandbox").clock()
