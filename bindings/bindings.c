@@ -40,6 +40,8 @@ void bindings_open(lua_State *L)
   open_gl_lists(L);
   open_gl_get(L);
   open_gl_light(L);
+  open_gl_pixels(L);
+  open_gl_textures(L);
   open_glut(L);
   open_glut_shapes(L);
   open_glut_callbacks(L);

@@ -173,6 +173,9 @@ const char *gl_error_words(GLenum e);
 /* Reads n numbers from a table of n (glLoadMatrixf, glLightfv). */
 void check_number_table(lua_State *L, int arg, int n, GLdouble *out);
 void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, int *count);
+/* Element i of the table at arg: a finite number, or with `integer` one in
+ * [lo, hi]; the errors name the argument and the element. */
+lua_Number table_element(lua_State *L, int arg, lua_Integer i, int integer, lua_Integer lo, lua_Integer hi);
 /* Reads t[key] = {x, y, z} into out if present; returns whether it was.
  * Errors name `who` (the call) and the key; `finite` also refuses NaN and
  * infinities here rather than later. */
@@ -225,6 +228,8 @@ void open_gl_draw(lua_State *L);
 void open_gl_lists(lua_State *L);
 void open_gl_get(lua_State *L);
 void open_gl_light(lua_State *L);
+void open_gl_pixels(lua_State *L);
+void open_gl_textures(lua_State *L);
 void open_glut(lua_State *L);
 void open_glut_shapes(lua_State *L);
 void open_glut_callbacks(lua_State *L);

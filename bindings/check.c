@@ -234,3 +234,25 @@ void bind_warn_at(BindState *B, const char *source, int line, const char *msg)
 {
   warn_log_emit(&B->warn_log, B->warn, B->warn_ud, source, line, msg);
 }
+
+lua_Number table_element(lua_State *L, int arg, lua_Integer i, int integer, lua_Integer lo, lua_Integer hi)
+{
+  int t = lua_geti(L, arg, i);
+  int ok;
+  lua_Number v = lua_tonumberx(L, -1, &ok);
+  if (t != LUA_TNUMBER || !ok)
+    luaL_argerror(L, arg, lua_pushfstring(L, "element %I is %s, number expected", i, lua_typename(L, t)));
+  if (!isfinite(v))
+    luaL_argerror(L, arg, lua_pushfstring(L, "element %I is %s; pass finite numbers", i, isnan(v) ? "NaN" : "infinite"));
+  if (integer) {
+    lua_Integer n;
+    if (!lua_isinteger(L, -1) && !(lua_numbertointeger(v, &n) && (lua_Number)n == v))
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %I (%f) is not an integer", i, v));
+    n = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : (lua_Integer)v;
+    if (n < lo || n > hi)
+      luaL_argerror(L, arg, lua_pushfstring(L, "element %I (%I) is out of range [%I, %I]", i, n, lo, hi));
+    v = (lua_Number)n;
+  }
+  lua_pop(L, 1);
+  return v;
+}

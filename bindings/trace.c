@@ -1,4 +1,5 @@
 #include "trace.h"
+#include "pixel_data.h"
 
 #include <stdint.h>
 #include <stdio.h>
@@ -119,10 +120,9 @@ int trace_source(Trace *t, const char *source)
 void trace_before_draw(Trace *t)
 {
   t->vertices = 0;
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
+  pixel_host_read(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
   if (t->has_stencil)
-    glReadPixels(0, 0, t->width, t->height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, t->before_stencil);
+    pixel_host_read(0, 0, t->width, t->height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, t->before_stencil);
 }
 
 static long count_changed(Trace *t, GLenum format, int channels, const unsigned char *before)
@@ -130,7 +130,7 @@ static long count_changed(Trace *t, GLenum format, int channels, const unsigned 
   size_t n = (size_t)t->width * (size_t)t->height * (size_t)channels;
   unsigned char *now = malloc(n);
   if (!now) return -1;
-  glReadPixels(0, 0, t->width, t->height, format, GL_UNSIGNED_BYTE, now);
+  pixel_host_read(0, 0, t->width, t->height, format, GL_UNSIGNED_BYTE, now);
   long changed = 0;
   for (size_t i = 0; i < n; i += (size_t)channels)
     if (memcmp(now + i, before + i, (size_t)channels) != 0) changed++;

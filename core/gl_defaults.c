@@ -112,7 +112,6 @@ void gl_defaults_reset(int width, int height)
   glColor4f(1, 1, 1, 1);
   glNormal3f(0, 0, 1);
   glTexCoord4f(0, 0, 0, 1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl_defaults_reset_images();
   while (glGetError() != GL_NO_ERROR) {}
 }

@@ -12,4 +12,7 @@ void gl_defaults_reset(int width, int height);
  * a reset deletes exactly the lists that can exist. */
 void gl_defaults_note_lists(unsigned first, unsigned range);
 
+/* The texture and pixel part (core/image_defaults.c). */
+void gl_defaults_reset_images(void);
+
 #endif

@@ -293,6 +293,16 @@ void sandbox_note_position(lua_State *L)
   if (line) b->last_line = line;
 }
 
+int sandbox_charge(lua_State *L, long long delta, size_t *left)
+{
+  Budget *b = budget_of(L);
+  if (left) *left = b->used < b->max_memory ? b->max_memory - b->used : 0;
+  if (delta > 0 && b->used + (size_t)delta > b->max_memory) return -1;
+  if (delta < 0 && (size_t)-delta > b->used) b->used = 0;
+  else b->used = (size_t)((long long)b->used + delta);
+  return 0;
+}
+
 void budget_arm(lua_State *L, Budget *b, const char *phase)
 {
   budget_disarm();

@@ -62,6 +62,11 @@ int sandbox_get_global(lua_State *L, const char *name);
  * allocate past the memory cap, so they can't raise outside a pcall. */
 void sandbox_host_allocs(lua_State *L, int on);
 double monotonic_seconds(void);
+/* Charges bytes the script holds outside Lua (GL's texture memory) to its
+ * memory budget, or refunds them with delta < 0. Returns -1 and charges
+ * nothing when the budget can't take them; *left (if given) is what it
+ * had left before. */
+int sandbox_charge(lua_State *L, long long delta, size_t *left);
 /* Records the caller's line for the watchdog, before a C call that may
  * run long (the hook, which records it otherwise, can't run inside one). */
 void sandbox_note_position(lua_State *L);

@@ -1,6 +1,7 @@
 #include "scene.h"
 #include "gl_defaults.h"
 #include "glu.h"
+#include "../bindings/pixel_data.h"
 
 #include <ctype.h>
 #include <lauxlib.h>
@@ -752,28 +753,24 @@ const char *scene_use_camera(Scene *s, int on)
   return NULL;
 }
 
-static void read_pixels(Scene *s, GLenum format, GLenum type, void *out)
+static int read_pixels(Scene *s, GLenum format, GLenum type, void *out)
 {
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, s->spec.width, s->spec.height, format, type, out);
+  return pixel_host_read(0, 0, s->spec.width, s->spec.height, format, type, out);
 }
 
 int scene_read_rgba(Scene *s, unsigned char *out)
 {
-  read_pixels(s, GL_RGBA, GL_UNSIGNED_BYTE, out);
-  return glGetError() == GL_NO_ERROR ? 0 : -1;
+  return read_pixels(s, GL_RGBA, GL_UNSIGNED_BYTE, out);
 }
 
 int scene_read_depth(Scene *s, float *out)
 {
   if (s->bind.depth_bits == 0) return -1;
-  read_pixels(s, GL_DEPTH_COMPONENT, GL_FLOAT, out);
-  return glGetError() == GL_NO_ERROR ? 0 : -1;
+  return read_pixels(s, GL_DEPTH_COMPONENT, GL_FLOAT, out);
 }
 
 int scene_read_stencil(Scene *s, unsigned char *out)
 {
   if (s->bind.stencil_bits == 0) return -1;
-  read_pixels(s, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, out);
-  return glGetError() == GL_NO_ERROR ? 0 : -1;
+  return read_pixels(s, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, out);
 }

@@ -690,6 +690,801 @@ function glColorMaterial(face, mode) end
 
 -- }======
 
+-- {====== Pixels
+
+--- How pixel data is laid out in the script's strings and tables: GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_PACK_*, ...
+---@param pname integer
+---@param param integer|boolean
+function glPixelStorei(pname, param) end
+
+--- glPixelStorei with a number.
+---@param pname integer
+---@param param number|boolean
+function glPixelStoref(pname, param) end
+
+--- Scales, biases and maps applied to pixels on their way: GL_RED_SCALE, GL_MAP_COLOR, ...
+---@param pname integer
+---@param param integer|boolean
+function glPixelTransferi(pname, param) end
+
+--- glPixelTransferi with a number.
+---@param pname integer
+---@param param number|boolean
+function glPixelTransferf(pname, param) end
+
+--- How much glDrawPixels and glCopyPixels enlarge each pixel.
+---@param xfactor number
+---@param yfactor number
+function glPixelZoom(xfactor, yfactor) end
+
+--- Sets a pixel map (GL_PIXEL_MAP_R_TO_R, ...).
+---@param map integer
+---@param mapsize integer
+---@param values number[]
+function glPixelMapfv(map, mapsize, values) end
+
+--- glPixelMapfv with unsigned integers.
+---@param map integer
+---@param mapsize integer
+---@param values integer[]
+function glPixelMapuiv(map, mapsize, values) end
+
+--- glPixelMapfv with unsigned shorts.
+---@param map integer
+---@param mapsize integer
+---@param values integer[]
+function glPixelMapusv(map, mapsize, values) end
+
+--- A pixel map's values.
+---@param map integer
+---@return number[]
+function glGetPixelMapfv(map) end
+
+--- A pixel map's values as unsigned integers.
+---@param map integer
+---@return integer[]
+function glGetPixelMapuiv(map) end
+
+--- A pixel map's values as unsigned shorts.
+---@param map integer
+---@return integer[]
+function glGetPixelMapusv(map) end
+
+--- Draws an image at the raster position: a byte string (glReadPixels') or a table, flat or nested as in C.
+---@param width integer
+---@param height integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table
+function glDrawPixels(width, height, format, type, pixels) end
+
+--- The pixels of a rectangle of the frame, as a byte string that glDrawPixels and glTexImage2D take back.
+---@param x integer
+---@param y integer
+---@param width integer
+---@param height integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@return string
+function glReadPixels(x, y, width, height, format, type) end
+
+--- Copies a rectangle of the frame to the raster position (GL_COLOR, GL_DEPTH or GL_STENCIL).
+---@param x integer
+---@param y integer
+---@param width integer
+---@param height integer
+---@param type integer
+function glCopyPixels(x, y, width, height, type) end
+
+--- Draws a bitmap (8 pixels a byte) in the current raster colour and moves the raster position.
+---@param width integer
+---@param height integer
+---@param xorig number
+---@param yorig number
+---@param xmove number
+---@param ymove number
+---@param bitmap string|integer[]|nil
+function glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x integer
+---@param y integer
+function glRasterPos2s(x, y) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v integer[]
+function glRasterPos2sv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x integer
+---@param y integer
+function glRasterPos2i(x, y) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v integer[]
+function glRasterPos2iv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x number
+---@param y number
+function glRasterPos2f(x, y) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v number[]
+function glRasterPos2fv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x number
+---@param y number
+function glRasterPos2d(x, y) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v number[]
+function glRasterPos2dv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x integer
+---@param y integer
+---@param z integer
+function glRasterPos3s(x, y, z) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v integer[]
+function glRasterPos3sv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x integer
+---@param y integer
+---@param z integer
+function glRasterPos3i(x, y, z) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v integer[]
+function glRasterPos3iv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x number
+---@param y number
+---@param z number
+function glRasterPos3f(x, y, z) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v number[]
+function glRasterPos3fv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x number
+---@param y number
+---@param z number
+function glRasterPos3d(x, y, z) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v number[]
+function glRasterPos3dv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x integer
+---@param y integer
+---@param z integer
+---@param w integer
+function glRasterPos4s(x, y, z, w) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v integer[]
+function glRasterPos4sv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x integer
+---@param y integer
+---@param z integer
+---@param w integer
+function glRasterPos4i(x, y, z, w) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v integer[]
+function glRasterPos4iv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x number
+---@param y number
+---@param z number
+---@param w number
+function glRasterPos4f(x, y, z, w) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v number[]
+function glRasterPos4fv(v) end
+
+--- Sets the raster position, transformed like a vertex.
+---@param x number
+---@param y number
+---@param z number
+---@param w number
+function glRasterPos4d(x, y, z, w) end
+
+--- glRasterPos with the coordinates as a table.
+---@param v number[]
+function glRasterPos4dv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x integer
+---@param y integer
+function glWindowPos2s(x, y) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v integer[]
+function glWindowPos2sv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x integer
+---@param y integer
+function glWindowPos2i(x, y) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v integer[]
+function glWindowPos2iv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x number
+---@param y number
+function glWindowPos2f(x, y) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v number[]
+function glWindowPos2fv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x number
+---@param y number
+function glWindowPos2d(x, y) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v number[]
+function glWindowPos2dv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x integer
+---@param y integer
+---@param z integer
+function glWindowPos3s(x, y, z) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v integer[]
+function glWindowPos3sv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x integer
+---@param y integer
+---@param z integer
+function glWindowPos3i(x, y, z) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v integer[]
+function glWindowPos3iv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x number
+---@param y number
+---@param z number
+function glWindowPos3f(x, y, z) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v number[]
+function glWindowPos3fv(v) end
+
+--- Sets the raster position in window coordinates.
+---@param x number
+---@param y number
+---@param z number
+function glWindowPos3d(x, y, z) end
+
+--- glWindowPos with the coordinates as a table.
+---@param v number[]
+function glWindowPos3dv(v) end
+
+-- }======
+
+-- {====== Textures
+
+--- Gives the bound 1D texture an image (a byte string or a table of its pixels).
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param internalformat integer
+---@param width integer
+---@param border integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+function glTexImage1D(target, level, internalformat, width, border, format, type, pixels) end
+
+--- Gives the bound 2D texture (or a cube map face) an image: a byte string or a table, flat or nested as in C.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param internalformat integer
+---@param width integer
+---@param height integer
+---@param border integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+function glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels) end
+
+--- Gives the bound 3D texture an image.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param internalformat integer
+---@param width integer
+---@param height integer
+---@param depth integer
+---@param border integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+function glTexImage3D(target, level, internalformat, width, height, depth, border, format, type, pixels) end
+
+--- Replaces part of a 1D texture's image.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param xoffset integer
+---@param width integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+function glTexSubImage1D(target, level, xoffset, width, format, type, pixels) end
+
+--- Replaces a rectangle of a 2D texture's image.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param xoffset integer
+---@param yoffset integer
+---@param width integer
+---@param height integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+function glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels) end
+
+--- Replaces a box of a 3D texture's image.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param xoffset integer
+---@param yoffset integer
+---@param zoffset integer
+---@param width integer
+---@param height integer
+---@param depth integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+function glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels) end
+
+--- Gives the bound 1D texture an image copied from the frame.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param internalformat integer
+---@param x integer
+---@param y integer
+---@param width integer
+---@param border integer
+function glCopyTexImage1D(target, level, internalformat, x, y, width, border) end
+
+--- Gives the bound 2D texture an image copied from the frame.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param internalformat integer
+---@param x integer
+---@param y integer
+---@param width integer
+---@param height integer
+---@param border integer
+function glCopyTexImage2D(target, level, internalformat, x, y, width, height, border) end
+
+--- Replaces part of a 1D texture's image with pixels of the frame.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param xoffset integer
+---@param x integer
+---@param y integer
+---@param width integer
+function glCopyTexSubImage1D(target, level, xoffset, x, y, width) end
+
+--- Replaces a rectangle of a 2D texture's image with pixels of the frame.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param xoffset integer
+---@param yoffset integer
+---@param x integer
+---@param y integer
+---@param width integer
+---@param height integer
+function glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height) end
+
+--- Replaces a rectangle of one slice of a 3D texture with pixels of the frame.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param xoffset integer
+---@param yoffset integer
+---@param zoffset integer
+---@param x integer
+---@param y integer
+---@param width integer
+---@param height integer
+function glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) end
+
+--- A texture level's pixels as a byte string.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@return string
+function glGetTexImage(target, level, format, type) end
+
+--- Returns n unused texture names.
+---@param n integer
+---@return integer ...
+function glGenTextures(n) end
+
+--- Frees n textures (a table of names, or the one name).
+---@param n integer
+---@param textures integer[]|integer
+function glDeleteTextures(n, textures) end
+
+--- Makes a texture the current one of its target.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param texture integer
+function glBindTexture(target, texture) end
+
+--- Whether the name is a texture.
+---@param texture integer
+---@return boolean
+function glIsTexture(texture) end
+
+--- Sets the textures' residence priorities (0 to 1).
+---@param n integer
+---@param textures integer[]|integer
+---@param priorities number[]|number
+function glPrioritizeTextures(n, textures, priorities) end
+
+--- Whether all the textures are resident, and a table of each one's residence.
+---@param n integer
+---@param textures integer[]|integer
+---@return boolean, boolean[]
+function glAreTexturesResident(n, textures) end
+
+--- A level's width, height, internal format, ...; proxy targets answer whether GL would take an image.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param pname integer
+---@return integer
+function glGetTexLevelParameteriv(target, level, pname) end
+
+--- glGetTexLevelParameteriv as a number.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param level integer
+---@param pname integer
+---@return number
+function glGetTexLevelParameterfv(target, level, pname) end
+
+--- Which texture unit (GL_TEXTURE0 ...) the texture calls set.
+---@param texture integer
+function glActiveTexture(texture) end
+
+--- Which texture unit the texture-coordinate array calls set.
+---@param texture integer
+function glClientActiveTexture(texture) end
+
+--- Sets a texture parameter (filters, wraps, ...).
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param pname integer a texture parameter: GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_WRAP_R, GL_TEXTURE_MIN_LOD, ... (15 in all)
+---@param param integer|boolean
+function glTexParameteri(target, pname, param) end
+
+--- Sets a texture parameter (filters, wraps, ...): a table for the colours and planes.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param pname integer a texture parameter: GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_WRAP_R, GL_TEXTURE_MIN_LOD, ... (15 in all)
+---@param params integer|integer[]
+function glTexParameteriv(target, pname, params) end
+
+--- Reads a texture parameter (filters, wraps, ...): a value, or a table for the colours and planes.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param pname integer a texture parameter: GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_WRAP_R, GL_TEXTURE_MIN_LOD, ... (15 in all)
+---@return integer|integer[]
+function glGetTexParameteriv(target, pname) end
+
+--- Sets a texture parameter (filters, wraps, ...).
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param pname integer a texture parameter: GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_WRAP_R, GL_TEXTURE_MIN_LOD, ... (15 in all)
+---@param param number|boolean
+function glTexParameterf(target, pname, param) end
+
+--- Sets a texture parameter (filters, wraps, ...): a table for the colours and planes.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param pname integer a texture parameter: GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_WRAP_R, GL_TEXTURE_MIN_LOD, ... (15 in all)
+---@param params number|number[]
+function glTexParameterfv(target, pname, params) end
+
+--- Reads a texture parameter (filters, wraps, ...): a value, or a table for the colours and planes.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param pname integer a texture parameter: GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_WRAP_R, GL_TEXTURE_MIN_LOD, ... (15 in all)
+---@return number|number[]
+function glGetTexParameterfv(target, pname) end
+
+--- Sets a texture-environment parameter (GL_TEXTURE_ENV_MODE, the combiner's).
+---@param target integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param pname integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param param integer|boolean
+function glTexEnvi(target, pname, param) end
+
+--- Sets a texture-environment parameter (GL_TEXTURE_ENV_MODE, the combiner's): a table for the colours and planes.
+---@param target integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param pname integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param params integer|integer[]
+function glTexEnviv(target, pname, params) end
+
+--- Reads a texture-environment parameter (GL_TEXTURE_ENV_MODE, the combiner's): a value, or a table for the colours and planes.
+---@param target integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param pname integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@return integer|integer[]
+function glGetTexEnviv(target, pname) end
+
+--- Sets a texture-environment parameter (GL_TEXTURE_ENV_MODE, the combiner's).
+---@param target integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param pname integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param param number|boolean
+function glTexEnvf(target, pname, param) end
+
+--- Sets a texture-environment parameter (GL_TEXTURE_ENV_MODE, the combiner's): a table for the colours and planes.
+---@param target integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param pname integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param params number|number[]
+function glTexEnvfv(target, pname, params) end
+
+--- Reads a texture-environment parameter (GL_TEXTURE_ENV_MODE, the combiner's): a value, or a table for the colours and planes.
+---@param target integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@param pname integer a texture-environment target or parameter: GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR
+---@return number|number[]
+function glGetTexEnvfv(target, pname) end
+
+--- Sets a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes).
+---@param coord integer
+---@param pname integer
+---@param param integer|boolean
+function glTexGeni(coord, pname, param) end
+
+--- Sets a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes): a table for the colours and planes.
+---@param coord integer
+---@param pname integer
+---@param params integer|integer[]
+function glTexGeniv(coord, pname, params) end
+
+--- Reads a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes): a value, or a table for the colours and planes.
+---@param coord integer
+---@param pname integer
+---@return integer|integer[]
+function glGetTexGeniv(coord, pname) end
+
+--- Sets a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes).
+---@param coord integer
+---@param pname integer
+---@param param number|boolean
+function glTexGenf(coord, pname, param) end
+
+--- Sets a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes): a table for the colours and planes.
+---@param coord integer
+---@param pname integer
+---@param params number|number[]
+function glTexGenfv(coord, pname, params) end
+
+--- Reads a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes): a value, or a table for the colours and planes.
+---@param coord integer
+---@param pname integer
+---@return number|number[]
+function glGetTexGenfv(coord, pname) end
+
+--- Sets a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes).
+---@param coord integer
+---@param pname integer
+---@param param number|boolean
+function glTexGend(coord, pname, param) end
+
+--- Sets a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes): a table for the colours and planes.
+---@param coord integer
+---@param pname integer
+---@param params number|number[]
+function glTexGendv(coord, pname, params) end
+
+--- Reads a texture-coordinate generation parameter (GL_TEXTURE_GEN_MODE, the planes): a value, or a table for the colours and planes.
+---@param coord integer
+---@param pname integer
+---@return number|number[]
+function glGetTexGendv(coord, pname) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+function glMultiTexCoord1s(target, s) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord1sv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+function glMultiTexCoord1i(target, s) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord1iv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+function glMultiTexCoord1f(target, s) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord1fv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+function glMultiTexCoord1d(target, s) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord1dv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+---@param t integer
+function glMultiTexCoord2s(target, s, t) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord2sv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+---@param t integer
+function glMultiTexCoord2i(target, s, t) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord2iv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+---@param t number
+function glMultiTexCoord2f(target, s, t) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord2fv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+---@param t number
+function glMultiTexCoord2d(target, s, t) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord2dv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+---@param t integer
+---@param r integer
+function glMultiTexCoord3s(target, s, t, r) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord3sv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+---@param t integer
+---@param r integer
+function glMultiTexCoord3i(target, s, t, r) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord3iv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+---@param t number
+---@param r number
+function glMultiTexCoord3f(target, s, t, r) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord3fv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+---@param t number
+---@param r number
+function glMultiTexCoord3d(target, s, t, r) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord3dv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+---@param t integer
+---@param r integer
+---@param q integer
+function glMultiTexCoord4s(target, s, t, r, q) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord4sv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s integer
+---@param t integer
+---@param r integer
+---@param q integer
+function glMultiTexCoord4i(target, s, t, r, q) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v integer[]
+function glMultiTexCoord4iv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+---@param t number
+---@param r number
+---@param q number
+function glMultiTexCoord4f(target, s, t, r, q) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord4fv(target, v) end
+
+--- The current texture coordinates of a texture unit.
+---@param target integer
+---@param s number
+---@param t number
+---@param r number
+---@param q number
+function glMultiTexCoord4d(target, s, t, r, q) end
+
+--- glMultiTexCoord with the coordinates as a table.
+---@param target integer
+---@param v number[]
+function glMultiTexCoord4dv(target, v) end
+
+-- }======
+
 -- {====== GLUT
 
 --- At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL.

@@ -520,6 +520,88 @@ local NUMERIC = {
   {"glutDetachMenu", {"i", "GLUT_RIGHT_BUTTON"}},
 }
 
+-- The image calls. "x" marks the pixel data (a table or string, whose
+-- elements tests/images_spec.lua poisons) and one-element tables.
+for _, e in ipairs{
+  {"glPixelStorei", {"i", "GL_UNPACK_ALIGNMENT"}, {"i", "1"}},
+  {"glPixelStoref", {"i", "GL_UNPACK_ALIGNMENT"}, {"f", "1.0"}},
+  {"glPixelTransferi", {"i", "GL_INDEX_SHIFT"}, {"i", "0"}},
+  {"glPixelTransferf", {"i", "GL_RED_SCALE"}, {"f", "1.0"}},
+  {"glPixelZoom", {"f", "1.0"}, {"f", "1.0"}},
+  {"glPixelMapfv", {"i", "GL_PIXEL_MAP_R_TO_R"}, {"i", "2"}, {"t", "{0.0, 1.0}"}},
+  {"glPixelMapuiv", {"i", "GL_PIXEL_MAP_R_TO_R"}, {"i", "2"}, {"t", "{0, 1}"}},
+  {"glPixelMapusv", {"i", "GL_PIXEL_MAP_R_TO_R"}, {"i", "2"}, {"t", "{0, 1}"}},
+  {"glGetPixelMapfv", {"i", "GL_PIXEL_MAP_R_TO_R"}},
+  {"glGetPixelMapuiv", {"i", "GL_PIXEL_MAP_R_TO_R"}},
+  {"glGetPixelMapusv", {"i", "GL_PIXEL_MAP_R_TO_R"}},
+  {"glDrawPixels", {"i", "1"}, {"i", "1"}, {"i", "GL_RGBA"}, {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"glReadPixels", {"i", "0"}, {"i", "0"}, {"i", "1"}, {"i", "1"}, {"i", "GL_RGBA"}, {"i", "GL_UNSIGNED_BYTE"}},
+  {"glCopyPixels", {"i", "0"}, {"i", "0"}, {"i", "1"}, {"i", "1"}, {"i", "GL_COLOR"}},
+  {"glBitmap", {"i", "0"}, {"i", "0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"x", "nil"}},
+  {"glTexImage1D", {"i", "GL_TEXTURE_1D"}, {"i", "0"}, {"i", "GL_RGBA"}, {"i", "1"}, {"i", "0"}, {"i", "GL_RGBA"},
+   {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"glTexImage2D", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "GL_RGBA"}, {"i", "1"}, {"i", "1"}, {"i", "0"},
+   {"i", "GL_RGBA"}, {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"glTexImage3D", {"i", "GL_TEXTURE_3D"}, {"i", "0"}, {"i", "GL_RGBA"}, {"i", "1"}, {"i", "1"}, {"i", "1"},
+   {"i", "0"}, {"i", "GL_RGBA"}, {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"glTexSubImage1D", {"i", "GL_TEXTURE_1D"}, {"i", "0"}, {"i", "0"}, {"i", "1"}, {"i", "GL_RGBA"},
+   {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"glTexSubImage2D", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "1"}, {"i", "1"},
+   {"i", "GL_RGBA"}, {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"glTexSubImage3D", {"i", "GL_TEXTURE_3D"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "1"},
+   {"i", "1"}, {"i", "1"}, {"i", "GL_RGBA"}, {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"glCopyTexImage1D", {"i", "GL_TEXTURE_1D"}, {"i", "0"}, {"i", "GL_RGBA"}, {"i", "0"}, {"i", "0"}, {"i", "1"},
+   {"i", "0"}},
+  {"glCopyTexImage2D", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "GL_RGBA"}, {"i", "0"}, {"i", "0"}, {"i", "1"},
+   {"i", "1"}, {"i", "0"}},
+  {"glCopyTexSubImage1D", {"i", "GL_TEXTURE_1D"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "1"}},
+  {"glCopyTexSubImage2D", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "0"},
+   {"i", "1"}, {"i", "1"}},
+  {"glCopyTexSubImage3D", {"i", "GL_TEXTURE_3D"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "0"},
+   {"i", "0"}, {"i", "1"}, {"i", "1"}},
+  {"glGetTexImage", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "GL_RGBA"}, {"i", "GL_UNSIGNED_BYTE"}},
+  {"glGenTextures", {"i", "1"}},
+  {"glDeleteTextures", {"i", "2"}, {"t", "{1, 2}"}},
+  {"glBindTexture", {"i", "GL_TEXTURE_2D"}, {"i", "0"}},
+  {"glIsTexture", {"i", "1"}},
+  {"glPrioritizeTextures", {"i", "2"}, {"t", "{1, 2}"}, {"t", "{0.5, 0.5}"}},
+  {"glAreTexturesResident", {"i", "2"}, {"t", "{1, 2}"}},
+  {"glGetTexLevelParameteriv", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "GL_TEXTURE_WIDTH"}},
+  {"glGetTexLevelParameterfv", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "GL_TEXTURE_WIDTH"}},
+  {"glActiveTexture", {"i", "GL_TEXTURE0"}},
+  {"glClientActiveTexture", {"i", "GL_TEXTURE0"}},
+} do NUMERIC[#NUMERIC + 1] = e end
+for _, p in ipairs{{"TexParameter", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST", "GL_TEXTURE_BORDER_COLOR", "if"},
+                   {"TexEnv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_MODULATE", "GL_TEXTURE_ENV_COLOR", "if"},
+                   {"TexGen", "GL_S", "GL_TEXTURE_GEN_MODE", "GL_OBJECT_LINEAR", "GL_OBJECT_PLANE", "ifd"}} do
+  for t in p[6]:gmatch(".") do
+    local scalar = t == "i" and {"i", p[4]} or {"f", "1.0"}
+    NUMERIC[#NUMERIC + 1] = {"gl" .. p[1] .. t, {"i", p[2]}, {"i", p[3]}, scalar}
+    NUMERIC[#NUMERIC + 1] = {"gl" .. p[1] .. t .. "v", {"i", p[2]}, {"i", p[5]}, {"t", "{0.0, 0.0, 0.0, 0.0}"}}
+    NUMERIC[#NUMERIC + 1] = {"glGet" .. p[1] .. t .. "v", {"i", p[2]}, {"i", p[3]}}
+  end
+end
+for _, f in ipairs{{"glRasterPos%d%s", {2, 3, 4}}, {"glWindowPos%d%s", {2, 3}}, {"glMultiTexCoord%d%s", {1, 2, 3, 4}}} do
+  for _, n in ipairs(f[2]) do
+    for t in ("sifd"):gmatch(".") do
+      local kind = (t == "s" or t == "i") and "i" or "f"
+      local args, vec = {f[1]:format(n, t)}, {f[1]:format(n, t) .. "v"}
+      if f[1]:match("Multi") then
+        args[#args + 1] = {"i", "GL_TEXTURE0"}
+        vec[#vec + 1] = {"i", "GL_TEXTURE0"}
+      end
+      local values = {}
+      for i = 1, n do
+        args[#args + 1] = {kind, kind == "i" and "1" or "1.0"}
+        values[i] = kind == "i" and "1" or "1.0"
+      end
+      vec[#vec + 1] = {n > 1 and "t" or "x", "{" .. table.concat(values, ", ") .. "}"}
+      NUMERIC[#NUMERIC + 1] = args
+      NUMERIC[#NUMERIC + 1] = vec
+    end
+  end
+end
+
 -- The bindings that take no number: nothing to poison.
 local NOT_NUMERIC = {
   glEnd = true, glEndList = true, glFinish = true, glFlush = true, glGetError = true, glLoadIdentity = true,

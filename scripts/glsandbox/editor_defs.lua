@@ -458,6 +458,12 @@ local function literal(name, value)
   return tostring(value)
 end
 
+-- The image calls' sections, before GLUT's.
+local glut_at = #SIGNATURES
+for k, section in ipairs(require "glsandbox.editor_defs_images") do
+  table.insert(SIGNATURES, glut_at + k - 1, section)
+end
+
 -- Checks that SIGNATURES and the sandbox's functions name the same set.
 local function check_signatures(globals)
   local signed, problems = {}, {}
