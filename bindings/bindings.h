@@ -191,6 +191,8 @@ void bind_warn_at(BindState *B, const char *source, int line, const char *msg);
 /* {====== draws (gl_draw.c): counted for step mode and the trace */
 int draw_begin(lua_State *L);  /* 0: skip this draw */
 void draw_end(lua_State *L, const char *call);
+/* A glClear, into the trace when one is recorded. */
+void draw_trace_clear(lua_State *L, GLbitfield bits);
 /* }====== */
 
 /* {====== display lists (gl_lists.c) */
@@ -233,6 +235,8 @@ void open_gl_textures(lua_State *L);
 void open_glut(lua_State *L);
 void open_glut_shapes(lua_State *L);
 void open_glut_callbacks(lua_State *L);
+void open_glu_quadric(lua_State *L);
+void open_gl_select(lua_State *L);
 
 /* {====== GLUT's callbacks (glut_callbacks.c) */
 /* Pushes the function registered for a GLUT callback ("display",

@@ -42,6 +42,26 @@ void trace_reset(Trace *t)
 {
   t->count = 0;
   t->truncated = 0;
+  t->nclears = 0;
+  t->clears_truncated = 0;
+}
+
+TraceClear *trace_clear(Trace *t, GLbitfield bits)
+{
+  if (t->nclears == TRACE_MAX_CLEARS) {
+    t->clears_truncated = 1;
+    return NULL;
+  }
+  TraceClear *c = &t->clears[t->nclears++];
+  memset(c, 0, sizeof *c);
+  c->bits = bits;
+  c->draws_before = t->count;
+  glGetBooleanv(GL_COLOR_WRITEMASK, c->color_writemask);
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &c->depth_writemask);
+  GLdouble mask;  /* unsigned: see trace_snapshot */
+  glGetDoublev(GL_STENCIL_WRITEMASK, &mask);
+  c->stencil_writemask = (GLint)(GLuint)mask;
+  return c;
 }
 
 static size_t name_hash(const char *name)
@@ -164,9 +184,22 @@ void trace_snapshot(TraceState *s)
   glGetIntegerv(GL_FRONT_FACE, &s->front_face);
   glGetIntegerv(GL_BLEND_SRC, &s->blend_src);
   glGetIntegerv(GL_BLEND_DST, &s->blend_dst);
+  glGetIntegerv(GL_MATRIX_MODE, &s->matrix_mode);
   glGetFloatv(GL_CURRENT_COLOR, s->current_color);
   glGetFloatv(GL_MODELVIEW_MATRIX, s->modelview);
   glGetFloatv(GL_PROJECTION_MATRIX, s->projection);
+  s->normalize = glIsEnabled(GL_NORMALIZE);
+  s->rescale_normal = glIsEnabled(GL_RESCALE_NORMAL);
+  s->color_material = glIsEnabled(GL_COLOR_MATERIAL);
+  s->polygon_offset_fill = glIsEnabled(GL_POLYGON_OFFSET_FILL);
+  s->texture_2d = glIsEnabled(GL_TEXTURE_2D);
+  glGetIntegerv(GL_SHADE_MODEL, &s->shade_model);
+  glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &s->polygon_offset_factor);
+  glGetFloatv(GL_POLYGON_OFFSET_UNITS, &s->polygon_offset_units);
+  for (int i = 0; i < 8; i++) {
+    s->light_enabled[i] = glIsEnabled((GLenum)(GL_LIGHT0 + i));
+    glGetLightfv((GLenum)(GL_LIGHT0 + i), GL_POSITION, s->light_position[i]);
+  }
 }
 
 TraceDraw *trace_after_draw(Trace *t)

@@ -690,6 +690,146 @@ function glColorMaterial(face, mode) end
 
 -- }======
 
+-- {====== GLU quadrics
+
+--- A new quadric object (Mesa's libGLU); the collector deletes it when the script drops it.
+---@return userdata
+function gluNewQuadric() end
+
+--- Deletes a quadric; using it afterwards is an error.
+---@param quad userdata
+function gluDeleteQuadric(quad) end
+
+--- How the quadric draws: GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT.
+---@param quad userdata
+---@param draw integer
+function gluQuadricDrawStyle(quad, draw) end
+
+--- The normals it gives: GLU_NONE, GLU_FLAT or GLU_SMOOTH.
+---@param quad userdata
+---@param normal integer
+function gluQuadricNormals(quad, normal) end
+
+--- Which way its normals point: GLU_OUTSIDE or GLU_INSIDE.
+---@param quad userdata
+---@param orientation integer
+function gluQuadricOrientation(quad, orientation) end
+
+--- Whether it gives texture coordinates.
+---@param quad userdata
+---@param texture boolean|integer GL_TRUE or GL_FALSE (1 and 0 work too)
+function gluQuadricTexture(quad, texture) end
+
+--- A sphere centred on the origin: one draw.
+---@param quad userdata
+---@param radius number
+---@param slices integer
+---@param stacks integer
+function gluSphere(quad, radius, slices, stacks) end
+
+--- A cylinder (a cone when top is 0) along +z from the origin, open at both ends: one draw.
+---@param quad userdata
+---@param base number
+---@param top number
+---@param height number
+---@param slices integer
+---@param stacks integer
+function gluCylinder(quad, base, top, height, slices, stacks) end
+
+--- A disk (a ring when inner > 0) in the z = 0 plane: one draw.
+---@param quad userdata
+---@param inner number
+---@param outer number
+---@param slices integer
+---@param loops integer
+function gluDisk(quad, inner, outer, slices, loops) end
+
+--- A sector of a disk, start and sweep in degrees clockwise from +y: one draw.
+---@param quad userdata
+---@param inner number
+---@param outer number
+---@param slices integer
+---@param loops integer
+---@param start number
+---@param sweep number
+function gluPartialDisk(quad, inner, outer, slices, loops, start, sweep) end
+
+--- GLU's words for a GL or GLU error code, or nil for an unknown one.
+---@param error integer
+---@return string|nil
+function gluErrorString(error) end
+
+--- GLU_VERSION or GLU_EXTENSIONS of the libGLU in use.
+---@param name integer
+---@return string|nil
+function gluGetString(name) end
+
+-- }======
+
+-- {====== Selection and feedback
+
+--- Gives GL a host buffer of size values for the hit records of GL_SELECT mode.
+---@param size integer
+function glSelectBuffer(size) end
+
+--- Gives GL a host buffer of size values for GL_FEEDBACK mode: GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE or GL_4D_COLOR_TEXTURE.
+---@param size integer
+---@param type integer
+function glFeedbackBuffer(size, type) end
+
+--- GL_RENDER, GL_SELECT or GL_FEEDBACK. Leaving a mode returns GL's count (-1 on overflow) and the buffer's values as C reads them.
+---@param mode integer
+---@return integer, table
+function glRenderMode(mode) end
+
+--- Empties the name stack.
+function glInitNames() end
+
+--- Pushes a name for the hit records.
+---@param name integer
+function glPushName(name) end
+
+--- Pops the top name.
+function glPopName() end
+
+--- Replaces the top name.
+---@param name integer
+function glLoadName(name) end
+
+--- Puts a GL_PASS_THROUGH_TOKEN and token into the feedback.
+---@param token number
+function glPassThrough(token) end
+
+--- Narrows the projection to a pick region around (x, y) in window pixels.
+---@param x number
+---@param y number
+---@param width number
+---@param height number
+---@param viewport integer[]
+function gluPickMatrix(x, y, width, height, viewport) end
+
+--- Window coordinates of an object point, or false when GLU fails.
+---@param objX number
+---@param objY number
+---@param objZ number
+---@param model number[]
+---@param proj number[]
+---@param viewport integer[]
+---@return number|boolean, number, number
+function gluProject(objX, objY, objZ, model, proj, viewport) end
+
+--- Object coordinates of a window point, or false for a singular matrix.
+---@param winX number
+---@param winY number
+---@param winZ number
+---@param model number[]
+---@param proj number[]
+---@param viewport integer[]
+---@return number|boolean, number, number
+function gluUnProject(winX, winY, winZ, model, proj, viewport) end
+
+-- }======
+
 -- {====== Pixels
 
 --- How pixel data is laid out in the script's strings and tables: GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_PACK_*, ...
