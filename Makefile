@@ -13,7 +13,7 @@ COMMON_SRC = \
   core/backends/backend_choice.c core/backends/backend_exe.c
 HEADLESS_SRC = core/main.c core/surface_fbo.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c \
-  core/backends/backend_glut.c core/keep.c
+  core/window_shot.c core/backends/backend_glut.c core/keep.c
 
 COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
 HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)

@@ -33,8 +33,18 @@ static void png_flush_fn(png_structp png)
   (void)png;
 }
 
-static int write_stream(OutputFile *out, int width, int height, ImageFormat format, const void *pixels, char *msg)
+static int write_stream(OutputFile *out, int width, int height, ImageFormat format, const void *pixels,
+                        const char *const *text, int ntext, char *msg)
 {
+  /* Set up before setjmp: nothing libpng's longjmp could skip back over. */
+  png_text chunks[IMAGE_MAX_TEXT];
+  const int nchunks = ntext < IMAGE_MAX_TEXT ? ntext : IMAGE_MAX_TEXT;
+  for (int i = 0; i < nchunks; i++) {
+    memset(&chunks[i], 0, sizeof chunks[i]);
+    chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
+    chunks[i].key = (png_charp)text[2 * i];
+    chunks[i].text = (png_charp)text[2 * i + 1];
+  }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, msg, png_error_fn, png_warning_fn);
   if (!png) return -1;
   png_infop info = png_create_info_struct(png);
@@ -54,6 +64,7 @@ static int write_stream(OutputFile *out, int width, int height, ImageFormat form
   size_t bpp = format == IMAGE_RGBA8 ? 4 : format == IMAGE_GRAY16 ? 2 : 1;
   png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, depth, type, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (nchunks > 0) png_set_text(png, info, chunks, nchunks);
   png_write_info(png, info);
   if (depth == 16) png_set_swap(png);  /* our samples are host-order uint16 */
   const unsigned char *bytes = pixels;
@@ -70,7 +81,7 @@ int image_write_png(const char *path, int width, int height, ImageFormat format,
   OutputFile out;
   if (output_file_open(&out, path, err, errlen) != 0) return -1;
   char msg[256] = "";
-  if (write_stream(&out, width, height, format, pixels, msg) != 0) {
+  if (write_stream(&out, width, height, format, pixels, NULL, 0, msg) != 0) {
     /* A failed write is the commit's to report, with its errno. */
     if (out.failed_errno) return output_file_commit(&out, err, errlen);
     output_file_discard(&out);
@@ -78,6 +89,30 @@ int image_write_png(const char *path, int width, int height, ImageFormat format,
     return -1;
   }
   return output_file_commit(&out, err, errlen);
+}
+
+int image_write_png_new(const char *stem, int width, int height, const void *rgba, const char *const *text,
+                        int ntext, char *path, size_t pathlen, char *err, size_t errlen)
+{
+  snprintf(path, pathlen, "%s-001.png", stem);
+  OutputFile out;
+  if (output_file_open(&out, path, err, errlen) != 0) return -1;
+  char msg[256] = "";
+  if (write_stream(&out, width, height, IMAGE_RGBA8, rgba, text, ntext, msg) != 0) {
+    if (out.failed_errno) return output_file_commit(&out, err, errlen);
+    output_file_discard(&out);
+    snprintf(err, errlen, "cannot write %s: %s", path, msg[0] ? msg : "libpng failed");
+    return -1;
+  }
+  for (int k = 1; k <= IMAGE_MAX_NUMBERED; k++) {
+    if (snprintf(path, pathlen, "%s-%03d.png", stem, k) >= (int)pathlen) break;
+    int r = output_file_commit_new(&out, path, err, errlen);
+    if (r <= 0) return r;
+  }
+  output_file_discard(&out);
+  snprintf(err, errlen, "cannot write %s-NNN.png: %s-001.png to %s-%03d.png all exist; move some away", stem, stem,
+           stem, IMAGE_MAX_NUMBERED);
+  return -1;
 }
 
 int image_read_png(const char *path, int *width, int *height, unsigned char **pixels,

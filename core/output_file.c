@@ -175,6 +175,50 @@ int output_file_commit(OutputFile *o, char *err, size_t errlen)
   return 0;
 }
 
+/* Flushes and closes the stream once, for the commits. Returns the first
+ * error seen, or 0. */
+static int finish_stream(OutputFile *o)
+{
+  int code = o->failed_errno;
+  if (!o->stream) return code;
+  errno = 0;
+  if (fflush(o->stream) != 0 && !code) code = errno ? errno : EIO;
+  if (fclose(o->stream) != 0 && !code) code = errno ? errno : EIO;
+  o->stream = NULL;
+  o->failed_errno = code;
+  return code;
+}
+
+int output_file_commit_new(OutputFile *o, const char *path, char *err, size_t errlen)
+{
+  snprintf(o->shown, sizeof o->shown, "%s", path);
+  if (o->is_stdout || !o->temp_path[0]) return fail(o, EINVAL, err, errlen);
+  int code = finish_stream(o);
+  if (!code) {
+    if (link(o->temp_path, path) == 0) {
+      unlink(o->temp_path);
+      o->temp_path[0] = '\0';
+      return 0;
+    }
+    code = errno;
+    if (code == EEXIST) return 1;
+    /* A file system without hard links (FAT, some network mounts): the
+     * check and the rename are two steps there, the best it allows. */
+    if (code == EPERM || code == EOPNOTSUPP) {
+      struct stat st;
+      if (lstat(path, &st) == 0) return 1;
+      code = rename(o->temp_path, path) == 0 ? 0 : errno;
+      if (!code) {
+        o->temp_path[0] = '\0';
+        return 0;
+      }
+    }
+  }
+  unlink(o->temp_path);
+  o->temp_path[0] = '\0';
+  return fail(o, code, err, errlen);
+}
+
 void output_file_discard(OutputFile *o)
 {
   if (o->stream && !o->is_stdout) fclose(o->stream);

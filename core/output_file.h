@@ -41,6 +41,14 @@ int output_file_write(OutputFile *o, const void *data, size_t len);
  * old file is left as it was, and err says why. Returns 0 or -1. */
 int output_file_commit(OutputFile *o, char *err, size_t errlen);
 
+/* Like output_file_commit, for a file that must never replace another:
+ * puts the finished temporary file at path (in the folder it was opened
+ * in) only if nothing is there, atomically (a hard link, so two writers
+ * can't both win). Returns 0 (the temporary is gone), 1 when path exists
+ * (the temporary is kept: call again with another name, or discard), or -1
+ * with err (the temporary is removed). */
+int output_file_commit_new(OutputFile *o, const char *path, char *err, size_t errlen);
+
 /* Gives up: closes and removes the temporary file, keeps the old file. */
 void output_file_discard(OutputFile *o);
 

@@ -6,6 +6,7 @@
  * window_views.c. Keys (also in scripts/glsandbox/run_help.lua):
  *   Tab  cycle the buffer view       F1  key help
  *   F2   step mode on/off            F3  the script's own view   F4  print the camera
+ *   F5   save a PNG of the window beside the script (window_shot.c)
  *   r, c, Esc: reset, print, quit: only when the script has no keyboard(),
  *        since a script's own keys come first.
  *   In step mode: n/Right, p/Left, Home, End, Esc, s (the draw's state);
@@ -207,6 +208,10 @@ static void on_special(int key, int x, int y)
   case GLUT_KEY_F2: live_enter_step(!live.stepping); return;
   case GLUT_KEY_F3: reset_camera(); return;
   case GLUT_KEY_F4: print_camera(); return;
+  case GLUT_KEY_F5:
+    live.shot_wanted = 1;
+    live_redisplay();
+    return;
   default: break;
   }
   if (live.stepping) {

@@ -5,6 +5,7 @@
  *   window_live.c   the reload loop: scenes, errors, the last good frame
  *   window_views.c  host drawing over the scene: buffer views, legends,
  *                   the error overlay, the step-mode line
+ *   window_shot.c   F5: the screenshot beside the script
  *   backend_glut.c  scene surfaces as GLUT subwindows
  */
 #ifndef GLSANDBOX_WINDOW_H
@@ -129,6 +130,9 @@ typedef struct {
   double step_time;
   Trace *step_trace;              /* the frozen frame's draws, for their lines */
   int show_help;
+  int shot_wanted;                /* F5: save the next frame drawn (window_shot.c) */
+  char note[1600];                /* what the last F5 did, shown for a few seconds */
+  int note_failed;
   int hide_state;                 /* step mode without the draw's GL state ('s') */
   int mouse_x, mouse_y, mouse_inside;
   char title[512];
@@ -161,6 +165,16 @@ void live_run_timers(void);
 double live_elapsed_ms(void);
 /* Defined in window.c: registers the input callbacks on a new window. */
 void window_register_callbacks(int window);
+
+/* }====== */
+
+/* {====== window_shot.c */
+
+/* Saves the frame just drawn (current context, width x height) beside the
+ * script and sets the note that says where, or why it could not. */
+void shot_save(int width, int height);
+/* The note, in a box at the bottom-left, while it lasts. */
+void shot_draw_note(int width, int height);
 
 /* }====== */
 

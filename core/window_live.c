@@ -631,6 +631,7 @@ static const char *const HELP_LINES[] = {
   "Tab  cycle the view: colour, stencil, depth",
   "F2   step mode: freeze the frame and step through its draws; s shows or hides each draw's state",
   "F3   the script's own view  F4  print --eye/--target",
+  "F5   save a PNG of the window beside the script",
   "r, c, Esc: reset, print, quit (when the script has no keyboard())",
 };
 
@@ -729,6 +730,8 @@ void live_display(void)
       } else if (live.show_help) {
         draw_text_box("help", HELP_LINES, (int)(sizeof HELP_LINES / sizeof HELP_LINES[0]), 1, w, h);
       }
+      if (live.shot_wanted) shot_save(w, h);
+      shot_draw_note(w, h);
       host_draw_end();
     }
     overlay_frame_end();
@@ -744,6 +747,8 @@ void live_display(void)
     host_draw_takeover(w, h);
     overlay_frame_begin(w, h);
     draw_broken(w, h);
+    if (live.shot_wanted) shot_save(w, h);
+    shot_draw_note(w, h);
     overlay_frame_end();
   }
   surface_present(s->surface);
@@ -761,6 +766,8 @@ void live_display_top(void)
   if (live.broken && !scene_surface()) {
     overlay_frame_begin(live.win_w, live.win_h);
     draw_broken(live.win_w, live.win_h);
+    if (live.shot_wanted) shot_save(live.win_w, live.win_h);
+    shot_draw_note(live.win_w, live.win_h);
     overlay_frame_end();
   } else {
     glClearColor(0.15f, 0.15f, 0.15f, 1);

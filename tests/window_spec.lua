@@ -67,13 +67,16 @@ end
 local function x(cmd) return "DISPLAY=:" .. display .. " " .. cmd end
 
 -- A window process on a copy of a script; returns its handle.
-local function open_window(name, text, args)
+-- prefix, if given, goes before the command: it runs the window as
+-- `PREFIX BIN run ...`.
+local function open_window(name, text, args, prefix)
   local dir = tmp .. "/" .. name
   assert(sh("mkdir -p " .. q(dir)))
-  local w = {path = dir .. "/" .. name .. ".lua", out = dir .. "/out.txt", err = dir .. "/err.txt", name = name}
+  local w = {path = dir .. "/" .. name .. ".lua", out = dir .. "/out.txt", err = dir .. "/err.txt", name = name,
+             dir = dir}
   write(w.path, text)
-  assert(sh(x(("%s run %s --timing %s >%s 2>%s & echo $! >%s"):format(q(BIN), q(w.path), args or "", q(w.out),
-    q(w.err), q(dir .. "/pid")))))
+  assert(sh(x(("%s%s run %s --timing %s >%s 2>%s & echo $! >%s"):format(prefix or "", q(BIN), q(w.path), args or "",
+    q(w.out), q(w.err), q(dir .. "/pid")))))
   w.pid = read(dir .. "/pid"):match("%d+")
   w.id = poll(function()
     local p = io.popen(x("xdotool search --name " .. q("^glsandbox: " .. name .. "[.]lua") .. " 2>/dev/null"))
@@ -150,6 +153,44 @@ local function describe_result(r)
 end
 
 local function reloads(w) return count(read(w.err), "glsandbox: reload shown") end
+
+-- The text over the scene, as run --print-overlay prints it.
+-- The last overlay block printed, parsed: {width, height, boxes = {kind = {x0, y0, x1, y1, lines}}}.
+local function overlay(w)
+  local out = read(w.out)
+  local last
+  for block in out:gmatch("overlay [^\n]*\n.-end\n") do last = block end
+  if not last then return nil end
+  local o = {boxes = {}}
+  o.width, o.height = last:match("^overlay (%d+)x(%d+)")
+  o.width, o.height = tonumber(o.width), tonumber(o.height)
+  local box
+  for line in last:gmatch("[^\n]+") do
+    local kind, x0, y0, x1, y1 = line:match("^box (%a+) (%d+) (%d+) (%d+) (%d+)$")
+    if kind then
+      box = {x0 = tonumber(x0), y0 = tonumber(y0), x1 = tonumber(x1), y1 = tonumber(y1), lines = {}}
+      o.boxes[kind] = box
+    end
+    local baseline, text = line:match("^line (%d+) (.*)$")
+    if baseline then box.lines[#box.lines + 1] = {baseline = tonumber(baseline), text = text} end
+  end
+  return o
+end
+
+local function joined(box)
+  local parts = {}
+  for _, l in ipairs(box.lines) do parts[#parts + 1] = l.text:gsub("^%s+", "") end
+  return table.concat(parts, " ")
+end
+
+local function wait_box(w, kind, want)
+  return poll(function()
+    local o = overlay(w)
+    local b = o and o.boxes[kind]
+    return b and (not want or joined(b):find(want, 1, true)) and b, o
+  end)
+end
+
 
 describe("glsandbox run under Xvfb", function()
   if not have("Xvfb") then
@@ -485,42 +526,6 @@ describe("glsandbox run under Xvfb", function()
       n = n + 1
     end
 
-    -- The last overlay block printed, parsed: {width, height, boxes = {kind = {x0, y0, x1, y1, lines}}}.
-    local function overlay(w)
-      local out = read(w.out)
-      local last
-      for block in out:gmatch("overlay [^\n]*\n.-end\n") do last = block end
-      if not last then return nil end
-      local o = {boxes = {}}
-      o.width, o.height = last:match("^overlay (%d+)x(%d+)")
-      o.width, o.height = tonumber(o.width), tonumber(o.height)
-      local box
-      for line in last:gmatch("[^\n]+") do
-        local kind, x0, y0, x1, y1 = line:match("^box (%a+) (%d+) (%d+) (%d+) (%d+)$")
-        if kind then
-          box = {x0 = tonumber(x0), y0 = tonumber(y0), x1 = tonumber(x1), y1 = tonumber(y1), lines = {}}
-          o.boxes[kind] = box
-        end
-        local baseline, text = line:match("^line (%d+) (.*)$")
-        if baseline then box.lines[#box.lines + 1] = {baseline = tonumber(baseline), text = text} end
-      end
-      return o
-    end
-
-    local function joined(box)
-      local parts = {}
-      for _, l in ipairs(box.lines) do parts[#parts + 1] = l.text:gsub("^%s+", "") end
-      return table.concat(parts, " ")
-    end
-
-    local function wait_box(w, kind, want)
-      return poll(function()
-        local o = overlay(w)
-        local b = o and o.boxes[kind]
-        return b and (not want or joined(b):find(want, 1, true)) and b, o
-      end)
-    end
-
     -- Whole: inside the window, every line within its width, its frame on
     -- all four sides on screen and its last line's pixels drawn.
     local function assert_whole(w, size, b, what)
@@ -593,6 +598,97 @@ describe("glsandbox run under Xvfb", function()
         assert(ok, e)
       end)
     end
+  end)
+
+  describe("F5, the screenshot key", function()
+    local GOOD = read(LAB)
+
+    local function listing(dir)
+      local p = io.popen("ls -A " .. q(dir))
+      local t = p:read("a")
+      p:close()
+      return t
+    end
+
+    it("saves what the window shows beside the script, noting its view, never over another file", function()
+      local w = open_window("shots", GOOD, "--print-overlay")
+      local ok, e = pcall(function()
+        local ref = headless(w)
+        assert.is_truthy(shows(w, ref), "the window never showed the scene")
+        local first = w.dir .. "/shots-shot-001.png"
+        keys("F5")
+        local saved = poll(function()
+          return read(w.err):find("glsandbox: saved " .. first .. " (colour view, --eye 0,2.5,5 --target 0,0,0)\n", 1,
+            true) and gs.load_png(first)
+        end)
+        assert.is_truthy(saved, "no screenshot saved: " .. read(w.err))
+        -- The scene as on screen (the note of the save lies over the bottom
+        -- rows of the screen only, drawn after the picture was taken).
+        local r = gs.compare(ref, saved, COMPARE)
+        assert.is_true(r.passed, "the saved PNG is not the scene: " .. describe_result(r))
+        local note = wait_box(w, "note", "saved " .. first)
+        assert.is_truthy(note, "no note on screen: " .. read(w.out))
+        local shot = assert(screenshot(w))
+        r = gs.compare(shot, saved, {threshold = 2, slack = 0, region = {0, note.y1, 511, 511}})
+        assert.is_true(r.passed, "the PNG differs from the screen above the note: " .. describe_result(r))
+        local bytes = read(first)
+        assert.is_truthy(bytes:find("tEXtglsandbox camera\0--eye 0,2.5,5 --target 0,0,0", 1, true), "no camera noted")
+        assert.is_truthy(bytes:find("tEXtglsandbox view\0colour", 1, true), "no view noted")
+
+        -- A file already at the next name is passed over, and kept.
+        local taken = w.dir .. "/shots-shot-002.png"
+        write(taken, "the student's own file\n")
+        keys("Tab")
+        poll(function() return view(w) == "stencil" end, 5)
+        keys("F5")
+        local third = w.dir .. "/shots-shot-003.png"
+        assert.is_truthy(poll(function()
+          return read(w.err):find("glsandbox: saved " .. third .. " (stencil view,", 1, true)
+        end), "no third screenshot: " .. read(w.err))
+        assert.are.equal("the student's own file\n", read(taken))
+        assert.are.equal(bytes, read(first), "the first screenshot changed")
+        assert.is_truthy(read(third):find("tEXtglsandbox view\0stencil", 1, true))
+        assert.are.equal("err.txt\nout.txt\npid\nshots-shot-001.png\nshots-shot-002.png\nshots-shot-003.png\n"
+          .. "shots.lua\n", listing(w.dir), "no temporary file is left behind")
+        keys("Tab", "Tab")
+      end)
+      close_window(w)
+      assert(ok, e)
+    end)
+
+    it("says on screen and in the terminal why it can't save in a read-only folder, and keeps running", function()
+      -- As root the permission bits don't stop a write: a read-only bind
+      -- mount in a mount namespace of the window's own does.
+      local prefix, reason
+      local dir = tmp .. "/readonly"
+      if sh("[ \"$(id -u)\" = 0 ]") then
+        if not sh("unshare -m true 2>/dev/null") then return pending("needs unshare -m as root") end
+        prefix = "unshare -m sh -c " .. q(("mount --bind %s %s && mount -o remount,bind,ro %s %s && exec \"$0\" \"$@\"")
+          :format(q(dir), q(dir), q(dir), q(dir))) .. " "
+        reason = "Read-only file system"
+      else
+        prefix = "sh -c " .. q(("chmod 555 %s && exec \"$0\" \"$@\""):format(q(dir))) .. " "
+        reason = "Permission denied"
+      end
+      local w = open_window("readonly", GOOD, "--print-overlay", prefix)
+      local ok, e = pcall(function()
+        assert.is_truthy(shows(w, headless(w)), "the window never showed the scene")
+        local before = listing(w.dir)
+        keys("F5")
+        local message = "glsandbox: cannot save a screenshot: cannot write " .. w.dir .. "/readonly-shot-001.png: "
+          .. reason .. "; copy the script into a folder you can write to, or render it headless with -o\n"
+        assert.is_truthy(poll(function() return read(w.err):find(message, 1, true) end), read(w.err))
+        local box = wait_box(w, "failed", "cannot save a screenshot")
+        assert.is_truthy(box, "no message on screen: " .. read(w.out))
+        assert.is_truthy(joined(box):find(reason, 1, true), joined(box))
+        assert.is_true(box.x1 <= 512 and box.y0 >= 0, "the message runs out of the window")
+        assert.are.equal(before, listing(w.dir), "nothing may be left in the folder")
+        assert.is_true(alive(w))
+      end)
+      close_window(w)
+      sh("chmod 755 " .. q(dir))
+      assert(ok, e)
+    end)
   end)
 
   describe("a reload", function()

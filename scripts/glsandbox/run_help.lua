@@ -30,6 +30,9 @@ Keys that are always the window's (never passed to the script):
                     neither GL's matrices as the script sets them (a drag turns the camera on)
   F4                print the camera as --eye X,Y,Z --target X,Y,Z, ready
                     to paste into render, watch or a grading spec
+  F5                save a PNG of what the window shows beside the script, as
+                    SCRIPT-shot-001.png, then -002 and on (never over a file);
+                    its text chunks note the view and the camera (--eye/--target)
 Keys that are the window's only when the script defines no keyboard(), or
 while it is broken (a script's own keys come first):
   r  reset the camera (as F3)   c  print the camera (as F4)   Esc  quit
