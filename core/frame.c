@@ -6,6 +6,7 @@
 
 #include <lauxlib.h>
 #include <limits.h>
+#include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -302,7 +303,7 @@ static void set_floats(lua_State *L, const char *key, const GLfloat *v, int n)
 /* The state of one draw keyed by glGet names, enums as their names. */
 static void push_state(lua_State *L, const TraceState *s)
 {
-  lua_createtable(L, 0, 24);
+  lua_createtable(L, 0, 40);
   set_bool(L, "GL_STENCIL_TEST", s->stencil_test);
   set_enum(L, "GL_STENCIL_FUNC", s->stencil_func);
   lua_pushinteger(L, s->stencil_ref);
@@ -334,6 +335,81 @@ static void push_state(lua_State *L, const TraceState *s)
   set_floats(L, "GL_CURRENT_COLOR", s->current_color, 4);
   set_floats(L, "GL_MODELVIEW_MATRIX", s->modelview, 16);
   set_floats(L, "GL_PROJECTION_MATRIX", s->projection, 16);
+  set_bool(L, "GL_NORMALIZE", s->normalize);
+  set_bool(L, "GL_RESCALE_NORMAL", s->rescale_normal);
+  set_bool(L, "GL_COLOR_MATERIAL", s->color_material);
+  set_bool(L, "GL_POLYGON_OFFSET_FILL", s->polygon_offset_fill);
+  set_bool(L, "GL_TEXTURE_2D", s->texture_2d);
+  lua_pushstring(L, s->shade_model == GL_FLAT ? "GL_FLAT" : "GL_SMOOTH");
+  lua_setfield(L, -2, "GL_SHADE_MODEL");
+  lua_pushnumber(L, s->polygon_offset_factor);
+  lua_setfield(L, -2, "GL_POLYGON_OFFSET_FACTOR");
+  lua_pushnumber(L, s->polygon_offset_units);
+  lua_setfield(L, -2, "GL_POLYGON_OFFSET_UNITS");
+  /* GL_LIGHT0..7 as glIsEnabled names them; their positions, which glGet
+   * has no name for, as lights[1..8].position (eye coordinates). */
+  lua_createtable(L, 8, 0);
+  for (int i = 0; i < 8; i++) {
+    char name[16];
+    snprintf(name, sizeof name, "GL_LIGHT%d", i);
+    lua_pushboolean(L, s->light_enabled[i]);
+    lua_setfield(L, -3, name);
+    lua_createtable(L, 0, 2);
+    lua_pushboolean(L, s->light_enabled[i]);
+    lua_setfield(L, -2, "enabled");
+    set_floats(L, "position", s->light_position[i], 4);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "lights");
+}
+
+static const struct { GLbitfield bit; const char *name; } CLEAR_BITS[] = {
+  {GL_COLOR_BUFFER_BIT, "GL_COLOR_BUFFER_BIT"}, {GL_DEPTH_BUFFER_BIT, "GL_DEPTH_BUFFER_BIT"},
+  {GL_STENCIL_BUFFER_BIT, "GL_STENCIL_BUFFER_BIT"}, {GL_ACCUM_BUFFER_BIT, "GL_ACCUM_BUFFER_BIT"},
+};
+
+/* trace.clears: each glClear of the frame, {line, lines, source, bits =
+ * {GL_..._BUFFER_BIT = true}, draws_before, and the write masks in force}. */
+static void push_clears(lua_State *L, const Trace *t)
+{
+  lua_createtable(L, t->nclears, 0);
+  for (int i = 0; i < t->nclears; i++) {
+    const TraceClear *c = &t->clears[i];
+    lua_createtable(L, 0, 8);
+    lua_pushstring(L, t->nsources ? t->sources[c->source] : "?");
+    lua_setfield(L, -2, "source");
+    lua_pushinteger(L, c->nlines ? c->lines[0] : 0);
+    lua_setfield(L, -2, "line");
+    lua_createtable(L, c->nlines, 0);
+    for (int j = 0; j < c->nlines; j++) {
+      lua_pushinteger(L, c->lines[j]);
+      lua_rawseti(L, -2, j + 1);
+    }
+    lua_setfield(L, -2, "lines");
+    lua_newtable(L);
+    for (size_t k = 0; k < sizeof CLEAR_BITS / sizeof CLEAR_BITS[0]; k++) {
+      if (!(c->bits & CLEAR_BITS[k].bit)) continue;
+      lua_pushboolean(L, 1);
+      lua_setfield(L, -2, CLEAR_BITS[k].name);
+    }
+    lua_setfield(L, -2, "bits");
+    lua_pushinteger(L, (lua_Integer)c->draws_before);
+    lua_setfield(L, -2, "draws_before");
+    lua_createtable(L, 4, 0);
+    for (int j = 0; j < 4; j++) {
+      lua_pushboolean(L, c->color_writemask[j]);
+      lua_rawseti(L, -2, j + 1);
+    }
+    lua_setfield(L, -2, "GL_COLOR_WRITEMASK");
+    lua_pushboolean(L, c->depth_writemask);
+    lua_setfield(L, -2, "GL_DEPTH_WRITEMASK");
+    lua_pushinteger(L, (lua_Integer)(GLuint)c->stencil_writemask);
+    lua_setfield(L, -2, "GL_STENCIL_WRITEMASK");
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "clears");
+  lua_pushboolean(L, t->clears_truncated);
+  lua_setfield(L, -2, "clears_truncated");
 }
 
 void trace_push(lua_State *L, const Trace *t)
@@ -378,6 +454,7 @@ void trace_push(lua_State *L, const Trace *t)
   lua_setfield(L, -2, "draws");
   lua_pushboolean(L, t->truncated);
   lua_setfield(L, -2, "truncated");
+  push_clears(L, t);
 }
 
 static int frame_trace(lua_State *L)
