@@ -4,13 +4,13 @@ include config.mk
 
 COMMON_SRC = \
   $(sort $(wildcard bindings/*.c)) \
-  core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
+  core/camera.c core/gl_defaults.c core/image_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
   core/backends/backend_choice.c core/backends/backend_exe.c
 HEADLESS_SRC = core/main.c core/surface_fbo.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c \
-  core/backends/backend_glut.c core/keep.c
+  core/window_shot.c core/backends/backend_glut.c core/keep.c
 
 COMMON_OBJ = $(COMMON_SRC:%.c=build/obj/%.o)
 HEADLESS_OBJ = $(HEADLESS_SRC:%.c=build/obj/%.o)

@@ -42,7 +42,5 @@ void resync_matrix_state(lua_State *L, BindState *B)
 
 void bind_register(lua_State *L, const luaL_Reg *funcs)
 {
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, funcs);
 }
