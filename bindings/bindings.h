@@ -27,6 +27,10 @@
 #define MAX_LIST_ITEMS (1 << 22)
 
 typedef struct Trace Trace;
+/* State the grader can force for the draws it keeps (BindState.draw_force). */
+enum { FORCE_STENCIL_TEST, FORCE_DEPTH_TEST, FORCE_BLEND, FORCE_CULL_FACE, FORCE_COLOR_WRITEMASK,
+       FORCE_DEPTH_WRITEMASK, DRAW_FORCE_N };
+enum { DRAW_AS_SCRIPT, DRAW_FORCE_OFF, DRAW_FORCE_ON };
 typedef struct ListGraph ListGraph;
 
 typedef enum { PHASE_LOAD, PHASE_INIT, PHASE_DISPLAY, PHASE_CALLBACK } Phase;
@@ -99,6 +103,14 @@ typedef struct BindState {
   int draw_count;
   int draw_limit;           /* step mode: draws past this are skipped; <0 = all */
   int skipping;             /* inside a skipped glBegin/glEnd */
+  /* The grader's isolated renders: only the draws marked in draw_only
+   * (0-based frame indices, ndraw_only of them) are drawn, each with the
+   * state in draw_force set for it and put back after it. */
+  const unsigned char *draw_only;
+  int ndraw_only;
+  unsigned char draw_force[DRAW_FORCE_N];  /* DRAW_AS_SCRIPT (0), DRAW_FORCE_OFF or DRAW_FORCE_ON */
+  GLboolean forced_saved[DRAW_FORCE_N][4];
+  int forced;               /* a draw in progress has its state forced */
   Trace *trace;             /* NULL unless the caller asked for a trace */
 
   /* Teaching warnings: some once per scene (the `warned` bits), all
@@ -186,8 +198,12 @@ void bind_warn_at(BindState *B, const char *source, int line, const char *msg);
 /* }====== */
 
 /* {====== draws (gl_draw.c): counted for step mode and the trace */
+
 int draw_begin(lua_State *L);  /* 0: skip this draw */
 void draw_end(lua_State *L, const char *call);
+/* The grader's forced state (draw_force) around one draw or glClear. */
+void force_state(BindState *B);
+void unforce_state(BindState *B);
 /* A glClear, into the trace when one is recorded. */
 void draw_trace_clear(lua_State *L, GLbitfield bits);
 /* }====== */

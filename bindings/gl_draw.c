@@ -241,20 +241,66 @@ static void warn_draw_state(lua_State *L)
 
 /* }====== */
 
+static const GLenum FORCE_CAP[DRAW_FORCE_N] = {GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, 0, 0};
+
+/* The grader's forced state for one draw (or glClear, which honours the
+ * write masks), the script's saved to put back. */
+void force_state(BindState *B)
+{
+  for (int i = 0; i < DRAW_FORCE_N; i++) {
+    if (B->draw_force[i] == DRAW_AS_SCRIPT) continue;
+    GLboolean want = B->draw_force[i] == DRAW_FORCE_ON;
+    GLboolean *saved = B->forced_saved[i];
+    if (FORCE_CAP[i]) {
+      saved[0] = glIsEnabled(FORCE_CAP[i]);
+      if (want) glEnable(FORCE_CAP[i]);
+      else glDisable(FORCE_CAP[i]);
+    } else if (i == FORCE_COLOR_WRITEMASK) {
+      glGetBooleanv(GL_COLOR_WRITEMASK, saved);
+      glColorMask(want, want, want, want);
+    } else {
+      glGetBooleanv(GL_DEPTH_WRITEMASK, saved);
+      glDepthMask(want);
+    }
+    B->forced = 1;
+  }
+}
+
+void unforce_state(BindState *B)
+{
+  if (!B->forced) return;
+  B->forced = 0;
+  for (int i = 0; i < DRAW_FORCE_N; i++) {
+    if (B->draw_force[i] == DRAW_AS_SCRIPT) continue;
+    const GLboolean *saved = B->forced_saved[i];
+    if (FORCE_CAP[i]) {
+      if (saved[0]) glEnable(FORCE_CAP[i]);
+      else glDisable(FORCE_CAP[i]);
+    } else if (i == FORCE_COLOR_WRITEMASK) {
+      glColorMask(saved[0], saved[1], saved[2], saved[3]);
+    } else {
+      glDepthMask(saved[0]);
+    }
+  }
+}
+
 int draw_begin(lua_State *L)
 {
   BindState *B = bind_state(L);
   if (B->in_list && B->list_mode == GL_COMPILE) return 1;  /* compiled, not drawn */
   int index = B->draw_count++;
   if (B->draw_limit >= 0 && index >= B->draw_limit) return 0;
+  if (B->draw_only && (index >= B->ndraw_only || !B->draw_only[index])) return 0;
   warn_draw_state(L);
   if (B->trace) trace_before_draw(B->trace);
+  force_state(B);
   return 1;
 }
 
 static void draw_record(lua_State *L, const char *call, GLenum primitive)
 {
   BindState *B = bind_state(L);
+  unforce_state(B);
   if (!B->trace || (B->in_list && B->list_mode == GL_COMPILE)) return;
   if (B->draw_limit >= 0 && B->draw_count > B->draw_limit) return;
   TraceDraw *d = trace_after_draw(B->trace);

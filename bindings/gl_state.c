@@ -88,15 +88,19 @@ static int l_glClear(lua_State *L)
 {
   CALL("glClear", 1);
   GLbitfield bits = (GLbitfield)bits_check(L, 1, K_CLEAR_BIT);
-  glClear(bits);
-  gl_check(L, "glClear");
   BindState *B = bind_state(L);
+  /* The trace records the script's masks, not the forced ones. */
+  draw_trace_clear(L, bits);
+  int compiling = B->in_list && B->list_mode == GL_COMPILE;
+  if (!compiling) force_state(B);
+  glClear(bits);
+  if (!compiling) unforce_state(B);
+  gl_check(L, "glClear");
   if (!(B->in_list && B->list_mode == GL_COMPILE)) {  /* for the stencil-not-cleared warning */
     B->cleared_bits |= bits;
     caller_line(L, &B->clear_pos);
     if (B->phase != PHASE_DISPLAY && (bits & GL_STENCIL_BUFFER_BIT)) B->stencil_kept = 1;
   }
-  draw_trace_clear(L, bits);
   return 0;
 }
 

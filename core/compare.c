@@ -7,7 +7,9 @@
  * opts: threshold (3 levels), slack (1 px), allowed (0.001: the fraction of
  * failing pixels that still passes), buffer ("color" | "stencil"),
  * stencil ("exact" | "mask": zero against non-zero, so another reference
- * value still passes), ignore_alpha (true), region {x0, y0, x1, y1}. */
+ * value still passes), ignore_alpha (true), region {x0, y0, x1, y1},
+ * within = FRAME with within_stencil = "nonzero" | "zero": only the pixels
+ * where FRAME's stencil is (non-)zero, e.g. on or off a marked floor. */
 #include "compare.h"
 #include "frame.h"
 
@@ -67,6 +69,13 @@ CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOption
   int y1 = o->region[3] < a->height ? o->region[3] : a->height - 1;
   for (int y = y0; y <= y1; y++)
     for (int x = x0; x <= x1; x++) {
+      if (o->mask) {
+        size_t m = (size_t)y * (size_t)a->width + (size_t)x;
+        if ((o->mask->stencil[m] != 0) != o->mask_nonzero) {
+          if (diff_out) memset(diff_out->rgba + m * 4, 255, 4);  /* left out: white */
+          continue;
+        }
+      }
       int d1 = 0, d2 = 0;
       int k1 = classify(&c, a, b, x, y, &d1);
       /* The direct test is symmetric: only a pixel saved by the slack one way
@@ -159,6 +168,21 @@ int l_compare(lua_State *L)
       }
       if (o.region[0] < 0) o.region[0] = 0;
       if (o.region[1] < 0) o.region[1] = 0;
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, 3, "within") != LUA_TNIL) {
+      o.mask = frame_check(L, -1);
+      o.mask_nonzero = 1;
+      if (!o.mask->stencil)
+        luaL_error(L, "compare: within needs a frame with a stencil buffer (GLUT_STENCIL)");
+      if (o.mask->width != a->width || o.mask->height != a->height)
+        luaL_error(L, "compare: within is %dx%d, the frames %dx%d", o.mask->width, o.mask->height, a->width, a->height);
+    }
+    lua_pop(L, 1);  /* the frame stays referenced by opts */
+    if (lua_getfield(L, 3, "within_stencil") != LUA_TNIL) {
+      const char *m = luaL_checkstring(L, -1);
+      if (strcmp(m, "zero") == 0) o.mask_nonzero = 0;
+      else if (strcmp(m, "nonzero") != 0) luaL_error(L, "compare: within_stencil is 'nonzero' or 'zero', not '%s'", m);
     }
     lua_pop(L, 1);
   }

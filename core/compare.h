@@ -9,6 +9,10 @@ typedef struct {
   int threshold, slack, stencil_mask, ignore_alpha, use_stencil;
   double allowed;
   int region[4];
+  /* Only the pixels where mask's stencil is non-zero (mask_nonzero) or
+   * zero: a region shaped like what a frame marked. NULL: every pixel. */
+  const Frame *mask;
+  int mask_nonzero;
 } CompareOptions;
 
 typedef struct {

@@ -205,6 +205,62 @@ static void get_path(lua_State *L, int t, RenderRequest *req)
   lua_pop(L, 1);
 }
 
+/* only = {i, ...}: draw only these draws of each frame (1-based, as the
+ * trace numbers them); force = {GL_STENCIL_TEST = false, ...}: the state
+ * each of them is drawn with. For the grader's per-step renders. */
+static const char *const FORCE_NAMES[DRAW_FORCE_N] = {
+  "GL_STENCIL_TEST", "GL_DEPTH_TEST", "GL_BLEND", "GL_CULL_FACE", "GL_COLOR_WRITEMASK", "GL_DEPTH_WRITEMASK",
+};
+
+static unsigned char *get_only(lua_State *L, int t, RenderRequest *req)
+{
+  int type = lua_getfield(L, t, "only");
+  unsigned char *only = NULL;
+  if (type != LUA_TNIL) {
+    if (type != LUA_TTABLE) luaL_error(L, "render: only must be a list of draw numbers");
+    lua_Integer n = luaL_len(L, -1), top = 0;
+    for (lua_Integer i = 1; i <= n; i++) {
+      lua_geti(L, -1, i);
+      int ok;
+      lua_Integer k = lua_tointegerx(L, -1, &ok);
+      if (!ok || k < 1 || k > (1 << 24)) luaL_error(L, "render: only[%I] must be a draw number in 1..%d", i, 1 << 24);
+      if (k > top) top = k;
+      lua_pop(L, 1);
+    }
+    /* A userdata left on l_render's stack: the GC frees it, even when a
+     * later option raises, and not before render_run is done with it. */
+    only = lua_newuserdatauv(L, (size_t)top + 1, 0);
+    memset(only, 0, (size_t)top + 1);
+    for (lua_Integer i = 1; i <= n; i++) {
+      lua_geti(L, -2, i);
+      only[lua_tointeger(L, -1) - 1] = 1;
+      lua_pop(L, 1);
+    }
+    lua_remove(L, -2);
+    req->scene.draw_only = only;
+    req->scene.ndraw_only = (int)top;
+  } else {
+    lua_pop(L, 1);
+  }
+  if (lua_getfield(L, t, "force") != LUA_TNIL) {
+    if (!lua_istable(L, -1)) luaL_error(L, "render: force must be a table {GL_STENCIL_TEST = false, ...}");
+    lua_pushnil(L);
+    while (lua_next(L, -2)) {
+      const char *k = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+      int found = -1;
+      for (int i = 0; k && i < DRAW_FORCE_N; i++)
+        if (strcmp(k, FORCE_NAMES[i]) == 0) found = i;
+      if (found < 0 || !lua_isboolean(L, -1))
+        luaL_error(L, "render: force takes GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, "
+                   "GL_COLOR_WRITEMASK or GL_DEPTH_WRITEMASK = true or false");
+      req->scene.draw_force[found] = lua_toboolean(L, -1) ? DRAW_FORCE_ON : DRAW_FORCE_OFF;
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
+  return only;
+}
+
 static int l_render(lua_State *L)
 {
   FrameSink sink = {L, 2};
@@ -219,6 +275,7 @@ static int l_render(lua_State *L)
     req.scene.has_target = opt_vec3_field(L, 2, "target", req.scene.target, "render", 1);
     req.frames = (int)get_int(L, 2, "frames", 1, 1, MAX_FRAMES);
     get_path(L, 2, &req);
+    get_only(L, 2, &req);
     req.time = get_num(L, 2, "time", 0);
     req.scene.trace = get_bool(L, 2, "trace");
     req.scene.draw_limit = (int)get_int(L, 2, "draws", -1, -1, 1 << 30);

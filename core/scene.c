@@ -213,6 +213,9 @@ Scene *scene_new(const SceneOptions *o)
   s->bind.warn = o->warn;
   s->bind.warn_ud = o->warn_ud;
   s->bind.draw_limit = o->draw_limit;
+  s->bind.draw_only = o->draw_only;
+  s->bind.ndraw_only = o->ndraw_only;
+  memcpy(s->bind.draw_force, o->draw_force, sizeof s->bind.draw_force);
   camera_default(&s->camera);
   s->script_camera = s->camera;
   s->L = sandbox_new(&s->opt.budget, o->trusted);

@@ -38,6 +38,11 @@ typedef struct {
   Budget budget;               /* limits; zeros take the defaults */
   int trace;                   /* record the per-draw trace of each frame */
   int draw_limit;              /* step mode: draws past this are skipped; <0 = all */
+  /* The grader's isolated renders (BindState.draw_only, draw_force): the
+   * caller owns draw_only. */
+  const unsigned char *draw_only;
+  int ndraw_only;
+  unsigned char draw_force[DRAW_FORCE_N];
   int reuse_context;           /* may render in a kept context, reset to defaults */
   WarnFn warn; void *warn_ud;
   PrintFn print; void *print_ud;

@@ -84,29 +84,29 @@ end
 local EXPECT = {
   ok_stencil_ref = "ok", ok_always = "ok", ok_multmatrix = "ok", ok_scaled = "ok", ok_reset_order = "ok",
   ok_display_list = "ok", ok_triangles = "ok", ok_stencil_less = "ok", ok_front_face = "ok", ok_incr = "ok",
-  bug_no_stencil_on_reflection = {hint = "reflection_confined",
+  bug_no_stencil_on_reflection = {step = 3, hint = "reflection_confined",
     text = "Your reflection (drawCube() at line 89) is drawn without the stencil test, so it shows outside the " ..
            "floor and from below: call glEnable(GL_STENCIL_TEST) and glStencilFunc(GL_EQUAL, 1, 3) before it.",
     lab = "Your reflected cube (drawCube() at line 89) is drawn without the stencil test, so it shows outside the floor"},
-  bug_no_cull = {hint = "marking_culls", text = "draws the floor with culling off"},
-  bug_color_mask = {hint = "color_mask_restored", text = "glColorMask is still off after your stencil pass"},
-  bug_depth_test = {hint = "depth_test_restored", text = "The depth test is off when drawCube() at line 89"},
-  bug_wrong_axis = {hint = "reflection_placed", text = "is not where the mirror image belongs: it spans y ="},
-  bug_stencil_left_on = {hint = "stencil_off_after_reflection", text = "The stencil test is still on when"},
-  bug_no_blend = {hint = "blend_over_reflection", text = "is drawn over your reflection without blending, so it hides",
+  bug_no_cull = {step = 3, hint = "marking_culls", text = "draws the floor with culling off"},
+  bug_color_mask = {step = 3, hint = "color_mask_restored", text = "glColorMask is still off after your stencil pass"},
+  bug_depth_test = {step = 3, hint = "depth_test_restored", text = "The depth test is off when drawCube() at line 89"},
+  bug_wrong_axis = {step = 1, hint = "reflection_placed", text = "is not where the mirror image belongs: it spans y ="},
+  bug_stencil_left_on = {step = 4, hint = "stencil_off_after_reflection", text = "The stencil test is still on when"},
+  bug_no_blend = {step = 2, hint = "blend_over_reflection", text = "is drawn over your reflection without blending, so it hides",
                   lab = "is drawn over your reflected cube without blending, so it hides"},
-  bug_blend_factors = {hint = "blend_over_reflection",
+  bug_blend_factors = {step = 2, hint = "blend_over_reflection",
     text = "blends with glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)"},
   bug_no_reflection = {hint = "has_reflection", text = "Your scene has no mirrored draw"},
-  bug_marking_draws_color = {hint = "marking_writes_no_color", text = "also draws into the colour buffer"},
+  bug_marking_draws_color = {step = 3, hint = "marking_writes_no_color", text = "also draws into the colour buffer"},
   -- Bugs only a later frame shows: each view's first frame comes from another camera.
-  bug_no_stencil_clear = {hint = "buffers_cleared", text = "Your glClear at line 64 does not clear the stencil buffer " ..
+  bug_no_stencil_clear = {step = 3, hint = "stencil_cleared", text = "Your glClear at line 64 does not clear the stencil buffer " ..
     "(it has no GL_STENCIL_BUFFER_BIT), so each frame starts with the stencil marks of the frame before"},
-  bug_no_depth_clear = {hint = "buffers_cleared", text = "Your glClear at line 64 does not clear the depth buffer " ..
+  bug_no_depth_clear = {step = 1, hint = "depth_cleared", text = "Your glClear at line 64 does not clear the depth buffer " ..
     "(it has no GL_DEPTH_BUFFER_BIT), so each frame is depth-tested against the depths the frame before left"},
-  bug_stencil_mask_left_off = {hint = "buffers_cleared", text = "Your glClear at line 65 asks for the stencil buffer, " ..
+  bug_stencil_mask_left_off = {step = 3, hint = "stencil_cleared", text = "Your glClear at line 65 asks for the stencil buffer, " ..
     "but glStencilMask(0) is still in force from the frame before"},
-  bug_floor_before_reflection = {hint = "blend_over_reflection",
+  bug_floor_before_reflection = {step = 2, hint = "blend_over_reflection",
     text = "The floor is not drawn over your reflection after it", lab = "The floor is not drawn over your reflected cube"},
   err_syntax = {reason = "err_syntax.lua:62: ')' expected near ';'", graded = false, status = "ungradable"},
   err_runtime = {reason = "err_runtime.lua:94: attempt to call a nil value (global 'drawFlor'); did you mean drawFloor?",
@@ -274,10 +274,10 @@ describe("glsandbox grade with the lab's spec", function()
     for _, n in ipairs(subset) do
       local r = results(out, n)
       assert.are.equal("number", type(r.score))
-      assert.are.equal(16, r.max_score)
+      assert.are.equal(19, r.max_score)
       assert.are.equal("number", type(r.execution_time))
       assert.are.equal("string", type(r.output))
-      assert.are.equal(15, #r.tests)
+      assert.are.equal(18, #r.tests)
       for _, t in ipairs(r.tests) do
         assert.are.equal("string", type(t.name))
         assert.are.equal("number", type(t.score))
@@ -293,19 +293,43 @@ describe("glsandbox grade with the lab's spec", function()
     assert.is_true(status_seen.passed and status_seen.failed)
   end)
 
-  it("gives correct variants 16/16 and takes points from every buggy one, step by step", function()
+  it("gives correct variants 19/19 and takes points from every buggy one, step by step", function()
     for _, n in ipairs(subset) do
       local r = results(out, n)
       if EXPECT[n] == "ok" then
-        assert.are.equal(16, r.score, n .. ": " .. r.output)
+        assert.are.equal(19, r.score, n .. ": " .. r.output)
       else
-        assert.is_true(r.score < 16, n)
+        assert.is_true(r.score < 19, n)
         assert.is_true(find(r.output, EXPECT[n].lab or EXPECT[n].text), n .. ": " .. r.output)
       end
     end
     -- The lab as handed out scores least, the lab's step 3 more.
     assert.is_true(results(out, "lab").score < results(out, "step3_stencil").score)
-    assert.is_true(results(out, "step3_stencil").score < 16)
+    assert.is_true(results(out, "step3_stencil").score < 19)
+  end)
+
+  it("takes from a one-mistake variant only the points of its own step, with that step's hint", function()
+    local steps_seen = {}
+    for _, n in ipairs(subset) do
+      local e = EXPECT[n]
+      if type(e) == "table" and e.step then
+        local r = results(out, n)
+        local group = "Step " .. e.step .. ":"
+        local lost = 0
+        for _, t in ipairs(r.tests) do
+          if t.status == "failed" then
+            lost = lost + t.max_score
+            assert.are.equal(group, t.name:sub(1, #group), n .. " lost points in " .. t.name)
+          end
+        end
+        assert.are.equal(19 - lost, r.score, n)
+        assert.is_true(lost > 0, n)
+        local said = r.output:match("What your code does:\n(.*)")
+        assert.is_true(said ~= nil and find(said, EXPECT[n].lab or EXPECT[n].text), n .. ": " .. r.output)
+        steps_seen[e.step] = (steps_seen[e.step] or 0) + 1
+      end
+    end
+    for step = 1, 4 do assert.is_true((steps_seen[step] or 0) > 0, "no one-mistake variant for step " .. step) end
   end)
 
   it("scores an unmet requirement as failed, not as a free pass", function()
@@ -558,9 +582,9 @@ describe("the Gradescope autograder folder", function()
       q(EXE), q(AUTOGRADER .. "/run_autograder")))
     assert.are.equal(0, code, err)
     local r = json.decode(read(root .. "/results/results.json"))
-    assert.are.equal(13, r.score)
-    assert.are.equal(16, r.max_score)
-    assert.are.equal(15, #r.tests)
+    assert.are.equal(16, r.score)
+    assert.are.equal(19, r.max_score)
+    assert.are.equal(18, #r.tests)
     assert.is_true(find(r.output, "draws the floor with culling off"))
   end)
 
@@ -629,7 +653,7 @@ end
     assert.are.equal(1, results(dir .. "/out", "ref").score)
     local stale = results(dir .. "/out", "stale")
     assert.are.equal(0, stale.score)
-    assert.are.equal("buffers_cleared", stale.hints[1].id)
+    assert.are.equal("depth_cleared", stale.hints[1].id)
     assert.is_true(find(stale.hints[1].message, "does not clear the depth buffer"), stale.hints[1].message)
     -- frames = 1 grades the first frame only, where the bug can't show;
     -- frames and path must agree.
@@ -645,6 +669,59 @@ end
       q(dir .. "/out2"), q(SOLUTION)))
     assert.are.equal(2, code)
     assert.is_true(find(err, "views[1]: frames = 3, but the path has 1 cameras"), err)
+    rm_rf(dir)
+  end)
+end)
+
+describe("one step's draws on their own", function()
+  local gs = require "glsandbox"
+  local function o(extra)
+    local t = {size = 64, eye = {0, 3, 5}, target = {0, 0, 0}, trace = true}
+    for k, v in pairs(extra or {}) do t[k] = v end
+    return t
+  end
+  local function blue(f) return (f:count{where = function(r, _, b) return b > 200 and r < 100 end}) end
+
+  it("draws only the draws asked for, with the state forced for them and the script's in the trace", function()
+    local draws = assert(gs.render(SOLUTION, o())):trace().draws
+    assert.is_true(draws[2].modelview_determinant < 0)   -- the reflected cube
+    local alone = assert(gs.render(SOLUTION, o{only = {2}}))
+    assert.are.equal(0, blue(alone))                      -- nothing marked: the stencil test hides it
+    local forced = assert(gs.render(SOLUTION, o{only = {2}, force = {GL_STENCIL_TEST = false}}))
+    assert.is_true(blue(forced) > 0)
+    assert.are.equal(1, #forced:trace().draws)
+    assert.is_true(forced:trace().draws[1].state.GL_STENCIL_TEST)
+    local _, err = pcall(gs.render, SOLUTION, o{only = {2}, force = {GL_FOG = false}})
+    assert.is_true(find(tostring(err), "force takes GL_STENCIL_TEST"), tostring(err))
+  end)
+
+  it("compares within the pixels a frame's stencil marks, or off them", function()
+    local ref = assert(gs.render(SOLUTION, {size = 64, eye = {5, 0.4, 0}, target = {0, 0, 0}}))
+    local bug = assert(gs.render(CORPUS .. "/bug_no_stencil_on_reflection.lua",
+      {size = 64, eye = {5, 0.4, 0}, target = {0, 0, 0}}))
+    assert.is_false(gs.compare(bug, ref).passed)
+    assert.is_true(gs.compare(bug, ref, {within = ref, within_stencil = "nonzero"}).passed)
+    local off = gs.compare(bug, ref, {within = ref, within_stencil = "zero"})
+    assert.is_false(off.passed)
+    assert.are.equal(64 * 64 - ref:count{where = function(_, _, _, _, x, y) return ref:stencil(x, y) ~= 0 end},
+      off.compared)
+  end)
+
+  it("names the field of a bad draws, force or within in a spec", function()
+    local dir = tmpdir()
+    for _, case in ipairs({
+      {"draws = 'floor'", "draws: no draws called 'floor' (one of: after_reflection, blended, mirrored, stencil_pass)"},
+      {"draws = 'mirrored', force = {GL_FOG = true}", "force takes GL_STENCIL_TEST"},
+      {"force = {GL_BLEND = true}", "force is for a test that renders some draws on their own (draws =)"},
+      {"within = 'floor'", "within must be 'marked' or 'unmarked', not 'floor'"},
+    }) do
+      write(dir .. "/spec.lua", "return {views = {{name = 'v', elevation = 30}}, tests = {{name = 't', view = 'v', " ..
+        case[1] .. "}}}\n")
+      local code, _, err = grade(("--reference %s --spec %s --out %s %s"):format(q(SOLUTION), q(dir .. "/spec.lua"),
+        q(dir .. "/out"), q(SOLUTION)))
+      assert.are.equal(2, code)
+      assert.is_true(find(err, "spec.lua: tests[1]: " .. case[2]) or find(err, case[2]), err)
+    end
     rm_rf(dir)
   end)
 end)

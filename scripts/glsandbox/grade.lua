@@ -287,6 +287,28 @@ function M.main(args)
       views.check_camera(info, raw, opts.reference)
     end
   end
+  for _, t in ipairs(spec.tests) do
+    if t.within and ref_frames[t.view].stencil_bits == 0 then
+      return usage_exit("%s: the test '%s' compares within = '%s', the reference's stencil marks, but the reference " ..
+        "has no stencil buffer (GLUT_STENCIL)", opts.spec, t.name, t.within)
+    end
+  end
+  -- The reference's renders of one step's draws on their own, for the
+  -- tests that ask for them.
+  local ref_isolated = {}
+  for _, t in ipairs(spec.tests) do
+    if t.draws then
+      local key = run.isolated_key(t)
+      if not ref_isolated[key] then
+        local frame, e = run.render_isolated(opts.reference, view_by_name[t.view], t, ref_trace, render)
+        if not frame then
+          report.script_error(e)
+          return usage_exit("the reference %s fails rendering the draws of the test '%s'", opts.reference, t.name)
+        end
+        ref_isolated[key] = frame
+      end
+    end
+  end
   report.warnings(info.warnings)
 
   local rctx = {words = spec.words, plane = info}
@@ -321,7 +343,7 @@ function M.main(args)
   end
 
   local ctx = {spec = spec, views = placed, view_by_name = view_by_name, plane = info,
-               reference = {frames = ref_frames, trace = ref_trace}, hint_rules = hint_rules,
+               reference = {frames = ref_frames, trace = ref_trace, isolated = ref_isolated}, hint_rules = hint_rules,
                render = render, format = format, out_dir = out_dir}
 
   -- The submissions the grader itself failed on, by index.

@@ -58,9 +58,14 @@ local function needs_stencil_pass(s, _, ctx)
     "{floor} with the stencil test on and glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)", ctx)
 end
 
-local function needs_both(s, r, ctx)
+-- The stencil test used at all (a stencil mask left off can stop the
+-- marking, yet the test is there to be left on).
+local function needs_stencil_use(s, r, ctx)
   local ok, message = needs_reflection(s, r, ctx)
   if not ok then return ok, message end
+  for _, d in ipairs(s.draws) do
+    if d.state.GL_STENCIL_TEST then return true end
+  end
   return needs_stencil_pass(s, r, ctx)
 end
 
@@ -83,16 +88,6 @@ local STALE = {
 local MASK_CALL = {stencil = "glStencilMask(0xFF)", depth = "glDepthMask(GL_TRUE)"}
 local MASK_OFF = {stencil = "glStencilMask(0)", depth = "glDepthMask(GL_FALSE)"}
 
--- The buffers the reference clears before its first draw that the
--- student's frame does not: the bug shows only from the second frame on.
-local function cleared_buffers(r)
-  local list = {}
-  for _, b in ipairs({"depth", "stencil"}) do
-    if r:clear_of(b) == "cleared" then list[#list + 1] = b end
-  end
-  return list
-end
-
 -- A buffer no draw of the frame reads can stay stale harmlessly (the lab
 -- before its stencil step).
 local READS = {
@@ -100,30 +95,32 @@ local READS = {
   depth = function(d) return d.state.GL_DEPTH_TEST end,
 }
 
-rule {
-  id = "buffers_cleared",
-  applies = function(r) return #cleared_buffers(r) > 0 end,
-  check = function(s, r, ctx)
-    for _, b in ipairs(cleared_buffers(r)) do
-      local how, c = s:clear_of(b)
-      if #s:select(READS[b]) == 0 then how = "cleared" end
-      local bit = T.BUFFERS[b].bit
+-- Does the frame clear `buffer` before it draws, as the reference does? A
+-- buffer left uncleared shows only from the second frame on.
+local function cleared_rule(buffer)
+  local bit = T.BUFFERS[buffer].bit
+  return rule {
+    id = buffer .. "_cleared",
+    applies = function(r) return r:clear_of(buffer) == "cleared" end,
+    check = function(s, _, ctx)
+      local how, c = s:clear_of(buffer)
+      if how == "cleared" or #s:select(READS[buffer]) == 0 then return true end
       if how == "no_clear" then
         return false, fill(("display() calls no glClear before it draws, so the %s buffer is never cleared and " ..
           "%s. Start display() with glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)")
-          :format(b, STALE[b]), ctx)
+          :format(buffer, STALE[buffer]), ctx)
       elseif how == "not_asked" then
         return false, fill(("%s does not clear the %s buffer (it has no %s), so %s. Add %s to it")
-          :format(s:where_clear(c), b, bit, STALE[b], bit), ctx)
-      elseif how == "masked" then
-        return false, fill(("%s asks for the %s buffer, but %s is still in force from the frame before and " ..
-          "glClear writes only what the mask lets through, so %s. Call %s again before the glClear (or at the " ..
-          "end of display())"):format(s:where_clear(c), b, MASK_OFF[b], STALE[b], MASK_CALL[b]), ctx)
+          :format(s:where_clear(c), buffer, bit, STALE[buffer], bit), ctx)
       end
-    end
-    return true
-  end,
-}
+      return false, fill(("%s asks for the %s buffer, but %s is still in force from the frame before and " ..
+        "glClear writes only what the mask lets through, so %s. Call %s again before the glClear (or at the " ..
+        "end of display())"):format(s:where_clear(c), buffer, MASK_OFF[buffer], STALE[buffer], MASK_CALL[buffer]), ctx)
+    end,
+  }
+end
+cleared_rule("depth")
+cleared_rule("stencil")
 
 rule {
   id = "has_reflection",
@@ -193,7 +190,7 @@ rule {
         local where = s:where(d)
         if not marked then
           -- A stencil mask left off from the frame before stops the marking
-          -- too: buffers_cleared names that cause.
+          -- too: stencil_cleared names that cause.
           if s:clear_of("stencil") == "masked" then return true end
           return false, fill(("nothing marks the stencil buffer before your {reflection} (%s), so no stencil " ..
             "test can keep it on the {floor}: draw the {floor} first with the stencil test on and " ..
@@ -298,7 +295,7 @@ rule {
 
 rule {
   id = "stencil_off_after_reflection",
-  requires = needs_both,
+  requires = needs_stencil_use,
   applies = function(r)
     local after, marked = r:after_reflection(), r:marked_value() or 1
     return #after > 0 and (all(after, function(d) return everywhere(d, marked) end))

@@ -16,6 +16,7 @@ local grade_hints = require "glsandbox.grade_hints"
 local M = {}
 
 local RED = {255, 0, 0}
+local WITHIN = {marked = "nonzero", unmarked = "zero"}
 
 local function copy(t)
   local out = {}
@@ -119,7 +120,7 @@ local WHAT = {
   depth = "differ from the reference's depth by more than the tolerance",
 }
 
-local function image_test(test, view, mine, ref, ctx, out_dir)
+local function image_test(test, view, mine, ref, ctx, out_dir, mask)
   local r = {passed = false}
   local w, h = ref.width, ref.height
   local cmp
@@ -129,7 +130,7 @@ local function image_test(test, view, mine, ref, ctx, out_dir)
       return r
     end
     cmp = gs.compare(mine, ref, {buffer = "stencil", stencil = "mask", slack = test.slack, allowed = test.allowed,
-                                 region = test.region})
+                                 region = test.region, within = mask, within_stencil = mask and WITHIN[test.within]})
     cmp = apply_ignore(test, cmp, w, h)
   elseif test.kind == "depth" then
     if mine.depth_bits == 0 then
@@ -139,7 +140,7 @@ local function image_test(test, view, mine, ref, ctx, out_dir)
     cmp = compare_depth(mine, ref, test)
   else
     cmp = gs.compare(mine, ref, {threshold = test.threshold, slack = test.slack, allowed = test.allowed,
-                                 region = test.region})
+                                 region = test.region, within = mask, within_stencil = mask and WITHIN[test.within]})
     cmp = apply_ignore(test, cmp, w, h)
   end
   r.passed = cmp.passed
@@ -157,6 +158,7 @@ local function image_test(test, view, mine, ref, ctx, out_dir)
     lines[#lines] = lines[#lines] .. (" %d more match only within %d px."):format(cmp.slack_saved, test.slack or 1)
   end
   if test.message then lines[#lines + 1] = test.message end
+  if test.draws then lines[#lines + 1] = M.isolated_words(test) end
   if cmp.diff then
     local ok, err = pcall(function()
       local pic = gs.triptych(mine, ref, cmp.diff)
@@ -182,6 +184,47 @@ local function image_test(test, view, mine, ref, ctx, out_dir)
   r.output = table.concat(lines, "\n\n")
   return r
 end
+
+-- {====== one step's draws on their own (a test's `draws`)
+
+-- Tests that render the same draws of the same view with the same state
+-- share the render.
+function M.isolated_key(test)
+  local force = {}
+  for k, v in pairs(test.force or {}) do force[#force + 1] = k .. "=" .. tostring(v) end
+  table.sort(force)
+  local roles = {table.unpack(test.draws)}
+  table.sort(roles)
+  return test.view .. "|" .. table.concat(roles, ",") .. "|" .. table.concat(force, ",")
+end
+
+-- The frame of `script` from `view` with only the draws of the test's
+-- roles in `trace` (the script's own), each with the test's forced state,
+-- through the view's frames and camera path like every other render.
+function M.render_isolated(script, view, test, trace, render)
+  local o = copy(render)
+  o.size, o.eye, o.target, o.time, o.frames, o.path = view.size, view.eye, view.target, view.time, view.frames,
+    view.path
+  o.only = trace:role_indices(test.draws)
+  o.force = test.force
+  return gs.render(script, o)
+end
+
+local ROLE_WORDS = {mirrored = "mirrored draws", stencil_pass = "stencil pass", after_reflection =
+  "draws after the last mirrored one", blended = "blended draws"}
+
+function M.isolated_words(test)
+  local parts = {}
+  for i, r in ipairs(test.draws) do parts[i] = ROLE_WORDS[r] or r end
+  local forced = {}
+  for k, v in pairs(test.force or {}) do forced[#forced + 1] = k .. (v and " on" or " off") end
+  table.sort(forced)
+  local text = "This test draws only your " .. table.concat(parts, " and ")
+  if #forced > 0 then text = text .. ", with " .. table.concat(forced, ", ") end
+  return text .. ", so that a mistake elsewhere in the lab does not count here."
+end
+
+-- }======
 
 local function hint_block(hints)
   if #hints == 0 then return nil end
@@ -296,6 +339,7 @@ function M.grade(job, ctx)
     end
   end
   local hints_md = hint_block(res.hints)
+  local isolated = {}
   for _, t in ipairs(ctx.spec.tests) do
     local r
     if res.reason then
@@ -307,8 +351,25 @@ function M.grade(job, ctx)
         r.output = r.passed and "Passed." or table.concat({r.message or t.message or "This check failed.",
           r.message and t.message or nil}, "\n\n")
       end
+    elseif t.draws then
+      local key = M.isolated_key(t)
+      local view = ctx.view_by_name[t.view]
+      if isolated[key] == nil then
+        local f, e = M.render_isolated(job.script, view, t, s, ctx.render)
+        isolated[key] = f or e
+      end
+      local mine = isolated[key]
+      if type(mine) ~= "userdata" then
+        r = {passed = false, output = "Not graded: this test's render of your draws stopped with an error:\n\n    " ..
+          tostring(mine.message)}
+      else
+        r = image_test(t, view, mine, ctx.reference.isolated[key], ctx, out_dir,
+          t.within and ctx.reference.frames[t.view] or nil)
+      end
+      if not r.passed and hints_md then r.output = r.output .. "\n\n" .. hints_md end
     else
-      r = image_test(t, ctx.view_by_name[t.view], frames[t.view], ctx.reference.frames[t.view], ctx, out_dir)
+      r = image_test(t, ctx.view_by_name[t.view], frames[t.view], ctx.reference.frames[t.view], ctx, out_dir,
+        t.within and ctx.reference.frames[t.view] or nil)
       if not r.passed and hints_md then r.output = r.output .. "\n\n" .. hints_md end
     end
     r.id, r.name, r.group, r.kind, r.view = t.id, t.name, t.group, t.kind, t.view

@@ -29,6 +29,13 @@
 --          message = "what to check", visibility = "after_published"},
 --         {name = "...", view = "below", compare = "stencil", points = 1},  -- as masks
 --         {name = "...", view = "above", compare = "depth", tolerance = 0.001, points = 1},
+--         -- One step's draws on their own (each script's, found in its trace), with some
+--         -- state forced for them, compared where the reference's stencil is (un)marked:
+--         {name = "...", view = "grazing", compare = "color", draws = {"stencil_pass", "mirrored"},
+--          force = {GL_DEPTH_TEST = false}, within = "unmarked"},
+--         -- draws: mirrored, stencil_pass, after_reflection, blended;
+--         -- force: GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_COLOR_WRITEMASK,
+--         --        GL_DEPTH_WRITEMASK = true | false
 --         {name = "...", rule = grade.hints.reflection_confined, points = 2},
 --         {name = "...", rule = function(s, r, ctx) return ok, message end, points = 1},
 --       }},
@@ -47,6 +54,9 @@ local M = {}
 
 M.VISIBILITY = {visible = true, hidden = true, after_due_date = true, after_published = true}
 M.COMPARE = {color = true, stencil = true, depth = true}
+M.FORCE = {GL_STENCIL_TEST = true, GL_DEPTH_TEST = true, GL_BLEND = true, GL_CULL_FACE = true,
+           GL_COLOR_WRITEMASK = true, GL_DEPTH_WRITEMASK = true}
+M.WITHIN = {marked = "nonzero", unmarked = "zero"}
 M.DEFAULT_SIZE = 256
 M.DEFAULT_FRAMES = 2
 M.MAX_PATH = 16   -- core/render.h RENDER_MAX_PATH
@@ -72,7 +82,7 @@ local KNOWN = {
   camera = {eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1},
   group = {name = 1, tests = 1},
   test = {name = 1, view = 1, compare = 1, points = 1, threshold = 1, slack = 1, allowed = 1, region = 1,
-          ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1},
+          ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1, draws = 1, force = 1, within = 1},
 }
 
 local function check_keys(path, where, t, kind)
@@ -244,6 +254,38 @@ local function check_test(path, where, t, spec, view_names, group)
   if t.tolerance ~= nil and out.kind ~= "depth" then fail(path, where, "tolerance is for compare = 'depth'") end
   out.threshold, out.slack, out.allowed, out.tolerance = t.threshold, t.slack, t.allowed, t.tolerance
   if t.region ~= nil then out.region = rect(path, where, t.region, "region") end
+  if t.draws ~= nil then
+    local list = type(t.draws) == "string" and {t.draws} or t.draws
+    local roles = {}
+    for r in pairs(trace.ROLES) do roles[#roles + 1] = r end
+    table.sort(roles)
+    if type(list) ~= "table" or #list == 0 then
+      fail(path, where, "draws must be one of %s, or a list of them", table.concat(roles, ", "))
+    end
+    for _, r in ipairs(list) do
+      if not trace.ROLES[r] then
+        fail(path, where, "draws: no draws called '%s' (one of: %s)", tostring(r), table.concat(roles, ", "))
+      end
+    end
+    out.draws = {table.unpack(list)}
+  end
+  if t.force ~= nil then
+    if not out.draws then fail(path, where, "force is for a test that renders some draws on their own (draws =)") end
+    if type(t.force) ~= "table" then fail(path, where, "force must be a table {GL_STENCIL_TEST = false, ...}") end
+    out.force = {}
+    for k, v in pairs(t.force) do
+      if not M.FORCE[k] or type(v) ~= "boolean" then
+        fail(path, where, "force takes GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_COLOR_WRITEMASK " ..
+          "or GL_DEPTH_WRITEMASK = true or false, not %s = %s", tostring(k), tostring(v))
+      end
+      out.force[k] = v
+    end
+  end
+  if t.within ~= nil then
+    if not M.WITHIN[t.within] then fail(path, where, "within must be 'marked' or 'unmarked', not '%s'", tostring(t.within)) end
+    if out.kind == "depth" then fail(path, where, "within is for colour and stencil compares") end
+    out.within = t.within
+  end
   if t.ignore ~= nil then
     if type(t.ignore) ~= "table" then fail(path, where, "ignore must be a list of {x0, y0, x1, y1}") end
     out.ignore = {}

@@ -216,6 +216,28 @@ function Trace:after_reflection()
   return self:select(function(d) return not M.mirrored(d) end, i + 1)
 end
 
+-- The draws a spec test can render on their own (its `draws`): each
+-- script's own, found in its own trace, so a correct variant drawing them
+-- another way still has them.
+M.ROLES = {
+  mirrored = function(t) return t:mirrored() end,
+  stencil_pass = function(t) return t:stencil_pass() end,
+  after_reflection = function(t) return t:after_reflection() end,
+  blended = function(t) return t:select(function(d) return d.state.GL_BLEND and not M.mirrored(d) end) end,
+}
+
+-- The frame's draw numbers of the draws in any of the roles, in order.
+function Trace:role_indices(roles)
+  local keep = {}
+  for _, r in ipairs(roles) do
+    for _, d in ipairs(M.ROLES[r](self)) do keep[d.index] = true end
+  end
+  local out = {}
+  for i in pairs(keep) do out[#out + 1] = i end
+  table.sort(out)
+  return out
+end
+
 function Trace:box(d)
   return M.box(d, self.to_world)
 end
