@@ -1,4 +1,5 @@
 #include "trace.h"
+#include "pixel_data.h"
 
 #include <stdint.h>
 #include <stdio.h>
@@ -139,10 +140,9 @@ int trace_source(Trace *t, const char *source)
 void trace_before_draw(Trace *t)
 {
   t->vertices = 0;
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
+  pixel_host_read(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
   if (t->has_stencil)
-    glReadPixels(0, 0, t->width, t->height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, t->before_stencil);
+    pixel_host_read(0, 0, t->width, t->height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, t->before_stencil);
 }
 
 static long count_changed(Trace *t, GLenum format, int channels, const unsigned char *before)
@@ -150,7 +150,7 @@ static long count_changed(Trace *t, GLenum format, int channels, const unsigned 
   size_t n = (size_t)t->width * (size_t)t->height * (size_t)channels;
   unsigned char *now = malloc(n);
   if (!now) return -1;
-  glReadPixels(0, 0, t->width, t->height, format, GL_UNSIGNED_BYTE, now);
+  pixel_host_read(0, 0, t->width, t->height, format, GL_UNSIGNED_BYTE, now);
   long changed = 0;
   for (size_t i = 0; i < n; i += (size_t)channels)
     if (memcmp(now + i, before + i, (size_t)channels) != 0) changed++;
@@ -188,6 +188,18 @@ void trace_snapshot(TraceState *s)
   glGetFloatv(GL_CURRENT_COLOR, s->current_color);
   glGetFloatv(GL_MODELVIEW_MATRIX, s->modelview);
   glGetFloatv(GL_PROJECTION_MATRIX, s->projection);
+  s->normalize = glIsEnabled(GL_NORMALIZE);
+  s->rescale_normal = glIsEnabled(GL_RESCALE_NORMAL);
+  s->color_material = glIsEnabled(GL_COLOR_MATERIAL);
+  s->polygon_offset_fill = glIsEnabled(GL_POLYGON_OFFSET_FILL);
+  s->texture_2d = glIsEnabled(GL_TEXTURE_2D);
+  glGetIntegerv(GL_SHADE_MODEL, &s->shade_model);
+  glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &s->polygon_offset_factor);
+  glGetFloatv(GL_POLYGON_OFFSET_UNITS, &s->polygon_offset_units);
+  for (int i = 0; i < 8; i++) {
+    s->light_enabled[i] = glIsEnabled((GLenum)(GL_LIGHT0 + i));
+    glGetLightfv((GLenum)(GL_LIGHT0 + i), GL_POSITION, s->light_position[i]);
+  }
 }
 
 TraceDraw *trace_after_draw(Trace *t)

@@ -189,6 +189,25 @@ local SIGNATURES = {
     {"gluErrorString", "error:integer", "GLU's words for a GL or GLU error code, or nil for an unknown one.", "string|nil"},
     {"gluGetString", "name:integer", "GLU_VERSION or GLU_EXTENSIONS of the libGLU in use.", "string|nil"},
   }},
+  {"Selection and feedback", {
+    {"glSelectBuffer", "size:integer", "Gives GL a host buffer of size values for the hit records of GL_SELECT mode."},
+    {"glFeedbackBuffer", "size:integer type:integer",
+     "Gives GL a host buffer of size values for GL_FEEDBACK mode: GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE or GL_4D_COLOR_TEXTURE."},
+    {"glRenderMode", "mode:integer",
+     "GL_RENDER, GL_SELECT or GL_FEEDBACK. Leaving a mode returns GL's count (-1 on overflow) and the buffer's values as C reads them.",
+     "integer, table"},
+    {"glInitNames", "", "Empties the name stack."},
+    {"glPushName", "name:integer", "Pushes a name for the hit records."},
+    {"glPopName", "", "Pops the top name."},
+    {"glLoadName", "name:integer", "Replaces the top name."},
+    {"glPassThrough", "token:number", "Puts a GL_PASS_THROUGH_TOKEN and token into the feedback."},
+    {"gluPickMatrix", "x:number y:number width:number height:number viewport:integer[]",
+     "Narrows the projection to a pick region around (x, y) in window pixels."},
+    {"gluProject", "objX:number objY:number objZ:number model:number[] proj:number[] viewport:integer[]",
+     "Window coordinates of an object point, or false when GLU fails.", "number|boolean, number, number"},
+    {"gluUnProject", "winX:number winY:number winZ:number model:number[] proj:number[] viewport:integer[]",
+     "Object coordinates of a window point, or false for a singular matrix.", "number|boolean, number, number"},
+  }},
   {"GLUT", {
     {"glutInitDisplayMode", "mode:integer",
      "At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL."},
@@ -472,6 +491,12 @@ local function literal(name, value)
   if type(value) == "boolean" then return tostring(value) end
   if name:match("^GL_") then return ("0x%04X"):format(value) end
   return tostring(value)
+end
+
+-- The image calls' sections, before GLUT's.
+local glut_at = #SIGNATURES
+for k, section in ipairs(require "glsandbox.editor_defs_images") do
+  table.insert(SIGNATURES, glut_at + k - 1, section)
 end
 
 -- Checks that SIGNATURES and the sandbox's functions name the same set.
