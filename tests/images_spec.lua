@@ -145,3 +145,43 @@ describe("pixel operations", function()
     assert.equal(64, frame:count{color = {0, 255, 0}})
   end)
 end)
+
+-- {====== the C twins: each pair renders bit for bit the same frame
+
+local gs = require "glsandbox"
+local temp = require "helpers.temp"
+local TWINS = scene.ROOT .. "/tests/twins"
+local EXACT = {threshold = 0, slack = 0, allowed = 0, ignore_alpha = false}
+local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
+
+local built, build_log
+local function build_twins()
+  if built ~= nil then return built end
+  local log = temp.path("build.log")
+  built = os.execute(("cd %s && make -s -f tests/twins/Makefile >%s 2>&1"):format(q(scene.ROOT), q(log))) == true
+  build_log = scene.read(log) or ""
+  return built
+end
+
+describe("the texture and pixel twins", function()
+  for _, case in ipairs{
+    {"tex_filters", "a checkerboard with each filter and wrap mode, glTexSubImage2D, mipmaps given by level"},
+    {"tex_units", "two units with the combiner, sphere mapping, a cube map of six pixel types, a 3D texture"},
+    {"pixel_ops", "glDrawPixels zoomed and through the pixel store, glReadPixels drawn back, glCopyPixels, glBitmap"},
+  } do
+    local name, what = case[1], case[2]
+    it(name .. ".lua (" .. what .. ") renders bit for bit what " .. name .. ".c renders", function()
+      assert(build_twins(), build_log)
+      local png = temp.path(name .. ".png")
+      assert(os.execute(("TWIN_FRAMES=1 TWIN_OUT=%s %s/build/twins/%s-headless"):format(q(png), q(scene.ROOT), name)) == true)
+      local want = assert(gs.load_png(png))
+      local got, err, extras = gs.render(TWINS .. "/" .. name .. ".lua", {frames = 1})
+      assert(got, err and err.message)
+      assert.same({}, extras.warnings)
+      local r = gs.compare(got, want, EXACT)
+      assert.equal(0, r.mismatched, name .. ": max difference " .. tostring(r.max_diff))
+      local r0, g0, b0 = got:pixel(0, 0)
+      assert(got:count{color = {r0, g0, b0}} < got.width * got.height - 100, name .. " draws more than its clear colour")
+    end)
+  end
+end)
