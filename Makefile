@@ -8,7 +8,7 @@ COMMON_SRC = \
   bindings/list_graph.c bindings/gl_get.c bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
   bindings/glut_callbacks.c bindings/silent.c bindings/glu_util.c bindings/glu_quadric.c bindings/gl_select.c \
   bindings/pixel_data.c bindings/gl_pixels.c bindings/gl_textures.c bindings/textures.c \
-  core/camera.c core/gl_defaults.c core/image_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
+  core/camera.c core/gl_defaults.c core/image_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c core/picture_load.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
   core/backends/backend_choice.c core/backends/backend_exe.c

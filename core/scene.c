@@ -1,6 +1,7 @@
 #include "scene.h"
 #include "gl_defaults.h"
 #include "glu.h"
+#include "picture_load.h"
 #include "../bindings/pixel_data.h"
 
 #include <ctype.h>
@@ -170,6 +171,7 @@ static void open_host_globals(lua_State *L)
   lua_register(L, "camera", l_camera);
   lua_register(L, "print", l_print);
   lua_register(L, "require", l_require);
+  picture_open(L);
   lua_newtable(L);
   lua_setfield(L, LUA_REGISTRYINDEX, "glsandbox.modules");
   lua_newtable(L);

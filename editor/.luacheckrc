@@ -30,7 +30,7 @@ stds.glsandbox = {
     table = {fields = {"concat", "insert", "move", "pack", "remove", "sort", "unpack"}},
     utf8 = {fields = {"char", "charpattern", "codepoint", "codes", "len", "offset"}},
     -- The host's globals.
-    "camera", "print", "require",
+    "camera", "load_image", "print", "require",
     -- OpenGL, GLU and GLUT.
     "GLUT_ACCUM", "GLUT_ACTIVE_ALT", "GLUT_ACTIVE_CTRL", "GLUT_ACTIVE_SHIFT", "GLUT_ALPHA",
     "GLUT_API_VERSION", "GLUT_BITMAP_8_BY_13", "GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_HELVETICA_10",

@@ -35,6 +35,21 @@ function print(...) end
 ---@return any
 function require(name) end
 
+---@class glsandbox.Picture
+---@field width integer
+---@field height integer
+---@field data string RGBA bytes, 4 a pixel, the picture's top row first
+---@field format integer GL_RGBA
+---@field type integer GL_UNSIGNED_BYTE
+
+--- Loads a PNG from the script's own folder as pixels glTexImage2D and
+--- glDrawPixels take: glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, p.width,
+--- p.height, 0, p.format, p.type, p.data). A save of the file reloads the
+--- scene too.
+---@param name string
+---@return glsandbox.Picture
+function load_image(name) end
+
 --- A table that survives hot reloads: put in it what should carry over.
 ---@type table
 keep = {}

@@ -168,12 +168,15 @@ describe("the texture and pixel twins", function()
     {"tex_filters", "a checkerboard with each filter and wrap mode, glTexSubImage2D, mipmaps given by level"},
     {"tex_units", "two units with the combiner, sphere mapping, a cube map of six pixel types, a 3D texture"},
     {"pixel_ops", "glDrawPixels zoomed and through the pixel store, glReadPixels drawn back, glCopyPixels, glBitmap"},
+    {"picture", "a PNG of the script's folder through load_image, as glDrawPixels and a texture",
+     TWINS .. "/picture.png"},
   } do
-    local name, what = case[1], case[2]
+    local name, what, arg = case[1], case[2], case[3]
     it(name .. ".lua (" .. what .. ") renders bit for bit what " .. name .. ".c renders", function()
       assert(build_twins(), build_log)
       local png = temp.path(name .. ".png")
-      assert(os.execute(("TWIN_FRAMES=1 TWIN_OUT=%s %s/build/twins/%s-headless"):format(q(png), q(scene.ROOT), name)) == true)
+      assert(os.execute(("TWIN_FRAMES=1 TWIN_OUT=%s %s/build/twins/%s-headless %s"):format(q(png), q(scene.ROOT), name,
+        arg and q(arg) or "")) == true)
       local want = assert(gs.load_png(png))
       local got, err, extras = gs.render(TWINS .. "/" .. name .. ".lua", {frames = 1})
       assert(got, err and err.message)
@@ -184,4 +187,116 @@ describe("the texture and pixel twins", function()
       assert(got:count{color = {r0, g0, b0}} < got.width * got.height - 100, name .. " draws more than its clear colour")
     end)
   end
+end)
+
+-- {====== load_image
+
+local lfs = require "lfs"
+
+local function crc32(s)
+  local crc = 0xFFFFFFFF
+  for i = 1, #s do
+    crc = crc ~ s:byte(i)
+    for _ = 1, 8 do crc = (crc >> 1) ~ (0xEDB88320 & -(crc & 1)) end
+  end
+  return crc ~ 0xFFFFFFFF
+end
+
+local function chunk(kind, data)
+  return string.pack(">I4", #data) .. kind .. data .. string.pack(">I4", crc32(kind .. data))
+end
+
+-- A PNG whose header says w x h: the refusal comes before its pixels
+-- would be decoded, so a few bytes of them are enough.
+local function bomb(w, h)
+  return "\137PNG\r\n\26\n" .. chunk("IHDR", string.pack(">I4I4BBBBB", w, h, 8, 6, 0, 0, 0))
+    .. chunk("IDAT", "\120\156\237\193\1\1\0\0\0\128\144\254\175") .. chunk("IEND", "")
+end
+
+local function lab(files)
+  local dir = temp.dir()
+  for name, bytes in pairs(files) do
+    local f = assert(io.open(dir .. "/" .. name, "wb"))
+    f:write(bytes)
+    f:close()
+  end
+  return dir
+end
+
+local function read(path)
+  local f = assert(io.open(path, "rb"))
+  local s = f:read("a")
+  f:close()
+  return s
+end
+
+describe("load_image", function()
+  local PNG = read(TWINS .. "/picture.png")
+  local SHOW = "local img = load_image(%q)\nprint(img.width, img.height, #img.data, img.format == GL_RGBA)\n"
+    .. "function display() end\n"
+
+  it("reads a PNG beside the script as RGBA bytes, top row first, and hot reload watches it", function()
+    local dir = lab{["brick.png"] = PNG, ["lab.lua"] = SHOW:format("brick.png")}
+    local frame, err, extras = gs.render(dir .. "/lab.lua", {size = 4})
+    assert(frame, err and err.message)
+    assert.equal("16\t8\t512\ttrue\n", extras.output)
+    assert.same({dir .. "/lab.lua", dir .. "/brick.png"}, extras.files)
+  end)
+
+  it("refuses names outside the folder, links, and what is not a regular file", function()
+    local dir = lab{["ok.png"] = PNG}
+    lfs.mkdir(dir .. "/sub")
+    assert(lfs.link(dir .. "/ok.png", dir .. "/link.png", true))
+    assert(lfs.link(dir, dir .. "/sub/up", true))
+    local cases = {
+      {"../ok.png", "bad argument #1 to 'load_image' (a picture's name is a path inside the script's folder"},
+      {"/etc/passwd", "bad argument #1 to 'load_image' (a picture's name is a path inside the script's folder"},
+      {"link.png", "load_image 'link.png': " .. dir .. "/link.png is a link; pictures are files in the script's folder"},
+      {"sub/up/ok.png", "load_image 'sub/up/ok.png': " .. dir .. "/sub/up/ok.png is reached through a link"},
+      {"sub", "load_image 'sub': " .. dir .. "/sub is not a regular file"},
+      {"none.png", "load_image 'none.png': " .. dir .. "/none.png does not exist"},
+    }
+    for _, c in ipairs(cases) do
+      local f = assert(io.open(dir .. "/lab.lua", "w"))
+      f:write(SHOW:format(c[1]))
+      f:close()
+      local frame, err = gs.render(dir .. "/lab.lua", {size = 4})
+      assert.is_nil(frame)
+      local want = dir .. "/lab.lua:1: " .. c[2]
+      assert.equal(want, err.message:sub(1, #want))
+    end
+  end)
+
+  it("a corrupt, cut short or non-PNG file is an error at the call's line, not a crash", function()
+    local corrupt = PNG:sub(1, 60) .. string.rep("\255", 20) .. PNG:sub(81)
+    local dir = lab{["cut.png"] = PNG:sub(1, #PNG // 2), ["bad.png"] = corrupt, ["text.png"] = "not a picture\n"}
+    for _, c in ipairs{{"cut.png", "is corrupt or cut short"}, {"bad.png", "is corrupt or cut short"},
+                       {"text.png", "is not a PNG libpng can read"}} do
+      local f = assert(io.open(dir .. "/lab.lua", "w"))
+      f:write("\n" .. SHOW:format(c[1]))
+      f:close()
+      local frame, err = gs.render(dir .. "/lab.lua", {size = 4})
+      assert.is_nil(frame)
+      assert.matches("^" .. dir:gsub("%p", "%%%0") .. "/lab%.lua:2: load_image '" .. c[1]:gsub("%p", "%%%0") .. "': .* "
+        .. c[2]:gsub("%p", "%%%0"), err.message)
+    end
+  end)
+
+  it("a PNG bomb, small on disk and huge decoded, is refused from its header before memory is taken", function()
+    local dir = lab{["bomb.png"] = bomb(16384, 16384), ["wide.png"] = bomb(100000, 2)}
+    local f = assert(io.open(dir .. "/lab.lua", "w"))
+    f:write(SHOW:format("bomb.png"))
+    f:close()
+    local frame, err = gs.render(dir .. "/lab.lua", {size = 4})
+    assert.is_nil(frame)
+    assert.matches("load_image 'bomb.png': the 16384x16384 picture decodes to 1024 MiB, more than the memory budget "
+      .. "has left", err.message, 1, true)
+    f = assert(io.open(dir .. "/lab.lua", "w"))
+    f:write(SHOW:format("wide.png"))
+    f:close()
+    frame, err = gs.render(dir .. "/lab.lua", {size = 4})
+    assert.is_nil(frame)
+    assert.matches("load_image 'wide.png': the picture is 100000x2, larger than load_image decodes (16384x16384)",
+      err.message, 1, true)
+  end)
 end)

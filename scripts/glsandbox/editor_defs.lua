@@ -302,6 +302,21 @@ function print(...) end
 ---@return any
 function require(name) end
 
+---@class glsandbox.Picture
+---@field width integer
+---@field height integer
+---@field data string RGBA bytes, 4 a pixel, the picture's top row first
+---@field format integer GL_RGBA
+---@field type integer GL_UNSIGNED_BYTE
+
+--- Loads a PNG from the script's own folder as pixels glTexImage2D and
+--- glDrawPixels take: glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, p.width,
+--- p.height, 0, p.format, p.type, p.data). A save of the file reloads the
+--- scene too.
+---@param name string
+---@return glsandbox.Picture
+function load_image(name) end
+
 --- A table that survives hot reloads: put in it what should carry over.
 ---@type table
 keep = {}
@@ -605,12 +620,12 @@ local function quoted_list(names, indent)
 end
 
 function M.luacheckrc(globals)
-  local std, host, bindings = {}, {"camera", "print", "require"}, {}
+  local std, host, bindings = {}, {"camera", "load_image", "print", "require"}, {}
   local std_tables = {}
   for name, g in pairs(globals) do
     if M.is_binding_name(name) then
       bindings[#bindings + 1] = name
-    elseif name ~= "keep" and name ~= "camera" and name ~= "print" and name ~= "require" then
+    elseif name ~= "keep" and name ~= "camera" and name ~= "print" and name ~= "require" and name ~= "load_image" then
       if g.type == "table" and name ~= "_G" then std_tables[#std_tables + 1] = name else std[#std + 1] = name end
     end
   end

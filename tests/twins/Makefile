@@ -11,7 +11,7 @@ TWIN_NAMES = identity reshape_projection stencil_reshape timers_idle callbacks
 # The GLU twins (tests/glu_spec.lua).
 GLU_TWIN_NAMES = quadrics select feedback
 # The texture and pixel twins (tests/images_spec.lua).
-IMAGE_TWIN_NAMES = tex_filters tex_units pixel_ops
+IMAGE_TWIN_NAMES = tex_filters tex_units pixel_ops picture
 HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(GLU_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) \
   $(IMAGE_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
 WINDOW_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-window)
