@@ -6,7 +6,9 @@
  * unpack state in force as C's array is. The C out-parameters are returns:
  * glGenTextures(n) returns n names, glGetTexParameteriv one value or, for
  * a vector parameter, a table. */
-#include "bindings.h"
+#include "check.h"
+#include "draws.h"
+#include "list_book.h"
 #include "pixel_data.h"
 #include "textures.h"
 
