@@ -42,5 +42,7 @@ void resync_matrix_state(lua_State *L, BindState *B)
 
 void bind_register(lua_State *L, const luaL_Reg *funcs)
 {
-  bind_register(L, funcs);
+  lua_pushglobaltable(L);
+  luaL_setfuncs(L, funcs, 0);
+  lua_pop(L, 1);
 }
