@@ -8,6 +8,7 @@ AREA(gl_state)
 AREA(gl_plain)      /* generated: gl_plain.c */
 AREA(gl_matrix)
 AREA(gl_draw)
+AREA(gl_vertex)     /* generated: gl_vertex.c */
 AREA(gl_lists)
 AREA(gl_get)
 AREA(gl_light)

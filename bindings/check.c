@@ -257,3 +257,47 @@ lua_Number table_element(lua_State *L, int arg, lua_Integer i, int integer, lua_
   lua_pop(L, 1);
   return v;
 }
+
+int bad_vertex_number(lua_State *L, int arg)
+{
+  int ok;
+  lua_Number v = lua_tonumberx(L, arg, &ok);
+  if (!ok) return (int)luaL_checknumber(L, arg);  /* Lua's own wording */
+  if (isnan(v)) return luaL_argerror(L, arg, "number is NaN; pass a finite number");
+  if (isinf(v)) return luaL_argerror(L, arg, "number is infinite; pass a finite number");
+  return luaL_argerror(L, arg, lua_pushfstring(L, "%f overflows a GLfloat; use the 'd' form of the call", v));
+}
+
+void vector_element_error(lua_State *L, int i)
+{
+  luaL_argerror(L, 1, lua_pushfstring(L, "element %d is %s, number expected", i, luaL_typename(L, -1)));
+}
+
+lua_Number vector_number(lua_State *L, int i, lua_Number lo, lua_Number hi, int integer)
+{
+  lua_Number v = lua_tonumber(L, -1);
+  if (!isfinite(v))
+    luaL_argerror(L, 1, lua_pushfstring(L, "element %d is %s; pass finite numbers", i, isnan(v) ? "NaN" : "infinite"));
+  if (integer) {
+    lua_Integer n;
+    if (!lua_isinteger(L, -1) && !(lua_numbertointeger(v, &n) && (lua_Number)n == v))
+      luaL_argerror(L, 1, lua_pushfstring(L, "element %d (%f) is not an integer", i, v));
+    if (v < lo || v > hi)
+      luaL_argerror(L, 1, lua_pushfstring(L, "element %d (%I) is out of range [%I, %I]", i, (lua_Integer)v,
+                                          (lua_Integer)lo, (lua_Integer)hi));
+  } else if (v < lo || v > hi) {
+    luaL_argerror(L, 1, lua_pushfstring(L, "element %d (%f) overflows a GLfloat; use the 'd' form of the call", i, v));
+  }
+  return v;
+}
+
+GLboolean vector_glbool(lua_State *L)
+{
+  int t = lua_geti(L, 1, 1);
+  GLboolean b = GL_FALSE;
+  if (t == LUA_TBOOLEAN) b = lua_toboolean(L, -1) ? GL_TRUE : GL_FALSE;
+  else if (t == LUA_TNUMBER) b = lua_tonumber(L, -1) != 0 ? GL_TRUE : GL_FALSE;
+  else luaL_argerror(L, 1, lua_pushfstring(L, "element 1 is %s, boolean (GL_TRUE or GL_FALSE) expected", lua_typename(L, t)));
+  lua_pop(L, 1);
+  return b;
+}

@@ -23,6 +23,11 @@ _Noreturn void begin_left_open(lua_State *L, const char *fn);
 /* Raises the pending GL error, if any, as a Lua error naming fn. */
 void gl_check(lua_State *L, const char *fn);
 const char *gl_error_words(GLenum e);
+/* The per-vertex readers' errors (vertex_args.h). */
+int bad_vertex_number(lua_State *L, int arg);
+void vector_element_error(lua_State *L, int i);
+lua_Number vector_number(lua_State *L, int i, lua_Number lo, lua_Number hi, int integer);
+GLboolean vector_glbool(lua_State *L);
 /* Reads n numbers from a table of n (glLoadMatrixf, glLightfv). */
 void check_number_table(lua_State *L, int arg, int n, GLdouble *out);
 void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, int *count);

@@ -391,151 +391,6 @@ function glBegin(mode) end
 --- Ends the primitive glBegin started.
 function glEnd() end
 
---- A vertex with z = 0.
----@param x number
----@param y number
-function glVertex2f(x, y) end
-
---- A vertex.
----@param x number
----@param y number
----@param z number
-function glVertex3f(x, y, z) end
-
---- A vertex in homogeneous coordinates.
----@param x number
----@param y number
----@param z number
----@param w number
-function glVertex4f(x, y, z, w) end
-
---- glVertex2f in double precision.
----@param x number
----@param y number
-function glVertex2d(x, y) end
-
---- glVertex3f in double precision.
----@param x number
----@param y number
----@param z number
-function glVertex3d(x, y, z) end
-
---- glVertex4f in double precision.
----@param x number
----@param y number
----@param z number
----@param w number
-function glVertex4d(x, y, z, w) end
-
---- A vertex with integer coordinates.
----@param x integer
----@param y integer
-function glVertex2i(x, y) end
-
---- A vertex with integer coordinates.
----@param x integer
----@param y integer
----@param z integer
-function glVertex3i(x, y, z) end
-
---- A vertex from a table {x, y}.
----@param v number[]
-function glVertex2fv(v) end
-
---- A vertex from a table {x, y, z}.
----@param v number[]
-function glVertex3fv(v) end
-
---- The current colour, each in 0..1; alpha 1.
----@param red number
----@param green number
----@param blue number
-function glColor3f(red, green, blue) end
-
---- The current colour with alpha, each in 0..1.
----@param red number
----@param green number
----@param blue number
----@param alpha number
-function glColor4f(red, green, blue, alpha) end
-
---- glColor3f in double precision.
----@param red number
----@param green number
----@param blue number
-function glColor3d(red, green, blue) end
-
---- glColor4f in double precision.
----@param red number
----@param green number
----@param blue number
----@param alpha number
-function glColor4d(red, green, blue, alpha) end
-
---- The current colour, each in 0..255.
----@param red integer
----@param green integer
----@param blue integer
-function glColor3ub(red, green, blue) end
-
---- The current colour with alpha, each in 0..255.
----@param red integer
----@param green integer
----@param blue integer
----@param alpha integer
-function glColor4ub(red, green, blue, alpha) end
-
---- The current colour from a table {r, g, b}.
----@param v number[]
-function glColor3fv(v) end
-
---- The current colour from a table {r, g, b, a}.
----@param v number[]
-function glColor4fv(v) end
-
---- The current normal, for lighting.
----@param nx number
----@param ny number
----@param nz number
-function glNormal3f(nx, ny, nz) end
-
---- glNormal3f in double precision.
----@param nx number
----@param ny number
----@param nz number
-function glNormal3d(nx, ny, nz) end
-
---- The current normal from a table {x, y, z}.
----@param v number[]
-function glNormal3fv(v) end
-
---- The current texture coordinate.
----@param s number
-function glTexCoord1f(s) end
-
---- The current texture coordinates.
----@param s number
----@param t number
-function glTexCoord2f(s, t) end
-
---- The current texture coordinates.
----@param s number
----@param t number
----@param r number
-function glTexCoord3f(s, t, r) end
-
---- The current texture coordinates.
----@param s number
----@param t number
----@param r number
----@param q number
-function glTexCoord4f(s, t, r, q) end
-
---- glTexCoord2f in double precision.
----@param s number
----@param t number
-function glTexCoord2d(s, t) end
-
 --- A filled rectangle in the z = 0 plane: one draw.
 ---@param x1 number
 ---@param y1 number
@@ -1637,6 +1492,508 @@ function glMultiTexCoord4d(target, s, t, r, q) end
 ---@param target integer
 ---@param v number[]
 function glMultiTexCoord4dv(target, v) end
+
+-- }======
+
+-- {====== Per-vertex calls, every form
+
+--- A vertex (z = 0 and w = 1 unless given) from 2 shorts, -32768..32767.
+---@param x integer
+---@param y integer
+function glVertex2s(x, y) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 2 shorts, -32768..32767.
+---@param v integer[]
+function glVertex2sv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 2 integers.
+---@param x integer
+---@param y integer
+function glVertex2i(x, y) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 2 integers.
+---@param v integer[]
+function glVertex2iv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 2 floats.
+---@param x number
+---@param y number
+function glVertex2f(x, y) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 2 floats.
+---@param v number[]
+function glVertex2fv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 2 doubles.
+---@param x number
+---@param y number
+function glVertex2d(x, y) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 2 doubles.
+---@param v number[]
+function glVertex2dv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 3 shorts, -32768..32767.
+---@param x integer
+---@param y integer
+---@param z integer
+function glVertex3s(x, y, z) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 3 shorts, -32768..32767.
+---@param v integer[]
+function glVertex3sv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 3 integers.
+---@param x integer
+---@param y integer
+---@param z integer
+function glVertex3i(x, y, z) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 3 integers.
+---@param v integer[]
+function glVertex3iv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 3 floats.
+---@param x number
+---@param y number
+---@param z number
+function glVertex3f(x, y, z) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 3 floats.
+---@param v number[]
+function glVertex3fv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 3 doubles.
+---@param x number
+---@param y number
+---@param z number
+function glVertex3d(x, y, z) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 3 doubles.
+---@param v number[]
+function glVertex3dv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 4 shorts, -32768..32767.
+---@param x integer
+---@param y integer
+---@param z integer
+---@param w integer
+function glVertex4s(x, y, z, w) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 4 shorts, -32768..32767.
+---@param v integer[]
+function glVertex4sv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 4 integers.
+---@param x integer
+---@param y integer
+---@param z integer
+---@param w integer
+function glVertex4i(x, y, z, w) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 4 integers.
+---@param v integer[]
+function glVertex4iv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 4 floats.
+---@param x number
+---@param y number
+---@param z number
+---@param w number
+function glVertex4f(x, y, z, w) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 4 floats.
+---@param v number[]
+function glVertex4fv(v) end
+
+--- A vertex (z = 0 and w = 1 unless given) from 4 doubles.
+---@param x number
+---@param y number
+---@param z number
+---@param w number
+function glVertex4d(x, y, z, w) end
+
+--- A vertex (z = 0 and w = 1 unless given) from a table of 4 doubles.
+---@param v number[]
+function glVertex4dv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 signed bytes, -128..127 (GL maps 127 to 1.0).
+---@param red integer
+---@param green integer
+---@param blue integer
+function glColor3b(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 signed bytes, -128..127 (GL maps 127 to 1.0).
+---@param v integer[]
+function glColor3bv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 shorts, -32768..32767.
+---@param red integer
+---@param green integer
+---@param blue integer
+function glColor3s(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 shorts, -32768..32767.
+---@param v integer[]
+function glColor3sv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 integers.
+---@param red integer
+---@param green integer
+---@param blue integer
+function glColor3i(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 integers.
+---@param v integer[]
+function glColor3iv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 floats.
+---@param red number
+---@param green number
+---@param blue number
+function glColor3f(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 floats.
+---@param v number[]
+function glColor3fv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 doubles.
+---@param red number
+---@param green number
+---@param blue number
+function glColor3d(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 doubles.
+---@param v number[]
+function glColor3dv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 unsigned bytes, 0..255 (GL maps 255 to 1.0).
+---@param red integer
+---@param green integer
+---@param blue integer
+function glColor3ub(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 unsigned bytes, 0..255 (GL maps 255 to 1.0).
+---@param v integer[]
+function glColor3ubv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 unsigned shorts, 0..65535.
+---@param red integer
+---@param green integer
+---@param blue integer
+function glColor3us(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 unsigned shorts, 0..65535.
+---@param v integer[]
+function glColor3usv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 3 unsigned integers, 0..4294967295.
+---@param red integer
+---@param green integer
+---@param blue integer
+function glColor3ui(red, green, blue) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 3 unsigned integers, 0..4294967295.
+---@param v integer[]
+function glColor3uiv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 signed bytes, -128..127 (GL maps 127 to 1.0).
+---@param red integer
+---@param green integer
+---@param blue integer
+---@param alpha integer
+function glColor4b(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 signed bytes, -128..127 (GL maps 127 to 1.0).
+---@param v integer[]
+function glColor4bv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 shorts, -32768..32767.
+---@param red integer
+---@param green integer
+---@param blue integer
+---@param alpha integer
+function glColor4s(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 shorts, -32768..32767.
+---@param v integer[]
+function glColor4sv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 integers.
+---@param red integer
+---@param green integer
+---@param blue integer
+---@param alpha integer
+function glColor4i(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 integers.
+---@param v integer[]
+function glColor4iv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 floats.
+---@param red number
+---@param green number
+---@param blue number
+---@param alpha number
+function glColor4f(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 floats.
+---@param v number[]
+function glColor4fv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 doubles.
+---@param red number
+---@param green number
+---@param blue number
+---@param alpha number
+function glColor4d(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 doubles.
+---@param v number[]
+function glColor4dv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 unsigned bytes, 0..255 (GL maps 255 to 1.0).
+---@param red integer
+---@param green integer
+---@param blue integer
+---@param alpha integer
+function glColor4ub(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 unsigned bytes, 0..255 (GL maps 255 to 1.0).
+---@param v integer[]
+function glColor4ubv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 unsigned shorts, 0..65535.
+---@param red integer
+---@param green integer
+---@param blue integer
+---@param alpha integer
+function glColor4us(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 unsigned shorts, 0..65535.
+---@param v integer[]
+function glColor4usv(v) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from 4 unsigned integers, 0..4294967295.
+---@param red integer
+---@param green integer
+---@param blue integer
+---@param alpha integer
+function glColor4ui(red, green, blue, alpha) end
+
+--- The current colour (floats in 0..1; integer types scaled by GL) from a table of 4 unsigned integers, 0..4294967295.
+---@param v integer[]
+function glColor4uiv(v) end
+
+--- The current normal, for lighting from 3 signed bytes, -128..127 (GL maps 127 to 1.0).
+---@param nx integer
+---@param ny integer
+---@param nz integer
+function glNormal3b(nx, ny, nz) end
+
+--- The current normal, for lighting from a table of 3 signed bytes, -128..127 (GL maps 127 to 1.0).
+---@param v integer[]
+function glNormal3bv(v) end
+
+--- The current normal, for lighting from 3 shorts, -32768..32767.
+---@param nx integer
+---@param ny integer
+---@param nz integer
+function glNormal3s(nx, ny, nz) end
+
+--- The current normal, for lighting from a table of 3 shorts, -32768..32767.
+---@param v integer[]
+function glNormal3sv(v) end
+
+--- The current normal, for lighting from 3 integers.
+---@param nx integer
+---@param ny integer
+---@param nz integer
+function glNormal3i(nx, ny, nz) end
+
+--- The current normal, for lighting from a table of 3 integers.
+---@param v integer[]
+function glNormal3iv(v) end
+
+--- The current normal, for lighting from 3 floats.
+---@param nx number
+---@param ny number
+---@param nz number
+function glNormal3f(nx, ny, nz) end
+
+--- The current normal, for lighting from a table of 3 floats.
+---@param v number[]
+function glNormal3fv(v) end
+
+--- The current normal, for lighting from 3 doubles.
+---@param nx number
+---@param ny number
+---@param nz number
+function glNormal3d(nx, ny, nz) end
+
+--- The current normal, for lighting from a table of 3 doubles.
+---@param v number[]
+function glNormal3dv(v) end
+
+--- The current texture coordinates from 1 shorts, -32768..32767.
+---@param s integer
+function glTexCoord1s(s) end
+
+--- The current texture coordinates from a table of 1 shorts, -32768..32767.
+---@param v integer[]
+function glTexCoord1sv(v) end
+
+--- The current texture coordinates from 1 integers.
+---@param s integer
+function glTexCoord1i(s) end
+
+--- The current texture coordinates from a table of 1 integers.
+---@param v integer[]
+function glTexCoord1iv(v) end
+
+--- The current texture coordinates from 1 floats.
+---@param s number
+function glTexCoord1f(s) end
+
+--- The current texture coordinates from a table of 1 floats.
+---@param v number[]
+function glTexCoord1fv(v) end
+
+--- The current texture coordinates from 1 doubles.
+---@param s number
+function glTexCoord1d(s) end
+
+--- The current texture coordinates from a table of 1 doubles.
+---@param v number[]
+function glTexCoord1dv(v) end
+
+--- The current texture coordinates from 2 shorts, -32768..32767.
+---@param s integer
+---@param t integer
+function glTexCoord2s(s, t) end
+
+--- The current texture coordinates from a table of 2 shorts, -32768..32767.
+---@param v integer[]
+function glTexCoord2sv(v) end
+
+--- The current texture coordinates from 2 integers.
+---@param s integer
+---@param t integer
+function glTexCoord2i(s, t) end
+
+--- The current texture coordinates from a table of 2 integers.
+---@param v integer[]
+function glTexCoord2iv(v) end
+
+--- The current texture coordinates from 2 floats.
+---@param s number
+---@param t number
+function glTexCoord2f(s, t) end
+
+--- The current texture coordinates from a table of 2 floats.
+---@param v number[]
+function glTexCoord2fv(v) end
+
+--- The current texture coordinates from 2 doubles.
+---@param s number
+---@param t number
+function glTexCoord2d(s, t) end
+
+--- The current texture coordinates from a table of 2 doubles.
+---@param v number[]
+function glTexCoord2dv(v) end
+
+--- The current texture coordinates from 3 shorts, -32768..32767.
+---@param s integer
+---@param t integer
+---@param r integer
+function glTexCoord3s(s, t, r) end
+
+--- The current texture coordinates from a table of 3 shorts, -32768..32767.
+---@param v integer[]
+function glTexCoord3sv(v) end
+
+--- The current texture coordinates from 3 integers.
+---@param s integer
+---@param t integer
+---@param r integer
+function glTexCoord3i(s, t, r) end
+
+--- The current texture coordinates from a table of 3 integers.
+---@param v integer[]
+function glTexCoord3iv(v) end
+
+--- The current texture coordinates from 3 floats.
+---@param s number
+---@param t number
+---@param r number
+function glTexCoord3f(s, t, r) end
+
+--- The current texture coordinates from a table of 3 floats.
+---@param v number[]
+function glTexCoord3fv(v) end
+
+--- The current texture coordinates from 3 doubles.
+---@param s number
+---@param t number
+---@param r number
+function glTexCoord3d(s, t, r) end
+
+--- The current texture coordinates from a table of 3 doubles.
+---@param v number[]
+function glTexCoord3dv(v) end
+
+--- The current texture coordinates from 4 shorts, -32768..32767.
+---@param s integer
+---@param t integer
+---@param r integer
+---@param q integer
+function glTexCoord4s(s, t, r, q) end
+
+--- The current texture coordinates from a table of 4 shorts, -32768..32767.
+---@param v integer[]
+function glTexCoord4sv(v) end
+
+--- The current texture coordinates from 4 integers.
+---@param s integer
+---@param t integer
+---@param r integer
+---@param q integer
+function glTexCoord4i(s, t, r, q) end
+
+--- The current texture coordinates from a table of 4 integers.
+---@param v integer[]
+function glTexCoord4iv(v) end
+
+--- The current texture coordinates from 4 floats.
+---@param s number
+---@param t number
+---@param r number
+---@param q number
+function glTexCoord4f(s, t, r, q) end
+
+--- The current texture coordinates from a table of 4 floats.
+---@param v number[]
+function glTexCoord4fv(v) end
+
+--- The current texture coordinates from 4 doubles.
+---@param s number
+---@param t number
+---@param r number
+---@param q number
+function glTexCoord4d(s, t, r, q) end
+
+--- The current texture coordinates from a table of 4 doubles.
+---@param v number[]
+function glTexCoord4dv(v) end
+
+--- Whether the next vertices start boundary edges (GL_LINE polygon mode).
+---@param flag boolean|integer GL_TRUE or GL_FALSE (1 and 0 work too)
+function glEdgeFlag(flag) end
+
+--- glEdgeFlag from a table {flag}.
+---@param v boolean[]
+function glEdgeFlagv(v) end
 
 -- }======
 

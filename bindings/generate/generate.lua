@@ -6,6 +6,7 @@
 --   bindings/get_list.h       every glGet name: value, count and type
 --   bindings/glu_glut_list.h  every GLU_* and GLUT_* constant, GLUT's fonts
 --   bindings/gl_plain.c       the bindings of the plain calls (plain_calls.lua)
+--   bindings/gl_vertex.c      every per-vertex call (emit_vertex.lua)
 --
 --   lua5.4 bindings/generate/generate.lua [--check] [ROOT]
 --
@@ -20,6 +21,7 @@ package.path = here .. "?.lua;" .. package.path
 local registry = require "registry"
 local headers = require "headers"
 local emit_plain = require "emit_plain"
+local emit_vertex = require "emit_vertex"
 
 local check, root = false, here .. "../.."
 for _, a in ipairs(arg) do
@@ -399,6 +401,8 @@ do -- gl_plain.c
   end
   files["bindings/gl_plain.c"] = emit_plain.emit(reg, plain_calls, kind_of_group, header, fail)
 end
+
+files["bindings/gl_vertex.c"] = emit_vertex.emit(reg, header, fail)
 
 -- }======
 

@@ -101,32 +101,6 @@ local SIGNATURES = {
   {"Drawing", {
     {"glBegin", "mode:K_PRIMITIVE", "Starts a primitive: the vertices up to glEnd are one draw (step mode stops after each)."},
     {"glEnd", "", "Ends the primitive glBegin started."},
-    {"glVertex2f", "x:number y:number", "A vertex with z = 0."},
-    {"glVertex3f", "x:number y:number z:number", "A vertex."},
-    {"glVertex4f", "x:number y:number z:number w:number", "A vertex in homogeneous coordinates."},
-    {"glVertex2d", "x:number y:number", "glVertex2f in double precision."},
-    {"glVertex3d", "x:number y:number z:number", "glVertex3f in double precision."},
-    {"glVertex4d", "x:number y:number z:number w:number", "glVertex4f in double precision."},
-    {"glVertex2i", "x:integer y:integer", "A vertex with integer coordinates."},
-    {"glVertex3i", "x:integer y:integer z:integer", "A vertex with integer coordinates."},
-    {"glVertex2fv", "v:number[]", "A vertex from a table {x, y}."},
-    {"glVertex3fv", "v:number[]", "A vertex from a table {x, y, z}."},
-    {"glColor3f", "red:number green:number blue:number", "The current colour, each in 0..1; alpha 1."},
-    {"glColor4f", "red:number green:number blue:number alpha:number", "The current colour with alpha, each in 0..1."},
-    {"glColor3d", "red:number green:number blue:number", "glColor3f in double precision."},
-    {"glColor4d", "red:number green:number blue:number alpha:number", "glColor4f in double precision."},
-    {"glColor3ub", "red:integer green:integer blue:integer", "The current colour, each in 0..255."},
-    {"glColor4ub", "red:integer green:integer blue:integer alpha:integer", "The current colour with alpha, each in 0..255."},
-    {"glColor3fv", "v:number[]", "The current colour from a table {r, g, b}."},
-    {"glColor4fv", "v:number[]", "The current colour from a table {r, g, b, a}."},
-    {"glNormal3f", "nx:number ny:number nz:number", "The current normal, for lighting."},
-    {"glNormal3d", "nx:number ny:number nz:number", "glNormal3f in double precision."},
-    {"glNormal3fv", "v:number[]", "The current normal from a table {x, y, z}."},
-    {"glTexCoord1f", "s:number", "The current texture coordinate."},
-    {"glTexCoord2f", "s:number t:number", "The current texture coordinates."},
-    {"glTexCoord3f", "s:number t:number r:number", "The current texture coordinates."},
-    {"glTexCoord4f", "s:number t:number r:number q:number", "The current texture coordinates."},
-    {"glTexCoord2d", "s:number t:number", "glTexCoord2f in double precision."},
     {"glRectf", "x1:number y1:number x2:number y2:number", "A filled rectangle in the z = 0 plane: one draw."},
     {"glRectd", "x1:number y1:number x2:number y2:number", "glRectf in double precision."},
     {"glRecti", "x1:integer y1:integer x2:integer y2:integer", "glRectf with integer corners."},
@@ -508,9 +482,13 @@ local function literal(name, value)
   return tostring(value)
 end
 
--- The image calls' sections, before GLUT's.
+-- The image calls' sections and the rest of GL 1.x's, before GLUT's.
 local glut_at = #SIGNATURES
 for k, section in ipairs(require "glsandbox.editor_defs_images") do
+  table.insert(SIGNATURES, glut_at + k - 1, section)
+end
+glut_at = #SIGNATURES
+for k, section in ipairs(require "glsandbox.editor_defs_fixed") do
   table.insert(SIGNATURES, glut_at + k - 1, section)
 end
 

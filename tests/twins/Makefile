@@ -12,17 +12,22 @@ TWIN_NAMES = identity reshape_projection stencil_reshape timers_idle callbacks
 GLU_TWIN_NAMES = quadrics select feedback
 # The texture and pixel twins (tests/images_spec.lua).
 IMAGE_TWIN_NAMES = tex_filters tex_units pixel_ops picture
+# The rest of fixed-function GL 1.x (tests/fixed_function_spec.lua).
+FIXED_TWIN_NAMES = vertex_forms
 HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(GLU_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) \
-  $(IMAGE_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
+  $(IMAGE_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(FIXED_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
 WINDOW_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-window)
 TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) $(CFLAGS)
 
 all: $(HEADLESS_TWINS) $(WINDOW_TWINS)
 
+# GLUT's shapes come from core/shapes.c, which computes them as freeglut does.
+TWIN_SHAPES = core/shapes.c core/shapes_teaset.c core/shape_emit.c
 $(TWIN_BUILD)/%-headless: tests/twins/%.c tests/twins/glut_headless.c core/image.c core/image.h core/output_file.c \
-  core/surface_fbo.c core/surface_fbo.h
+  core/surface_fbo.c core/surface_fbo.h $(TWIN_SHAPES) core/shapes.h
 	@mkdir -p $(TWIN_BUILD)
 	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c core/output_file.c core/surface_fbo.c \
+	  $(TWIN_SHAPES) \
 	  $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 
 $(TWIN_BUILD)/%-window: tests/twins/%.c

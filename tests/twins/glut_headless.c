@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "../../core/image.h"
+#include "../../core/shapes.h"
 #include "../../core/surface_fbo.h"
 
 #define MAX_TIMERS 256
@@ -94,6 +95,16 @@ int glutCreateWindow(const char *title)
   /* glsandbox starts every surface from the default clear values. */
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   return 1;
+}
+
+/* The shapes as glsandbox draws them, which is as freeglut computes them
+ * (core/shapes.h). */
+void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks) { shape_solid_sphere(radius, slices, stacks); }
+void glutSolidTeapot(GLdouble size) { shape_solid_teapot(size); }
+void glutSolidCube(GLdouble size) { shape_solid_cube(size); }
+void glutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings)
+{
+  shape_solid_torus(inner, outer, sides, rings);
 }
 
 void glutDisplayFunc(void (*fn)(void)) { display_cb = fn; }

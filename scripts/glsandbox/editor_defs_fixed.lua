@@ -1,0 +1,47 @@
+-- The signatures of the rest of fixed-function GL 1.x (every per-vertex
+-- form, fog, clip planes, stipple, point parameters, multisample, vertex
+-- arrays, the accumulation buffer), in editor_defs.lua's form: sections of
+-- {name, parameters, doc, returns}. The per-vertex families, one call per
+-- count and type as bindings/gl_vertex.c has them, are generated here.
+
+local TYPE_DOC = {
+  b = {"integer", "signed bytes, -128..127 (GL maps 127 to 1.0)"},
+  s = {"integer", "shorts, -32768..32767"},
+  i = {"integer", "integers"},
+  f = {"number", "floats"},
+  d = {"number", "doubles"},
+  ub = {"integer", "unsigned bytes, 0..255 (GL maps 255 to 1.0)"},
+  us = {"integer", "unsigned shorts, 0..65535"},
+  ui = {"integer", "unsigned integers, 0..4294967295"},
+}
+
+local function family(out, base, counts, types, names, what)
+  for _, n in ipairs(counts) do
+    for _, t in ipairs(types) do
+      local ltype, tdoc = TYPE_DOC[t][1], TYPE_DOC[t][2]
+      local params = {}
+      for i = 1, n do params[#params + 1] = names[n][i] .. ":" .. ltype end
+      local name = ("gl%s%d%s"):format(base, n, t)
+      out[#out + 1] = {name, table.concat(params, " "), ("%s from %d %s."):format(what, n, tdoc)}
+      out[#out + 1] = {name .. "v", "v:" .. ltype .. "[]", ("%s from a table of %d %s."):format(what, n, tdoc)}
+    end
+  end
+end
+
+local vertex = {}
+local xyzw = {[2] = {"x", "y"}, [3] = {"x", "y", "z"}, [4] = {"x", "y", "z", "w"}}
+family(vertex, "Vertex", {2, 3, 4}, {"s", "i", "f", "d"}, xyzw, "A vertex (z = 0 and w = 1 unless given)")
+family(vertex, "Color", {3, 4}, {"b", "s", "i", "f", "d", "ub", "us", "ui"},
+       {[3] = {"red", "green", "blue"}, [4] = {"red", "green", "blue", "alpha"}},
+       "The current colour (floats in 0..1; integer types scaled by GL)")
+family(vertex, "Normal", {3}, {"b", "s", "i", "f", "d"}, {[3] = {"nx", "ny", "nz"}},
+       "The current normal, for lighting")
+family(vertex, "TexCoord", {1, 2, 3, 4}, {"s", "i", "f", "d"},
+       {[1] = {"s"}, [2] = {"s", "t"}, [3] = {"s", "t", "r"}, [4] = {"s", "t", "r", "q"}},
+       "The current texture coordinates")
+vertex[#vertex + 1] = {"glEdgeFlag", "flag:boolean", "Whether the next vertices start boundary edges (GL_LINE polygon mode)."}
+vertex[#vertex + 1] = {"glEdgeFlagv", "v:boolean[]", "glEdgeFlag from a table {flag}."}
+
+return {
+  {"Per-vertex calls, every form", vertex},
+}
