@@ -5,7 +5,9 @@
  * the skips move the first pixel. GL reads up to the last pixel of the
  * last row, not the padding after it, and so do these counts. */
 #include "pixel_data.h"
-#include "bindings.h"
+#include "check.h"
+#include "draws.h"
+#include "list_book.h"
 
 #include <float.h>
 #include <math.h>

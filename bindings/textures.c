@@ -2,7 +2,9 @@
  * are kept in a registry table keyed by the level's place: the texture
  * name, or for the default texture of a unit (name 0) the unit, then the
  * target (a cube map's face is its own target) and the level. */
-#include "bindings.h"
+#include "check.h"
+#include "draws.h"
+#include "list_book.h"
 #include "textures.h"
 #include "../core/sandbox.h"
 
