@@ -135,6 +135,10 @@ function M.box(d, to_world)
     local y = i & 2 == 0 and b[2] or b[5]
     local z = i & 4 == 0 and b[3] or b[6]
     local p = {transform(m, x, y, z)}
+    -- A projective modelview (a shadow matrix squashing the draw onto a
+    -- plane) leaves w ~= 1: the point is where x/w, y/w, z/w is.
+    local w = m[4] * x + m[8] * y + m[12] * z + m[16]
+    if w ~= 1 and w ~= 0 then p = {p[1] / w, p[2] / w, p[3] / w} end
     if to_world then p = {transform(to_world, p[1], p[2], p[3])} end
     for k = 1, 3 do
       lo[k] = math.min(lo[k], p[k])

@@ -85,6 +85,19 @@ function M.turn_difference(a, b)
   return d
 end
 
+-- The determinant of a whole 4x4 matrix: 0 for a projection onto a plane
+-- (a shadow matrix), which the 3x3 part of view x shadow does not show.
+function M.det4(m)
+  local function minor(c1, c2, c3, r1, r2, r3)
+    local function e(c, r) return m[(c - 1) * 4 + r] end
+    return e(c1, r1) * (e(c2, r2) * e(c3, r3) - e(c3, r2) * e(c2, r3))
+         - e(c2, r1) * (e(c1, r2) * e(c3, r3) - e(c3, r2) * e(c1, r3))
+         + e(c3, r1) * (e(c1, r2) * e(c2, r3) - e(c2, r2) * e(c1, r3))
+  end
+  return m[1] * minor(2, 3, 4, 2, 3, 4) - m[5] * minor(1, 3, 4, 2, 3, 4)
+       + m[9] * minor(1, 2, 4, 2, 3, 4) - m[13] * minor(1, 2, 3, 2, 3, 4)
+end
+
 function M.sub(a, b) return {a[1] - b[1], a[2] - b[2], a[3] - b[3]} end
 function M.length(a) return math.sqrt(a[1] ^ 2 + a[2] ^ 2 + a[3] ^ 2) end
 function M.distance(a, b) return M.length(M.sub(a, b)) end
