@@ -21,6 +21,10 @@
 #define MAX_TRACKED_PUSHES 64
 
 typedef struct Trace Trace;
+/* State the grader can force for the draws it keeps (BindState.draw_force). */
+enum { FORCE_STENCIL_TEST, FORCE_DEPTH_TEST, FORCE_BLEND, FORCE_CULL_FACE, FORCE_COLOR_WRITEMASK,
+       FORCE_DEPTH_WRITEMASK, DRAW_FORCE_N };
+enum { DRAW_AS_SCRIPT, DRAW_FORCE_OFF, DRAW_FORCE_ON };
 typedef struct ListGraph ListGraph;
 
 typedef enum { PHASE_LOAD, PHASE_INIT, PHASE_DISPLAY, PHASE_CALLBACK } Phase;
@@ -93,6 +97,14 @@ typedef struct BindState {
   int draw_count;
   int draw_limit;           /* step mode: draws past this are skipped; <0 = all */
   int skipping;             /* inside a skipped glBegin/glEnd */
+  /* The grader's isolated renders: only the draws marked in draw_only
+   * (0-based frame indices, ndraw_only of them) are drawn, each with the
+   * state in draw_force set for it and put back after it. */
+  const unsigned char *draw_only;
+  int ndraw_only;
+  unsigned char draw_force[DRAW_FORCE_N];  /* DRAW_AS_SCRIPT (0), DRAW_FORCE_OFF or DRAW_FORCE_ON */
+  GLboolean forced_saved[DRAW_FORCE_N][4];
+  int forced;               /* a draw in progress has its state forced */
   Trace *trace;             /* NULL unless the caller asked for a trace */
 
   /* Teaching warnings: some once per scene (the `warned` bits), all

@@ -10,6 +10,9 @@ int draw_begin(lua_State *L);
  * the call's name (a glBegin/glEnd is named by its glBegin's line). */
 void draw_record(lua_State *L, const char *call, GLenum primitive);
 void draw_end(lua_State *L, const char *call);  /* draw_record with no primitive */
+/* The grader's forced state (draw_force) around one draw or glClear. */
+void force_state(BindState *B);
+void unforce_state(BindState *B);
 /* A glClear, into the trace when one is recorded. */
 void draw_trace_clear(lua_State *L, GLbitfield bits);
 
