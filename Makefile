@@ -6,7 +6,7 @@ COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c bindings/warn_log.c \
   bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_lists.c \
   bindings/list_graph.c bindings/gl_get.c bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
-  bindings/glut_callbacks.c bindings/silent.c bindings/glu_util.c bindings/glu_quadric.c bindings/gl_select.c \
+  bindings/glut_callbacks.c bindings/silent.c bindings/glu_util.c bindings/glu_quadric.c bindings/gl_select.c bindings/glu_tess.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \

@@ -45,5 +45,6 @@ void bindings_open(lua_State *L)
   open_glut_callbacks(L);
   open_glu_quadric(L);
   open_gl_select(L);
+  open_glu_tess(L);
   names_install(L);
 }

@@ -232,6 +232,7 @@ void open_glut_shapes(lua_State *L);
 void open_glut_callbacks(lua_State *L);
 void open_glu_quadric(lua_State *L);
 void open_gl_select(lua_State *L);
+void open_glu_tess(lua_State *L);
 
 /* {====== GLUT's callbacks (glut_callbacks.c) */
 /* Pushes the function registered for a GLUT callback ("display",

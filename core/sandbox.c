@@ -68,6 +68,24 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
   return p;
 }
 
+int sandbox_charge(lua_State *L, size_t bytes)
+{
+  void *ud = NULL;
+  if (lua_getallocf(L, &ud) != capped_alloc || !ud) return 1;
+  Budget *b = ud;
+  if (b->used + bytes > b->max_memory) return 0;
+  b->used += bytes;
+  return 1;
+}
+
+void sandbox_release(lua_State *L, size_t bytes)
+{
+  void *ud = NULL;
+  if (lua_getallocf(L, &ud) != capped_alloc || !ud) return;
+  Budget *b = ud;
+  b->used -= bytes < b->used ? bytes : b->used;
+}
+
 /* }====== */
 
 /* {====== instruction and wall-clock budgets

@@ -61,6 +61,12 @@ int sandbox_get_global(lua_State *L, const char *name);
 /* Between on and off the host's own pushes (a callback's arguments) may
  * allocate past the memory cap, so they can't raise outside a pcall. */
 void sandbox_host_allocs(lua_State *L, int on);
+/* Memory the host allocates outside Lua on the script's behalf (GLU's
+ * tessellator and NURBS renderer) counts against the same cap: returns 0,
+ * charging nothing, when bytes more don't fit. sandbox_release gives back
+ * what a charge took. */
+int sandbox_charge(lua_State *L, size_t bytes);
+void sandbox_release(lua_State *L, size_t bytes);
 double monotonic_seconds(void);
 /* Records the caller's line for the watchdog, before a C call that may
  * run long (the hook, which records it otherwise, can't run inside one). */

@@ -830,6 +830,79 @@ function gluUnProject(winX, winY, winZ, model, proj, viewport) end
 
 -- }======
 
+-- {====== GLU tessellation
+
+--- A new polygon tessellator (Mesa's libGLU); collected when the script drops it.
+---@return userdata
+function gluNewTess() end
+
+--- Deletes a tessellator; using it afterwards is an error.
+---@param tess userdata
+function gluDeleteTess(tess) end
+
+--- Sets the callable GLU calls for GLU_TESS_BEGIN, _VERTEX, _END, _ERROR, _EDGE_FLAG, _COMBINE or a _DATA form; a GL binding such as glVertex3dv works too.
+---@param tess userdata
+---@param which integer
+---@param fn function|nil
+function gluTessCallback(tess, which, fn) end
+
+--- GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY or GLU_TESS_TOLERANCE.
+---@param tess userdata
+---@param which integer
+---@param value number|integer|boolean
+function gluTessProperty(tess, which, value) end
+
+--- Reads a tessellator property.
+---@param tess userdata
+---@param which integer
+---@return number|integer|boolean
+function gluGetTessProperty(tess, which) end
+
+--- The polygon's normal (0, 0, 0: GLU finds it).
+---@param tess userdata
+---@param x number
+---@param y number
+---@param z number
+function gluTessNormal(tess, x, y, z) end
+
+--- Starts a polygon; data goes to the _DATA callbacks.
+---@param tess userdata
+---@param data any
+function gluTessBeginPolygon(tess, data) end
+
+--- Starts a contour of the polygon.
+---@param tess userdata
+function gluTessBeginContour(tess) end
+
+--- Ends the contour.
+---@param tess userdata
+function gluTessEndContour(tess) end
+
+--- A vertex at coords[1..3]; data is what the vertex callback gets.
+---@param tess userdata
+---@param coords number[]
+---@param data any
+function gluTessVertex(tess, coords, data) end
+
+--- Tessellates the polygon: the callbacks run now.
+---@param tess userdata
+function gluTessEndPolygon(tess) end
+
+--- GLU 1.1: gluTessBeginPolygon and gluTessBeginContour.
+---@param tess userdata
+function gluBeginPolygon(tess) end
+
+--- GLU 1.1: ends a contour and starts the next.
+---@param tess userdata
+---@param type integer
+function gluNextContour(tess, type) end
+
+--- GLU 1.1: gluTessEndContour and gluTessEndPolygon.
+---@param tess userdata
+function gluEndPolygon(tess) end
+
+-- }======
+
 -- {====== GLUT
 
 --- At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL.

@@ -490,6 +490,12 @@ local NUMERIC = {
   {"gluOrtho2D", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"gluPerspective", {"f", "45.0"}, {"f", "1.0"}, {"f", "0.1"}, {"f", "10.0"}},
   {"gluErrorString", {"i", "GLU_INVALID_ENUM"}},
+  {"gluTessCallback", {"x", "gluNewTess()"}, {"i", "GLU_TESS_BEGIN"}, {"x", "nil"}},
+  {"gluTessProperty", {"x", "gluNewTess()"}, {"i", "GLU_TESS_TOLERANCE"}, {"f", "0.0"}},
+  {"gluGetTessProperty", {"x", "gluNewTess()"}, {"i", "GLU_TESS_TOLERANCE"}},
+  {"gluTessNormal", {"x", "gluNewTess()"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"gluTessVertex", {"x", "gluNewTess()"}, {"t", "{0.0, 0, 0}"}, {"x", "nil"}},
+  {"gluNextContour", {"x", "gluNewTess()"}, {"i", "GLU_CW"}},
   {"glSelectBuffer", {"i", "8"}},
   {"glFeedbackBuffer", {"i", "8"}, {"i", "GL_2D"}},
   {"glRenderMode", {"i", "GL_RENDER"}},
@@ -553,6 +559,8 @@ local NOT_NUMERIC = {
   glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
   gluNewQuadric = true, gluDeleteQuadric = true, gluQuadricTexture = "a boolean",
   glInitNames = true, glPopName = true,
+  gluNewTess = true, gluDeleteTess = true, gluTessBeginPolygon = true, gluTessBeginContour = true,
+  gluTessEndContour = true, gluTessEndPolygon = true, gluBeginPolygon = true, gluEndPolygon = true,
 }
 
 local POISONS = {{"0/0", "NaN"}, {"1/0", "infinite"}, {"-1/0", "infinite"}}
@@ -933,4 +941,84 @@ describe("C calls the instruction hook can't see", function()
 
   pending("a C call that never returns ends at --max-seconds in glsandbox render: needs the matcher step " ..
           "counter described in docs/extreme-cases.md")
+end)
+
+describe("GLU, selection and feedback at their limits", function()
+  it("a select buffer too small for its hits: glRenderMode returns GL's -1 and the script is warned", function()
+    local _, extras = must_render([[
+function display()
+  glSelectBuffer(5)
+  glRenderMode(GL_SELECT)
+  glInitNames() glPushName(0)
+  for i = 1, 3 do glLoadName(i) glRectf(-1, -1, 1, 1) end
+  local hits, buffer = glRenderMode(GL_RENDER)
+  print(hits, #buffer, table.concat(buffer, " ", 1, 4))
+end
+]])
+    -- One record of 1 name at depth 0.5 (2^31), and the first value of the next.
+    assert.equal("-1\t5\t1 2147483648 2147483648 1\n", extras.output)
+    assert.same({"extreme.lua:6: warning: glRenderMode: the selection buffer overflowed, so GL returned -1 and the "
+      .. "values are only those that fitted in its 5; ask glSelectBuffer for more"}, extras.warnings)
+  end)
+
+  it("a tessellated polygon of a million vertices is refused at the vertex past the limit, quickly", function()
+    local t0 = gs.clock()
+    local err = must_fail([[
+function display()
+  local t = gluNewTess()
+  gluTessBeginPolygon(t, nil) gluTessBeginContour(t)
+  local p = {0, 0, 0}
+  for i = 1, 1000000 do
+    p[1], p[2] = math.cos(i), math.sin(i)
+    gluTessVertex(t, p, nil)
+  end
+  gluTessEndContour(t) gluTessEndPolygon(t)
+end
+]])
+    assert.equal("extreme.lua:7: gluTessVertex: this polygon already has 16384 vertices, the most a tessellator "
+      .. "takes here (GLU's sweep runs in one call the time budget can't stop, and grows with the square of the "
+      .. "vertices); split the polygon", err.message)
+    assert(gs.clock() - t0 < 5, "refused before GLU's sweep")
+  end)
+
+  it("a tessellated polygon near the limit is charged to the memory budget: refused cleanly by a small one", function()
+    local err = must_fail([[
+function display()
+  local t = gluNewTess()
+  gluTessBeginPolygon(t, nil) gluTessBeginContour(t)
+  for i = 1, 16000 do gluTessVertex(t, {i, i % 7, 0}, nil) end
+end
+]], {max_memory = 4})
+    assert.matches("^extreme.lua:4: gluTessVertex: not enough memory in the script's budget for GLU's copy of "
+      .. "vertex %d+ %(about 512 bytes each%)$", err.message)
+  end)
+
+  it("a self-intersecting polygon: with a combine callback it tessellates, without one it is GLU's error", function()
+    local frame = must_render([[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  local t = gluNewTess()
+  gluTessCallback(t, GLU_TESS_BEGIN, glBegin)
+  gluTessCallback(t, GLU_TESS_VERTEX, glVertex3fv)
+  gluTessCallback(t, GLU_TESS_END, glEnd)
+  gluTessCallback(t, GLU_TESS_COMBINE, function(c) return c end)
+  gluTessBeginPolygon(t, nil) gluTessBeginContour(t)
+  for _, p in ipairs{{-0.9, -0.9, 0}, {0.9, 0.9, 0}, {0.9, -0.9, 0}, {-0.9, 0.9, 0}} do gluTessVertex(t, p, p) end
+  gluTessEndContour(t) gluTessEndPolygon(t)
+end
+]])
+    assert(frame:count{color = {255, 255, 255}} > 100, "the bow tie is drawn")
+    assert.equal(0, frame:count{where = function(x, y) return x == 16 and y == 2 end, color = {255, 255, 255}},
+      "nothing between its wings")
+    local err = must_fail([[
+function display()
+  local t = gluNewTess()
+  gluTessBeginPolygon(t, nil) gluTessBeginContour(t)
+  for _, p in ipairs{{-0.9, -0.9, 0}, {0.9, 0.9, 0}, {0.9, -0.9, 0}, {-0.9, 0.9, 0}} do gluTessVertex(t, p, p) end
+  gluTessEndContour(t) gluTessEndPolygon(t)
+end
+]])
+    assert.equal("extreme.lua:5: gluTessEndPolygon: GLU reports need combine callback (GLU_TESS_NEED_COMBINE_CALLBACK)",
+      err.message)
+  end)
 end)

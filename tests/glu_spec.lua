@@ -196,3 +196,116 @@ emit("singular", {gluUnProject(1, 1, 0.5, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0
     assert.same({false}, R.singular)
   end)
 end)
+
+describe("GLU tessellation", function()
+  it("tess.lua tessellates the star with a hole bit for bit as tess.c does, combine callback and all", function()
+    local _, out = same_as_c("tess")
+    assert.equal("vertices 22 combined 5\n", out)
+  end)
+
+  -- A square with its data, drawn through the callbacks set in `setup`.
+  local function square(setup, body)
+    return scene.source([[
+local t = gluNewTess()
+]] .. setup .. [[
+
+local function poly()
+  gluTessBeginPolygon(t, "poly")
+  gluTessBeginContour(t)
+  for _, p in ipairs{{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}} do gluTessVertex(t, p, p) end
+  gluTessEndContour(t)
+  gluTessEndPolygon(t)
+end
+]] .. body)
+  end
+
+  it("an error in a callback names its line, skips the rest, closes GL's glBegin, and leaves the tessellator usable", function()
+    local frame, err, extras = scene.render(square([[
+local calls = 0
+gluTessCallback(t, GLU_TESS_BEGIN, glBegin)
+gluTessCallback(t, GLU_TESS_END, glEnd)
+gluTessCallback(t, GLU_TESS_VERTEX, function(v) calls = calls + 1 if calls == 2 then error("bad vertex") end glVertex3f(v[1], v[2], v[3]) end)]], [[
+local ok, e = pcall(poly)
+print(e)
+print(calls)
+gluTessCallback(t, GLU_TESS_VERTEX, glVertex3fv)
+glClear(GL_COLOR_BUFFER_BIT)
+poly()]]))
+    assert(frame, err and err.message)
+    assert.equal("inline.lua:7: bad vertex (in a callback gluTessEndPolygon ran)\n2\n", extras.output)
+    assert(frame:count{color = {255, 255, 255}} > 40, "the second polygon is drawn")
+  end)
+
+  it("a callback that spends the instruction budget is stopped like any Lua", function()
+    local err = scene.fail(square([[
+gluTessCallback(t, GLU_TESS_VERTEX, function() while true do end end)]], "poly()"), {max_instructions = 100000})
+    assert.equal("budget", err.kind)
+    assert.matches("inline.lua:4:", err.message)
+  end)
+
+  it("combine's vertices stay alive until gluTessEndPolygon, and the data callbacks get the polygon's data", function()
+    local R = scene.state([[
+local t = gluNewTess()
+local seen = {}
+gluTessCallback(t, GLU_TESS_COMBINE_DATA, function(c, d, w, poly)
+  collectgarbage()
+  return {c[1], c[2], c[3], tag = poly}
+end)
+gluTessCallback(t, GLU_TESS_VERTEX_DATA, function(v, poly) collectgarbage() seen[#seen + 1] = (v.tag or "") .. poly end)
+gluTessBeginPolygon(t, "P")
+gluTessBeginContour(t)
+for _, p in ipairs{{-1, -1, 0}, {1, 1, 0}, {1, -1, 0}, {-1, 1, 0}} do gluTessVertex(t, p, {p[1], p[2], p[3]}) end
+gluTessEndContour(t)
+gluTessEndPolygon(t)
+local combined = 0
+for _, s in ipairs(seen) do if s == "PP" then combined = combined + 1 end end
+emit("n", #seen) emit("combined", combined)]])
+    assert.equal(6, R.n)
+    assert.equal(2, R.combined)
+  end)
+
+  it("a self-intersecting contour without a combine callback is GLU's error at gluTessEndPolygon's line", function()
+    assert.equal("inline.lua:7: gluTessEndPolygon: GLU reports need combine callback (GLU_TESS_NEED_COMBINE_CALLBACK)",
+      fails([[local t = gluNewTess()
+gluTessBeginPolygon(t, nil) gluTessBeginContour(t)
+for _, p in ipairs{{-1, -1, 0}, {1, 1, 0}, {1, -1, 0}, {-1, 1, 0}} do gluTessVertex(t, p, p) end
+gluTessEndContour(t)
+gluTessEndPolygon(t)]]))
+  end)
+
+  it("GLU's errors go to the script's GLU_TESS_ERROR callback when it has one, as in C", function()
+    local R = scene.state([[
+local t = gluNewTess()
+local errs = {}
+gluTessCallback(t, GLU_TESS_ERROR, function(e) errs[#errs + 1] = gluErrorString(e) end)
+gluTessVertex(t, {0, 0, 0}, nil)
+emit("errs", errs)]])
+    assert.same({"gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+      "gluTessBeginContour() must precede a gluTessEndContour()"}, R.errs)
+  end)
+
+  it("refuse a deleted tessellator, a call from inside its own callback, and a bad callback", function()
+    assert.equal("inline.lua:5: gluTessBeginPolygon: this tessellator was deleted with gluDeleteTess; "
+      .. "make another with gluNewTess()", fails("local t = gluNewTess()\ngluDeleteTess(t)\ngluTessBeginPolygon(t, nil)"))
+    assert.matches("inline.lua:4: gluTessEndPolygon: the tessellator is running this callback from inside a GLU call",
+      scene.fail(square("gluTessCallback(t, GLU_TESS_BEGIN, function() gluTessEndPolygon(t) end)", "poly()")).message)
+    assert.equal("inline.lua:4: bad argument #3 to 'gluTessCallback' (a function (or a GL binding such as "
+      .. "glVertex3dv) or nil, got number)", fails("local t = gluNewTess()\ngluTessCallback(t, GLU_TESS_BEGIN, 1)"))
+  end)
+
+  it("an edge-flag callback makes GLU emit only triangles; the old gluBeginPolygon API draws the same", function()
+    local R = scene.state([[
+local t = gluNewTess()
+local modes = {}
+gluTessCallback(t, GLU_TESS_BEGIN, function(m) modes[#modes + 1] = m end)
+gluTessCallback(t, GLU_TESS_EDGE_FLAG, function() end)
+gluBeginPolygon(t)
+for _, p in ipairs{{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {0, 2, 0}, {-1, 1, 0}} do gluTessVertex(t, p, p) end
+gluNextContour(t, GLU_INTERIOR)
+for _, p in ipairs{{-0.2, -0.2, 0}, {-0.2, 0.2, 0}, {0.2, 0.2, 0}, {0.2, -0.2, 0}} do gluTessVertex(t, p, p) end
+gluEndPolygon(t)
+emit("modes", #modes) emit("triangles", modes[1] == GL_TRIANGLES)]])
+    assert.equal(1, R.modes)
+    assert.is_true(R.triangles)
+  end)
+end)

@@ -9,7 +9,7 @@ include config.mk
 TWIN_BUILD = build/twins
 TWIN_NAMES = identity reshape_projection stencil_reshape timers_idle callbacks
 # The GLU twins (tests/glu_spec.lua).
-GLU_TWIN_NAMES = quadrics select feedback
+GLU_TWIN_NAMES = quadrics select feedback tess
 HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(GLU_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
 WINDOW_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-window)
 TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) $(CFLAGS)
