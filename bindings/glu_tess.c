@@ -282,7 +282,7 @@ static void tess_enter(lua_State *L, Tess *t)
 
 static void release_vertices(lua_State *L, Tess *t)
 {
-  sandbox_release(L, (size_t)t->vertices * TESS_BYTES_PER_VERTEX);
+  sandbox_charge(L, -(long long)t->vertices * TESS_BYTES_PER_VERTEX, NULL);
   t->vertices = 0;
 }
 
@@ -470,7 +470,7 @@ static int l_gluTessVertex(lua_State *L)
     return luaL_error(L, "gluTessVertex: this polygon already has %d vertices, the most a tessellator takes here "
                       "(GLU's sweep runs in one call the time budget can't stop, and grows with the square of "
                       "the vertices); split the polygon", MAX_TESS_VERTICES);
-  if (!sandbox_charge(L, TESS_BYTES_PER_VERTEX))
+  if (sandbox_charge(L, TESS_BYTES_PER_VERTEX, NULL) != 0)
     return luaL_error(L, "gluTessVertex: not enough memory in the script's budget for GLU's copy of vertex %d "
                       "(about %d bytes each)", (int)t->vertices + 1, TESS_BYTES_PER_VERTEX);
   t->vertices++;

@@ -68,24 +68,6 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
   return p;
 }
 
-int sandbox_charge(lua_State *L, size_t bytes)
-{
-  void *ud = NULL;
-  if (lua_getallocf(L, &ud) != capped_alloc || !ud) return 1;
-  Budget *b = ud;
-  if (b->used + bytes > b->max_memory) return 0;
-  b->used += bytes;
-  return 1;
-}
-
-void sandbox_release(lua_State *L, size_t bytes)
-{
-  void *ud = NULL;
-  if (lua_getallocf(L, &ud) != capped_alloc || !ud) return;
-  Budget *b = ud;
-  b->used -= bytes < b->used ? bytes : b->used;
-}
-
 /* }====== */
 
 /* {====== instruction and wall-clock budgets
@@ -309,6 +291,16 @@ void sandbox_note_position(lua_State *L)
   Budget *b = budget_of(L);
   int line = script_position(L, 1, b->last_source, sizeof b->last_source);
   if (line) b->last_line = line;
+}
+
+int sandbox_charge(lua_State *L, long long delta, size_t *left)
+{
+  Budget *b = budget_of(L);
+  if (left) *left = b->used < b->max_memory ? b->max_memory - b->used : 0;
+  if (delta > 0 && b->used + (size_t)delta > b->max_memory) return -1;
+  if (delta < 0 && (size_t)-delta > b->used) b->used = 0;
+  else b->used = (size_t)((long long)b->used + delta);
+  return 0;
 }
 
 void budget_arm(lua_State *L, Budget *b, const char *phase)
