@@ -5,7 +5,9 @@
  * Image data goes in as a byte string or a table (pixel_data.h) and comes
  * out as a byte string: what glReadPixels returns, glDrawPixels and
  * glTexImage2D take back unchanged, as C hands the same array to both. */
-#include "bindings.h"
+#include "check.h"
+#include "draws.h"
+#include "list_book.h"
 #include "pixel_data.h"
 
 #include <stdio.h>

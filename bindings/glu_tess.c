@@ -19,7 +19,7 @@
  * can't interrupt and is quadratic in the worst case (a 30000-point star
  * took 1.7 s, 100000 points 26 s), so a polygon takes at most
  * MAX_TESS_VERTICES. */
-#include "bindings.h"
+#include "check.h"
 #include "glu_util.h"
 #include "../core/sandbox.h"
 
@@ -586,7 +586,5 @@ void open_glu_tess(lua_State *L)
   lua_pushboolean(L, 0);
   lua_setfield(L, -2, "__metatable");
   lua_pop(L, 1);
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, tess_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, tess_funcs);
 }

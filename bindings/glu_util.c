@@ -1,5 +1,5 @@
 #include "glu_util.h"
-#include "bindings.h"
+#include "bind_state.h"
 
 #include <lauxlib.h>
 #include <math.h>
