@@ -1,6 +1,7 @@
 #include "scene.h"
 #include "gl_defaults.h"
 #include "glu.h"
+#include "picture_load.h"
 #include "../bindings/pixel_data.h"
 
 #include <ctype.h>
@@ -170,6 +171,7 @@ static void open_host_globals(lua_State *L)
   lua_register(L, "camera", l_camera);
   lua_register(L, "print", l_print);
   lua_register(L, "require", l_require);
+  picture_open(L);
   lua_newtable(L);
   lua_setfield(L, LUA_REGISTRYINDEX, "glsandbox.modules");
   lua_newtable(L);
@@ -214,6 +216,9 @@ Scene *scene_new(const SceneOptions *o)
   s->bind.warn = o->warn;
   s->bind.warn_ud = o->warn_ud;
   s->bind.draw_limit = o->draw_limit;
+  s->bind.draw_only = o->draw_only;
+  s->bind.ndraw_only = o->ndraw_only;
+  memcpy(s->bind.draw_force, o->draw_force, sizeof s->bind.draw_force);
   camera_default(&s->camera);
   s->script_camera = s->camera;
   s->L = sandbox_new(&s->opt.budget, o->trusted);
