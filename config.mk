@@ -32,14 +32,14 @@ EGL_PKGS = egl opengl
 GLU_LIBS = -l:libGLU.a -lstdc++
 
 # The window executable: freeglut on libGL, no OSMesa.
-WINDOW_PKGS = lua5.4 glut gl libpng
+WINDOW_PKGS = lua5.4 glut gl x11 libpng
 
 # Debian packages: to build, to run the tests, and for the benchmark.
 # khronos-api (gl.xml), lua5.4 and lua-expat run bindings/generate/generate.lua,
 # which regenerates the committed bindings/*_list.h (make generate).
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libpng-dev freeglut3-dev lua-dkjson \
   lua-filesystem lua-basexx khronos-api lua5.4 lua-expat libgif-dev help2man libegl-dev libegl1-mesa-dev libopengl-dev \
-  libglu1-mesa-dev
+  libglu1-mesa-dev libx11-dev
 # Installed where the distribution still has them (Mesa 25.1 removed OSMesa).
 BACKEND_DEBS = libosmesa6-dev
 TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick man-db bash-completion

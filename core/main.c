@@ -105,12 +105,15 @@ int main(int argc, char **argv)
   /* The grader forks workers after rendering the reference, and fork()
    * hangs while llvmpipe's rasterizer threads exist; single-threaded
    * children are also what --jobs wants. Must precede the first context. */
-  if (argc > 1 && strcmp(argv[1], "grade") == 0) {
-    setenv("LP_NUM_THREADS", "0", 0);
-    /* Every render allocates and frees frames of a few hundred KiB; with
-     * glibc's defaults each comes from a fresh mmap and page-faults anew,
-     * which in forked workers costs a quarter of grading. Take them from
-     * the heap (kept, as above) instead. */
+  if (argc > 1 && strcmp(argv[1], "grade") == 0) setenv("LP_NUM_THREADS", "0", 0);
+  /* Every render allocates and frees frames of a few hundred KiB; with
+   * glibc's defaults each comes from a fresh mmap and page-faults anew
+   * (setting the trim threshold above turns off glibc's adaptive mmap
+   * threshold). In forked grading workers that cost a quarter of grading,
+   * and a fifth of each reload's render in watch and in the window's save
+   * check. Those commands take them from the heap (kept, as above). */
+  if (argc > 1 && (strcmp(argv[1], "grade") == 0 || strcmp(argv[1], "watch") == 0 ||
+                   strcmp(argv[1], "check-server") == 0)) {
     mallopt(M_MMAP_THRESHOLD, 16 << 20);
     mallopt(M_TOP_PAD, 16 << 20);
   }

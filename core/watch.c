@@ -24,6 +24,7 @@ typedef struct {
   uint64_t seen;         /* polling: the hash at the last look */
   struct stat st;        /* polling: the stat at the last look */
   int active;            /* an event or a stat change in the current burst */
+  int settle_ms;         /* inotify: the wait its last event calls for (watch.h) */
 } Watched;
 
 struct Watcher {
@@ -133,6 +134,11 @@ const char *watcher_mode(const Watcher *w)
   return w->fd >= 0 ? "inotify" : "polling";
 }
 
+int watcher_fd(const Watcher *w)
+{
+  return w->fd;
+}
+
 const char *watcher_path(const Watcher *w, int index)
 {
   return index >= 0 && index < w->n ? w->files[index].path : NULL;
@@ -214,12 +220,15 @@ static int drain_events(Watcher *w)
         Watched *f = &w->files[i];
         if (ev->mask & IN_Q_OVERFLOW) {
           f->active = relevant = 1;  /* events were lost: look at everything */
+          f->settle_ms = WATCH_QUIET_MS;
         } else if (ev->wd == f->wd && (ev->mask & IN_IGNORED)) {
           f->wd = -1;                /* the folder went away: poll this file */
           look_now(f);
           f->active = relevant = 1;
+          f->settle_ms = WATCH_POLL_QUIET_MS;
         } else if (ev->wd == f->wd && ev->len && strcmp(ev->name, f->base) == 0) {
           f->active = relevant = 1;
+          f->settle_ms = (ev->mask & IN_MOVED_TO) ? 0 : (ev->mask & IN_CLOSE_WRITE) ? WATCH_SETTLE_MS : WATCH_QUIET_MS;
         }
       }
       p += sizeof *ev + ev->len;
@@ -249,6 +258,7 @@ static int poll_files(Watcher *w)
       f->st = st;
       f->seen = h;
       f->active = any = 1;
+      f->settle_ms = WATCH_POLL_QUIET_MS;
     }
   }
   return any;
@@ -275,6 +285,15 @@ static int wait_fds(Watcher *w, int ms)
   int r = poll(pfd, (nfds_t)n, ms);
   if (r <= 0) return 0;
   return ino >= 0 && (pfd[ino].revents & POLLIN);
+}
+
+/* The wait the files in the current burst call for: the longest of theirs. */
+static int settle_ms(const Watcher *w)
+{
+  int ms = 0;
+  for (int i = 0; i < w->n; i++)
+    if (w->files[i].active && w->files[i].settle_ms > ms) ms = w->files[i].settle_ms;
+  return ms;
 }
 
 static int look_for_change(Watcher *w, WatchEvent *ev)
@@ -311,21 +330,25 @@ int watcher_next(Watcher *w, int timeout_ms, WatchEvent *ev)
   ev->index = -1;
   double deadline = timeout_ms < 0 ? 1e300 : monotonic_seconds() + timeout_ms / 1000.0;
   for (int i = 0; i < w->n; i++) w->files[i].active = 0;
-  for (;;) {
+  /* A timeout of 0 still looks once: the window asks that way between its
+   * frames. */
+  for (int first = 1;; first = 0) {
     if (signals_seen && w->catches_signals) {
       ev->interrupted = 1;
       return -1;
     }
     double left = deadline - monotonic_seconds();
-    if (left <= 0) return -1;
-    int slice = left > 3600 ? 3600000 : (int)(left * 1000) + 1;
+    if (left <= 0 && !first) return -1;
+    int slice = left <= 0 ? 0 : left > 3600 ? 3600000 : (int)(left * 1000) + 1;
     int polled = any_polled(w);
     if (polled && slice > WATCH_POLL_MS) slice = WATCH_POLL_MS;
     int activity = wait_fds(w, slice) && drain_events(w);
     if (polled) activity |= poll_files(w);
-    /* Wait out the burst: each further event restarts the quiet time. */
+    /* Wait out the save: each further event restarts the wait, which is
+     * as long as the latest events call for. A wait of 0 still takes the
+     * events already queued. */
     while (activity && !signals_seen) {
-      int more = wait_fds(w, WATCH_QUIET_MS) && drain_events(w);
+      int more = wait_fds(w, settle_ms(w)) && drain_events(w);
       if (any_polled(w)) more |= poll_files(w);
       if (!more) break;
     }
@@ -337,10 +360,10 @@ int watcher_wait(Watcher *w, int timeout_ms)
 {
   double deadline = timeout_ms < 0 ? 1e300 : monotonic_seconds() + timeout_ms / 1000.0;
   WatchEvent ev;
-  for (;;) {
+  for (int first = 1;; first = 0) {
     double left = deadline - monotonic_seconds();
-    if (timeout_ms >= 0 && left <= 0) return -1;
-    int i = watcher_next(w, timeout_ms < 0 ? -1 : (int)(left * 1000) + 1, &ev);
+    if (timeout_ms >= 0 && left <= 0 && !first) return -1;
+    int i = watcher_next(w, timeout_ms < 0 ? -1 : left <= 0 ? 0 : (int)(left * 1000) + 1, &ev);
     if (i < 0 || ev.changed) return i;
   }
 }

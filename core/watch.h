@@ -2,7 +2,7 @@
  * each file's folder (so an editor's rename-over-the-file save, and a
  * delete then re-create, are seen), with a polling fallback where inotify
  * is missing. A change is reported only when a file's content differs from
- * what was last loaded, after a burst of writes has gone quiet. A missing or
+ * what was last loaded, once the save is done (see WATCH_QUIET_MS). A missing or
  * empty file is never a change: an editor's save passes through both states
  * (rename away, then create, then write). */
 #ifndef GLSANDBOX_WATCH_H
@@ -12,8 +12,19 @@
 #include <stdint.h>
 
 #define WATCH_MAX_FILES 16
-#define WATCH_QUIET_MS 12      /* a burst of writes ends after this much quiet */
-#define WATCH_POLL_MS 20       /* the fallback's stat interval */
+/* After a file's last event, how long to wait for more before looking at
+ * it, by what that event says of the save:
+ *   a rename onto the name (VS Code, any write-then-rename save): the new
+ *     file arrived whole, so nothing is waited for;
+ *   a close after writing (in place, Vim, Emacs): the writer is done, but a
+ *     formatter or a script may write again at once, and a burst must give
+ *     one reload, so a short settle;
+ *   anything else (a write still open, a delete, a create): a save under
+ *     way, so the quiet time. */
+#define WATCH_QUIET_MS 12
+#define WATCH_SETTLE_MS 3
+#define WATCH_POLL_MS 4        /* the fallback's stat interval */
+#define WATCH_POLL_QUIET_MS 4  /* the fallback, which can't tell the events apart: one more look */
 /* A file modified less than this long ago is hashed on every poll, not only
  * when its stat changes: a same-size rewrite within the file system's mtime
  * granularity leaves stat as it was (git's "racy clean" problem). */
@@ -35,8 +46,9 @@ void watcher_free(Watcher *w);
  * last loaded with, so a save made while the reload ran is still seen; a new
  * path takes its current content as loaded. */
 int watcher_set(Watcher *w, const char *const *paths, int n);
-/* Waits up to timeout_ms (<0: forever). Returns the index of a changed
- * file, -1 on timeout or interruption. */
+/* Waits up to timeout_ms (<0: forever; 0: one look, no sleep, beyond the
+ * wait a save under way calls for). Returns the index of a changed file,
+ * -1 on timeout or interruption. */
 int watcher_wait(Watcher *w, int timeout_ms);
 /* Like watcher_wait, and also returns (ev->changed = 0) when a watched file
  * was saved with the content it already had. */
@@ -45,6 +57,8 @@ int watcher_next(Watcher *w, int timeout_ms, WatchEvent *ev);
  * process; a second signal ends the process as usual. Until watcher_free. */
 int watcher_catch_signals(Watcher *w);
 const char *watcher_mode(const Watcher *w);
+/* The inotify descriptor, for a caller's own poll(); -1 when polling. */
+int watcher_fd(const Watcher *w);
 const char *watcher_path(const Watcher *w, int index);
 void watch_open(lua_State *L);
 

@@ -16,7 +16,10 @@
 #include "backend_glut.h"
 
 #include <GL/freeglut.h>
+#include <GL/glx.h>
+#include <X11/Xlib.h>
 #include <math.h>
+#include <poll.h>
 #include <stdarg.h>
 #include <malloc.h>
 #include <stdio.h>
@@ -279,17 +282,51 @@ void window_register_callbacks(int window)
   if (cur > 0 && cur != window) glutSetWindow(cur);
 }
 
+/* How long the poll may sleep: not at all while GLUT has work of ours to
+ * do (a frame asked for, idle() running, X events already read), else
+ * until the script's next timer, at most WINDOW_NAP_MS. */
+static int nap_ms(Display *dpy)
+{
+  if (live.redisplay_posted || live.idle_running || live.frames_after_resize > 0) return 0;
+  /* Flushes what GLUT has sent, and counts what Xlib has already read. */
+  if (!dpy || XEventsQueued(dpy, QueuedAfterFlush) > 0) return 0;
+  int ms = WINDOW_NAP_MS;
+  if (live.scene && !live.broken && !live.stepping && live.scene->L) {
+    double due = glut_next_timer_due(live.scene->L);
+    if (due >= 0) {
+      double left = due - live_elapsed_ms();
+      if (left < ms) ms = left <= 0 ? 0 : (int)left;
+    }
+  }
+  return ms;
+}
+
+/* Sleeps up to ms on the X connection and the watcher's descriptor: back
+ * as soon as either has something. Polling the files instead, it looks
+ * again every WATCH_POLL_MS. */
+static void nap(Display *dpy, int ms)
+{
+  int wfd = watcher_fd(live.watcher);
+  if (wfd < 0 && ms > WATCH_POLL_MS) ms = WATCH_POLL_MS;
+  struct pollfd fds[2] = {{ConnectionNumber(dpy), POLLIN, 0}, {wfd, POLLIN, 0}};
+  if (poll(fds, wfd >= 0 ? 2 : 1, ms) < 0) {
+    /* A signal, or no descriptor to sleep on: GLUT's timer paces the polls. */
+  }
+}
+
 static void on_poll(int value)
 {
   (void)value;
-  /* 1 ms, not 0: watcher_wait returns at once without looking when its
-   * deadline has already passed. */
-  int changed = watcher_wait(live.watcher, 1);
+  /* One look, no sleep: a save under way waits only its settle time. */
+  int changed = watcher_wait(live.watcher, 0);
   if (changed >= 0) {
     live.change_seen = monotonic_seconds();
     live_reload();
   }
   live_run_timers();
+  Display *dpy = glXGetCurrentDisplay();
+  int ms = nap_ms(dpy);
+  if (ms > 0) nap(dpy, ms);
   glutTimerFunc(WINDOW_POLL_MS, on_poll, 0);
 }
 

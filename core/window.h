@@ -103,7 +103,13 @@ int error_lines(const ScriptError *e, char out[][160], int max, int columns);
 
 /* {====== window_live.c */
 
-#define WINDOW_POLL_MS 10        /* how often the watcher is asked */
+/* The watcher is asked between GLUT's rounds of events and work; while
+ * there is nothing else to do, the poll sleeps on the inotify descriptor
+ * and the X connection together, up to WINDOW_NAP_MS, so a save is seen
+ * the moment it is done and input wakes the window as before. (freeglut
+ * offers no way to wait on a descriptor of its caller's.) */
+#define WINDOW_POLL_MS 1
+#define WINDOW_NAP_MS 16
 
 typedef struct {
   WindowArgs args;
@@ -130,6 +136,8 @@ typedef struct {
   double step_time;
   Trace *step_trace;              /* the frozen frame's draws, for their lines */
   int show_help;
+  int redisplay_posted;           /* a frame is asked for and not drawn yet */
+  int idle_running;               /* the script's idle() runs between events */
   int shot_wanted;                /* F5: save the next frame drawn (window_shot.c) */
   char note[1600];                /* what the last F5 did, shown for a few seconds */
   int note_failed;

@@ -61,6 +61,7 @@ void live_redisplay(void)
   int cur = glutGetWindow();
   glutSetWindow(win);
   glutPostRedisplay();
+  live.redisplay_posted = 1;
   if (cur > 0 && cur != win) glutSetWindow(cur);
 }
 
@@ -119,6 +120,7 @@ static void update_idle(void)
 {
   int run = live.scene && !live.broken && !live.stepping && scene_has_callback(live.scene, "idle");
   glutIdleFunc(run ? idle_callback : NULL);
+  live.idle_running = run;
 }
 
 int live_has_callback(const char *name)
@@ -708,6 +710,7 @@ void live_display(void)
   Scene *s = live.scene;
   /* An old subwindow waiting for freeglut to destroy it draws nothing. */
   if (!s || !s->surface || glutGetWindow() != glut_surface_window(s->surface)) return;
+  live.redisplay_posted = 0;
   int w = s->spec.width, h = s->spec.height;
   if (!live.broken) {
     s->bind.draw_limit = live.stepping ? live.step : -1;
@@ -742,6 +745,7 @@ void live_display(void)
     if (s->bind.redisplay && !live.stepping) {
       s->bind.redisplay = 0;
       glutPostRedisplay();
+      live.redisplay_posted = 1;
     }
   } else {
     host_draw_takeover(w, h);
@@ -756,12 +760,16 @@ void live_display(void)
   live_update_title();
   /* Mesa's window-system buffers take a new window size at the swap, so the
    * first frame after a resize is drawn at the old size: draw one more. */
-  if (live.frames_after_resize > 0 && --live.frames_after_resize > 0) glutPostRedisplay();
+  if (live.frames_after_resize > 0 && --live.frames_after_resize > 0) {
+    glutPostRedisplay();
+    live.redisplay_posted = 1;
+  }
 }
 
 void live_display_top(void)
 {
   if (live.top <= 0 || glutGetWindow() != live.top) return;
+  if (!scene_surface()) live.redisplay_posted = 0;
   host_draw_takeover(live.win_w, live.win_h);
   if (live.broken && !scene_surface()) {
     overlay_frame_begin(live.win_w, live.win_h);

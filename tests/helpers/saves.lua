@@ -16,7 +16,7 @@ local system = require "system"  -- lua-system, which busted depends on
 
 local M = {}
 
-M.DEFAULT_PAUSE = 0.15   -- seconds: well past the watcher's quiet time (12 ms) and its poll (20 ms)
+M.DEFAULT_PAUSE = 0.15   -- seconds: well past the watcher's quiet time (12 ms) and its poll (4 ms)
 M.BURST_WRITES = 5
 
 local function write(path, text, mode)
