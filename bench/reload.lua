@@ -1,7 +1,7 @@
 -- Hot-reload latency: from a save being complete to the new frame's PNG
 -- being written, through a real `glsandbox watch` process, for each of the
 -- editors' save patterns in tests/helpers/saves.lua, with inotify and with
--- the polling fallback. The goal (issue: live lab) is p95 <= 50 ms.
+-- the polling fallback. The goal is p95 <= 20 ms for every pattern (the window: bench/reload_window.lua).
 --
 --   build/glsandbox exec bench/reload.lua [N] [--patterns a,b,...] [--modes inotify,polling] [--size WxH]
 --                                          [--renderers process,in-process]
@@ -34,7 +34,7 @@ local W = dofile(here .. "../tests/helpers/watch_process.lua")
 local M = {}
 
 M.POLL = 0.0005             -- seconds between reads of the log
-M.GOAL_P95_MS = 50
+M.GOAL_P95_MS = 20
 M.DELETE_PAUSE = 0.05       -- delete_recreate: seconds without the file
 M.WARMUP = 5                -- saves before the measured ones
 M.PATTERNS = saves.patterns

@@ -339,3 +339,48 @@ describe("glsandbox watch", function()
     end)
   end)
 end)
+
+-- The watcher itself (gs.watch, core/watch.c): what a save's events say of
+-- it. Every save here is complete before the look, so its events are all
+-- queued: the tests need no clock.
+describe("gs.watch", function()
+  package.path = here .. "?.lua;" .. package.path
+  local temp = require "helpers.temp"
+  local path, w
+
+  before_each(function()
+    path = temp.path("lab.lua")
+    saves.write(path, scene(1, 1, 1))
+    w = gs.watch({path})
+  end)
+
+  it("takes a rename onto the file as a finished save: a look that does not wait sees it", function()
+    saves.vscode(path, scene(0.2, 0.4, 0.6))
+    local seen, event = w:wait(0)
+    assert.are.equal(path, seen)
+    assert.is_true(event.changed)
+    assert.is_nil(w:wait(0), "one save, one change")
+  end)
+
+  it("sees an in-place save, and Vim's and Emacs's, from a look that does not wait", function()
+    for _, pattern in ipairs{"inplace", "vim", "emacs", "delete_recreate"} do
+      saves.save(pattern, path, scene(0.1, 0.2, 0.3, "-- " .. pattern .. "\n"), {pause = 0})
+      assert.are.equal(path, (w:wait(0)), pattern)
+      assert.is_nil(w:wait(0), pattern .. ": one save, one change")
+    end
+  end)
+
+  it("gives a burst of writes one change, with the last text", function()
+    saves.burst(path, scene(0.5, 0.5, 0.5))
+    assert.are.equal(path, (w:wait(0)))
+    assert.is_nil(w:wait(0.05), "the burst's earlier writes gave another change")
+  end)
+
+  it("reports a save of the same text as unchanged, and a look with nothing saved as nothing", function()
+    assert.is_nil(w:wait(0))
+    saves.unchanged(path)
+    local seen, event = w:wait(0, {unchanged = true})
+    assert.are.equal(path, seen)
+    assert.is_false(event.changed)
+  end)
+end)
