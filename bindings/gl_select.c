@@ -14,7 +14,7 @@
  * the buffer's __gc leaves the mode and takes the buffer from GL before the
  * memory goes, and a later scene that enters a mode without a buffer of its
  * own is refused: GL must never write to freed memory. */
-#include "bindings.h"
+#include "check.h"
 #include "glu_util.h"
 
 #include <GL/glu.h>
@@ -290,7 +290,5 @@ void open_gl_select(lua_State *L)
     lua_setfield(L, -2, "__metatable");
     lua_pop(L, 1);
   }
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, select_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, select_funcs);
 }

@@ -6,7 +6,9 @@
  * callback with no user pointer; the host's records the error, and it is
  * raised at the script's line once GLU has returned (never from inside
  * GLU). Each shape is one draw for step mode and the trace. */
-#include "bindings.h"
+#include "check.h"
+#include "draws.h"
+#include "list_book.h"
 #include "glu_util.h"
 #include "../core/sandbox.h"
 
@@ -243,7 +245,5 @@ void open_glu_quadric(lua_State *L)
   lua_pushboolean(L, 0);
   lua_setfield(L, -2, "__metatable");
   lua_pop(L, 1);
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, quadric_funcs, 0);
-  lua_pop(L, 1);
+  bind_register(L, quadric_funcs);
 }
