@@ -6,12 +6,12 @@ COMMON_SRC = \
   bindings/bindings.c bindings/check.c bindings/enums.c bindings/names.c bindings/trace.c bindings/warn_log.c \
   bindings/gl_state.c bindings/gl_plain.c bindings/gl_matrix.c bindings/gl_draw.c bindings/gl_lists.c \
   bindings/list_graph.c bindings/gl_get.c bindings/gl_light.c bindings/glut.c bindings/glut_shapes.c \
-  bindings/glut_callbacks.c bindings/silent.c \
+  bindings/glut_callbacks.c bindings/silent.c bindings/alpha_mask.c \
   core/camera.c core/gl_defaults.c core/glu.c core/shapes.c core/shapes_teaset.c core/shape_emit.c core/sandbox.c core/scene.c core/image.c \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
   core/backends/backend_choice.c core/backends/backend_exe.c
-HEADLESS_SRC = core/main.c core/surface_fbo.c
+HEADLESS_SRC = core/main.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c \
   core/backends/backend_glut.c core/keep.c
 

@@ -7,7 +7,7 @@
 include config.mk
 
 BENCH_BUILD = build/bench
-TWIN_COMMON = bench/twins/twin.c core/glu.c core/camera.c core/image.c core/output_file.c
+TWIN_COMMON = bench/twins/twin.c core/glu.c core/camera.c core/image.c core/output_file.c bindings/alpha_mask.c
 TWIN_LIBS = $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) $(CFLAGS)
 
@@ -15,7 +15,8 @@ TWINS = $(BENCH_BUILD)/reflection $(BENCH_BUILD)/points
 
 all: $(TWINS) $(BENCH_BUILD)/proc_stat
 
-$(BENCH_BUILD)/%: bench/twins/%.c $(TWIN_COMMON) bench/twins/twin.h core/glu.h core/camera.h core/image.h core/output_file.h
+$(BENCH_BUILD)/%: bench/twins/%.c $(TWIN_COMMON) bench/twins/twin.h core/glu.h core/camera.h core/image.h core/output_file.h \
+  bindings/alpha_mask.h
 	@mkdir -p $(BENCH_BUILD)
 	$(CC) $(TWIN_CFLAGS) -o $@ $< $(TWIN_COMMON) $(TWIN_LIBS)
 

@@ -67,6 +67,7 @@ typedef struct BindState {
   int has_context;          /* 0 while the script's top level runs */
   int width, height;        /* of the surface */
   int depth_bits, stencil_bits;
+  int alpha_bits;           /* 0 without GLUT_ALPHA: alpha hidden (alpha_mask.h) */
 
   /* glBegin bookkeeping: GL forbids glGetError between glBegin and glEnd, and
    * an unclosed glBegin is reported at its own line. */

@@ -2,6 +2,7 @@
  * lists are gl_lists.c). Every glBegin/glEnd pair, glCallList and GLUT shape is one "draw":
  * counted for step mode (draws past the limit are skipped while state calls
  * still run), and recorded in the trace when one is asked for. */
+#include "alpha_mask.h"
 #include "bindings.h"
 #include "trace.h"
 
@@ -163,7 +164,7 @@ static void warn_writes_nothing(lua_State *L)
 {
   BindState *B = bind_state(L);
   GLboolean color[4];
-  glGetBooleanv(GL_COLOR_WRITEMASK, color);
+  alpha_color_writemask(B->alpha_bits, color);
   if (color[0] || color[1] || color[2] || color[3]) return;
   GLboolean depth_mask;
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
@@ -251,6 +252,7 @@ static void draw_record(lua_State *L, const char *call, GLenum primitive)
   if (B->draw_limit >= 0 && B->draw_count > B->draw_limit) return;
   TraceDraw *d = trace_after_draw(B->trace);
   if (!d) return;
+  alpha_color_writemask(B->alpha_bits, d->state.color_writemask);
   snprintf(d->call, sizeof d->call, "%s", call);
   d->primitive = primitive;
   trace_where(L, B->trace, d);

@@ -1,6 +1,7 @@
 /* glGet* returning Lua values, glGetError and glGetString.
  * One value comes back as itself, several as a table (a matrix is 16
  * numbers, column-major, as GL returns it). */
+#include "alpha_mask.h"
 #include "bindings.h"
 
 /* glGetBooleanv converts as C does (any non-zero value is GL_TRUE). The
@@ -10,6 +11,31 @@
  * unsigned value (glGetIntegerv would clamp 0xFFFFFFFF to INT_MAX), and
  * everything else as numbers. A list whose length is another state's
  * value comes back as a table of that many values, even of 0 or 1. */
+/* Without GLUT_ALPHA the surface's alpha is hidden (alpha_mask.h): the
+ * states that would show it answer as GL does for a buffer without alpha,
+ * and the colour mask as the script set it. */
+static void hide_alpha(const BindState *B, GLenum pname, GetType type, GLint *iv, GLboolean *bv, GLdouble *dv)
+{
+  if (B->alpha_bits > 0) return;
+  double value;
+  int at = 0;
+  if (pname == GL_ALPHA_BITS) {
+    value = 0;
+  } else if (pname == GL_INDEX_WRITEMASK) {
+    value = 0xFFFFFFFFu;
+  } else if (pname == GL_COLOR_WRITEMASK) {
+    GLboolean mask[4];
+    alpha_color_writemask(B->alpha_bits, mask);
+    value = mask[3];
+    at = 3;
+  } else {
+    return;
+  }
+  if (type == GET_BOOL) bv[at] = value != 0;
+  else if (type == GET_INT || type == GET_ENUM) iv[at] = value > INT32_MAX ? INT32_MAX : (GLint)value;
+  else dv[at] = value;
+}
+
 static void push_values(lua_State *L, const GlGet *g, GLenum as)
 {
   GLint iv_fixed[GET_MAX_VALUES];
@@ -37,6 +63,7 @@ static void push_values(lua_State *L, const GlGet *g, GLenum as)
   if (type == GET_BOOL) glGetBooleanv(g->pname, bv);
   else if (type == GET_INT || type == GET_ENUM) glGetIntegerv(g->pname, iv);
   else glGetDoublev(g->pname, dv);  /* a uint32 mask is exact in a double */
+  hide_alpha(bind_state(L), g->pname, type, iv, bv, dv);
   if (as_list) lua_createtable(L, n, 0);
   for (int i = 0; i < n; i++) {
     if (type == GET_BOOL) lua_pushboolean(L, bv[i]);

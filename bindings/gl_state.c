@@ -3,6 +3,7 @@
  * glClear, glPopAttrib) and checks GL itself lacks (glLineWidth, the
  * viewport's size). The plain state calls are generated from gl.xml into
  * gl_plain.c (bindings/generate/plain_calls.lua). */
+#include "alpha_mask.h"
 #include "bindings.h"
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
@@ -64,9 +65,9 @@ static int l_glColorMask(lua_State *L)
 {
   CALL("glColorMask", 4);
   GLboolean r = check_glbool(L, 1), g = check_glbool(L, 2), b = check_glbool(L, 3), a = check_glbool(L, 4);
-  glColorMask(r, g, b, a);
-  gl_check(L, "glColorMask");
   BindState *B = bind_state(L);
+  alpha_color_mask(B->alpha_bits, r, g, b, a);
+  gl_check(L, "glColorMask");
   if (r && g && b) B->color_mask_off.line = 0;
   else caller_line(L, &B->color_mask_off);
   return 0;

@@ -89,6 +89,7 @@ void gl_defaults_reset(int width, int height)
   glStencilMask(0xff);
   glClearStencil(0);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glIndexMask(0xFFFFFFFFu);  /* the hidden alpha's carrier (bindings/alpha_mask.h) */
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   glDepthRange(0, 1);

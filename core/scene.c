@@ -1,6 +1,7 @@
 #include "scene.h"
 #include "gl_defaults.h"
 #include "glu.h"
+#include "../bindings/alpha_mask.h"
 
 #include <ctype.h>
 #include <lauxlib.h>
@@ -375,7 +376,7 @@ static void frame_end_warnings(Scene *s)
   BindState *B = &s->bind;
   if (!B->warn) return;
   GLboolean color[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE}, depth = GL_TRUE;
-  glGetBooleanv(GL_COLOR_WRITEMASK, color);
+  alpha_color_writemask(B->alpha_bits, color);
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth);
   if (B->color_mask_off.line && !(color[0] && color[1] && color[2]) && !(B->warned & WARN_COLOR_MASK_OFF)) {
     B->warned |= WARN_COLOR_MASK_OFF;
@@ -522,7 +523,10 @@ static int open_surface(Scene *s)
    * default clear values (black, depth 1, stencil 0), so a script that
    * forgets glClear still renders the same everywhere. */
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  GLint bits;
+  GLint bits = 0;
+  glGetIntegerv(GL_ALPHA_BITS, &bits);
+  B->alpha_bits = s->spec.alpha ? bits : 0;
+  if (!s->spec.alpha) alpha_hidden_start();
   B->has_context = 1;
   B->width = s->spec.width;
   B->height = s->spec.height;

@@ -12,6 +12,7 @@
 #include "window.h"
 #include "sandbox.h"
 #include "backend_glut.h"
+#include "../bindings/alpha_mask.h"
 
 #include <GL/freeglut.h>
 #include <math.h>
@@ -247,6 +248,7 @@ static void on_reshape(int w, int h)
   if (!s || !s->surface || glutGetWindow() != glut_surface_window(s->surface)) return;
   s->spec.width = s->bind.width = w;
   s->spec.height = s->bind.height = h;
+  if (!s->spec.alpha) alpha_hidden_start();  /* a resized buffer's alpha is undefined */
   live.frames_after_resize = 2;
   live_reshape(w, h);
   if (live.stepping && !live.broken) live_enter_step(1);  /* the trace was made at the old size */

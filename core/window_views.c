@@ -176,7 +176,11 @@ static void set_host_state(int width, int height)
     GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5,
   };
   for (size_t i = 0; i < sizeof off / sizeof off[0]; i++) glDisable(off[i]);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  /* Alpha as GL has it: a scene without GLUT_ALPHA keeps its alpha at 1
+   * with writes off (bindings/alpha_mask.h), and the host must not undo it. */
+  GLboolean mask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+  glGetBooleanv(GL_COLOR_WRITEMASK, mask);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, mask[3]);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glShadeModel(GL_FLAT);
   glDrawBuffer(GL_BACK);

@@ -9,6 +9,7 @@
 #include "../../core/camera.h"
 #include "../../core/glu.h"
 #include "../../core/image.h"
+#include "../../bindings/alpha_mask.h"
 
 #include <GL/osmesa.h>
 #include <malloc.h>
@@ -76,6 +77,7 @@ int main(int argc, char **argv)
   }
   /* As core/scene.c does once the surface exists. */
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  if (!twin_scene.alpha) alpha_hidden_start();
 
   Camera camera;
   camera_default(&camera);
@@ -106,6 +108,10 @@ int main(int argc, char **argv)
     if (!rgba) return 1;
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    /* The C program's own glColorMask turns alpha writes back on, which a
+     * window without an alpha buffer ignores: GL reads its alpha as 1. */
+    if (!twin_scene.alpha)
+      for (size_t i = 3; i < (size_t)size * (size_t)size * 4; i += 4) rgba[i] = 255;
     char err[512] = "glReadPixels failed";
     if (glGetError() != GL_NO_ERROR || image_write_png(out, size, size, IMAGE_RGBA8, rgba, err, sizeof err)) {
       fprintf(stderr, "%s: cannot write %s: %s\n", twin_scene.name, out, err);

@@ -13,6 +13,7 @@
 typedef struct {
   const char *name;
   int depth_bits, stencil_bits;   /* what the Lua scene's glutInitDisplayMode asks for */
+  int alpha;                      /* GLUT_ALPHA; without it, no alpha buffer (bindings/alpha_mask.h) */
   int host_camera;                /* the host loads its camera before each display() */
   double eye[3], target[3];       /* the scene's camera{} when host_camera is set */
   void (*init)(int variant);

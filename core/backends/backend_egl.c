@@ -1,10 +1,10 @@
 /* Headless backend on EGL: Mesa's surfaceless platform, or an EGL device
  * (a GPU, where there is one), with no display server.
  *
- * With GLUT_ALPHA, the scene renders into a pbuffer whose config has
- * exactly the depth and stencil bits asked for and RGBA8, as OSMesa's
- * OSMESA_RGBA, so both read back the same; without it, into an FBO with a
- * GL_RGB8 colour buffer, as the osmesa backend does (core/surface_fbo.h). Measured on llvmpipe: a framebuffer
+ * The scene renders into a pbuffer whose config has exactly the depth and
+ * stencil bits asked for and RGBA8, as OSMesa's OSMESA_RGBA, so both read
+ * back the same; without GLUT_ALPHA the scene hides the alpha itself
+ * (bindings/alpha_mask.h). Measured on llvmpipe: a framebuffer
  * object instead differs from OSMesa by one level in 11653 pixels of
  * examples/reflection/step1 (Mesa stores window-system buffers top row
  * first and FBOs bottom row first, so the rasteriser walks the triangles the
@@ -297,7 +297,7 @@ static int attach_buffers(Surface *s, int width, int height, char *err, size_t e
   while (glGetError() != GL_NO_ERROR) {}
   glBindFramebuffer(GL_FRAMEBUFFER, s->fbo);
   glBindRenderbuffer(GL_RENDERBUFFER, s->color);
-  glRenderbufferStorage(GL_RENDERBUFFER, s->alpha ? GL_RGBA8 : GL_RGB8, width, height);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->color);
   GLenum format = depth_stencil_format(s->depth_bits, s->stencil_bits);
   if (format != GL_NONE) {
@@ -355,9 +355,7 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
   s->stencil_bits = spec->stencil_bits;
   s->alpha = spec->alpha;
   s->reusable = spec->allow_reuse;
-  /* Without GLUT_ALPHA, the colour buffer is GL_RGB8 in an FBO, as the
-   * osmesa backend makes it (core/surface_fbo.h). */
-  int pbuffer = spec->alpha && exact_config(spec->depth_bits, spec->stencil_bits, &s->config);
+  int pbuffer = exact_config(spec->depth_bits, spec->stencil_bits, &s->config);
   s->ctx = create_context(pbuffer ? s->config : (EGLConfig)0, err, errlen);
   if (s->ctx == EGL_NO_CONTEXT) {
     free(s);

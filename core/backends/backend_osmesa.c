@@ -3,9 +3,13 @@
  * This file, and only this one, touches OSMesa. The executable that links it
  * must not link libGL, libGLU, libX11 or freeglut: with -lGL ahead of
  * -lOSMesa, the gl* symbols resolve to libGL and OSMesa renders nothing,
- * silently (glGetString returns NULL and there are 0 stencil bits). */
+ * silently (glGetString returns NULL and there are 0 stencil bits).
+ *
+ * Every surface is OSMESA_RGBA, GLUT_ALPHA or not, as a C program's under
+ * GLUT is: without GLUT_ALPHA the scene hides the alpha itself
+ * (bindings/alpha_mask.h). OSMESA_RGB is no stand-in: its colours round up
+ * to 8 levels apart from RGBA's on blended triangles. */
 #include "backend.h"
-#include "surface_fbo.h"
 
 #include <GL/osmesa.h>
 #include <stdio.h>
@@ -16,7 +20,6 @@ struct Surface {
   unsigned char *pixels;
   int width, height;
   int depth_bits, stencil_bits, alpha, reusable;
-  SurfaceFbo fbo;  /* without GLUT_ALPHA: the scene's buffers (surface_fbo.h) */
 };
 
 /* One kept context: the grader renders the views of a submission one after
@@ -28,7 +31,6 @@ static void destroy(Surface *s)
 {
   /* Unbind first: Mesa 22 crashes destroying the current context. */
   if (s->ctx) {
-    if (!s->alpha && OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, 1, 1)) surface_fbo_destroy(&s->fbo);
     OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(s->ctx);
   }
@@ -69,8 +71,8 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
   }
   const int attribs[] = {
     OSMESA_FORMAT, OSMESA_RGBA,
-    OSMESA_DEPTH_BITS, spec->alpha ? spec->depth_bits : 0,
-    OSMESA_STENCIL_BITS, spec->alpha ? spec->stencil_bits : 0,
+    OSMESA_DEPTH_BITS, spec->depth_bits,
+    OSMESA_STENCIL_BITS, spec->stencil_bits,
     OSMESA_ACCUM_BITS, 0,
     OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
     0
@@ -95,34 +97,11 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
     destroy(s);
     return NULL;
   }
-  if (!s->alpha && surface_fbo_create(&s->fbo, spec->width, spec->height, spec->depth_bits, spec->stencil_bits,
-                                      err, errlen) != 0) {
-    destroy(s);
-    return NULL;
-  }
   return s;
 }
 
 int surface_resize(Surface *s, int width, int height, char *err, size_t errlen)
 {
-  if (!s->alpha) {
-    /* The framebuffer object holds the pixels: OSMesa's own buffer is one. */
-    if (!s->pixels && !(s->pixels = malloc(4))) {
-      snprintf(err, errlen, "out of memory");
-      return -1;
-    }
-    if (!OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, 1, 1)) {
-      snprintf(err, errlen, "OSMesaMakeCurrent refused 1x1");
-      return -1;
-    }
-    int resized = !s->fbo.framebuffer || (width == s->width && height == s->height) ? 0
-                  : surface_fbo_resize(&s->fbo, width, height, err, errlen);
-    if (resized == 0) {
-      s->width = width;
-      s->height = height;
-    }
-    return resized;
-  }
   if (s->pixels && width == s->width && height == s->height) {
     if (OSMesaMakeCurrent(s->ctx, s->pixels, GL_UNSIGNED_BYTE, width, height)) return 0;
     snprintf(err, errlen, "OSMesaMakeCurrent refused %dx%d", width, height);

@@ -15,9 +15,9 @@ TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) 
 all: $(HEADLESS_TWINS) $(WINDOW_TWINS)
 
 $(TWIN_BUILD)/%-headless: tests/twins/%.c tests/twins/glut_headless.c core/image.c core/image.h core/output_file.c \
-  core/surface_fbo.c core/surface_fbo.h
+  bindings/alpha_mask.c bindings/alpha_mask.h
 	@mkdir -p $(TWIN_BUILD)
-	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c core/output_file.c core/surface_fbo.c \
+	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c core/output_file.c bindings/alpha_mask.c \
 	  -l:libGLU.a -lstdc++ $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 
 $(TWIN_BUILD)/%-window: tests/twins/%.c

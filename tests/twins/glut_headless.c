@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "../../core/image.h"
-#include "../../core/surface_fbo.h"
+#include "../../bindings/alpha_mask.h"
 
 #define MAX_TIMERS 256
 
@@ -72,27 +72,24 @@ void glutInitWindowPosition(int x, int y)
 int glutCreateWindow(const char *title)
 {
   (void)title;
-  /* As core/backends/backend_osmesa.c makes glsandbox's surface: without
-   * GLUT_ALPHA, an RGB framebuffer object holds the buffers. */
-  int alpha = (display_mode & GLUT_ALPHA) != 0;
+  /* As core/backends/backend_osmesa.c makes glsandbox's surface: OSMesa's
+   * RGBA buffer, its alpha hidden without GLUT_ALPHA (bindings/alpha_mask.h). */
   int depth = (display_mode & GLUT_DEPTH) ? 24 : 0, stencil = (display_mode & GLUT_STENCIL) ? 8 : 0;
   const int attribs[] = {
     OSMESA_FORMAT, OSMESA_RGBA,
-    OSMESA_DEPTH_BITS, alpha ? depth : 0,
-    OSMESA_STENCIL_BITS, alpha ? stencil : 0,
+    OSMESA_DEPTH_BITS, depth,
+    OSMESA_STENCIL_BITS, stencil,
     OSMESA_ACCUM_BITS, 0,
     OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
     0
   };
   context = OSMesaCreateContextAttribs(attribs, NULL);
   pixels = malloc((size_t)width * (size_t)height * 4);
-  if (!context || !pixels || !OSMesaMakeCurrent(context, pixels, GL_UNSIGNED_BYTE, alpha ? width : 1, alpha ? height : 1))
+  if (!context || !pixels || !OSMesaMakeCurrent(context, pixels, GL_UNSIGNED_BYTE, width, height))
     fail("cannot make the OSMesa context");
-  static SurfaceFbo fbo;
-  char err[256];
-  if (!alpha && surface_fbo_create(&fbo, width, height, depth, stencil, err, sizeof err) != 0) fail(err);
   /* glsandbox starts every surface from the default clear values. */
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  if (!(display_mode & GLUT_ALPHA)) alpha_hidden_start();
   return 1;
 }
 
@@ -165,6 +162,10 @@ static void write_frame(const char *out)
   char err[512] = "glReadPixels failed";
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  /* The C program's own glColorMask turns alpha writes back on, which a
+   * window without an alpha buffer ignores: GL reads its alpha as 1. */
+  if (!(display_mode & GLUT_ALPHA))
+    for (size_t i = 3; i < (size_t)width * (size_t)height * 4; i += 4) rgba[i] = 255;
   if (glGetError() != GL_NO_ERROR || image_write_png(out, width, height, IMAGE_RGBA8, rgba, err, sizeof err)) fail(err);
   if (display_mode & GLUT_STENCIL) {
     char path[4096];
