@@ -103,6 +103,94 @@ end
     near({255, 0, 178}, {frame:pixel(12, 8)}, "red plus blue times 0.7")
   end)
 
+  -- The script's glColorMask as glGetBooleanv reads it back, at each step
+  -- of a scene that turns alpha writes on and off, through glPushAttrib /
+  -- glPopAttrib and a display list, and what destination alpha reads then:
+  -- GL_DST_ALPHA over a clear of alpha 0.3, drawn with the script's alpha
+  -- writes on and a source alpha of 0.5 that an alpha buffer would keep.
+  local function mask_scene(mode)
+    return ([[
+glutInitDisplayMode(%s)
+local function mask(label)
+  local m = glGetBooleanv(GL_COLOR_WRITEMASK)
+  local out = {}
+  for i = 1, 4 do out[i] = tostring(m[i]) end
+  print(label, table.concat(out, " "))
+end
+function display()
+  glMatrixMode(GL_PROJECTION) glLoadIdentity() glMatrixMode(GL_MODELVIEW) glLoadIdentity()
+  print("bits", glGetIntegerv(GL_ALPHA_BITS), glGetBooleanv(GL_ALPHA_BITS), glGetFloatv(GL_ALPHA_BITS),
+        glGetDoublev(GL_ALPHA_BITS))
+  mask("default")
+  glColorMask(1, 1, 1, 0)
+  mask("off")
+  glPushAttrib(GL_COLOR_BUFFER_BIT)
+  glColorMask(true, true, true, true)
+  mask("pushed, on")
+  glPopAttrib()
+  mask("popped")
+  local list = glGenLists(1)
+  glNewList(list, GL_COMPILE)
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)
+  glEndList()
+  mask("compiled")
+  glCallList(list)
+  mask("called")
+  glClearColor(1, 0, 0, 0.3)
+  glClear(GL_COLOR_BUFFER_BIT)
+  glEnable(GL_BLEND)
+  glColor4f(0, 1, 0, 0.5)
+  glBlendFunc(GL_ONE, GL_ZERO)
+  glRectf(0, -1, 1, 1)
+  glBlendFunc(GL_DST_ALPHA, GL_ZERO)
+  glRectf(-1, -1, 0, 1)
+  glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ZERO)
+  glColor4f(1, 1, 1, 1)
+  glRectf(-1, 0, 0, 1)
+end
+]]):format(mode)
+  end
+
+  local MASK_STEPS = "default\ttrue true true true\noff\ttrue true true false\n" ..
+    "pushed, on\ttrue true true true\npopped\ttrue true true false\ncompiled\ttrue true true false\n" ..
+    "called\ttrue true true true\n"
+
+  it("without GLUT_ALPHA: 0 alpha bits in every glGet, the script's colour mask, destination alpha 1", function()
+    local frame = assert(gs.render("mask.lua", {size = 16, source = mask_scene("GLUT_RGB"), trace = true}))
+    assert.equal("bits\t0\tfalse\t0\t0\n" .. MASK_STEPS, frame.output)
+    -- The clear's alpha 0.3 and the draw's 0.5 were never written: alpha
+    -- reads 1 in the frame (glReadPixels) and in blending.
+    assert.same({0, 255, 0, 255}, {frame:pixel(12, 8)}, "GL_ONE: the source, alpha read back as 1")
+    assert.same({0, 255, 0, 255}, {frame:pixel(4, 4)}, "GL_DST_ALPHA: the source times 1")
+    -- GL_SRC_ALPHA_SATURATE: min(source alpha 1, 1 - destination alpha 1) = 0.
+    assert.same({0, 0, 0, 255}, {frame:pixel(4, 12)}, "GL_SRC_ALPHA_SATURATE: the source times 0")
+    local draws = frame:trace().draws
+    assert.equal(4, #draws, "the glCallList and the three rectangles")
+    assert.same({true, true, true, true}, draws[4].state.GL_COLOR_WRITEMASK, "the trace shows the script's mask")
+  end)
+
+  it("with GLUT_ALPHA: 8 alpha bits, the same masks, and the alpha the scene wrote", function()
+    local frame = assert(gs.render("mask.lua", {size = 16, source = mask_scene("GLUT_RGB | GLUT_ALPHA")}))
+    assert.equal("bits\t8\ttrue\t8\t8\n" .. MASK_STEPS, frame.output)
+    local r, g, b, a = frame:pixel(12, 8)
+    assert.same({0, 255, 0}, {r, g, b})
+    assert.is_true(math.abs(a - 128) <= 1, "the source's alpha 0.5 is kept: " .. a)
+    local _, g2, _, a2 = frame:pixel(4, 4)
+    assert.is_true(math.abs(g2 - 77) <= 2, "GL_DST_ALPHA: green times the cleared 0.3: " .. g2)
+    assert.is_true(math.abs(a2 - 38) <= 2, "alpha 0.5 times 0.3: " .. a2)
+  end)
+
+  it("writes an opaque PNG without GLUT_ALPHA, and keeps alpha with it", function()
+    local function png_alphas(mode)
+      local script = temp.file("mask.lua", mask_scene(mode))
+      return alphas(render(script, temp.path("mask.png")))
+    end
+    assert.same({[255] = 128 * 128}, png_alphas("GLUT_RGB"))
+    local kept = png_alphas("GLUT_RGB | GLUT_ALPHA")
+    assert.is_true((kept[128] or 0) + (kept[127] or 0) + (kept[129] or 0) >= 64 * 128 - 128,
+                   "the right half keeps the source's alpha 0.5")
+  end)
+
   it("reports 8 alpha bits to a scene with GLUT_ALPHA", function()
     local frame = assert(gs.render("bits.lua", {size = 8, source = [[
 glutInitDisplayMode(GLUT_RGB | GLUT_ALPHA)

@@ -73,13 +73,9 @@ end
 -- a matrix's classification across glLoadIdentity, and a camera loaded
 -- before display() would change how it inverts the modelview for the
 -- normals, moving a lit pixel or two by one level.
--- GLUT_ALPHA: the references draw into OSMesa's RGBA buffer, and so does a
--- headless scene with an alpha buffer. Without one the scene draws into an
--- RGB framebuffer object (core/surface_fbo.h), which Mesa rasterizes a level
--- apart in a pixel or two of a lit shape (1 of a 256x256 sphere's pixels).
 local function scene_text(lit, call)
   return table.concat({
-    "glutInitDisplayMode(GLUT_RGBA | GLUT_ALPHA | GLUT_DEPTH)",
+    "glutInitDisplayMode(GLUT_RGBA | GLUT_DEPTH)",
     "function init()",
     "  glMatrixMode(GL_PROJECTION)",
     "  glLoadIdentity()",
