@@ -239,8 +239,8 @@ function M.isolation_cost(opts)
   local remote, here_ = make(true, dir .. "/remote.png"), make(false, dir .. "/here.png")
   local times = {process = {}, ["in-process"] = {}}
   local ok, err = pcall(function()
-    for _ = 1, M.WARMUP do local r = remote:render(); assert(not r.err, r.err) end
-    for _ = 1, M.WARMUP do assert(not here_:render().err) end
+    for _ = 1, M.WARMUP do local r = remote:render(); assert(not r.err, r.err and r.err.message) end
+    for _ = 1, M.WARMUP do local r = here_:render(); assert(not r.err, r.err and r.err.message) end
     for _ = 1, n do
       local t0 = gs.clock()
       local a = remote:render()

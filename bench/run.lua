@@ -46,10 +46,59 @@ local function first_line(cmd)
   return ok and (out:match("[^\n]+") or "") or "unknown"
 end
 
--- {====== build and machine
+-- {====== build
 
 measure.run("make -s -f bench/Makefile")
 measure.run("mkdir -p " .. TMP)
+
+-- }======
+
+-- {====== 6: reload latency (bench/reload.lua), before anything else
+
+-- Measured before this process makes a GL context of its own (the machine
+-- probe below is the first): the isolation cost forks a renderer process
+-- from this one, and a child forked after a context hangs inside llvmpipe
+-- (core/isolate.h). The report still shows it as section 6.
+
+-- inotify only: the polling fallback takes as long again, past the five
+-- minutes make bench may take; `build/glsandbox exec bench/reload.lua 100`
+-- measures both.
+local RELOAD_SAVES = 100
+local reload = {available = file_exists("bench/reload.lua")}
+if reload.available then
+  local ok, result = pcall(function()
+    local R = dofile("bench/reload.lua")
+    -- Both renderers side by side: the renderer process watch uses by
+    -- default, and --in-process, to show what the isolation costs.
+    return {module = R, results = R.run{n = RELOAD_SAVES, modes = {"inotify"}},
+            isolation = R.isolation_cost and R.isolation_cost{n = RELOAD_SAVES}}
+  end)
+  reload.ok = ok
+  if ok then
+    reload.results, reload.goal_ms = result.results, result.module.GOAL_P95_MS
+    reload.isolation = result.isolation
+    for _, per in ipairs(reload.results.modes) do
+      -- The goal is the default's: the renderer process.
+      for _, r in ipairs(per.renderer == "in-process" and {} or per) do
+        -- "unchanged" times a save that must not reload: not a reload latency.
+        if r.pattern ~= "unchanged" and r.summary.p95 and
+           (not reload.worst or r.summary.p95 > reload.worst.summary.p95) then
+          reload.worst = r
+        end
+      end
+    end
+    if reload.worst then reload.worst_p95 = reload.worst.summary.p95 * 1000 end
+  else
+    reload.error = type(result) == "table" and tostring(result.message) or tostring(result)
+  end
+  say("reload: %s", ok and ("worst p95 %.1f ms"):format(reload.worst_p95 or -1) or ("failed: " .. reload.error))
+else
+  say("reload: bench/reload.lua does not exist yet")
+end
+
+-- }======
+
+-- {====== the machine
 
 local function machine()
   local cpu = "unknown"
@@ -388,43 +437,7 @@ say("profiled: %s", profiles.lab and "yes" or "perf unavailable")
 
 -- }======
 
--- {====== 6: reload latency (bench/reload.lua)
-
--- inotify only: the polling fallback takes as long again, past the five
--- minutes make bench may take; `build/glsandbox exec bench/reload.lua 100`
--- measures both.
-local RELOAD_SAVES = 100
-local reload = {available = file_exists("bench/reload.lua")}
-if reload.available then
-  local ok, result = pcall(function()
-    local R = dofile("bench/reload.lua")
-    -- Both renderers side by side: the renderer process watch uses by
-    -- default, and --in-process, to show what the isolation costs.
-    return {module = R, results = R.run{n = RELOAD_SAVES, modes = {"inotify"}},
-            isolation = R.isolation_cost and R.isolation_cost{n = RELOAD_SAVES}}
-  end)
-  reload.ok = ok
-  if ok then
-    reload.results, reload.goal_ms = result.results, result.module.GOAL_P95_MS
-    reload.isolation = result.isolation
-    for _, per in ipairs(reload.results.modes) do
-      -- The goal is the default's: the renderer process.
-      for _, r in ipairs(per.renderer == "in-process" and {} or per) do
-        -- "unchanged" times a save that must not reload: not a reload latency.
-        if r.pattern ~= "unchanged" and r.summary.p95 and
-           (not reload.worst or r.summary.p95 > reload.worst.summary.p95) then
-          reload.worst = r
-        end
-      end
-    end
-    if reload.worst then reload.worst_p95 = reload.worst.summary.p95 * 1000 end
-  else
-    reload.error = tostring(result)
-  end
-  say("reload: %s", ok and ("worst p95 %.1f ms"):format(reload.worst_p95 or -1) or ("failed: " .. reload.error))
-else
-  say("reload: bench/reload.lua does not exist yet")
-end
+-- {====== 6: reload latency: measured first, see the top
 
 -- }======
 

@@ -261,7 +261,7 @@ local function scenes()
 end
 
 local STENCIL_ONLY = [[
-glutInitDisplayMode(GLUT_RGBA | GLUT_ALPHA | GLUT_STENCIL)
+glutInitDisplayMode(GLUT_RGBA | GLUT_STENCIL)
 camera{eye = {0, 2.5, 5}, target = {0, 0, 0}}
 function display()
   glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)
@@ -336,7 +336,7 @@ if BOTH then
       assert(#differing == 0, "pixels differ:\n" .. table.concat(differing, "\n"))
     end)
 
-    it("alpha and stencil without depth: EGL's FBO has exact stencil, colour within 1 level of OSMesa", function()
+    it("stencil without depth: EGL's FBO has exact stencil, colour within 1 level of OSMesa", function()
       -- No EGL config has stencil without depth, so EGL renders it into an
       -- FBO, which Mesa stores bottom row first (OSMesa's RGBA buffer is
       -- top row first): the rasteriser walks the triangles the other way

@@ -50,7 +50,7 @@ describe("the reflection lab and its C twin", function()
                                                                                            r.max_diff))
       -- A frame of the clear colour alone would match a twin that drew nothing:
       -- the red cube and its reflection cover about 2% of the frame.
-      local red = got:count{where = function(r, g, b) return r > 150 and g < 100 and b < 100 end}
+      local red = got:count{where = function(red, green, blue) return red > 150 and green < 100 and blue < 100 end}
       assert.is_true(red > size * size / 100, "the lab draws its red cube: " .. red .. " red pixels")
       assert.is_true(got:count{color = {255, 255, 255}} < size * size * 0.9, "the lab draws more than its clear colour")
     end)
