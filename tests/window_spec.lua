@@ -533,19 +533,22 @@ describe("glsandbox run under Xvfb", function()
 
     it("has an alpha buffer only with GLUT_ALPHA, as headless", function()
       local function source(mode)
+        -- The bits, and the alpha mask as the script set it, read back.
         return ("glutInitDisplayMode(%s)\nglutInitWindowSize(32, 32)\nfunction init()\n"
-          .. "  print('alpha', glGetIntegerv(GL_ALPHA_BITS))\nend\n"
+          .. "  glColorMask(true, true, true, false)\n"
+          .. "  print('alpha', glGetIntegerv(GL_ALPHA_BITS), glGetBooleanv(GL_COLOR_WRITEMASK)[4])\n"
+          .. "  glColorMask(true, true, true, true)\nend\n"
           .. "function display() glClear(GL_COLOR_BUFFER_BIT) end\n"):format(mode)
       end
       local w = open_window("alpha", source("GLUT_RGB | GLUT_DOUBLE"))
       local ok, e = pcall(function()
-        assert.is_truthy(poll(function() return read(w.out):find("alpha\t0\n", 1, true) end),
+        assert.is_truthy(poll(function() return read(w.out):find("alpha\t0\tfalse\n", 1, true) end),
           "without GLUT_ALPHA the window has no alpha bits: " .. read(w.out))
-        assert.equal("alpha\t0\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
+        assert.equal("alpha\t0\tfalse\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
         write(w.path, source("GLUT_RGB | GLUT_ALPHA | GLUT_DOUBLE"))
-        assert.is_truthy(poll(function() return read(w.out):find("alpha\t8\n", 1, true) end),
+        assert.is_truthy(poll(function() return read(w.out):find("alpha\t8\tfalse\n", 1, true) end),
           "with GLUT_ALPHA the window has 8: " .. read(w.out))
-        assert.equal("alpha\t8\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
+        assert.equal("alpha\t8\tfalse\n", (assert(gs.render(w.path, {size = 8}))).output, "headless")
       end)
       close_window(w)
       assert(ok, e)
