@@ -174,6 +174,9 @@ const char *gl_error_words(GLenum e);
 /* Reads n numbers from a table of n (glLoadMatrixf, glLightfv). */
 void check_number_table(lua_State *L, int arg, int n, GLdouble *out);
 void check_float_table(lua_State *L, int arg, int min, int max, GLfloat *out, int *count);
+/* Element i of the table at arg: a finite number, or with `integer` one in
+ * [lo, hi]; the errors name the argument and the element. */
+lua_Number table_element(lua_State *L, int arg, lua_Integer i, int integer, lua_Integer lo, lua_Integer hi);
 /* Reads t[key] = {x, y, z} into out if present; returns whether it was.
  * Errors name `who` (the call) and the key; `finite` also refuses NaN and
  * infinities here rather than later. */
@@ -189,6 +192,8 @@ void bind_warn_at(BindState *B, const char *source, int line, const char *msg);
 /* {====== draws (gl_draw.c): counted for step mode and the trace */
 int draw_begin(lua_State *L);  /* 0: skip this draw */
 void draw_end(lua_State *L, const char *call);
+/* A glClear, into the trace when one is recorded. */
+void draw_trace_clear(lua_State *L, GLbitfield bits);
 /* }====== */
 
 /* {====== display lists (gl_lists.c) */
@@ -226,9 +231,13 @@ void open_gl_draw(lua_State *L);
 void open_gl_lists(lua_State *L);
 void open_gl_get(lua_State *L);
 void open_gl_light(lua_State *L);
+void open_gl_pixels(lua_State *L);
+void open_gl_textures(lua_State *L);
 void open_glut(lua_State *L);
 void open_glut_shapes(lua_State *L);
 void open_glut_callbacks(lua_State *L);
+void open_glu_quadric(lua_State *L);
+void open_gl_select(lua_State *L);
 
 /* {====== GLUT's callbacks (glut_callbacks.c) */
 /* Pushes the function registered for a GLUT callback ("display",

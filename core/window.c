@@ -6,9 +6,11 @@
  * window_views.c. Keys (also in scripts/glsandbox/run_help.lua):
  *   Tab  cycle the buffer view       F1  key help
  *   F2   step mode on/off            F3  the script's own view   F4  print the camera
+ *   F5   save a PNG of the window beside the script (window_shot.c)
  *   r, c, Esc: reset, print, quit: only when the script has no keyboard(),
  *        since a script's own keys come first.
- *   In step mode: n/Right, p/Left, Home, End, Esc; the script is frozen. */
+ *   In step mode: n/Right, p/Left, Home, End, Esc, s (the draw's state);
+ *   the script is frozen. */
 #include "window.h"
 #include "sandbox.h"
 #include "backend_glut.h"
@@ -176,6 +178,10 @@ static void on_keyboard(unsigned char key, int x, int y)
     case 27: live_enter_step(0); break;
     case 'r': reset_camera(); break;
     case 'c': print_camera(); break;
+    case 's':
+      live.hide_state = !live.hide_state;
+      live_redisplay();
+      break;
     default: break;
     }
     return;
@@ -203,6 +209,10 @@ static void on_special(int key, int x, int y)
   case GLUT_KEY_F2: live_enter_step(!live.stepping); return;
   case GLUT_KEY_F3: reset_camera(); return;
   case GLUT_KEY_F4: print_camera(); return;
+  case GLUT_KEY_F5:
+    live.shot_wanted = 1;
+    live_redisplay();
+    return;
   default: break;
   }
   if (live.stepping) {
@@ -323,6 +333,7 @@ int main(int argc, char **argv)
             "glsandbox watch %s -o out.png\n", live.args.path, live.args.path);
     return 2;
   }
+  overlay_log_enable(live.args.print_overlay);
   glutInitErrorFunc(on_glut_error);
   glutInitWarningFunc(on_glut_warning);
   /* GLUT's own options (-display, -geometry) are not glsandbox's. */
