@@ -35,6 +35,21 @@ function print(...) end
 ---@return any
 function require(name) end
 
+---@class glsandbox.Picture
+---@field width integer
+---@field height integer
+---@field data string RGBA bytes, 4 a pixel, the picture's top row first
+---@field format integer GL_RGBA
+---@field type integer GL_UNSIGNED_BYTE
+
+--- Loads a PNG from the script's own folder as pixels glTexImage2D and
+--- glDrawPixels take: glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, p.width,
+--- p.height, 0, p.format, p.type, p.data). A save of the file reloads the
+--- scene too.
+---@param name string
+---@return glsandbox.Picture
+function load_image(name) end
+
 --- A table that survives hot reloads: put in it what should carry over.
 ---@type table
 keep = {}
@@ -827,6 +842,79 @@ function gluProject(objX, objY, objZ, model, proj, viewport) end
 ---@param viewport integer[]
 ---@return number|boolean, number, number
 function gluUnProject(winX, winY, winZ, model, proj, viewport) end
+
+-- }======
+
+-- {====== GLU tessellation
+
+--- A new polygon tessellator (Mesa's libGLU); collected when the script drops it.
+---@return userdata
+function gluNewTess() end
+
+--- Deletes a tessellator; using it afterwards is an error.
+---@param tess userdata
+function gluDeleteTess(tess) end
+
+--- Sets the callable GLU calls for GLU_TESS_BEGIN, _VERTEX, _END, _ERROR, _EDGE_FLAG, _COMBINE or a _DATA form; a GL binding such as glVertex3dv works too.
+---@param tess userdata
+---@param which integer
+---@param fn function|nil
+function gluTessCallback(tess, which, fn) end
+
+--- GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY or GLU_TESS_TOLERANCE.
+---@param tess userdata
+---@param which integer
+---@param value number|integer|boolean
+function gluTessProperty(tess, which, value) end
+
+--- Reads a tessellator property.
+---@param tess userdata
+---@param which integer
+---@return number|integer|boolean
+function gluGetTessProperty(tess, which) end
+
+--- The polygon's normal (0, 0, 0: GLU finds it).
+---@param tess userdata
+---@param x number
+---@param y number
+---@param z number
+function gluTessNormal(tess, x, y, z) end
+
+--- Starts a polygon; data goes to the _DATA callbacks.
+---@param tess userdata
+---@param data any
+function gluTessBeginPolygon(tess, data) end
+
+--- Starts a contour of the polygon.
+---@param tess userdata
+function gluTessBeginContour(tess) end
+
+--- Ends the contour.
+---@param tess userdata
+function gluTessEndContour(tess) end
+
+--- A vertex at coords[1..3]; data is what the vertex callback gets.
+---@param tess userdata
+---@param coords number[]
+---@param data any
+function gluTessVertex(tess, coords, data) end
+
+--- Tessellates the polygon: the callbacks run now.
+---@param tess userdata
+function gluTessEndPolygon(tess) end
+
+--- GLU 1.1: gluTessBeginPolygon and gluTessBeginContour.
+---@param tess userdata
+function gluBeginPolygon(tess) end
+
+--- GLU 1.1: ends a contour and starts the next.
+---@param tess userdata
+---@param type integer
+function gluNextContour(tess, type) end
+
+--- GLU 1.1: gluTessEndContour and gluTessEndPolygon.
+---@param tess userdata
+function gluEndPolygon(tess) end
 
 -- }======
 

@@ -208,6 +208,25 @@ local SIGNATURES = {
     {"gluUnProject", "winX:number winY:number winZ:number model:number[] proj:number[] viewport:integer[]",
      "Object coordinates of a window point, or false for a singular matrix.", "number|boolean, number, number"},
   }},
+  {"GLU tessellation", {
+    {"gluNewTess", "", "A new polygon tessellator (Mesa's libGLU); collected when the script drops it.", "userdata"},
+    {"gluDeleteTess", "tess:userdata", "Deletes a tessellator; using it afterwards is an error."},
+    {"gluTessCallback", "tess:userdata which:integer fn:function|nil",
+     "Sets the callable GLU calls for GLU_TESS_BEGIN, _VERTEX, _END, _ERROR, _EDGE_FLAG, _COMBINE or a _DATA form; a GL binding such as glVertex3dv works too."},
+    {"gluTessProperty", "tess:userdata which:integer value:number|integer|boolean",
+     "GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY or GLU_TESS_TOLERANCE."},
+    {"gluGetTessProperty", "tess:userdata which:integer", "Reads a tessellator property.", "number|integer|boolean"},
+    {"gluTessNormal", "tess:userdata x:number y:number z:number", "The polygon's normal (0, 0, 0: GLU finds it)."},
+    {"gluTessBeginPolygon", "tess:userdata data:any", "Starts a polygon; data goes to the _DATA callbacks."},
+    {"gluTessBeginContour", "tess:userdata", "Starts a contour of the polygon."},
+    {"gluTessEndContour", "tess:userdata", "Ends the contour."},
+    {"gluTessVertex", "tess:userdata coords:number[] data:any",
+     "A vertex at coords[1..3]; data is what the vertex callback gets."},
+    {"gluTessEndPolygon", "tess:userdata", "Tessellates the polygon: the callbacks run now."},
+    {"gluBeginPolygon", "tess:userdata", "GLU 1.1: gluTessBeginPolygon and gluTessBeginContour."},
+    {"gluNextContour", "tess:userdata type:integer", "GLU 1.1: ends a contour and starts the next."},
+    {"gluEndPolygon", "tess:userdata", "GLU 1.1: gluTessEndContour and gluTessEndPolygon."},
+  }},
   {"GLUT", {
     {"glutInitDisplayMode", "mode:integer",
      "At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL."},
@@ -301,6 +320,21 @@ function print(...) end
 ---@param name string
 ---@return any
 function require(name) end
+
+---@class glsandbox.Picture
+---@field width integer
+---@field height integer
+---@field data string RGBA bytes, 4 a pixel, the picture's top row first
+---@field format integer GL_RGBA
+---@field type integer GL_UNSIGNED_BYTE
+
+--- Loads a PNG from the script's own folder as pixels glTexImage2D and
+--- glDrawPixels take: glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, p.width,
+--- p.height, 0, p.format, p.type, p.data). A save of the file reloads the
+--- scene too.
+---@param name string
+---@return glsandbox.Picture
+function load_image(name) end
 
 --- A table that survives hot reloads: put in it what should carry over.
 ---@type table
@@ -605,12 +639,12 @@ local function quoted_list(names, indent)
 end
 
 function M.luacheckrc(globals)
-  local std, host, bindings = {}, {"camera", "print", "require"}, {}
+  local std, host, bindings = {}, {"camera", "load_image", "print", "require"}, {}
   local std_tables = {}
   for name, g in pairs(globals) do
     if M.is_binding_name(name) then
       bindings[#bindings + 1] = name
-    elseif name ~= "keep" and name ~= "camera" and name ~= "print" and name ~= "require" then
+    elseif name ~= "keep" and name ~= "camera" and name ~= "print" and name ~= "require" and name ~= "load_image" then
       if g.type == "table" and name ~= "_G" then std_tables[#std_tables + 1] = name else std[#std + 1] = name end
     end
   end

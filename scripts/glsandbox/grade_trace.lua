@@ -135,6 +135,10 @@ function M.box(d, to_world)
     local y = i & 2 == 0 and b[2] or b[5]
     local z = i & 4 == 0 and b[3] or b[6]
     local p = {transform(m, x, y, z)}
+    -- A projective modelview (a shadow matrix squashing the draw onto a
+    -- plane) leaves w ~= 1: the point is where x/w, y/w, z/w is.
+    local w = m[4] * x + m[8] * y + m[12] * z + m[16]
+    if w ~= 1 and w ~= 0 then p = {p[1] / w, p[2] / w, p[3] / w} end
     if to_world then p = {transform(to_world, p[1], p[2], p[3])} end
     for k = 1, 3 do
       lo[k] = math.min(lo[k], p[k])
@@ -214,6 +218,28 @@ function Trace:after_reflection()
   local i = self:last(M.mirrored)
   if i == 0 then return {} end
   return self:select(function(d) return not M.mirrored(d) end, i + 1)
+end
+
+-- The draws a spec test can render on their own (its `draws`): each
+-- script's own, found in its own trace, so a correct variant drawing them
+-- another way still has them.
+M.ROLES = {
+  mirrored = function(t) return t:mirrored() end,
+  stencil_pass = function(t) return t:stencil_pass() end,
+  after_reflection = function(t) return t:after_reflection() end,
+  blended = function(t) return t:select(function(d) return d.state.GL_BLEND and not M.mirrored(d) end) end,
+}
+
+-- The frame's draw numbers of the draws in any of the roles, in order.
+function Trace:role_indices(roles)
+  local keep = {}
+  for _, r in ipairs(roles) do
+    for _, d in ipairs(M.ROLES[r](self)) do keep[d.index] = true end
+  end
+  local out = {}
+  for i in pairs(keep) do out[#out + 1] = i end
+  table.sort(out)
+  return out
 end
 
 function Trace:box(d)
