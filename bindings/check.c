@@ -216,6 +216,33 @@ int caller_line(lua_State *L, ScriptPos *pos)
   return 0;
 }
 
+/* " (in drawFloor(), called from line 81)": a draw's own line is inside a
+ * helper; the student looks for the line in display() that reached it.
+ * Nothing is added for a draw made in display() itself. */
+void call_chain_append(lua_State *L, char *buf, size_t size)
+{
+  lua_Debug ar;
+  int lines[4], nlines = 0;
+  char name[64] = "";
+  for (int level = 1; nlines < 4 && lua_getstack(L, level, &ar); level++) {
+    if (!lua_getinfo(L, "Sln", &ar) || ar.currentline <= 0) continue;
+    if (nlines == 0 && ar.name) snprintf(name, sizeof name, "%s", ar.name);
+    lines[nlines++] = ar.currentline;
+  }
+  if (nlines < 2) return;
+  size_t n = strlen(buf);
+  int w = name[0] ? snprintf(buf + n, size - n, " (in %s(), called from line %d", name, lines[1])
+                  : snprintf(buf + n, size - n, " (called from line %d", lines[1]);
+  for (int i = 2; i < nlines && w > 0 && (size_t)w < size - n; i++) {
+    n += (size_t)w;
+    w = snprintf(buf + n, size - n, ", from line %d", lines[i]);
+  }
+  if (w > 0 && (size_t)w < size - n) {
+    n += (size_t)w;
+    snprintf(buf + n, size - n, ")");
+  }
+}
+
 void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
 {
   BindState *B = bind_state(L);

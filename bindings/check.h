@@ -36,6 +36,11 @@ int opt_vec3_field(lua_State *L, int t, const char *key, double out[3], const ch
 /* The caller's script line, for warnings and the trace; with pos, also
  * where, copied. */
 int caller_line(lua_State *L, ScriptPos *pos);
+/* Appends to the warning in buf " (in drawFloor(), called from line 81)"
+ * when the calling line is inside a function the script called, so a line
+ * in a helper reached from two places says which one; nothing for a line
+ * in display() itself. */
+void call_chain_append(lua_State *L, char *buf, size_t size);
 void bind_warn(lua_State *L, unsigned once_bit, const char *fmt, ...);
 /* A warning placed at a position of its own (where a mask was turned off). */
 void bind_warn_at(BindState *B, const char *source, int line, const char *msg);

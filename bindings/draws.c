@@ -38,33 +38,6 @@ void draw_trace_clear(lua_State *L, GLbitfield bits)
 
 /* {====== teaching warnings: state mistakes a draw reveals, each once a scene */
 
-/* " (in drawFloor(), called from line 81)": a draw's own line is inside a
- * helper; the student looks for the line in display() that reached it.
- * Nothing is added for a draw made in display() itself. */
-static void append_call_chain(lua_State *L, char *buf, size_t size)
-{
-  lua_Debug ar;
-  int lines[4], nlines = 0;
-  char name[64] = "";
-  for (int level = 1; nlines < 4 && lua_getstack(L, level, &ar); level++) {
-    if (!lua_getinfo(L, "Sln", &ar) || ar.currentline <= 0) continue;
-    if (nlines == 0 && ar.name) snprintf(name, sizeof name, "%s", ar.name);
-    lines[nlines++] = ar.currentline;
-  }
-  if (nlines < 2) return;
-  size_t n = strlen(buf);
-  int w = name[0] ? snprintf(buf + n, size - n, " (in %s(), called from line %d", name, lines[1])
-                  : snprintf(buf + n, size - n, " (called from line %d", lines[1]);
-  for (int i = 2; i < nlines && w > 0 && (size_t)w < size - n; i++) {
-    n += (size_t)w;
-    w = snprintf(buf + n, size - n, ", from line %d", lines[i]);
-  }
-  if (w > 0 && (size_t)w < size - n) {
-    n += (size_t)w;
-    snprintf(buf + n, size - n, ")");
-  }
-}
-
 static void draw_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
 {
   char msg[640];
@@ -72,7 +45,7 @@ static void draw_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
   va_start(ap, fmt);
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  append_call_chain(L, msg, sizeof msg);
+  call_chain_append(L, msg, sizeof msg);
   bind_warn(L, once_bit, "%s", msg);
 }
 
@@ -122,7 +95,7 @@ static void warn_stencil_not_cleared(lua_State *L)
     B->warned |= WARN_STENCIL_NOT_CLEARED;
     char where[160], msg[640];
     snprintf(where, sizeof where, "the draw at line %d", draw_line);
-    append_call_chain(L, where, sizeof where);
+    call_chain_append(L, where, sizeof where);
     snprintf(msg, sizeof msg,
              "this glClear does not clear the stencil buffer, but %s uses the stencil test: "
              "it reads the values the last frame left. Add GL_STENCIL_BUFFER_BIT to this glClear",

@@ -32,10 +32,16 @@ static int first_time(lua_State *L, const char *kind, const ScriptPos *pos)
   return !seen;
 }
 
+/* With the call chain that reached the line, as the other draw warnings
+ * give it (draws.c). */
 static void warn_at(lua_State *L, const char *kind, const ScriptPos *pos, const char *msg)
 {
   BindState *B = bind_state(L);
-  if (B->warn && first_time(L, kind, pos)) bind_warn_at(B, pos->source, pos->line, msg);
+  if (!B->warn || !first_time(L, kind, pos)) return;
+  char full[640];
+  snprintf(full, sizeof full, "%s", msg);
+  call_chain_append(L, full, sizeof full);
+  bind_warn_at(B, pos->source, pos->line, full);
 }
 
 /* }====== */

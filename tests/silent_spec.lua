@@ -100,6 +100,57 @@ describe("a material GL_COLOR_MATERIAL overrides", function()
   end)
 end)
 
+-- A mistake inside a helper says which call reached it, as the lab's two
+-- drawFloor() calls need telling apart.
+describe("a silent mistake in a helper function", function()
+  local function rendered(src)
+    local frame, err, extras = scene.render(src)
+    assert.is_truthy(frame, err and err.message)
+    return extras.warnings
+  end
+
+  it("carries the call chain: the helper's name and the lines that called it", function()
+    local src = scene.ALL_BUFFERS .. table.concat({
+      "function quad()",                                  -- +1
+      "  glBegin(GL_QUADS)",                              -- +2
+      "  glVertex3f(0, 0, 0) glVertex3f(1, 0, 0) glVertex3f(1, 1, 0) glVertex3f(0, 1, 0)",
+      "  glEnd()",
+      "end",
+      "function tint()",                                  -- +6
+      "  glColor3f(0, 0, 200)",                           -- +7
+      "  glMaterialfv(GL_FRONT, GL_DIFFUSE, {1, 0, 0, 1})",  -- +8
+      "end",
+      "function floor() quad() end",                      -- +10
+      "function display()",
+      "  glEnable(GL_LIGHTING)",
+      "  quad()",                                         -- +13: no light yet
+      "  glEnable(GL_LIGHT0)",
+      "  floor()",                                        -- +15: lit, no normal
+      "  glEnable(GL_COLOR_MATERIAL)",
+      "  tint()",                                         -- +17
+      "end",
+    }, "\n") .. "\n"
+    local base = select(2, scene.ALL_BUFFERS:gsub("\n", ""))
+    local function at(k) return base + k end
+    assert.are.same({
+      ("inline.lua:%d: warning: glBegin draws with GL_LIGHTING on but no light enabled, so lit faces get only the "
+        .. "ambient light and come out almost black: glEnable(GL_LIGHT0) (and place it with glLightfv), or "
+        .. "glDisable(GL_LIGHTING) (in quad(), called from line %d)"):format(at(2), at(13)),
+      ("inline.lua:%d: warning: this draw is lit (GL_LIGHTING and GL_LIGHT0 are on) but the script has given no "
+        .. "normal, so every vertex has the default normal (0, 0, 1) and every face is shaded as if it faced +z: give "
+        .. "each face its normal with glNormal3f before its vertices (in quad(), called from line %d, from line %d)")
+        :format(at(2), at(10), at(15)),
+      ("inline.lua:%d: warning: glColor3f(0, 0, 200): the float colour calls take components in [0, 1] and GL "
+        .. "clamps the rest, so this colour is (0, 0, 1); did you mean glColor3ub(0, 0, 200), which takes 0 to 255? "
+        .. "(in tint(), called from line %d)"):format(at(7), at(17)),
+      ("inline.lua:%d: warning: glMaterialfv(GL_FRONT, GL_DIFFUSE) has no effect: GL_COLOR_MATERIAL is enabled, so "
+        .. "GL_AMBIENT_AND_DIFFUSE of GL_FRONT_AND_BACK follows the current glColor; glDisable(GL_COLOR_MATERIAL) "
+        .. "before setting materials, or give the colour with glColor (in tint(), called from line %d)")
+        :format(at(8), at(17)),
+    }, rendered(src))
+  end)
+end)
+
 describe("the grader", function()
   it("turns each silent mistake into a hint in the sandbox's words", function()
     local frame, err, extras = scene.render("function display()\n  glColor3f(255, 0, 0)\n"
@@ -139,9 +190,10 @@ end)
 -- warning. tests/data/state_dirty.lua is left out: it sets every state it
 -- can on purpose, a material under GL_COLOR_MATERIAL among them.
 describe("no false warnings", function()
-  it("on the examples, the corpus, the test data scenes and the C twins' Lua scripts", function()
+  it("on the examples, the corpus, the test data scenes, the bench's scenes and the C twins' Lua scripts", function()
     local ls = assert(io.popen("find '" .. scene.ROOT .. "/examples' '" .. scene.TESTS .. "/corpus' '"
-      .. scene.TESTS .. "/data' '" .. scene.TESTS .. "/twins' -name '*.lua' -not -name '*_spec.lua' "
+      .. scene.TESTS .. "/data' '" .. scene.TESTS .. "/twins' '" .. scene.ROOT .. "/bench/scenes' "
+      .. "-name '*.lua' -not -name '*_spec.lua' "
       .. "-not -name 'state_dirty.lua' | sort"))
     local rendered = 0
     for path in ls:lines() do
