@@ -231,11 +231,12 @@ describe("glsandbox grade on the corpus, default spec", function()
   it("writes summary.csv with a row per submission, in the order given", function()
     local lines = {}
     for l in read(out .. "/summary.csv"):gmatch("[^\n]+") do lines[#lines + 1] = l end
-    assert.are.equal("name,submission,score,max_score,status,failed_tests,reason", lines[1])
+    assert.are.equal("submission,name,student,email,score,max_score,status,above-1-color,above-1-stencil," ..
+      "above-2-color,above-2-stencil,grazing-color,grazing-stencil,below-color,below-stencil,hints,reason", lines[1])
     assert.are.equal(#names + 1, #lines)
     for i, n in ipairs(names) do
       local r = results(out, n)
-      assert.is_true(lines[i + 1]:sub(1, #n + #n + 6) == n .. "," .. n .. ".lua,", lines[i + 1])
+      assert.is_true(lines[i + 1]:sub(1, #n + #n + 6) == n .. ".lua," .. n .. ",", lines[i + 1])
       assert.is_true(find(lines[i + 1], (",%g,8,%s,"):format(r.score, r.status)), lines[i + 1])
     end
   end)
@@ -304,7 +305,7 @@ describe("glsandbox grade with the lab's spec", function()
       end
     end
     -- The lab as handed out scores least, the lab's step 3 more.
-    assert.is_true(results(out, "lab").score < results(out, "step3_stencil").score)
+    assert.is_true(results(out, "reflection").score < results(out, "step3_stencil").score)
     assert.is_true(results(out, "step3_stencil").score < 19)
   end)
 
@@ -333,7 +334,7 @@ describe("glsandbox grade with the lab's spec", function()
   end)
 
   it("scores an unmet requirement as failed, not as a free pass", function()
-    local r = results(out, "lab")
+    local r = results(out, "reflection")
     for _, t in ipairs(r.tests) do
       if t.name:match("The stencil pass culls") then
         assert.are.equal("failed", t.status)
@@ -646,11 +647,12 @@ function display()
 end
 ]]
     write(dir .. "/ref.lua", scene:format(" | GL_DEPTH_BUFFER_BIT"))
+    write(dir .. "/good.lua", scene:format(" | GL_DEPTH_BUFFER_BIT"))
     write(dir .. "/stale.lua", scene:format(""))
     local code, _, err = grade(("--reference %s --out %s --size 64x64 --quiet %s %s"):format(q(dir .. "/ref.lua"),
-      q(dir .. "/out"), q(dir .. "/ref.lua"), q(dir .. "/stale.lua")))
+      q(dir .. "/out"), q(dir .. "/good.lua"), q(dir .. "/stale.lua")))
     assert.are.equal(0, code, err)
-    assert.are.equal(1, results(dir .. "/out", "ref").score)
+    assert.are.equal(1, results(dir .. "/out", "good").score)
     local stale = results(dir .. "/out", "stale")
     assert.are.equal(0, stale.score)
     assert.are.equal("depth_cleared", stale.hints[1].id)
@@ -723,5 +725,113 @@ describe("one step's draws on their own", function()
       assert.is_true(find(err, "spec.lua: tests[1]: " .. case[2]) or find(err, case[2]), err)
     end
     rm_rf(dir)
+  end)
+end)
+
+describe("who is who: class folders, platform downloads and regrades", function()
+  local root
+  local function csv(dir)
+    local formats = require "glsandbox.grade_formats"
+    local rows = formats.csv_parse(read(dir .. "/summary.csv"))
+    local head, out = rows[1], {}
+    for r = 2, #rows do
+      local rec = {}
+      for c, h in ipairs(head) do rec[h] = rows[r][c] end
+      out[#out + 1] = rec
+    end
+    return head, out
+  end
+  setup(function()
+    root = tmpdir()
+    local ok, bug = read(CORPUS .. "/ok_scaled.lua"), read(CORPUS .. "/bug_no_cull.lua")
+    -- Gradescope's "Export Submissions", as its documentation lays it out.
+    os.execute("mkdir -p " .. q(root .. "/gs/submission_101") .. " " .. q(root .. "/gs/submission_102"))
+    write(root .. "/gs/submission_metadata.yml", [[
+submission_101:
+  :submitters:
+  - :name: Alice Archer
+    :email: alice@uni.edu
+    :sid: '1001'
+  :created_at: 2026-12-01 10:00:00.000000000 -08:00
+  :score: 0.0
+submission_102:
+  :submitters:
+  - :name: Bob Brown
+    :email: bob@uni.edu
+    :sid: '1002'
+  :created_at: 2026-12-01 11:00:00.000000000 -08:00
+  :score: 0.0
+]])
+    write(root .. "/gs/submission_101/lab.lua", ok)
+    write(root .. "/gs/submission_102/lab.lua", bug)
+    -- PrairieLearn's files download: <uid>_<instance>_<qid>_<variant>_<submission number>_<id>_<file>,
+    -- and the manual-grading zip's <uid>_<qid>_<id>_<file>.
+    os.execute("mkdir -p " .. q(root .. "/pl"))
+    write(root .. "/pl/carol@uni.edu_1_reflection_1_1_501_lab.lua", bug)
+    write(root .. "/pl/carol@uni.edu_1_reflection_1_2_502_lab.lua", ok)
+    write(root .. "/pl/dave_smith@uni.edu_1_reflection_1_1_503_lab.lua", bug)
+    write(root .. "/pl/erin@uni.edu_reflection_504_lab.lua", ok)
+    -- A class folder of lab.lua files.
+    os.execute("mkdir -p " .. q(root .. "/class/frank") .. " " .. q(root .. "/class/gina"))
+    write(root .. "/class/frank/lab.lua", ok)
+    write(root .. "/class/gina/lab.lua", bug)
+  end)
+  teardown(function() rm_rf(root) end)
+
+  it("reads Gradescope's export with each student's name and e-mail", function()
+    local code, _, err = grade(("--reference %s --out %s --size 64x64 --quiet %s"):format(q(SOLUTION),
+      q(root .. "/out-gs"), q(root .. "/gs")))
+    assert.are.equal(0, code, err)
+    local _, rows = csv(root .. "/out-gs")
+    assert.are.equal(2, #rows)
+    assert.are.same({"submission_101/lab.lua", "alice_uni.edu", "Alice Archer", "alice@uni.edu", "8", "passed"},
+      {rows[1].submission, rows[1].name, rows[1].student, rows[1].email, rows[1].score, rows[1].status})
+    assert.are.same({"submission_102/lab.lua", "bob_uni.edu", "Bob Brown", "6"},
+      {rows[2].submission, rows[2].name, rows[2].student, rows[2].score})
+    assert.are.equal(8, results(root .. "/out-gs", "alice_uni.edu").score)
+  end)
+
+  it("reads PrairieLearn's download by uid, grading each student's last submission", function()
+    local code, _, err = grade(("--reference %s --out %s --size 64x64 --quiet %s"):format(q(SOLUTION),
+      q(root .. "/out-pl"), q(root .. "/pl")))
+    assert.are.equal(0, code, err)
+    local _, rows = csv(root .. "/out-pl")
+    local by = {}
+    for _, r in ipairs(rows) do by[r.email] = r end
+    assert.are.equal(3, #rows)
+    assert.are.equal("8", by["carol@uni.edu"].score)     -- submission 2 of 2
+    assert.are.equal("carol@uni.edu_1_reflection_1_2_502_lab.lua", by["carol@uni.edu"].submission)
+    assert.are.equal("6", by["dave_smith@uni.edu"].score)
+    assert.are.equal("8", by["erin@uni.edu"].score)
+    -- Messages name the uploaded file, not the download's long name.
+    assert.are.equal("lab.lua", results(root .. "/out-pl", "dave_smith_uni.edu").script)
+  end)
+
+  it("names lab.lua files by their folders, columns by test id, and merges a regrade into the same DIR", function()
+    local out = root .. "/out-class"
+    local code, _, err = grade(("--reference %s --out %s --size 64x64 --quiet %s %s"):format(q(SOLUTION), q(out),
+      q(root .. "/class/frank/lab.lua"), q(root .. "/class/gina/lab.lua")))
+    assert.are.equal(0, code, err)
+    local head, rows = csv(out)
+    assert.are.same({"submission", "name", "student", "email", "score", "max_score", "status", "above-1-color",
+      "above-1-stencil", "above-2-color", "above-2-stencil", "grazing-color", "grazing-stencil", "below-color",
+      "below-stencil", "hints", "reason"}, head)
+    assert.are.same({"frank/lab.lua", "frank"}, {rows[1].submission, rows[1].name})
+    assert.are.same({"gina/lab.lua", "gina", "0", "0"}, {rows[2].submission, rows[2].name, rows[2]["below-color"],
+      rows[2]["below-stencil"]})
+    assert.is_true(find(rows[2].hints, "draws the floor with culling off"))
+    -- Gina fixes her lab and is graded again alone: Frank's row stays.
+    write(root .. "/class/gina/lab.lua", read(CORPUS .. "/ok_triangles.lua"))
+    local stdout
+    code, stdout, err = grade(("--reference %s --out %s --size 64x64 --quiet %s"):format(q(SOLUTION), q(out),
+      q(root .. "/class/gina/lab.lua")))
+    assert.are.equal(0, code, err)
+    assert.is_true(find(stdout, "merged into the earlier " .. out .. "/summary.csv: 1 regraded (their rows " ..
+      "replaced), 0 new, 1 kept as they were"), stdout)
+    _, rows = csv(out)
+    assert.are.equal(2, #rows)
+    assert.are.same({"frank", "8"}, {rows[1].name, rows[1].score})
+    assert.are.same({"gina", "8", ""}, {rows[2].name, rows[2].score, rows[2].hints})
+    assert.are.equal(8, results(out, "frank").score)
   end)
 end)

@@ -9,10 +9,12 @@
 -- it: the parent still writes its results.json, with score 0 and the reason.
 
 local gs = require "glsandbox"
+local lfs = require "lfs"
 local json = require "dkjson"
 local utf8_text = require "glsandbox.utf8_text"
 local options = require "glsandbox.options"
 local report = require "glsandbox.report"
+local class = require "glsandbox.grade_class"
 local files = require "glsandbox.grade_files"
 local formats = require "glsandbox.grade_formats"
 local hints = require "glsandbox.grade_hints"
@@ -42,7 +44,12 @@ usage: glsandbox grade --reference REF.lua [--spec SPEC.lua] SUBMISSION... --out
 
 A SUBMISSION is a .lua file or a folder holding one (with several, the one
 named like REF.lua, else lab.lua, solution.lua or main.lua). Each is graded
-in its own sandboxed worker against REF.lua rendered in the same run.
+in its own sandboxed worker against REF.lua rendered in the same run. A
+file called like that (lab.lua) is known by its folder's name. A folder
+that Gradescope's "Export Submissions" made (submission_metadata.yml beside
+submission_<id>/ folders) or that holds PrairieLearn's downloaded files
+(<uid>_..._<file>.lua) is a whole class: one submission per student, named
+by e-mail or uid, with the student's name from the metadata.
 
   --reference REF.lua      the lab's solution
   --spec SPEC.lua          views, tests, points and messages (see
@@ -54,8 +61,12 @@ in its own sandboxed worker against REF.lua rendered in the same run.
                            frame, the first drawn from the view before it in
                            the same context, so buffers left uncleared show
   --out DIR                DIR/<name>/results.json and its pictures, and
-                           DIR/summary.csv; <name> is the file's name without
-                           .lua, or the folder's name, made file-safe
+                           DIR/summary.csv (path in the class folder, name,
+                           student, e-mail, score, status, one column per test
+                           by its id, hints); <name> is the file's name without
+                           .lua, or the folder's name, made file-safe. Grading
+                           into a DIR graded before merges: the submissions
+                           graded again replace their rows, the others stay
   --jobs N                 workers side by side (default: the CPUs, at most 64)
   --format F               results.json as json (glsandbox's own, default),
                            gradescope or prairielearn
@@ -325,12 +336,51 @@ function M.main(args)
     end
   end
 
-  -- The submissions and their names.
-  local used, queue, results = {}, {}, {}
-  for i, path in ipairs(subs) do
-    local job = files.resolve(path, opts.reference, opts.follow_links)
+  -- The submissions (class exports read into one per student) and their
+  -- names: a student's e-mail or uid where the platform gives one, else the
+  -- file's or folder's name; files all called lab.lua are told apart by
+  -- their folders.
+  local expanded
+  local expand_ok, expand_err = pcall(function()
+    expanded = class.expand(subs, function(uid)
+      local dir = out_dir .. "/.class/" .. files.sanitize(uid)
+      local made, merr = files.make_dirs(dir)
+      if not made then return nil, merr end
+      return dir
+    end)
+  end)
+  if not expand_ok then
+    if type(expand_err) == "table" and expand_err.class_error then return usage_exit("%s", expand_err.class_error) end
+    error(expand_err, 0)
+  end
+  -- A script with a generic name (lab.lua) is known by its folder, which
+  -- is then the submission's place in the class folder too.
+  local origins = {}
+  for i, e in ipairs(expanded) do
+    if not e.raw_name and lfs.attributes(e.path, "mode") == "file" and
+       files.generic(files.basename(e.path):gsub("%.lua$", ""), opts.reference) then
+      local folder = files.real_dir(files.dirname(e.path))
+      if folder and folder ~= "/" then
+        e.origin, e.raw_name = folder, files.basename(folder)
+      end
+    end
+    origins[i] = e.origin
+  end
+  local root = class.class_root(origins, files.absolute)
+  local used, queue, results, jobs_by_index = {}, {}, {}, {}
+  local resolved = {}
+  for i, e in ipairs(expanded) do
+    local job = files.resolve(e.path, opts.reference, opts.follow_links)
+    if e.raw_name then job.raw_name = e.raw_name end
+    job.student, job.email = e.student, e.email
+    job.rel = class.relative(e.origin, root, files.absolute)
+    if job.dir and lfs.attributes(e.origin, "mode") == "directory" then job.rel = job.rel .. "/" .. job.shown end
+    resolved[i] = job
+  end
+  for i, job in ipairs(resolved) do
     job.index = i
     job.name = files.unique(files.sanitize(job.raw_name), used)
+    jobs_by_index[i] = job
     local dir = out_dir .. "/" .. job.name
     local made, merr = files.make_dirs(dir)
     if not made then return usage_exit("--out: %s", merr) end
@@ -350,6 +400,8 @@ function M.main(args)
   local broken = {}
   local function finish(job, res)
     res.status = status_of(res)
+    job = jobs_by_index[job.index] or job
+    res.path, res.student, res.email = job.rel, job.student, job.email
     if (res.rule_errors or 0) > 0 then broken[job.index] = true end
     for _, e in ipairs(res.grader_errors or {}) do
       io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
@@ -361,7 +413,7 @@ function M.main(args)
     end
     results[job.index] = res
   end
-  for i, res in pairs(results) do finish({index = i}, res) end
+  for i, res in pairs(results) do finish(jobs_by_index[i], res) end
 
   -- A worker grades a batch of submissions, leaving each one's answer in
   -- its folder as soon as it has it. Whatever a dead worker (crash, hang)
@@ -427,17 +479,21 @@ function M.main(args)
   local retry = grade_batches(batches, size_of_batch == 1)
   if #retry > 0 then grade_batches(retry, true) end
 
-  local csv = {formats.csv_line(formats.HEADER)}
   local ungradable = 0
-  for i = 1, #subs do
-    local res = results[i]
-    csv[#csv + 1] = formats.csv_row(res)
-    if not res.graded then ungradable = ungradable + 1 end
+  local rows = {}
+  for i = 1, #resolved do
+    rows[i] = results[i]
+    if not results[i].graded then ungradable = ungradable + 1 end
   end
-  local written, werr = report.write_file(out_dir .. "/summary.csv", utf8_text.repair(table.concat(csv)))
+  local csv_text, kept, replaced = formats.summary(rows, spec, report.read_file(out_dir .. "/summary.csv"))
+  local written, werr = report.write_file(out_dir .. "/summary.csv", utf8_text.repair(csv_text))
   if not written then
     io.stderr:write("glsandbox grade: ", werr, "\n")
     return 3
+  end
+  if kept + replaced > 0 then
+    io.write(("merged into the earlier %s/summary.csv: %d regraded (their rows replaced), %d new, %d kept as they " ..
+      "were\n"):format(out_dir, replaced, #rows - replaced, kept))
   end
   if not opts.quiet then print_table(results, gs.clock() - started, out_dir) end
   local failures = 0

@@ -8,7 +8,7 @@ local lfs = require "lfs"
 local M = {}
 
 -- Names the grader writes beside the submissions' folders.
-M.RESERVED = {["summary.csv"] = true}
+M.RESERVED = {["summary.csv"] = true, ["index.html"] = true}
 
 -- Preferred scripts when a folder holds several, after the reference's own
 -- file name.
@@ -191,6 +191,17 @@ function M.resolve(path, reference, follow_links)
     return {raw_name = raw, shown = path, error = why}
   end
   return {dir = M.dirname(pick), script = M.basename(pick), shown = shown, raw_name = raw}
+end
+
+-- A script name that says nothing about whose it is: the reference's own
+-- name or one of PREFERRED, as every student of a class may call it.
+function M.generic(raw_name, reference)
+  local name = raw_name .. ".lua"
+  if name == M.basename(reference) then return true end
+  for _, p in ipairs(M.PREFERRED) do
+    if p == name then return true end
+  end
+  return false
 end
 
 -- mkdir -p.

@@ -107,7 +107,11 @@ function M.prairielearn(res)
   return out
 end
 
-M.HEADER = {"name", "submission", "score", "max_score", "status", "failed_tests", "reason"}
+-- summary.csv: one row per submission, one column per test named by its
+-- id (never its position), so rows from another run of the same spec line
+-- up.
+M.HEADER = {"submission", "name", "student", "email", "score", "max_score", "status"}
+M.TAIL = {"hints", "reason"}
 
 local function csv_field(v)
   local s = tostring(v == nil and "" or v)
@@ -121,13 +125,113 @@ function M.csv_line(fields)
   return table.concat(out, ",") .. "\n"
 end
 
-function M.csv_row(res)
-  local failed = {}
-  for _, t in ipairs(res.tests or {}) do
-    if not t.passed then failed[#failed + 1] = t.id end
+-- The rows of a CSV text (RFC 4180 quoting), each a list of fields.
+function M.csv_parse(text)
+  local rows, row, field, i, n = {}, {}, {}, 1, #text
+  local quoted = false
+  while i <= n do
+    local c = text:sub(i, i)
+    if quoted then
+      if c == '"' then
+        if text:sub(i + 1, i + 1) == '"' then
+          field[#field + 1] = '"'
+          i = i + 1
+        else
+          quoted = false
+        end
+      else
+        field[#field + 1] = c
+      end
+    elseif c == '"' then
+      quoted = true
+    elseif c == "," then
+      row[#row + 1] = table.concat(field)
+      field = {}
+    elseif c == "\n" or c == "\r" then
+      if c == "\r" and text:sub(i + 1, i + 1) == "\n" then i = i + 1 end
+      row[#row + 1] = table.concat(field)
+      rows[#rows + 1] = row
+      row, field = {}, {}
+    else
+      field[#field + 1] = c
+    end
+    i = i + 1
   end
-  return M.csv_line({res.name, res.submission, ("%g"):format(res.score or 0), ("%g"):format(res.max_score or 0),
-                     res.status, table.concat(failed, " "), ((res.reason or ""):gsub("\n.*", ""))})
+  if #field > 0 or #row > 0 then
+    row[#row + 1] = table.concat(field)
+    rows[#rows + 1] = row
+  end
+  return rows
+end
+
+function M.columns(spec)
+  local cols = {table.unpack(M.HEADER)}
+  for _, t in ipairs(spec.tests) do cols[#cols + 1] = t.id end
+  for _, c in ipairs(M.TAIL) do cols[#cols + 1] = c end
+  return cols
+end
+
+function M.csv_record(res)
+  local rec = {submission = res.path or res.submission, name = res.name, student = res.student, email = res.email,
+               score = ("%g"):format(res.score or 0), max_score = ("%g"):format(res.max_score or 0),
+               status = res.status, reason = ((res.reason or ""):gsub("\n.*", ""))}
+  local hints = {}
+  for _, h in ipairs(res.hints or {}) do hints[#hints + 1] = h.message end
+  rec.hints = table.concat(hints, " | ")
+  for _, t in ipairs(res.tests or {}) do rec[t.id] = ("%g"):format(t.points or 0) end
+  return rec
+end
+
+-- Records of an earlier summary.csv (by column name), or {}.
+function M.read_summary(text)
+  if not text or text == "" then return {} end
+  local rows = M.csv_parse(text)
+  local head = rows[1] or {}
+  local has_name = false
+  for _, h in ipairs(head) do has_name = has_name or h == "name" end
+  if not has_name then return {} end
+  local out = {}
+  for r = 2, #rows do
+    local rec = {}
+    for c, h in ipairs(head) do rec[h] = rows[r][c] end
+    if rec.name and rec.name ~= "" then out[#out + 1] = rec end
+  end
+  return out
+end
+
+-- The summary.csv text for the results graded now, merged into the rows
+-- of an earlier one (old_text): a submission graded again replaces its row
+-- in place, new ones follow, the rest stay. Returns text, rows kept, rows
+-- replaced.
+function M.summary(results, spec, old_text)
+  local cols = M.columns(spec)
+  local now, by_name = {}, {}
+  for i, res in ipairs(results) do
+    now[i] = M.csv_record(res)
+    by_name[res.name] = now[i]
+  end
+  local records, kept, replaced, placed = {}, 0, 0, {}
+  for _, old in ipairs(M.read_summary(old_text)) do
+    local fresh = by_name[old.name]
+    if fresh and not placed[old.name] then
+      records[#records + 1] = fresh
+      placed[old.name] = true
+      replaced = replaced + 1
+    elseif not fresh then
+      records[#records + 1] = old
+      kept = kept + 1
+    end
+  end
+  for _, rec in ipairs(now) do
+    if not placed[rec.name] then records[#records + 1] = rec end
+  end
+  local lines = {M.csv_line(cols)}
+  for _, rec in ipairs(records) do
+    local fields = {}
+    for c, h in ipairs(cols) do fields[c] = rec[h] or "" end
+    lines[#lines + 1] = M.csv_line(fields)
+  end
+  return table.concat(lines), kept, replaced
 end
 
 return M

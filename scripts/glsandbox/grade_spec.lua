@@ -82,7 +82,7 @@ local KNOWN = {
   camera = {eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1},
   group = {name = 1, tests = 1},
   test = {name = 1, view = 1, compare = 1, points = 1, threshold = 1, slack = 1, allowed = 1, region = 1,
-          ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1, draws = 1, force = 1, within = 1},
+          ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1, draws = 1, force = 1, within = 1, id = 1},
 }
 
 local function check_keys(path, where, t, kind)
@@ -215,7 +215,10 @@ local function check_test(path, where, t, spec, view_names, group)
   if type(t) ~= "table" then fail(path, where, "a test is a table") end
   check_keys(path, where, t, "test")
   if type(t.name) ~= "string" or t.name == "" then fail(path, where, "a test needs a name") end
-  local out = {name = t.name, group = group, message = t.message,
+  if t.id ~= nil and (type(t.id) ~= "string" or not t.id:match("^[%w_][%w_.-]*$") or #t.id > 60) then
+    fail(path, where, "id must be a file-safe name: letters, digits, _ . - (at most 60), not starting with . or -")
+  end
+  local out = {name = t.name, group = group, message = t.message, id = t.id,
                visibility = t.visibility or spec.visibility or "visible"}
   if not M.VISIBILITY[out.visibility] then
     fail(path, where, "visibility must be visible, hidden, after_due_date or after_published, not '%s'",
@@ -294,11 +297,28 @@ local function check_test(path, where, t, spec, view_names, group)
   return out
 end
 
--- Gives every test a unique file-safe id (its images' names).
-local function number_tests(tests)
+-- Gives every test a unique file-safe id (its images' names, its column
+-- in summary.csv), made from what the test is, never from its position: the
+-- spec's own id, a rule's id (or its test's name), a compare's view, kind,
+-- draws and region. A regrade with tests added or moved keeps the columns.
+local function slug(s)
+  local out = tostring(s):lower():gsub("[^%w]+", "-"):gsub("^%-+", ""):gsub("%-+$", "")
+  return out ~= "" and out:sub(1, 60) or "test"
+end
+
+local function name_tests(tests)
   local used = {}
-  for i, t in ipairs(tests) do
-    local base = file_safe(t.kind == "rule" and ("rule-" .. i) or (t.view .. "-" .. t.kind))
+  for _, t in ipairs(tests) do
+    local base = t.id
+    if not base and t.kind == "rule" then
+      base = (t.rule.id and t.rule.id ~= "rule") and t.rule.id or slug(t.name)
+    elseif not base then
+      base = t.view .. "-" .. t.kind
+      if t.draws then base = base .. "-" .. table.concat(t.draws, "+") end
+      if t.within then base = base .. "-" .. t.within end
+      if t.region then base = base .. "-" .. table.concat(t.region, "_") end
+    end
+    base = file_safe(base)
     local id, n = base, 1
     while used[id:lower()] do
       n = n + 1
@@ -360,7 +380,7 @@ function M.normalize(path, s)
       spec.tests[#spec.tests + 1] = check_test(path, ("%s.tests[%d]"):format(where, ti), t, spec, names, g.name)
     end
   end
-  number_tests(spec.tests)
+  name_tests(spec.tests)
   return spec
 end
 
@@ -384,9 +404,11 @@ function M.default(with_stencil, own_view)
   local s = {views = {}, tests = {}, hints = "default", title = own_view and "The script's own view" or "Default views"}
   for _, v in ipairs(own_view and {views.OWN} or views.DEFAULT) do
     s.views[#s.views + 1] = {name = v.name, label = v.label, elevation = v.elevation, azimuth = v.azimuth, own = v.own}
-    s.tests[#s.tests + 1] = {name = "Colour " .. v.label, view = v.name, compare = "color", points = 1}
+    s.tests[#s.tests + 1] = {id = v.name .. "-color", name = "Colour " .. v.label, view = v.name, compare = "color",
+                             points = 1}
     if with_stencil then
-      s.tests[#s.tests + 1] = {name = "Stencil " .. v.label, view = v.name, compare = "stencil", points = 1}
+      s.tests[#s.tests + 1] = {id = v.name .. "-stencil", name = "Stencil " .. v.label, view = v.name,
+                               compare = "stencil", points = 1}
     end
   end
   return M.normalize("(default spec)", s)
