@@ -24,9 +24,9 @@ all: $(HEADLESS_TWINS) $(WINDOW_TWINS)
 # GLUT's shapes come from core/shapes.c, which computes them as freeglut does.
 TWIN_SHAPES = core/shapes.c core/shapes_teaset.c core/shape_emit.c
 $(TWIN_BUILD)/%-headless: tests/twins/%.c tests/twins/glut_headless.c core/image.c core/image.h core/output_file.c \
-  core/surface_fbo.c core/surface_fbo.h $(TWIN_SHAPES) core/shapes.h
+  bindings/alpha_mask.c bindings/alpha_mask.h $(TWIN_SHAPES) core/shapes.h
 	@mkdir -p $(TWIN_BUILD)
-	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c core/output_file.c core/surface_fbo.c \
+	$(CC) $(TWIN_CFLAGS) -o $@ $< tests/twins/glut_headless.c core/image.c core/output_file.c bindings/alpha_mask.c \
 	  $(TWIN_SHAPES) \
 	  $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 
