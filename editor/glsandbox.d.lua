@@ -918,6 +918,99 @@ function gluEndPolygon(tess) end
 
 -- }======
 
+-- {====== GLU NURBS
+
+--- A new NURBS renderer (Mesa's libGLU); collected when the script drops it.
+---@return userdata
+function gluNewNurbsRenderer() end
+
+--- Deletes a NURBS renderer; using it afterwards is an error.
+---@param nurb userdata
+function gluDeleteNurbsRenderer(nurb) end
+
+--- GLU_NURBS_ERROR, or in GLU_NURBS_TESSELLATOR mode GLU_NURBS_BEGIN, _VERTEX, _NORMAL, _COLOR, _END.
+---@param nurb userdata
+---@param which integer
+---@param fn function|nil
+function gluNurbsCallback(nurb, which, fn) end
+
+--- GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_NURBS_MODE, GLU_U_STEP, ...
+---@param nurb userdata
+---@param property integer
+---@param value number|integer|boolean
+function gluNurbsProperty(nurb, property, value) end
+
+--- Reads a NURBS property.
+---@param nurb userdata
+---@param property integer
+---@return number|integer|boolean
+function gluGetNurbsProperty(nurb, property) end
+
+--- The matrices GLU samples with when GLU_AUTO_LOAD_MATRIX is off.
+---@param nurb userdata
+---@param model number[]
+---@param proj number[]
+---@param viewport integer[]
+function gluLoadSamplingMatrices(nurb, model, proj, viewport) end
+
+--- Starts a NURBS surface.
+---@param nurb userdata
+function gluBeginSurface(nurb) end
+
+--- Ends the surface: GLU draws it now.
+---@param nurb userdata
+function gluEndSurface(nurb) end
+
+--- Starts a NURBS curve.
+---@param nurb userdata
+function gluBeginCurve(nurb) end
+
+--- Ends the curve: GLU draws it now.
+---@param nurb userdata
+function gluEndCurve(nurb) end
+
+--- Starts a trimming loop of the surface.
+---@param nurb userdata
+function gluBeginTrim(nurb) end
+
+--- Ends the trimming loop.
+---@param nurb userdata
+function gluEndTrim(nurb) end
+
+--- A NURBS surface: control nested as C's array ([u][v][xyz]) or flat, read with the strides.
+---@param nurb userdata
+---@param sKnotCount integer
+---@param sKnots number[]
+---@param tKnotCount integer
+---@param tKnots number[]
+---@param sStride integer
+---@param tStride integer
+---@param control table
+---@param sOrder integer
+---@param tOrder integer
+---@param type integer
+function gluNurbsSurface(nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, type) end
+
+--- A NURBS curve, or a trimming curve with GLU_MAP1_TRIM_2/3.
+---@param nurb userdata
+---@param knotCount integer
+---@param knots number[]
+---@param stride integer
+---@param control table
+---@param order integer
+---@param type integer
+function gluNurbsCurve(nurb, knotCount, knots, stride, control, order, type) end
+
+--- A piecewise-linear trimming curve: GLU_MAP1_TRIM_2 or GLU_MAP1_TRIM_3.
+---@param nurb userdata
+---@param count integer
+---@param points table
+---@param stride integer
+---@param type integer
+function gluPwlCurve(nurb, count, points, stride, type) end
+
+-- }======
+
 -- {====== Pixels
 
 --- How pixel data is laid out in the script's strings and tables: GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_PACK_*, ...

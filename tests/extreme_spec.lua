@@ -490,6 +490,15 @@ local NUMERIC = {
   {"gluOrtho2D", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"gluPerspective", {"f", "45.0"}, {"f", "1.0"}, {"f", "0.1"}, {"f", "10.0"}},
   {"gluErrorString", {"i", "GLU_INVALID_ENUM"}},
+  {"gluNurbsCallback", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_NURBS_ERROR"}, {"x", "nil"}},
+  {"gluNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}, {"f", "25.0"}},
+  {"gluGetNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}},
+  {"gluLoadSamplingMatrices", {"x", "gluNewNurbsRenderer()"}, {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}, {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}, {"t", "{0.0, 0, 16, 16}"}},
+  {"gluNurbsCurve", {"x", "gluNewNurbsRenderer()"}, {"i", "8"}, {"t", "{0.0, 0, 0, 0, 1, 1, 1, 1}"}, {"i", "3"},
+                    {"t", "{0.0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}"}, {"i", "4"}, {"i", "GL_MAP1_VERTEX_3"}},
+  {"gluNurbsSurface", {"x", "gluNewNurbsRenderer()"}, {"i", "8"}, {"t", "{0.0, 0, 0, 0, 1, 1, 1, 1}"}, {"i", "8"}, {"t", "{0.0, 0, 0, 0, 1, 1, 1, 1}"}, {"i", "12"}, {"i", "3"},
+                      {"t", "{0.0" .. string.rep(", 0", 47) .. "}"}, {"i", "4"}, {"i", "4"}, {"i", "GL_MAP2_VERTEX_3"}},
+  {"gluPwlCurve", {"x", "gluNewNurbsRenderer()"}, {"i", "2"}, {"t", "{0.0, 0, 1, 1}"}, {"i", "2"}, {"i", "GLU_MAP1_TRIM_2"}},
   {"gluTessCallback", {"x", "gluNewTess()"}, {"i", "GLU_TESS_BEGIN"}, {"x", "nil"}},
   {"gluTessProperty", {"x", "gluNewTess()"}, {"i", "GLU_TESS_TOLERANCE"}, {"f", "0.0"}},
   {"gluGetTessProperty", {"x", "gluNewTess()"}, {"i", "GLU_TESS_TOLERANCE"}},
@@ -643,6 +652,8 @@ local NOT_NUMERIC = {
   glInitNames = true, glPopName = true,
   gluNewTess = true, gluDeleteTess = true, gluTessBeginPolygon = true, gluTessBeginContour = true,
   gluTessEndContour = true, gluTessEndPolygon = true, gluBeginPolygon = true, gluEndPolygon = true,
+  gluNewNurbsRenderer = true, gluDeleteNurbsRenderer = true, gluBeginSurface = true, gluEndSurface = true,
+  gluBeginCurve = true, gluEndCurve = true, gluBeginTrim = true, gluEndTrim = true,
 }
 
 local POISONS = {{"0/0", "NaN"}, {"1/0", "infinite"}, {"-1/0", "infinite"}}
@@ -1101,6 +1112,22 @@ function display()
 end
 ]])
     assert.equal("extreme.lua:5: gluTessEndPolygon: GLU reports need combine callback (GLU_TESS_NEED_COMBINE_CALLBACK)",
+      err.message)
+  end)
+
+  it("a NURBS surface with its knots out of order is GLU's own error at the line, not a crash", function()
+    local err = must_fail([[
+function display()
+  local nurb = gluNewNurbsRenderer()
+  local ctl = {}
+  for u = 1, 4 do ctl[u] = {} for v = 1, 4 do ctl[u][v] = {u - 2.5, v - 2.5, 0} end end
+  local knots = {0, 0, 0, 0, 1, 0.5, 1, 1}
+  gluBeginSurface(nurb)
+  gluNurbsSurface(nurb, 8, knots, 8, knots, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)
+  gluEndSurface(nurb)
+end
+]])
+    assert.equal("extreme.lua:7: gluNurbsSurface: GLU reports decreasing knot sequence knot (GLU_NURBS_ERROR4)",
       err.message)
   end)
 end)

@@ -309,3 +309,70 @@ emit("modes", #modes) emit("triangles", modes[1] == GL_TRIANGLES)]])
     assert.is_true(R.triangles)
   end)
 end)
+
+describe("GLU NURBS", function()
+  it("nurbs.lua draws the trimmed surface bit for bit as nurbs.c does", function()
+    local _, out = same_as_c("nurbs")
+    assert.equal("errors 0\n", out)
+  end)
+
+  local SURFACE = [[
+local nurb = gluNewNurbsRenderer()
+local ctl = {}
+for u = 1, 4 do ctl[u] = {} for v = 1, 4 do ctl[u][v] = {u - 2.5, v - 2.5, 0} end end
+KNOTS
+gluBeginSurface(nurb)
+gluNurbsSurface(nurb, 8, knots, 8, knots, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)
+gluEndSurface(nurb)]]
+
+  local function surface(knots) return (SURFACE:gsub("KNOTS", "local knots = " .. knots)) end
+
+  it("knots out of order are GLU's error, raised at the line GLU reports it, and the renderer stays usable", function()
+    assert.equal("inline.lua:8: gluNurbsSurface: GLU reports decreasing knot sequence knot (GLU_NURBS_ERROR4)",
+      fails(surface("{0, 0, 0, 0, 1, 0.5, 1, 1}")))
+    local body = surface("{0, 0, 0, 0, 1, 0.5, 1, 1}"):gsub("gluNurbsSurface%(", "ok, e = pcall(gluNurbsSurface, ", 1)
+    local frame, err = scene.render(scene.source("local ok, e\n" .. body .. [[
+
+glClear(GL_COLOR_BUFFER_BIT)
+glScalef(0.4, 0.4, 0.4)
+knots = {0, 0, 0, 0, 1, 1, 1, 1}
+gluBeginSurface(nurb)
+gluNurbsSurface(nurb, 8, knots, 8, knots, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)
+gluEndSurface(nurb)
+print(ok, e)]]))
+    assert(frame, err and err.message)
+    assert(frame:count{color = {255, 255, 255}} > 20, "the good surface after it is drawn")
+  end)
+
+  it("refuse counts that don't fit the order, strides past the table and a deleted renderer, before GLU sees them", function()
+    assert.equal("inline.lua:8: bad argument #9 to 'gluNurbsSurface' (order 8 needs more than 8 knots in s "
+      .. "(control points = knots - order), got 8)",
+      fails((surface("{0, 0, 0, 0, 1, 1, 1, 1}"):gsub("12, 3, ctl, 4, 4", "12, 3, ctl, 8, 4"))))
+    assert.equal("inline.lua:8: bad argument #8 to 'gluNurbsSurface' (the control points reach value 51 but the "
+      .. "table holds 48 (C would read past its array))",
+      fails((surface("{0, 0, 0, 0, 1, 1, 1, 1}"):gsub("12, 3, ctl", "13, 3, ctl"))))
+    assert.equal("inline.lua:8: bad argument #3 to 'gluNurbsSurface' (8 knots were promised but the table holds 7)",
+      fails(surface("{0, 0, 0, 0, 1, 1, 1}")))
+    assert.equal("inline.lua:5: gluBeginCurve: this NURBS renderer was deleted with gluDeleteNurbsRenderer; "
+      .. "make another with gluNewNurbsRenderer()",
+      fails("local n = gluNewNurbsRenderer()\ngluDeleteNurbsRenderer(n)\ngluBeginCurve(n)"))
+    assert.matches("bad argument #3 to 'gluNurbsProperty' %(the tolerance must be 0.5",
+      fails("gluNurbsProperty(gluNewNurbsRenderer(), GLU_SAMPLING_TOLERANCE, 0.001)"))
+  end)
+
+  it("in GLU_NURBS_TESSELLATOR mode the callbacks get the vertices; an error in one is raised after GLU returns", function()
+    local R = scene.state(surface("{0, 0, 0, 0, 1, 1, 1, 1}"):gsub("gluBeginSurface%(nurb%)", [[
+gluNurbsProperty(nurb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR)
+local n, begins, last = 0, 0
+gluNurbsCallback(nurb, GLU_NURBS_BEGIN, function() begins = begins + 1 end)
+gluNurbsCallback(nurb, GLU_NURBS_VERTEX, function(v) n = n + 1 last = v end)
+gluBeginSurface(nurb)]]) .. "\nemit('n', n) emit('begins', begins) emit('last', last)\n"
+      .. "gluNurbsCallback(nurb, GLU_NURBS_VERTEX, function() error('in vertex') end)\n"
+      .. "local ok, e = pcall(function() gluBeginSurface(nurb) "
+      .. "gluNurbsSurface(nurb, 8, knots, 8, knots, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3) gluEndSurface(nurb) end)\n"
+      .. "emit('e', e)")
+    assert(R.n > 8 and R.begins > 0, "vertices: " .. R.n)
+    assert.equal(3, #R.last)
+    assert.equal("inline.lua:15: in vertex (in a callback gluEndSurface ran)", R.e)
+  end)
+end)
