@@ -286,7 +286,7 @@ describe("glsandbox grade with the lab's spec", function()
         assert.is_true(t.status == "passed" or t.status == "failed")
         status_seen[t.status] = true
         assert.are.equal("string", type(t.output))
-        assert.are.equal("md", t.output_format)
+        assert.are.equal("html", t.output_format)
         assert.are.equal("visible", t.visibility)
         assert.are.equal(t.status == "passed" and t.max_score or 0, t.score)
       end
@@ -325,7 +325,7 @@ describe("glsandbox grade with the lab's spec", function()
         end
         assert.are.equal(19 - lost, r.score, n)
         assert.is_true(lost > 0, n)
-        local said = r.output:match("What your code does:\n(.*)")
+        local said = r.output:match("What your code does:</p>\n(.*)")
         assert.is_true(said ~= nil and find(said, EXPECT[n].lab or EXPECT[n].text), n .. ": " .. r.output)
         steps_seen[e.step] = (steps_seen[e.step] or 0) + 1
       end
@@ -341,6 +341,43 @@ describe("glsandbox grade with the lab's spec", function()
         assert.is_true(find(t.output, "Nothing marks the stencil buffer, so there is no stencil pass to check yet"))
       end
     end
+  end)
+end)
+
+describe("what the student reads on Gradescope", function()
+  local out
+  setup(function()
+    out = tmpdir()
+    grade(("--reference %s --out %s --size 64x64 --format gradescope --quiet %s %s"):format(q(SOLUTION), q(out),
+      q(CORPUS .. "/bug_no_cull.lua"), q(CORPUS .. "/err_endless_loop.lua")))
+  end)
+  teardown(function() rm_rf(out) end)
+
+  it("shows the failing compare's triptych inline in HTML, with its caption", function()
+    local r = results(out, "bug_no_cull")
+    assert.are.equal("html", r.output_format)
+    local pictures = 0
+    for _, t in ipairs(r.tests) do
+      local b64 = t.output:match('<img src="data:image/png;base64,([%w+/=]+)"')
+      if b64 then
+        pictures = pictures + 1
+        assert.are.equal("failed", t.status)
+        local bytes = require("basexx").from_base64(b64)
+        assert.is_true(bytes == read(out .. "/bug_no_cull/below-color.png") or
+          bytes == read(out .. "/bug_no_cull/below-stencil.png"))
+        assert.is_true(find(t.output, "<figcaption>Left to right: yours, the reference, the difference"))
+        break
+      end
+    end
+    assert.are.equal(1, pictures)
+    assert.is_true(find(r.output, "<li>Your stencil pass (drawFloor() at line 75) draws the floor with culling off"))
+  end)
+
+  it("keeps the grader's flags out of the student's text and in the instructor's summary", function()
+    local text = read(out .. "/err_endless_loop/results.json")
+    assert.is_false(find(text, "--max-"), text)
+    assert.is_true(find(text, "instruction budget exceeded"))
+    assert.is_true(find(read(out .. "/summary.csv"), "; raise it with --max-instructions"))
   end)
 end)
 
@@ -461,8 +498,10 @@ return {
       "may be wrong\n"))
     local t = by_name(results(out .. "/results", "bug_no_reflection")).raises
     assert.is_false(t.passed)
-    assert.is_true(find(t.output, "This check could not run on your submission: "))
-    assert.is_true(find(t.output, "no mirrored draw to look at"))
+    -- The spec's error is the instructor's: the student reads that the grader failed, not the spec's text.
+    assert.is_true(find(t.output, "This check could not run on your submission, and it is the grader's fault"))
+    assert.is_false(find(t.output, "no mirrored draw to look at"))
+    assert.is_false(find(t.output, "spec.lua"))
   end)
 end)
 

@@ -2,7 +2,8 @@
 --   json          glsandbox's own, the richest (what grade_run.lua returns);
 --   gradescope    Gradescope's autograder results.json (score, execution_time,
 --                 output, tests[] with name, score, max_score, status,
---                 output, output_format "md", visibility);
+--                 output, output_format "html" with the triptych inline as
+--                 a data URI, visibility);
 --   prairielearn  PrairieLearn's external-grading results.json (gradable,
 --                 score in [0, 1], message, tests[] with points, max_points,
 --                 message and images as data URIs);
@@ -69,22 +70,65 @@ function M.json(res)
   return out
 end
 
+-- {====== Gradescope's richest output: HTML, with the pictures inline
+
+local function escape(text)
+  return (tostring(text):gsub("[&<>\"]", {["&"] = "&amp;", ["<"] = "&lt;", [">"] = "&gt;", ['"'] = "&quot;"}))
+end
+
+-- The plain text our messages are written in (paragraphs, "- " lists,
+-- indented blocks) as HTML.
+function M.html(text)
+  local out = {}
+  for para in (tostring(text or "") .. "\n\n"):gmatch("(.-)\n\n+") do
+    if para:match("^    ") then
+      out[#out + 1] = "<pre>" .. escape((para:gsub("\n    ", "\n"):gsub("^    ", ""))) .. "</pre>"
+    elseif para:match("\n%- ") or para:match("^%- ") then
+      local head, items = {}, {}
+      for line in (para .. "\n"):gmatch("(.-)\n") do
+        local item = line:match("^%- (.*)")
+        if item then items[#items + 1] = "<li>" .. escape(item) .. "</li>"
+        elseif #items > 0 then items[#items] = items[#items]:gsub("</li>$", " " .. escape(line) .. "</li>")
+        else head[#head + 1] = escape(line) end
+      end
+      if #head > 0 then out[#out + 1] = "<p>" .. table.concat(head, "<br>") .. "</p>" end
+      out[#out + 1] = "<ul>" .. table.concat(items) .. "</ul>"
+    elseif para ~= "" then
+      out[#out + 1] = "<p>" .. escape(para):gsub("\n", "<br>") .. "</p>"
+    end
+  end
+  return table.concat(out, "\n")
+end
+
+M.TRIPTYCH_CAPTION = "Left to right: yours, the reference, the difference (red: differs; yellow: matches only " ..
+  "within the 1-pixel slack)."
+
+local function picture_html(t)
+  if not t.image_data then return "" end
+  return ('\n<figure><img src="%s" alt="%s" style="max-width:100%%;image-rendering:pixelated">' ..
+    '<figcaption>%s</figcaption></figure>'):format(t.image_data, escape("Yours, the reference and the difference: " ..
+    t.name), escape(M.TRIPTYCH_CAPTION))
+end
+
 function M.gradescope(res)
   local tests = report.array({})
   for _, t in ipairs(res.tests) do
     tests[#tests + 1] = {
       name = test_name(t), score = t.points, max_score = t.max_points,
       status = t.passed and "passed" or "failed",
-      output = t.output or "", output_format = "md", visibility = t.visibility or "visible",
+      output = M.html(t.output or "") .. picture_html(t), output_format = "html",
+      visibility = t.visibility or "visible",
     }
   end
   return {
     score = res.score, max_score = res.max_score,
     execution_time = res.seconds or 0,
-    output = M.overview(res), output_format = "md",
+    output = M.html(M.overview(res)), output_format = "html",
     tests = tests,
   }
 end
+
+-- }======
 
 function M.prairielearn(res)
   local tests = report.array({})
@@ -174,7 +218,7 @@ end
 function M.csv_record(res)
   local rec = {submission = res.path or res.submission, name = res.name, student = res.student, email = res.email,
                score = ("%g"):format(res.score or 0), max_score = ("%g"):format(res.max_score or 0),
-               status = res.status, reason = ((res.reason or ""):gsub("\n.*", ""))}
+               status = res.status, reason = ((res.instructor_reason or res.reason or ""):gsub("\n.*", ""))}
   local hints = {}
   for _, h in ipairs(res.hints or {}) do hints[#hints + 1] = h.message end
   rec.hints = table.concat(hints, " | ")

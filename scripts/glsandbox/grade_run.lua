@@ -166,8 +166,8 @@ local function image_test(test, view, mine, ref, ctx, out_dir, mask)
     end)
     if ok then
       r.image = test.id .. ".png"
-      -- Gradescope shows students no files: the picture is for the instructor there.
-      if ctx.format ~= "gradescope" then
+      -- Gradescope and PrairieLearn show the picture itself (image_data).
+      if ctx.format == "json" then
         lines[#lines + 1] = ("Picture: %s (yours, the reference, the difference: red differs, yellow " ..
           "matches only within the slack)."):format(r.image)
       end
@@ -226,6 +226,36 @@ end
 
 -- }======
 
+-- {====== what only the instructor can act on
+
+-- The grader's flags are the instructor's, not the student's: "raise it
+-- with --max-seconds" becomes advice the student can follow, and the flag
+-- goes into the instructor's note.
+local FLAG_CLAUSES = {
+  {"[;,]?%s*raise it with (%-%-max%-[%a-]+)", ""},
+  {"[;,]?%s*or raise the budget with (%-%-max%-[%a-]+)", ""},
+  {"[;,]?%s*or raise (%-%-max%-[%a-]+)", ""},
+  {"Raise the budget with (%-%-max%-[%a-]+), or make", "Make"},
+}
+
+function M.for_student(message)
+  local text, flags = tostring(message or ""), {}
+  for _, c in ipairs(FLAG_CLAUSES) do
+    text = text:gsub(c[1], function(flag)
+      flags[#flags + 1] = flag
+      return c[2]
+    end)
+  end
+  if #flags == 0 then return text, nil end
+  if text:match("budget exceeded") and not text:match("endless loop") then
+    text = text .. " (look for a loop that never ends, or work that grows every frame)"
+  end
+  return text, ("the student's script hit a budget; if the lab needs more, raise it with %s"):format(
+    table.concat(flags, " or "))
+end
+
+-- }======
+
 local function hint_block(hints)
   if #hints == 0 then return nil end
   local out = {"What your code does:"}
@@ -261,7 +291,7 @@ end
 function M.grade(job, ctx)
   local started = gs.clock()
   local res = {name = job.name, submission = job.shown, script = job.script, graded = true,
-               tests = {}, hints = {}, warnings = {}, output = "", grader_errors = {}}
+               tests = {}, hints = {}, warnings = {}, output = "", grader_errors = {}, instructor_notes = {}}
   local out_dir = ctx.out_dir .. "/" .. job.name
   local moved, why = lfs.chdir(job.dir)
   if not moved then
@@ -277,7 +307,7 @@ function M.grade(job, ctx)
     for _, w in ipairs(extras and extras.warnings or {}) do
       if not seen[w] then
         seen[w] = true
-        res.warnings[#res.warnings + 1] = w
+        res.warnings[#res.warnings + 1] = (M.for_student(w))
       end
     end
     if i == 1 and extras then res.output = extras.output or "" end
@@ -288,9 +318,14 @@ function M.grade(job, ctx)
     frames[view.name] = f
   end
   if err then
-    res.error = {message = err.message, kind = err.kind, source = err.source, line = err.line,
-                 traceback = err.traceback}
-    res.reason = err.message
+    -- What the student reads leaves out what only the instructor can act
+    -- on (the grader's flags); that goes to instructor_notes.
+    local message, note = M.for_student(err.message)
+    res.error = {message = message, kind = err.kind, source = err.source, line = err.line,
+                 traceback = err.traceback and (M.for_student(err.traceback))}
+    res.reason = message
+    res.instructor_reason = err.message
+    if note then res.instructor_notes[#res.instructor_notes + 1] = note end
     if err.kind == "syntax" or err.kind == "file" then res.graded = false end
   end
   local s
@@ -328,7 +363,11 @@ function M.grade(job, ctx)
       if passed == nil then
         res.rule_errors = (res.rule_errors or 0) + 1
         res.grader_errors[#res.grader_errors + 1] = ("the rule of the test '%s' raised: %s"):format(t.name, message)
-        rule_failures[t] = {passed = false, output = "This check could not run on your submission: " .. message}
+        -- The spec's error is the instructor's: the student is told only that it failed.
+        rule_failures[t] = {passed = false, output = "This check could not run on your submission, and it is the " ..
+          "grader's fault, not yours: your instructor has been told."}
+        res.instructor_notes[#res.instructor_notes + 1] = ("the rule of the test '%s' raised: %s"):format(t.name,
+          message)
       else
         rule_failures[t] = {passed = passed, message = message and sentence(message)}
         -- An unmet requirement is named by the rule that checks it.
@@ -375,7 +414,7 @@ function M.grade(job, ctx)
     r.id, r.name, r.group, r.kind, r.view = t.id, t.name, t.group, t.kind, t.view
     r.max_points, r.visibility = t.points, t.visibility
     r.points = r.passed and t.points or 0
-    if r.image and ctx.format == "prairielearn" then r.image_data = data_uri(out_dir .. "/" .. r.image) end
+    if r.image and ctx.format ~= "json" then r.image_data = data_uri(out_dir .. "/" .. r.image) end
     score, max_score = score + r.points, max_score + t.points
     res.tests[#res.tests + 1] = r
   end
