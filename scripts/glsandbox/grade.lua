@@ -15,6 +15,7 @@ local utf8_text = require "glsandbox.utf8_text"
 local options = require "glsandbox.options"
 local report = require "glsandbox.report"
 local class = require "glsandbox.grade_class"
+local class_report = require "glsandbox.grade_report"
 local files = require "glsandbox.grade_files"
 local formats = require "glsandbox.grade_formats"
 local hints = require "glsandbox.grade_hints"
@@ -34,6 +35,8 @@ M.DEFAULT_MAX_MEMORY = 64
 local MAX_BATCH = 8
 local BATCHES_PER_WORKER = 4   -- so the last batches still spread over the workers
 local PARTIAL = ".grade-answer.json"
+-- The script's text kept for the report's identical-submission groups.
+local MAX_SOURCE = 256 * 1024
 -- A worker's answer when it could not save a submission's result: the disk
 -- is at fault, not the submission, so nothing is graded again.
 local UNSAVED = "unsaved: "
@@ -187,9 +190,13 @@ local function status_of(res)
   return res.passed and "passed" or "failed"
 end
 
+-- results.json in the format asked for, and glsandbox.json (the richest
+-- form, with the script's text) that the class report and grade-merge read.
 local function write_result(out_dir, res, format)
   local dir = out_dir .. "/" .. res.name
   local ok, err = files.make_dirs(dir)
+  if not ok then return nil, err end
+  ok, err = report.write_json(dir .. "/" .. class_report.RESULT, formats.json(res))
   if not ok then return nil, err end
   return report.write_json(dir .. "/results.json", formats[format](res))
 end
@@ -402,6 +409,10 @@ function M.main(args)
     res.status = status_of(res)
     job = jobs_by_index[job.index] or job
     res.path, res.student, res.email = job.rel, job.student, job.email
+    if job.dir and job.script then
+      local text = report.read_file(job.dir .. "/" .. job.script)
+      if text and #text <= MAX_SOURCE then res.source = utf8_text.repair(text) end
+    end
     if (res.rule_errors or 0) > 0 then broken[job.index] = true end
     for _, e in ipairs(res.grader_errors or {}) do
       io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
@@ -489,6 +500,11 @@ function M.main(args)
   local written, werr = report.write_file(out_dir .. "/summary.csv", utf8_text.repair(csv_text))
   if not written then
     io.stderr:write("glsandbox grade: ", werr, "\n")
+    return 3
+  end
+  local reported, rerr = class_report.write(out_dir, spec.title)
+  if not reported then
+    io.stderr:write("glsandbox grade: ", rerr, "\n")
     return 3
   end
   if kept + replaced > 0 then

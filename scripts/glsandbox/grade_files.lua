@@ -227,7 +227,8 @@ function M.clear_results(dir)
   local ok, iter, state = pcall(lfs.dir, dir)
   if not ok then return end
   for entry in iter, state do
-    if entry == "results.json" or entry == ".grade-answer.json" or entry:match("%.png$") then
+    if entry == "results.json" or entry == "glsandbox.json" or entry == ".grade-answer.json" or
+       entry:match("%.png$") then
       os.remove(dir .. "/" .. entry)
     end
   end
