@@ -200,6 +200,22 @@ void trace_snapshot(TraceState *s)
     s->light_enabled[i] = glIsEnabled((GLenum)(GL_LIGHT0 + i));
     glGetLightfv((GLenum)(GL_LIGHT0 + i), GL_POSITION, s->light_position[i]);
   }
+  /* Texture unit 0 is the one a fixed-function lab samples; the unit the
+   * script left active is put back. */
+  GLint active = GL_TEXTURE0;
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+  if (active != GL_TEXTURE0) glActiveTexture(GL_TEXTURE0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &s->texture_binding);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &s->min_filter);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &s->mag_filter);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &s->wrap_s);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, &s->wrap_t);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &s->texture_width);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &s->texture_height);
+  GLint level1 = 0;
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &level1);
+  s->mipmapped = level1 > 0;
+  if (active != GL_TEXTURE0) glActiveTexture((GLenum)active);
 }
 
 TraceDraw *trace_after_draw(Trace *t)

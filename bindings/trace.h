@@ -32,6 +32,10 @@ typedef struct {
   GLfloat polygon_offset_factor, polygon_offset_units;
   GLboolean light_enabled[8];
   GLfloat light_position[8][4];
+  /* The 2D texture bound on unit 0, and how it samples: filters, wraps,
+   * its level 0 size and whether it has a level 1 (mipmaps). */
+  GLint texture_binding, min_filter, mag_filter, wrap_s, wrap_t;
+  GLint texture_width, texture_height, mipmapped;
 } TraceState;
 
 typedef struct {

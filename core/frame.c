@@ -300,6 +300,27 @@ static void set_floats(lua_State *L, const char *key, const GLfloat *v, int n)
   lua_setfield(L, -2, key);
 }
 
+/* A texture filter or wrap mode by its name. */
+static void set_texture_enum(lua_State *L, const char *key, GLint v)
+{
+  static const struct { GLint value; const char *name; } names[] = {
+    {GL_NEAREST, "GL_NEAREST"}, {GL_LINEAR, "GL_LINEAR"},
+    {GL_NEAREST_MIPMAP_NEAREST, "GL_NEAREST_MIPMAP_NEAREST"}, {GL_LINEAR_MIPMAP_NEAREST, "GL_LINEAR_MIPMAP_NEAREST"},
+    {GL_NEAREST_MIPMAP_LINEAR, "GL_NEAREST_MIPMAP_LINEAR"}, {GL_LINEAR_MIPMAP_LINEAR, "GL_LINEAR_MIPMAP_LINEAR"},
+    {GL_REPEAT, "GL_REPEAT"}, {GL_CLAMP, "GL_CLAMP"}, {GL_CLAMP_TO_EDGE, "GL_CLAMP_TO_EDGE"},
+    {GL_CLAMP_TO_BORDER, "GL_CLAMP_TO_BORDER"}, {GL_MIRRORED_REPEAT, "GL_MIRRORED_REPEAT"},
+  };
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    if (names[i].value == v) {
+      lua_pushstring(L, names[i].name);
+      lua_setfield(L, -2, key);
+      return;
+    }
+  }
+  lua_pushinteger(L, v);
+  lua_setfield(L, -2, key);
+}
+
 /* The state of one draw keyed by glGet names, enums as their names. */
 static void push_state(lua_State *L, const TraceState *s)
 {
@@ -361,6 +382,17 @@ static void push_state(lua_State *L, const TraceState *s)
     lua_rawseti(L, -2, i + 1);
   }
   lua_setfield(L, -2, "lights");
+  lua_pushinteger(L, s->texture_binding);
+  lua_setfield(L, -2, "GL_TEXTURE_BINDING_2D");
+  set_texture_enum(L, "GL_TEXTURE_MIN_FILTER", s->min_filter);
+  set_texture_enum(L, "GL_TEXTURE_MAG_FILTER", s->mag_filter);
+  set_texture_enum(L, "GL_TEXTURE_WRAP_S", s->wrap_s);
+  set_texture_enum(L, "GL_TEXTURE_WRAP_T", s->wrap_t);
+  lua_pushinteger(L, s->texture_width);
+  lua_setfield(L, -2, "GL_TEXTURE_WIDTH");
+  lua_pushinteger(L, s->texture_height);
+  lua_setfield(L, -2, "GL_TEXTURE_HEIGHT");
+  set_bool(L, "mipmapped", (GLboolean)s->mipmapped);
 }
 
 static const struct { GLbitfield bit; const char *name; } CLEAR_BITS[] = {

@@ -300,6 +300,31 @@ end
     assert.are.equal("GL_SMOOTH", d[2].state.GL_SHADE_MODEL)
   end)
 
+  it("keeps the bound 2D texture's size, filters, wraps and whether it has mipmaps", function()
+    local frame = render("tex.lua", [[
+function display()
+  local t = glGenTextures(1)
+  glBindTexture(GL_TEXTURE_2D, t)
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE)
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, string.rep("\255", 24))
+  glEnable(GL_TEXTURE_2D)
+  glRectf(-1, -1, 1, 1)
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, string.rep("\255", 24))
+  glRectf(-1, -1, 1, 1)
+  glDeleteTextures(1, t)
+end
+]], {trace = true})
+    local d = frame:trace().draws
+    local s = d[1].state
+    assert.same({true, 4, 2, "GL_LINEAR", "GL_LINEAR", "GL_CLAMP_TO_EDGE", "GL_REPEAT", false},
+      {s.GL_TEXTURE_2D, s.GL_TEXTURE_WIDTH, s.GL_TEXTURE_HEIGHT, s.GL_TEXTURE_MIN_FILTER, s.GL_TEXTURE_MAG_FILTER,
+       s.GL_TEXTURE_WRAP_S, s.GL_TEXTURE_WRAP_T, s.mipmapped})
+    assert.is_true(s.GL_TEXTURE_BINDING_2D > 0)
+    assert.is_true(d[2].state.mipmapped)
+  end)
+
   it("stops at 20000 draws and says it was truncated", function()
     local frame = render("many.lua", "function display() for i = 1, 20001 do glRectf(-1, -1, 1, 1) end end",
                          {trace = true, size = 4})
