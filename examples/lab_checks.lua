@@ -50,11 +50,26 @@ function M.grade(dir, spec, files)
   local _, _, code = os.execute(table.concat(args, " ") .. " >" .. q(log) .. " 2>&1")
   local seconds = require("glsandbox").clock() - started
   assert(code == 0, "glsandbox grade exited " .. tostring(code) .. ": " .. tostring(read(log)))
+  -- summary.csv has a row per submission in the order given; its name
+  -- column names the submission's folder of results (the grader names a
+  -- lab.lua by the folder it is in).
+  local rows, column = {}, nil
+  for line in assert(read(out .. "/summary.csv")):gmatch("[^\n]+") do
+    local fields = {}
+    for field in (line .. ","):gmatch("([^,]*),") do fields[#fields + 1] = field end
+    if not column then
+      for i, field in ipairs(fields) do
+        if field == "name" then column = i end
+      end
+      assert(column, "summary.csv has no name column: " .. line)
+    end
+    rows[#rows + 1] = fields[column]
+  end
   local results = {}
-  for _, f in ipairs(files) do
+  for i, f in ipairs(files) do
     local name = f:match("([^/]*)%.lua$")
-    local text = read(out .. "/" .. name .. "/results.json")
-    assert(text, "no results.json for " .. name)
+    local text = read(out .. "/" .. rows[i + 1] .. "/results.json")
+    assert(text, "no results.json for " .. f)
     results[name] = assert(json.decode(text))
   end
   temp.remove_tree(out)
