@@ -382,11 +382,15 @@ local STD_LIBS = {"coroutine", "math", "os", "string", "table", "utf8"}
 
 -- A scene that prints each global of its sandbox: name, type, value, and
 -- for the standard library tables their fields.
+-- Listed in two renders, the constants and the rest, so that neither
+-- answer passes the output a render captures (MAX_CAPTURED_OUTPUT).
 local LIST_GLOBALS = [[
 local lines = {}
 for name, value in pairs(_G) do
   local t = type(value)
-  if t == "table" and name ~= "_G" and name ~= "keep" then
+  if not name:match(PATTERN) then
+    -- listed by the other render
+  elseif t == "table" and name ~= "_G" and name ~= "keep" then
     local fields = {}
     for k in pairs(value) do fields[#fields + 1] = k end
     table.sort(fields)
@@ -404,10 +408,15 @@ local M = {}
 
 -- The sandbox's globals: {name = {type=, value=, fields=}}.
 function M.sandbox_globals()
-  local frame, err, extras = gs.render("(glsandbox globals)", {source = LIST_GLOBALS, size = 1})
-  if not frame then error("listing the sandbox's globals failed: " .. err.message, 0) end
+  local output = {}
+  for _, pattern in ipairs({"^[A-Z]", "^[^A-Z]"}) do
+    local source = ("local PATTERN = %q\n"):format(pattern) .. LIST_GLOBALS
+    local frame, err, extras = gs.render("(glsandbox globals)", {source = source, size = 1})
+    if not frame then error("listing the sandbox's globals failed: " .. err.message, 0) end
+    output[#output + 1] = extras.output
+  end
   local globals = {}
-  for line in extras.output:gmatch("[^\n]+") do
+  for line in table.concat(output):gmatch("[^\n]+") do
     local name, t, rest = line:match("^([^\t]+)\t([^\t]+)\t?(.*)$")
     local g = {type = t}
     if t == "number" then g.value = math.tointeger(tonumber(rest)) or tonumber(rest)
