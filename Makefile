@@ -164,7 +164,7 @@ $(SANITIZE_DIR)/build/glsandbox-%: $(SANITIZE_COMMON_OBJ) $(SANITIZE_HEADLESS_OB
 sanitize: $(SANITIZE_DIR)/build/glsandbox $(BACKENDS:%=$(SANITIZE_DIR)/build/glsandbox-%) \
   $(SANITIZE_DIR)/build/glsandbox-window
 
-test-sanitize: sanitize build/.deps-test freeglut-ref
+test-sanitize: sanitize build/.deps-test freeglut-ref build/glsandbox.1
 	@sh .ci/test-sanitize $(SANITIZE_DIR)
 
 # The watch soak at length: 1000 mixed saves (a short one is in `make test`).

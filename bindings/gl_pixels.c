@@ -7,6 +7,7 @@
  * glTexImage2D take back unchanged, as C hands the same array to both. */
 #include "check.h"
 #include "draws.h"
+#include "gl_span.h"
 #include "list_book.h"
 #include "pixel_data.h"
 
@@ -174,6 +175,8 @@ static int l_glReadPixels(lua_State *L)
   CALL("glReadPixels", 6);
   GLint x = (GLint)check_range(L, 1, INT32_MIN, INT32_MAX), y = (GLint)check_range(L, 2, INT32_MIN, INT32_MAX);
   long w = check_size(L, 3), h = check_size(L, 4);
+  check_gl_span(L, "glReadPixels", 1, "x", 3, "width");
+  check_gl_span(L, "glReadPixels", 2, "y", 4, "height");
   char what[128];
   size_t bytes = pixel_bytes_args(L, 5, 6, w, h, 1, 2, 1, what, sizeof what);
   void *out = pixel_out_buffer(L, bytes);
@@ -188,6 +191,8 @@ static int l_glCopyPixels(lua_State *L)
   CALL("glCopyPixels", 5);
   GLint x = (GLint)check_range(L, 1, INT32_MIN, INT32_MAX), y = (GLint)check_range(L, 2, INT32_MIN, INT32_MAX);
   long w = check_size(L, 3), h = check_size(L, 4);
+  check_gl_span(L, "glCopyPixels", 1, "x", 3, "width");
+  check_gl_span(L, "glCopyPixels", 2, "y", 4, "height");
   GLenum type = (GLenum)check_range(L, 5, 0, UINT32_MAX);
   glCopyPixels(x, y, (GLsizei)w, (GLsizei)h, type);
   gl_check(L, "glCopyPixels");

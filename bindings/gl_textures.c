@@ -8,6 +8,7 @@
  * a vector parameter, a table. */
 #include "check.h"
 #include "draws.h"
+#include "gl_span.h"
 #include "list_book.h"
 #include "pixel_data.h"
 #include "textures.h"
@@ -86,6 +87,8 @@ static int tex_sub_image(lua_State *L, const char *fn, int dims)
   long size[3] = {1, 1, 1};
   for (int i = 0; i < dims; i++) off[i] = int_arg(L, 3 + i);
   for (int i = 0; i < dims; i++) size[i] = size_arg(L, 3 + dims + i);
+  static const char *const offsets[3] = {"xoffset", "yoffset", "zoffset"}, *const sizes[3] = {"width", "height", "depth"};
+  for (int i = 0; i < dims; i++) check_gl_span(L, fn, 3 + i, offsets[i], 3 + dims + i, sizes[i]);
   int fa = 3 + 2 * dims, ta = 4 + 2 * dims, da = 5 + 2 * dims;
   char what[128];
   size_t bytes = pixel_bytes_args(L, fa, ta, size[0], size[1], size[2], dims, 0, what, sizeof what);
@@ -114,6 +117,7 @@ static int l_glCopyTexImage1D(lua_State *L)
   GLint level = int_arg(L, 2), ifmt = internal_format_arg(L, 3), x = int_arg(L, 4), y = int_arg(L, 5);
   long size[3] = {size_arg(L, 6), 1, 1};
   GLint border = int_arg(L, 7);
+  check_gl_span(L, "glCopyTexImage1D", 4, "x", 6, "width");
   textures_charge(L, "glCopyTexImage1D", target, level, size, border);
   glCopyTexImage1D(target, level, (GLenum)ifmt, x, y, (GLsizei)size[0], border);
   gl_check(L, "glCopyTexImage1D");
@@ -127,6 +131,8 @@ static int l_glCopyTexImage2D(lua_State *L)
   GLint level = int_arg(L, 2), ifmt = internal_format_arg(L, 3), x = int_arg(L, 4), y = int_arg(L, 5);
   long size[3] = {size_arg(L, 6), size_arg(L, 7), 1};
   GLint border = int_arg(L, 8);
+  check_gl_span(L, "glCopyTexImage2D", 4, "x", 6, "width");
+  check_gl_span(L, "glCopyTexImage2D", 5, "y", 7, "height");
   textures_charge(L, "glCopyTexImage2D", target, level, size, border);
   glCopyTexImage2D(target, level, (GLenum)ifmt, x, y, (GLsizei)size[0], (GLsizei)size[1], border);
   gl_check(L, "glCopyTexImage2D");
@@ -138,7 +144,11 @@ static int l_glCopyTexSubImage1D(lua_State *L)
   CALL("glCopyTexSubImage1D", 6);
   GLenum target = enum_arg(L, 1);
   GLint level = int_arg(L, 2), xo = int_arg(L, 3), x = int_arg(L, 4), y = int_arg(L, 5);
-  glCopyTexSubImage1D(target, level, xo, x, y, (GLsizei)size_arg(L, 6));
+  GLsizei w = (GLsizei)size_arg(L, 6);
+  check_gl_span(L, "glCopyTexSubImage1D", 3, "xoffset", 6, "width");
+  check_gl_span(L, "glCopyTexSubImage1D", 4, "x", 6, "width");
+  check_gl_span(L, "glCopyTexSubImage1D", 5, "y", 0, NULL);
+  glCopyTexSubImage1D(target, level, xo, x, y, w);
   gl_check(L, "glCopyTexSubImage1D");
   return 0;
 }
@@ -149,6 +159,10 @@ static int l_glCopyTexSubImage2D(lua_State *L)
   GLenum target = enum_arg(L, 1);
   GLint level = int_arg(L, 2), xo = int_arg(L, 3), yo = int_arg(L, 4), x = int_arg(L, 5), y = int_arg(L, 6);
   GLsizei w = (GLsizei)size_arg(L, 7), h = (GLsizei)size_arg(L, 8);
+  check_gl_span(L, "glCopyTexSubImage2D", 3, "xoffset", 7, "width");
+  check_gl_span(L, "glCopyTexSubImage2D", 4, "yoffset", 8, "height");
+  check_gl_span(L, "glCopyTexSubImage2D", 5, "x", 7, "width");
+  check_gl_span(L, "glCopyTexSubImage2D", 6, "y", 8, "height");
   glCopyTexSubImage2D(target, level, xo, yo, x, y, w, h);
   gl_check(L, "glCopyTexSubImage2D");
   return 0;
@@ -161,6 +175,11 @@ static int l_glCopyTexSubImage3D(lua_State *L)
   GLint level = int_arg(L, 2), xo = int_arg(L, 3), yo = int_arg(L, 4), zo = int_arg(L, 5);
   GLint x = int_arg(L, 6), y = int_arg(L, 7);
   GLsizei w = (GLsizei)size_arg(L, 8), h = (GLsizei)size_arg(L, 9);
+  check_gl_span(L, "glCopyTexSubImage3D", 3, "xoffset", 8, "width");
+  check_gl_span(L, "glCopyTexSubImage3D", 4, "yoffset", 9, "height");
+  check_gl_span(L, "glCopyTexSubImage3D", 5, "zoffset", 0, NULL);
+  check_gl_span(L, "glCopyTexSubImage3D", 6, "x", 8, "width");
+  check_gl_span(L, "glCopyTexSubImage3D", 7, "y", 9, "height");
   glCopyTexSubImage3D(target, level, xo, yo, zo, x, y, w, h);
   gl_check(L, "glCopyTexSubImage3D");
   return 0;
