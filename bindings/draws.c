@@ -2,6 +2,7 @@
  * GLUT shape is one "draw", counted for step mode (draws past the limit are
  * skipped while state calls still run), checked for the state mistakes a
  * draw reveals, and recorded in the trace when one is asked for. */
+#include "alpha_mask.h"
 #include "check.h"
 #include "draws.h"
 #include "trace.h"
@@ -38,33 +39,6 @@ void draw_trace_clear(lua_State *L, GLbitfield bits)
 
 /* {====== teaching warnings: state mistakes a draw reveals, each once a scene */
 
-/* " (in drawFloor(), called from line 81)": a draw's own line is inside a
- * helper; the student looks for the line in display() that reached it.
- * Nothing is added for a draw made in display() itself. */
-static void append_call_chain(lua_State *L, char *buf, size_t size)
-{
-  lua_Debug ar;
-  int lines[4], nlines = 0;
-  char name[64] = "";
-  for (int level = 1; nlines < 4 && lua_getstack(L, level, &ar); level++) {
-    if (!lua_getinfo(L, "Sln", &ar) || ar.currentline <= 0) continue;
-    if (nlines == 0 && ar.name) snprintf(name, sizeof name, "%s", ar.name);
-    lines[nlines++] = ar.currentline;
-  }
-  if (nlines < 2) return;
-  size_t n = strlen(buf);
-  int w = name[0] ? snprintf(buf + n, size - n, " (in %s(), called from line %d", name, lines[1])
-                  : snprintf(buf + n, size - n, " (called from line %d", lines[1]);
-  for (int i = 2; i < nlines && w > 0 && (size_t)w < size - n; i++) {
-    n += (size_t)w;
-    w = snprintf(buf + n, size - n, ", from line %d", lines[i]);
-  }
-  if (w > 0 && (size_t)w < size - n) {
-    n += (size_t)w;
-    snprintf(buf + n, size - n, ")");
-  }
-}
-
 static void draw_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
 {
   char msg[640];
@@ -72,7 +46,7 @@ static void draw_warn(lua_State *L, unsigned once_bit, const char *fmt, ...)
   va_start(ap, fmt);
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  append_call_chain(L, msg, sizeof msg);
+  call_chain_append(L, msg, sizeof msg);
   bind_warn(L, once_bit, "%s", msg);
 }
 
@@ -122,7 +96,7 @@ static void warn_stencil_not_cleared(lua_State *L)
     B->warned |= WARN_STENCIL_NOT_CLEARED;
     char where[160], msg[640];
     snprintf(where, sizeof where, "the draw at line %d", draw_line);
-    append_call_chain(L, where, sizeof where);
+    call_chain_append(L, where, sizeof where);
     snprintf(msg, sizeof msg,
              "this glClear does not clear the stencil buffer, but %s uses the stencil test: "
              "it reads the values the last frame left. Add GL_STENCIL_BUFFER_BIT to this glClear",
@@ -171,7 +145,7 @@ static void warn_writes_nothing(lua_State *L)
 {
   BindState *B = bind_state(L);
   GLboolean color[4];
-  glGetBooleanv(GL_COLOR_WRITEMASK, color);
+  alpha_color_writemask(B->alpha_bits, color);
   if (color[0] || color[1] || color[2] || color[3]) return;
   GLboolean depth_mask;
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
@@ -305,6 +279,7 @@ void draw_record(lua_State *L, const char *call, GLenum primitive)
   if (B->draw_limit >= 0 && B->draw_count > B->draw_limit) return;
   TraceDraw *d = trace_after_draw(B->trace);
   if (!d) return;
+  alpha_color_writemask(B->alpha_bits, d->state.color_writemask);
   snprintf(d->call, sizeof d->call, "%s", call);
   d->primitive = primitive;
   trace_where(L, B->trace, &d->source, d->lines, &d->nlines);
