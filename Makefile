@@ -8,7 +8,7 @@ COMMON_SRC = \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
   core/backends/backend_choice.c core/backends/backend_exe.c
-HEADLESS_SRC = core/main.c core/surface_fbo.c
+HEADLESS_SRC = core/main.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c \
   core/window_shot.c core/backends/backend_glut.c core/keep.c
 
