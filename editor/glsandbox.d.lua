@@ -1320,6 +1320,39 @@ function glGetTexLevelParameteriv(target, level, pname) end
 ---@return number
 function glGetTexLevelParameterfv(target, level, pname) end
 
+--- Scales the image to powers of two and gives the bound texture it and all its mipmap levels (GLU's).
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param internalFormat integer
+---@param width integer
+---@param height integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+---@return integer
+function gluBuild2DMipmaps(target, internalFormat, width, height, format, type, pixels) end
+
+--- gluBuild2DMipmaps for a 1D texture.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param internalFormat integer
+---@param width integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+---@return integer
+function gluBuild1DMipmaps(target, internalFormat, width, format, type, pixels) end
+
+--- The image scaled to a new size by GLU, as a byte string laid out with the pack state.
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param widthin integer
+---@param heightin integer
+---@param typein integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param datain string|table
+---@param widthout integer
+---@param heightout integer
+---@param typeout integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@return string
+function gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout) end
+
 --- Which texture unit (GL_TEXTURE0 ...) the texture calls set.
 ---@param texture integer
 function glActiveTexture(texture) end

@@ -589,6 +589,12 @@ for _, e in ipairs{
   {"glGetTexLevelParameterfv", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "GL_TEXTURE_WIDTH"}},
   {"glActiveTexture", {"i", "GL_TEXTURE0"}},
   {"glClientActiveTexture", {"i", "GL_TEXTURE0"}},
+  {"gluBuild2DMipmaps", {"i", "GL_TEXTURE_2D"}, {"i", "GL_RGBA"}, {"i", "1"}, {"i", "1"}, {"i", "GL_RGBA"},
+   {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"gluBuild1DMipmaps", {"i", "GL_TEXTURE_1D"}, {"i", "GL_RGBA"}, {"i", "1"}, {"i", "GL_RGBA"},
+   {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
+  {"gluScaleImage", {"i", "GL_RGBA"}, {"i", "1"}, {"i", "1"}, {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"},
+   {"i", "2"}, {"i", "2"}, {"i", "GL_UNSIGNED_BYTE"}},
 } do NUMERIC[#NUMERIC + 1] = e end
 for _, p in ipairs{{"TexParameter", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST", "GL_TEXTURE_BORDER_COLOR", "if"},
                    {"TexEnv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_MODULATE", "GL_TEXTURE_ENV_COLOR", "if"},

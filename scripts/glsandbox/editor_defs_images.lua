@@ -81,6 +81,12 @@ local textures = {
   {"glGetTexLevelParameteriv", "target:K_TEX_TARGET level:integer pname:integer",
    "A level's width, height, internal format, ...; proxy targets answer whether GL would take an image.", "integer"},
   {"glGetTexLevelParameterfv", "target:K_TEX_TARGET level:integer pname:integer", "glGetTexLevelParameteriv as a number.", "number"},
+  {"gluBuild2DMipmaps", "target:K_TEX_TARGET internalFormat:integer width:integer height:integer " .. IMAGE,
+   "Scales the image to powers of two and gives the bound texture it and all its mipmap levels (GLU's).", "integer"},
+  {"gluBuild1DMipmaps", "target:K_TEX_TARGET internalFormat:integer width:integer " .. IMAGE,
+   "gluBuild2DMipmaps for a 1D texture.", "integer"},
+  {"gluScaleImage", "format:K_PIXEL widthin:integer heightin:integer typein:K_PIXEL datain:string|table widthout:integer heightout:integer typeout:K_PIXEL",
+   "The image scaled to a new size by GLU, as a byte string laid out with the pack state.", "string"},
   {"glActiveTexture", "texture:integer", "Which texture unit (GL_TEXTURE0 ...) the texture calls set."},
   {"glClientActiveTexture", "texture:integer", "Which texture unit the texture-coordinate array calls set."},
 }

@@ -2,14 +2,17 @@
  * it through GL_UNPACK_ROW_LENGTH and the skips, with odd rows padded to
  * GL_UNPACK_ALIGNMENT 2; a glReadPixels read back and drawn again
  * elsewhere; glCopyPixels; a red-scaled glDrawPixels; and the Red Book's
+ * image scaled by gluScaleImage; the
  * "F" drawn with glBitmap, which moves the raster position. */
 #include <GL/glut.h>
+#include <GL/glu.h>
 
 #define W 5
 #define H 4
 /* Rows of 5 RGB pixels, 15 bytes, padded to 16 for alignment 2. */
 static GLubyte image[H][16];
 static GLubyte readback[12 * 10 * 4];
+static GLubyte scaled[8][9][3];
 
 static const GLubyte letter_f[24] = {
   0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0x00,
@@ -67,6 +70,13 @@ static void display(void)
   glWindowPos2i(75, 30);
   glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_BYTE, image);
   glPixelTransferf(GL_RED_SCALE, 1.0f);
+
+  /* GLU scales the image to 9x8, packed with alignment 1. */
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+  gluScaleImage(GL_RGB, W, H, GL_UNSIGNED_BYTE, image, 9, 8, GL_UNSIGNED_BYTE, scaled);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glWindowPos2i(80, 80);
+  glDrawPixels(9, 8, GL_RGB, GL_UNSIGNED_BYTE, scaled);
 
   glColor3f(1.0f, 1.0f, 0.0f);
   glRasterPos2i(-1, 0);

@@ -1,13 +1,15 @@
 -- Twin of pixel_ops.c: glDrawPixels of one image, zoomed, and of part of
 -- it through GL_UNPACK_ROW_LENGTH and the skips, with odd rows padded to
 -- GL_UNPACK_ALIGNMENT 2; a glReadPixels read back and drawn again
--- elsewhere; glCopyPixels; a red-scaled glDrawPixels; and the Red Book's
+-- elsewhere; glCopyPixels; a red-scaled glDrawPixels; the image scaled by
+-- gluScaleImage; and the Red Book's
 -- "F" drawn with glBitmap, which moves the raster position.
 
 local W, H = 5, 4
 -- Rows of 5 RGB pixels, 15 bytes, padded to 16 for alignment 2.
 local image = {}
 local readback
+local scaled
 
 local letter_f = {
   0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0x00,
@@ -66,6 +68,13 @@ local function display()
   glWindowPos2i(75, 30)
   glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_BYTE, image)
   glPixelTransferf(GL_RED_SCALE, 1.0)
+
+  -- GLU scales the image to 9x8, packed with alignment 1.
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 2)
+  scaled = gluScaleImage(GL_RGB, W, H, GL_UNSIGNED_BYTE, image, 9, 8, GL_UNSIGNED_BYTE)
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+  glWindowPos2i(80, 80)
+  glDrawPixels(9, 8, GL_RGB, GL_UNSIGNED_BYTE, scaled)
 
   glColor3f(1.0, 1.0, 0.0)
   glRasterPos2i(-1, 0)

@@ -1,13 +1,15 @@
 /* A procedural checkerboard texture drawn six times, once with each
  * filter and wrap mode: nearest and linear magnification, repeat, clamp,
  * clamp to edge, mirrored repeat and clamp to a border colour, and
- * mipmaps given level by level on a receding floor. A glTexSubImage2D
+ * mipmaps given level by level on a receding floor, and mipmaps built by
+ * gluBuild2DMipmaps. A glTexSubImage2D
  * paints a square into the texture between the first and later draws. */
 #include <GL/glut.h>
+#include <GL/glu.h>
 
 #define N 8
 static GLubyte checker[N][N][4];
-static GLuint tex[2];
+static GLuint tex[3];
 
 static void make_checker(void)
 {
@@ -26,7 +28,7 @@ static void init(void)
   glClearColor(0.2f, 0.2f, 0.2f, 1.0f);
   make_checker();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glGenTextures(2, tex);
+  glGenTextures(3, tex);
   glBindTexture(GL_TEXTURE_2D, tex[0]);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, N, N, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker);
 
@@ -45,6 +47,11 @@ static void init(void)
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+
+  /* The checkerboard again, its mipmaps built by GLU. */
+  glBindTexture(GL_TEXTURE_2D, tex[2]);
+  gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, N, N, GL_RGBA, GL_UNSIGNED_BYTE, checker);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
 }
 
 static void quad(double x, double y, double s0, double s1)
@@ -84,6 +91,8 @@ static void display(void)
   glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
   mode(GL_NEAREST, GL_CLAMP_TO_BORDER);
   quad(-0.3, -0.4, -0.5, 1.5);
+  glBindTexture(GL_TEXTURE_2D, tex[2]);
+  quad(0.35, -0.4, 0.0, 5.0);
 
   glBindTexture(GL_TEXTURE_2D, tex[1]);
   glMatrixMode(GL_PROJECTION);

@@ -2,7 +2,7 @@
 -- times, once with each filter and wrap mode: nearest and linear
 -- magnification, repeat, clamp, clamp to edge, mirrored repeat and clamp
 -- to a border colour, and mipmaps given level by level on a receding
--- floor. A glTexSubImage2D paints a square into the texture between the
+-- floor, and mipmaps built by gluBuild2DMipmaps. A glTexSubImage2D paints a square into the texture between the
 -- first and later draws.
 
 local N = 8
@@ -23,7 +23,7 @@ function init()
   glClearColor(0.2, 0.2, 0.2, 1.0)
   make_checker()
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
-  tex = {glGenTextures(2)}
+  tex = {glGenTextures(3)}
   glBindTexture(GL_TEXTURE_2D, tex[1])
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, N, N, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker)
 
@@ -45,6 +45,11 @@ function init()
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+
+  -- The checkerboard again, its mipmaps built by GLU.
+  glBindTexture(GL_TEXTURE_2D, tex[3])
+  gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, N, N, GL_RGBA, GL_UNSIGNED_BYTE, checker)
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST)
 end
 
 local function quad(x, y, s0, s1)
@@ -81,6 +86,8 @@ local function display()
   glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border)
   mode(GL_NEAREST, GL_CLAMP_TO_BORDER)
   quad(-0.3, -0.4, -0.5, 1.5)
+  glBindTexture(GL_TEXTURE_2D, tex[3])
+  quad(0.35, -0.4, 0.0, 5.0)
 
   glBindTexture(GL_TEXTURE_2D, tex[2])
   glMatrixMode(GL_PROJECTION)
