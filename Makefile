@@ -73,6 +73,15 @@ build/gen/font_8x13.h: tools/font_from_freeglut.c | build/.deps-build
 build/obj/core/bitmap_font.o: build/gen/font_8x13.h
 build/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
 
+# Every GLUT font, for glutBitmapCharacter and glutStrokeCharacter headless.
+build/gen/glut_fonts.h: tools/glut_fonts_from_freeglut.c | build/.deps-build
+	@mkdir -p build/gen build/tools
+	$(CC) $(ALL_CFLAGS) -o build/tools/glut_fonts_from_freeglut $< $(shell $(PKG_CONFIG) --libs glut)
+	build/tools/glut_fonts_from_freeglut $@
+
+build/obj/bindings/glut_fonts.o: build/gen/glut_fonts.h
+build/obj/bindings/glut_fonts.o: ALL_CFLAGS += -Ibuild/gen
+
 build/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
@@ -137,6 +146,8 @@ SANITIZE_WINDOW_OBJ = $(WINDOW_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
 
 $(SANITIZE_DIR)/obj/core/bitmap_font.o: build/gen/font_8x13.h
 $(SANITIZE_DIR)/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
+$(SANITIZE_DIR)/obj/bindings/glut_fonts.o: build/gen/glut_fonts.h
+$(SANITIZE_DIR)/obj/bindings/glut_fonts.o: ALL_CFLAGS += -Ibuild/gen
 
 $(SANITIZE_DIR)/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
@@ -209,4 +220,10 @@ build/tests/freeglut-shapes-osmesa: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps
 	$(CC) $(ALL_CFLAGS) -DSHAPES_OSMESA -o $@ $(FREEGLUT_REF_SRC) \
 	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng lua5.4) -lm
 
-freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa
+# freeglut's fonts drawn by libglut into OSMesa (tests/fonts_spec.lua).
+build/tests/freeglut-fonts-osmesa: tests/freeglut/fonts.c core/image.c core/output_file.c $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -o $@ tests/freeglut/fonts.c core/image.c core/output_file.c \
+	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng lua5.4) -lm
+
+freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa build/tests/freeglut-fonts-osmesa

@@ -1673,6 +1673,86 @@ function glMultiTexCoord4dv(target, v) end
 
 -- }======
 
+-- {====== Text
+
+--- Draws one character of a bitmap font (GLUT_BITMAP_*) at the raster position and moves it on, as freeglut does.
+---@param font lightuserdata
+---@param character integer|string
+function glutBitmapCharacter(font, character) end
+
+--- Draws a string in a bitmap font at the raster position; \n starts the next line below.
+---@param font lightuserdata
+---@param string string
+function glutBitmapString(font, string) end
+
+--- A character's width in pixels.
+---@param font lightuserdata
+---@param character integer|string
+---@return integer
+function glutBitmapWidth(font, character) end
+
+--- The width of a string's longest line in pixels.
+---@param font lightuserdata
+---@param string string
+---@return integer
+function glutBitmapLength(font, string) end
+
+--- The height of a bitmap font's lines in pixels.
+---@param font lightuserdata
+---@return integer
+function glutBitmapHeight(font) end
+
+--- Draws one character of a stroke font (GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN) as lines and translates past it: one draw.
+---@param font lightuserdata
+---@param character integer|string
+function glutStrokeCharacter(font, character) end
+
+--- Draws a string in a stroke font; \n starts the next line: one draw.
+---@param font lightuserdata
+---@param string string
+function glutStrokeString(font, string) end
+
+--- A stroke character's advance, rounded.
+---@param font lightuserdata
+---@param character integer|string
+---@return integer
+function glutStrokeWidth(font, character) end
+
+--- A stroke character's advance.
+---@param font lightuserdata
+---@param character integer|string
+---@return number
+function glutStrokeWidthf(font, character) end
+
+--- The advance of a string's longest line, rounded.
+---@param font lightuserdata
+---@param string string
+---@return integer
+function glutStrokeLength(font, string) end
+
+--- The advance of a string's longest line.
+---@param font lightuserdata
+---@param string string
+---@return number
+function glutStrokeLengthf(font, string) end
+
+--- A stroke font's line height.
+---@param font lightuserdata
+---@return number
+function glutStrokeHeight(font) end
+
+--- The offset glCallLists adds to each list name.
+---@param base integer
+function glListBase(base) end
+
+--- Calls n lists whose names (plus the list base) are a string of bytes or a table in type (GL_UNSIGNED_BYTE, GL_INT, GL_2_BYTES, ...): one draw.
+---@param n integer
+---@param type integer
+---@param lists string|number[]
+function glCallLists(n, type, lists) end
+
+-- }======
+
 -- {====== GLUT
 
 --- At the top level: the buffers the scene gets, e.g. GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL. No stencil buffer without GLUT_STENCIL.

@@ -589,6 +589,13 @@ for _, e in ipairs{
   {"glGetTexLevelParameterfv", {"i", "GL_TEXTURE_2D"}, {"i", "0"}, {"i", "GL_TEXTURE_WIDTH"}},
   {"glActiveTexture", {"i", "GL_TEXTURE0"}},
   {"glClientActiveTexture", {"i", "GL_TEXTURE0"}},
+  {"glutBitmapCharacter", {"x", "GLUT_BITMAP_8_BY_13"}, {"i", "65"}},
+  {"glutBitmapWidth", {"x", "GLUT_BITMAP_8_BY_13"}, {"i", "65"}},
+  {"glutStrokeCharacter", {"x", "GLUT_STROKE_ROMAN"}, {"i", "65"}},
+  {"glutStrokeWidth", {"x", "GLUT_STROKE_ROMAN"}, {"i", "65"}},
+  {"glutStrokeWidthf", {"x", "GLUT_STROKE_ROMAN"}, {"i", "65"}},
+  {"glListBase", {"i", "0"}},
+  {"glCallLists", {"i", "2"}, {"i", "GL_INT"}, {"t", "{1, 2}"}},
   {"gluBuild2DMipmaps", {"i", "GL_TEXTURE_2D"}, {"i", "GL_RGBA"}, {"i", "1"}, {"i", "1"}, {"i", "GL_RGBA"},
    {"i", "GL_UNSIGNED_BYTE"}, {"x", "'abcd'"}},
   {"gluBuild1DMipmaps", {"i", "GL_TEXTURE_1D"}, {"i", "GL_RGBA"}, {"i", "1"}, {"i", "GL_RGBA"},
@@ -641,6 +648,9 @@ local NOT_NUMERIC = {
   glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
   gluNewQuadric = true, gluDeleteQuadric = true, gluQuadricTexture = "a boolean",
   glInitNames = true, glPopName = true,
+  -- A font and a string: no number.
+  glutBitmapString = true, glutBitmapLength = true, glutBitmapHeight = true, glutStrokeString = true,
+  glutStrokeLength = true, glutStrokeLengthf = true, glutStrokeHeight = true,
 }
 
 local POISONS = {{"0/0", "NaN"}, {"1/0", "infinite"}, {"-1/0", "infinite"}}

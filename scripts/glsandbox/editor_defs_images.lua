@@ -105,7 +105,29 @@ end
 family(textures, "glMultiTexCoord%d%s", {1, 2, 3, 4}, "sifd", "The current texture coordinates of a texture unit.",
   "glMultiTexCoord with the coordinates as a table.", "target:integer", {"s", "t", "r", "q"})
 
+local text = {
+  {"glutBitmapCharacter", "font:lightuserdata character:integer|string",
+   "Draws one character of a bitmap font (GLUT_BITMAP_*) at the raster position and moves it on, as freeglut does."},
+  {"glutBitmapString", "font:lightuserdata string:string",
+   "Draws a string in a bitmap font at the raster position; \\n starts the next line below."},
+  {"glutBitmapWidth", "font:lightuserdata character:integer|string", "A character's width in pixels.", "integer"},
+  {"glutBitmapLength", "font:lightuserdata string:string", "The width of a string's longest line in pixels.", "integer"},
+  {"glutBitmapHeight", "font:lightuserdata", "The height of a bitmap font's lines in pixels.", "integer"},
+  {"glutStrokeCharacter", "font:lightuserdata character:integer|string",
+   "Draws one character of a stroke font (GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN) as lines and translates past it: one draw."},
+  {"glutStrokeString", "font:lightuserdata string:string", "Draws a string in a stroke font; \\n starts the next line: one draw."},
+  {"glutStrokeWidth", "font:lightuserdata character:integer|string", "A stroke character's advance, rounded.", "integer"},
+  {"glutStrokeWidthf", "font:lightuserdata character:integer|string", "A stroke character's advance.", "number"},
+  {"glutStrokeLength", "font:lightuserdata string:string", "The advance of a string's longest line, rounded.", "integer"},
+  {"glutStrokeLengthf", "font:lightuserdata string:string", "The advance of a string's longest line.", "number"},
+  {"glutStrokeHeight", "font:lightuserdata", "A stroke font's line height.", "number"},
+  {"glListBase", "base:integer", "The offset glCallLists adds to each list name."},
+  {"glCallLists", "n:integer type:integer lists:string|number[]",
+   "Calls n lists whose names (plus the list base) are a string of bytes or a table in type (GL_UNSIGNED_BYTE, GL_INT, GL_2_BYTES, ...): one draw."},
+}
+
 return {
   {"Pixels", pixels},
   {"Textures", textures},
+  {"Text", text},
 }
