@@ -29,6 +29,13 @@
 --          message = "what to check", visibility = "after_published"},
 --         {name = "...", view = "below", compare = "stencil", points = 1},  -- as masks
 --         {name = "...", view = "above", compare = "depth", tolerance = 0.001, points = 1},
+--         -- One step's draws on their own (each script's, found in its trace), with some
+--         -- state forced for them, compared where the reference's stencil is (un)marked:
+--         {name = "...", view = "grazing", compare = "color", draws = {"stencil_pass", "mirrored"},
+--          force = {GL_DEPTH_TEST = false}, within = "unmarked"},
+--         -- draws: mirrored, stencil_pass, after_reflection, blended;
+--         -- force: GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_COLOR_WRITEMASK,
+--         --        GL_DEPTH_WRITEMASK = true | false
 --         {name = "...", rule = grade.hints.reflection_confined, points = 2},
 --         {name = "...", rule = function(s, r, ctx) return ok, message end, points = 1},
 --       }},
@@ -47,6 +54,9 @@ local M = {}
 
 M.VISIBILITY = {visible = true, hidden = true, after_due_date = true, after_published = true}
 M.COMPARE = {color = true, stencil = true, depth = true}
+M.FORCE = {GL_STENCIL_TEST = true, GL_DEPTH_TEST = true, GL_BLEND = true, GL_CULL_FACE = true,
+           GL_COLOR_WRITEMASK = true, GL_DEPTH_WRITEMASK = true}
+M.WITHIN = {marked = "nonzero", unmarked = "zero"}
 M.DEFAULT_SIZE = 256
 M.DEFAULT_FRAMES = 2
 M.MAX_PATH = 16   -- core/render.h RENDER_MAX_PATH
@@ -72,7 +82,7 @@ local KNOWN = {
   camera = {eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1},
   group = {name = 1, tests = 1},
   test = {name = 1, view = 1, compare = 1, points = 1, threshold = 1, slack = 1, allowed = 1, region = 1,
-          ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1},
+          ignore = 1, tolerance = 1, message = 1, visibility = 1, rule = 1, draws = 1, force = 1, within = 1, id = 1},
 }
 
 local function check_keys(path, where, t, kind)
@@ -205,7 +215,10 @@ local function check_test(path, where, t, spec, view_names, group)
   if type(t) ~= "table" then fail(path, where, "a test is a table") end
   check_keys(path, where, t, "test")
   if type(t.name) ~= "string" or t.name == "" then fail(path, where, "a test needs a name") end
-  local out = {name = t.name, group = group, message = t.message,
+  if t.id ~= nil and (type(t.id) ~= "string" or not t.id:match("^[%w_][%w_.-]*$") or #t.id > 60) then
+    fail(path, where, "id must be a file-safe name: letters, digits, _ . - (at most 60), not starting with . or -")
+  end
+  local out = {name = t.name, group = group, message = t.message, id = t.id,
                visibility = t.visibility or spec.visibility or "visible"}
   if not M.VISIBILITY[out.visibility] then
     fail(path, where, "visibility must be visible, hidden, after_due_date or after_published, not '%s'",
@@ -244,6 +257,38 @@ local function check_test(path, where, t, spec, view_names, group)
   if t.tolerance ~= nil and out.kind ~= "depth" then fail(path, where, "tolerance is for compare = 'depth'") end
   out.threshold, out.slack, out.allowed, out.tolerance = t.threshold, t.slack, t.allowed, t.tolerance
   if t.region ~= nil then out.region = rect(path, where, t.region, "region") end
+  if t.draws ~= nil then
+    local list = type(t.draws) == "string" and {t.draws} or t.draws
+    local roles = {}
+    for r in pairs(trace.ROLES) do roles[#roles + 1] = r end
+    table.sort(roles)
+    if type(list) ~= "table" or #list == 0 then
+      fail(path, where, "draws must be one of %s, or a list of them", table.concat(roles, ", "))
+    end
+    for _, r in ipairs(list) do
+      if not trace.ROLES[r] then
+        fail(path, where, "draws: no draws called '%s' (one of: %s)", tostring(r), table.concat(roles, ", "))
+      end
+    end
+    out.draws = {table.unpack(list)}
+  end
+  if t.force ~= nil then
+    if not out.draws then fail(path, where, "force is for a test that renders some draws on their own (draws =)") end
+    if type(t.force) ~= "table" then fail(path, where, "force must be a table {GL_STENCIL_TEST = false, ...}") end
+    out.force = {}
+    for k, v in pairs(t.force) do
+      if not M.FORCE[k] or type(v) ~= "boolean" then
+        fail(path, where, "force takes GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_COLOR_WRITEMASK " ..
+          "or GL_DEPTH_WRITEMASK = true or false, not %s = %s", tostring(k), tostring(v))
+      end
+      out.force[k] = v
+    end
+  end
+  if t.within ~= nil then
+    if not M.WITHIN[t.within] then fail(path, where, "within must be 'marked' or 'unmarked', not '%s'", tostring(t.within)) end
+    if out.kind == "depth" then fail(path, where, "within is for colour and stencil compares") end
+    out.within = t.within
+  end
   if t.ignore ~= nil then
     if type(t.ignore) ~= "table" then fail(path, where, "ignore must be a list of {x0, y0, x1, y1}") end
     out.ignore = {}
@@ -252,11 +297,28 @@ local function check_test(path, where, t, spec, view_names, group)
   return out
 end
 
--- Gives every test a unique file-safe id (its images' names).
-local function number_tests(tests)
+-- Gives every test a unique file-safe id (its images' names, its column
+-- in summary.csv), made from what the test is, never from its position: the
+-- spec's own id, a rule's id (or its test's name), a compare's view, kind,
+-- draws and region. A regrade with tests added or moved keeps the columns.
+local function slug(s)
+  local out = tostring(s):lower():gsub("[^%w]+", "-"):gsub("^%-+", ""):gsub("%-+$", "")
+  return out ~= "" and out:sub(1, 60) or "test"
+end
+
+local function name_tests(tests)
   local used = {}
-  for i, t in ipairs(tests) do
-    local base = file_safe(t.kind == "rule" and ("rule-" .. i) or (t.view .. "-" .. t.kind))
+  for _, t in ipairs(tests) do
+    local base = t.id
+    if not base and t.kind == "rule" then
+      base = (t.rule.id and t.rule.id ~= "rule") and t.rule.id or slug(t.name)
+    elseif not base then
+      base = t.view .. "-" .. t.kind
+      if t.draws then base = base .. "-" .. table.concat(t.draws, "+") end
+      if t.within then base = base .. "-" .. t.within end
+      if t.region then base = base .. "-" .. table.concat(t.region, "_") end
+    end
+    base = file_safe(base)
     local id, n = base, 1
     while used[id:lower()] do
       n = n + 1
@@ -318,7 +380,7 @@ function M.normalize(path, s)
       spec.tests[#spec.tests + 1] = check_test(path, ("%s.tests[%d]"):format(where, ti), t, spec, names, g.name)
     end
   end
-  number_tests(spec.tests)
+  name_tests(spec.tests)
   return spec
 end
 
@@ -342,9 +404,11 @@ function M.default(with_stencil, own_view)
   local s = {views = {}, tests = {}, hints = "default", title = own_view and "The script's own view" or "Default views"}
   for _, v in ipairs(own_view and {views.OWN} or views.DEFAULT) do
     s.views[#s.views + 1] = {name = v.name, label = v.label, elevation = v.elevation, azimuth = v.azimuth, own = v.own}
-    s.tests[#s.tests + 1] = {name = "Colour " .. v.label, view = v.name, compare = "color", points = 1}
+    s.tests[#s.tests + 1] = {id = v.name .. "-color", name = "Colour " .. v.label, view = v.name, compare = "color",
+                             points = 1}
     if with_stencil then
-      s.tests[#s.tests + 1] = {name = "Stencil " .. v.label, view = v.name, compare = "stencil", points = 1}
+      s.tests[#s.tests + 1] = {id = v.name .. "-stencil", name = "Stencil " .. v.label, view = v.name,
+                               compare = "stencil", points = 1}
     end
   end
   return M.normalize("(default spec)", s)
