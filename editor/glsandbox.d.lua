@@ -918,6 +918,99 @@ function gluEndPolygon(tess) end
 
 -- }======
 
+-- {====== GLU NURBS
+
+--- A new NURBS renderer (Mesa's libGLU); collected when the script drops it.
+---@return userdata
+function gluNewNurbsRenderer() end
+
+--- Deletes a NURBS renderer; using it afterwards is an error.
+---@param nurb userdata
+function gluDeleteNurbsRenderer(nurb) end
+
+--- GLU_NURBS_ERROR, or in GLU_NURBS_TESSELLATOR mode GLU_NURBS_BEGIN, _VERTEX, _NORMAL, _COLOR, _END.
+---@param nurb userdata
+---@param which integer
+---@param fn function|nil
+function gluNurbsCallback(nurb, which, fn) end
+
+--- GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_NURBS_MODE, GLU_U_STEP, ...
+---@param nurb userdata
+---@param property integer
+---@param value number|integer|boolean
+function gluNurbsProperty(nurb, property, value) end
+
+--- Reads a NURBS property.
+---@param nurb userdata
+---@param property integer
+---@return number|integer|boolean
+function gluGetNurbsProperty(nurb, property) end
+
+--- The matrices GLU samples with when GLU_AUTO_LOAD_MATRIX is off.
+---@param nurb userdata
+---@param model number[]
+---@param proj number[]
+---@param viewport integer[]
+function gluLoadSamplingMatrices(nurb, model, proj, viewport) end
+
+--- Starts a NURBS surface.
+---@param nurb userdata
+function gluBeginSurface(nurb) end
+
+--- Ends the surface: GLU draws it now.
+---@param nurb userdata
+function gluEndSurface(nurb) end
+
+--- Starts a NURBS curve.
+---@param nurb userdata
+function gluBeginCurve(nurb) end
+
+--- Ends the curve: GLU draws it now.
+---@param nurb userdata
+function gluEndCurve(nurb) end
+
+--- Starts a trimming loop of the surface.
+---@param nurb userdata
+function gluBeginTrim(nurb) end
+
+--- Ends the trimming loop.
+---@param nurb userdata
+function gluEndTrim(nurb) end
+
+--- A NURBS surface: control nested as C's array ([u][v][xyz]) or flat, read with the strides.
+---@param nurb userdata
+---@param sKnotCount integer
+---@param sKnots number[]
+---@param tKnotCount integer
+---@param tKnots number[]
+---@param sStride integer
+---@param tStride integer
+---@param control table
+---@param sOrder integer
+---@param tOrder integer
+---@param type integer
+function gluNurbsSurface(nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, type) end
+
+--- A NURBS curve, or a trimming curve with GLU_MAP1_TRIM_2/3.
+---@param nurb userdata
+---@param knotCount integer
+---@param knots number[]
+---@param stride integer
+---@param control table
+---@param order integer
+---@param type integer
+function gluNurbsCurve(nurb, knotCount, knots, stride, control, order, type) end
+
+--- A piecewise-linear trimming curve: GLU_MAP1_TRIM_2 or GLU_MAP1_TRIM_3.
+---@param nurb userdata
+---@param count integer
+---@param points table
+---@param stride integer
+---@param type integer
+function gluPwlCurve(nurb, count, points, stride, type) end
+
+-- }======
+
 -- {====== Pixels
 
 --- How pixel data is laid out in the script's strings and tables: GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_PACK_*, ...
@@ -1393,6 +1486,39 @@ function glGetTexLevelParameteriv(target, level, pname) end
 ---@return number
 function glGetTexLevelParameterfv(target, level, pname) end
 
+--- Scales the image to powers of two and gives the bound texture it and all its mipmap levels (GLU's).
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param internalFormat integer
+---@param width integer
+---@param height integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+---@return integer
+function gluBuild2DMipmaps(target, internalFormat, width, height, format, type, pixels) end
+
+--- gluBuild2DMipmaps for a 1D texture.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param internalFormat integer
+---@param width integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+---@return integer
+function gluBuild1DMipmaps(target, internalFormat, width, format, type, pixels) end
+
+--- The image scaled to a new size by GLU, as a byte string laid out with the pack state.
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param widthin integer
+---@param heightin integer
+---@param typein integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param datain string|table
+---@param widthout integer
+---@param heightout integer
+---@param typeout integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@return string
+function gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout) end
+
 --- Which texture unit (GL_TEXTURE0 ...) the texture calls set.
 ---@param texture integer
 function glActiveTexture(texture) end
@@ -1710,6 +1836,86 @@ function glMultiTexCoord4d(target, s, t, r, q) end
 ---@param target integer
 ---@param v number[]
 function glMultiTexCoord4dv(target, v) end
+
+-- }======
+
+-- {====== Text
+
+--- Draws one character of a bitmap font (GLUT_BITMAP_*) at the raster position and moves it on, as freeglut does.
+---@param font lightuserdata
+---@param character integer|string
+function glutBitmapCharacter(font, character) end
+
+--- Draws a string in a bitmap font at the raster position; \n starts the next line below.
+---@param font lightuserdata
+---@param string string
+function glutBitmapString(font, string) end
+
+--- A character's width in pixels.
+---@param font lightuserdata
+---@param character integer|string
+---@return integer
+function glutBitmapWidth(font, character) end
+
+--- The width of a string's longest line in pixels.
+---@param font lightuserdata
+---@param string string
+---@return integer
+function glutBitmapLength(font, string) end
+
+--- The height of a bitmap font's lines in pixels.
+---@param font lightuserdata
+---@return integer
+function glutBitmapHeight(font) end
+
+--- Draws one character of a stroke font (GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN) as lines and translates past it: one draw.
+---@param font lightuserdata
+---@param character integer|string
+function glutStrokeCharacter(font, character) end
+
+--- Draws a string in a stroke font; \n starts the next line: one draw.
+---@param font lightuserdata
+---@param string string
+function glutStrokeString(font, string) end
+
+--- A stroke character's advance, rounded.
+---@param font lightuserdata
+---@param character integer|string
+---@return integer
+function glutStrokeWidth(font, character) end
+
+--- A stroke character's advance.
+---@param font lightuserdata
+---@param character integer|string
+---@return number
+function glutStrokeWidthf(font, character) end
+
+--- The advance of a string's longest line, rounded.
+---@param font lightuserdata
+---@param string string
+---@return integer
+function glutStrokeLength(font, string) end
+
+--- The advance of a string's longest line.
+---@param font lightuserdata
+---@param string string
+---@return number
+function glutStrokeLengthf(font, string) end
+
+--- A stroke font's line height.
+---@param font lightuserdata
+---@return number
+function glutStrokeHeight(font) end
+
+--- The offset glCallLists adds to each list name.
+---@param base integer
+function glListBase(base) end
+
+--- Calls n lists whose names (plus the list base) are a string of bytes or a table in type (GL_UNSIGNED_BYTE, GL_INT, GL_2_BYTES, ...): one draw.
+---@param n integer
+---@param type integer
+---@param lists string|number[]
+function glCallLists(n, type, lists) end
 
 -- }======
 
