@@ -1341,6 +1341,39 @@ function glGetTexLevelParameteriv(target, level, pname) end
 ---@return number
 function glGetTexLevelParameterfv(target, level, pname) end
 
+--- Scales the image to powers of two and gives the bound texture it and all its mipmap levels (GLU's).
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param internalFormat integer
+---@param width integer
+---@param height integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+---@return integer
+function gluBuild2DMipmaps(target, internalFormat, width, height, format, type, pixels) end
+
+--- gluBuild2DMipmaps for a 1D texture.
+---@param target integer a texture target: GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, ... (16 in all)
+---@param internalFormat integer
+---@param width integer
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param type integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param pixels string|table|nil
+---@return integer
+function gluBuild1DMipmaps(target, internalFormat, width, format, type, pixels) end
+
+--- The image scaled to a new size by GLU, as a byte string laid out with the pack state.
+---@param format integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param widthin integer
+---@param heightin integer
+---@param typein integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@param datain string|table
+---@param widthout integer
+---@param heightout integer
+---@param typeout integer a pixel format or type: GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ... (27 in all)
+---@return string
+function gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout) end
+
 --- Which texture unit (GL_TEXTURE0 ...) the texture calls set.
 ---@param texture integer
 function glActiveTexture(texture) end
@@ -1658,6 +1691,86 @@ function glMultiTexCoord4d(target, s, t, r, q) end
 ---@param target integer
 ---@param v number[]
 function glMultiTexCoord4dv(target, v) end
+
+-- }======
+
+-- {====== Text
+
+--- Draws one character of a bitmap font (GLUT_BITMAP_*) at the raster position and moves it on, as freeglut does.
+---@param font lightuserdata
+---@param character integer|string
+function glutBitmapCharacter(font, character) end
+
+--- Draws a string in a bitmap font at the raster position; \n starts the next line below.
+---@param font lightuserdata
+---@param string string
+function glutBitmapString(font, string) end
+
+--- A character's width in pixels.
+---@param font lightuserdata
+---@param character integer|string
+---@return integer
+function glutBitmapWidth(font, character) end
+
+--- The width of a string's longest line in pixels.
+---@param font lightuserdata
+---@param string string
+---@return integer
+function glutBitmapLength(font, string) end
+
+--- The height of a bitmap font's lines in pixels.
+---@param font lightuserdata
+---@return integer
+function glutBitmapHeight(font) end
+
+--- Draws one character of a stroke font (GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN) as lines and translates past it: one draw.
+---@param font lightuserdata
+---@param character integer|string
+function glutStrokeCharacter(font, character) end
+
+--- Draws a string in a stroke font; \n starts the next line: one draw.
+---@param font lightuserdata
+---@param string string
+function glutStrokeString(font, string) end
+
+--- A stroke character's advance, rounded.
+---@param font lightuserdata
+---@param character integer|string
+---@return integer
+function glutStrokeWidth(font, character) end
+
+--- A stroke character's advance.
+---@param font lightuserdata
+---@param character integer|string
+---@return number
+function glutStrokeWidthf(font, character) end
+
+--- The advance of a string's longest line, rounded.
+---@param font lightuserdata
+---@param string string
+---@return integer
+function glutStrokeLength(font, string) end
+
+--- The advance of a string's longest line.
+---@param font lightuserdata
+---@param string string
+---@return number
+function glutStrokeLengthf(font, string) end
+
+--- A stroke font's line height.
+---@param font lightuserdata
+---@return number
+function glutStrokeHeight(font) end
+
+--- The offset glCallLists adds to each list name.
+---@param base integer
+function glListBase(base) end
+
+--- Calls n lists whose names (plus the list base) are a string of bytes or a table in type (GL_UNSIGNED_BYTE, GL_INT, GL_2_BYTES, ...): one draw.
+---@param n integer
+---@param type integer
+---@param lists string|number[]
+function glCallLists(n, type, lists) end
 
 -- }======
 
