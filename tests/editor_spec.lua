@@ -37,21 +37,28 @@ local function is_binding(name)
   return name:lower():match("^gl") ~= nil
 end
 
--- A scene that prints each of its globals as "name type value". pairs()
--- sees only the real ones: the did-you-mean __index of _G adds none.
+-- A scene that prints each of its globals whose name matches PATTERN as
+-- "name type value". pairs() sees only the real ones: the did-you-mean
+-- __index of _G adds none. The constants and the rest are two renders, so
+-- neither answer passes the output a render captures.
 local LIST = [[
 for name, value in pairs(_G) do
-  print(name, type(value), type(value) == "number" and math.tointeger(value) or tostring(value))
+  if name:match(PATTERN) then
+    print(name, type(value), type(value) == "number" and math.tointeger(value) or tostring(value))
+  end
 end
 function display() end
 ]]
 
 local function sandbox_globals()
-  local frame, err, extras = gs.render("(globals)", {source = LIST, size = 1})
-  assert(frame, err and err.message)
   local globals = {}
-  for name, t, value in extras.output:gmatch("([^\t\n]+)\t([^\t\n]+)\t([^\n]*)\n") do
-    globals[name] = {type = t, value = value}
+  for _, pattern in ipairs({"^[A-Z]", "^[^A-Z]"}) do
+    local source = ("local PATTERN = %q\n"):format(pattern) .. LIST
+    local frame, err, extras = gs.render("(globals)", {source = source, size = 1})
+    assert(frame, err and err.message)
+    for name, t, value in extras.output:gmatch("([^\t\n]+)\t([^\t\n]+)\t([^\n]*)\n") do
+      globals[name] = {type = t, value = value}
+    end
   end
   return globals
 end
