@@ -6,6 +6,7 @@
  * box at the bottom of the window and is printed in the terminal. */
 #include "window.h"
 #include "image.h"
+#include "../bindings/pixel_data.h"
 
 #include <GL/freeglut.h>
 #include <stdarg.h>
@@ -78,11 +79,13 @@ void shot_save(int width, int height)
   GLboolean doubled = GL_FALSE;
   glGetBooleanv(GL_DOUBLEBUFFER, &doubled);
   glReadBuffer(doubled ? GL_BACK : GL_FRONT);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  glPixelStorei(GL_PACK_SKIP_ROWS, 0);
-  glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  /* Tightly packed and untransformed, whatever pack and pixel-transfer
+   * state the script left. */
+  if (pixel_host_read(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba) != 0) {
+    free(rgba);
+    set_note(1, "cannot save a screenshot: GL refused to read the window back");
+    return;
+  }
   /* A window is opaque on screen whatever its alpha channel holds. */
   for (size_t i = 3; i < (size_t)width * (size_t)height * 4; i += 4) rgba[i] = 255;
   char stem[1024], path[1100], err[1400], camera[160], description[240];
