@@ -65,7 +65,10 @@ function M.identical(results)
         out[#out + 1] = names
       end
     end
-    table.sort(out, function(a, b) return #a ~= #b and #a > #b or a[1] < b[1] end)
+    table.sort(out, function(a, b)
+      if #a ~= #b then return #a > #b end
+      return a[1] < b[1]
+    end)
     return out
   end
   local byte_groups = groups(exact)
@@ -219,7 +222,10 @@ local function frequent_hints(results)
   end
   local list = {}
   for _, id in ipairs(order) do list[#list + 1] = by[id] end
-  table.sort(list, function(a, b) return a.count ~= b.count and a.count > b.count or a.id < b.id end)
+  table.sort(list, function(a, b)
+    if a.count ~= b.count then return a.count > b.count end
+    return a.id < b.id
+  end)
   return list
 end
 
