@@ -1100,6 +1100,44 @@ static int l_glTexCoord4dv(lua_State *L)
   return 0;
 }
 
+static int l_glFogCoordf(lua_State *L)
+{
+  BindState *B = vertex_call(L, 1, "glFogCoordf");
+  GLfloat a1 = arg_f(L, 1);
+  glFogCoordf(a1);
+  (void)B;
+  return 0;
+}
+
+static int l_glFogCoordfv(lua_State *L)
+{
+  BindState *B = vector_call(L, 1, "glFogCoordfv");
+  GLfloat v[1];
+  VECTOR_READ(f, v, 1)
+  glFogCoordfv(v);
+  (void)B;
+  return 0;
+}
+
+static int l_glFogCoordd(lua_State *L)
+{
+  BindState *B = vertex_call(L, 1, "glFogCoordd");
+  GLdouble a1 = arg_d(L, 1);
+  glFogCoordd(a1);
+  (void)B;
+  return 0;
+}
+
+static int l_glFogCoorddv(lua_State *L)
+{
+  BindState *B = vector_call(L, 1, "glFogCoorddv");
+  GLdouble v[1];
+  VECTOR_READ(d, v, 1)
+  glFogCoorddv(v);
+  (void)B;
+  return 0;
+}
+
 static int l_glEdgeFlag(lua_State *L)
 {
   BindState *B = vertex_call(L, 1, "glEdgeFlag");
@@ -1218,6 +1256,10 @@ static const luaL_Reg vertex_funcs[] = {
   {"glTexCoord4fv", l_glTexCoord4fv},
   {"glTexCoord4d", l_glTexCoord4d},
   {"glTexCoord4dv", l_glTexCoord4dv},
+  {"glFogCoordf", l_glFogCoordf},
+  {"glFogCoordfv", l_glFogCoordfv},
+  {"glFogCoordd", l_glFogCoordd},
+  {"glFogCoorddv", l_glFogCoorddv},
   {"glEdgeFlag", l_glEdgeFlag},
   {"glEdgeFlagv", l_glEdgeFlagv},
   {NULL, NULL}

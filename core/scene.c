@@ -17,6 +17,7 @@
 #define GLUT_STENCIL_BIT 32u
 #define GLUT_DOUBLE_BIT 2u
 #define GLUT_ALPHA_BIT 8u
+#define GLUT_MULTISAMPLE_BIT 128u
 
 static Scene *scene_of(lua_State *L)
 {
@@ -540,6 +541,18 @@ static int open_surface(Scene *s)
   B->depth_bits = bits;
   glGetIntegerv(GL_STENCIL_BITS, &bits);
   B->stencil_bits = bits;
+  /* Sample buffers exist only when asked for, and only where the backend
+   * can make them: say so where it can't, rather than draw aliased edges
+   * the script believes smoothed. */
+  bits = 0;
+  if (mode & GLUT_MULTISAMPLE_BIT) glGetIntegerv(GL_SAMPLE_BUFFERS, &bits);
+  if ((mode & GLUT_MULTISAMPLE_BIT) && bits == 0) {
+    char msg[400];
+    snprintf(msg, sizeof msg, "GLUT_MULTISAMPLE: the %s backend gives no multisample buffers (GL_SAMPLE_BUFFERS is 0), "
+             "so GL_MULTISAMPLE and glSampleCoverage change nothing; for smooth edges use the accumulation buffer "
+             "(GLUT_ACCUM, jittered glAccum) or GL_LINE_SMOOTH/GL_POLYGON_SMOOTH with blending", surface_backend_name());
+    bind_warn_at(B, B->window_pos.line > 0 ? B->window_pos.source : s->path, B->window_pos.line, msg);
+  }
   /* The stacks' limits are the context's: read them once, not per push. */
   static const GLenum limits[3] = {GL_MAX_MODELVIEW_STACK_DEPTH, GL_MAX_PROJECTION_STACK_DEPTH,
                                    GL_MAX_TEXTURE_STACK_DEPTH};

@@ -96,15 +96,15 @@ function idle() end
 -- {====== Capabilities, tests and masks
 
 --- Turns a capability on, such as GL_DEPTH_TEST, GL_STENCIL_TEST, GL_BLEND or GL_CULL_FACE.
----@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (68 in all)
+---@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (70 in all)
 function glEnable(cap) end
 
 --- Turns a capability off.
----@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (68 in all)
+---@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (70 in all)
 function glDisable(cap) end
 
 --- Whether a capability is on.
----@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (68 in all)
+---@param cap integer a capability for glEnable/glDisable/glIsEnabled: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (70 in all)
 ---@return boolean
 function glIsEnabled(cap) end
 
@@ -2273,6 +2273,94 @@ function glEdgeFlag(flag) end
 --- glEdgeFlag from a table {flag}.
 ---@param v boolean[]
 function glEdgeFlagv(v) end
+
+--- The current fog coordinate (with GL_FOG_COORD_SRC = GL_FOG_COORD).
+---@param coord number
+function glFogCoordf(coord) end
+
+--- glFogCoordf from a table {coord}.
+---@param v number[]
+function glFogCoordfv(v) end
+
+--- The current fog coordinate (with GL_FOG_COORD_SRC = GL_FOG_COORD).
+---@param coord number
+function glFogCoordd(coord) end
+
+--- glFogCoordd from a table {coord}.
+---@param v number[]
+function glFogCoorddv(v) end
+
+-- }======
+
+-- {====== Fog, clip planes, stipple, points, multisample
+
+--- A fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, ...
+---@param pname integer a fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_COLOR, GL_FOG_INDEX
+---@param param number
+function glFogf(pname, param) end
+
+--- glFogf with an integer (glFogi(GL_FOG_MODE, GL_EXP)).
+---@param pname integer a fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_COLOR, GL_FOG_INDEX
+---@param param integer
+function glFogi(pname, param) end
+
+--- A fog parameter from a table: GL_FOG_COLOR takes {r, g, b, a}.
+---@param pname integer a fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_COLOR, GL_FOG_INDEX
+---@param params number[]
+function glFogfv(pname, params) end
+
+--- glFogfv with integers, scaled by GL for GL_FOG_COLOR.
+---@param pname integer a fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_COLOR, GL_FOG_INDEX
+---@param params integer[]
+function glFogiv(pname, params) end
+
+--- Clip plane GL_CLIP_PLANE0 + i: {a, b, c, d}, in eye coordinates.
+---@param plane integer
+---@param equation number[]
+function glClipPlane(plane, equation) end
+
+--- The clip plane's {a, b, c, d} in eye coordinates.
+---@param plane integer
+---@return number[]
+function glGetClipPlane(plane) end
+
+--- The 16-bit line pattern, each bit repeated factor times.
+---@param factor integer
+---@param pattern integer
+function glLineStipple(factor, pattern) end
+
+--- The 32x32 polygon mask: 128 bytes as a string or a table.
+---@param mask string|integer[]
+function glPolygonStipple(mask) end
+
+--- The polygon mask's 128 bytes.
+---@return string
+function glGetPolygonStipple() end
+
+--- GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX or GL_POINT_FADE_THRESHOLD_SIZE.
+---@param pname integer
+---@param param number
+function glPointParameterf(pname, param) end
+
+--- glPointParameterf with an integer.
+---@param pname integer
+---@param param integer
+function glPointParameteri(pname, param) end
+
+--- A point parameter from a table: GL_POINT_DISTANCE_ATTENUATION takes {a, b, c}.
+---@param pname integer
+---@param params number[]
+function glPointParameterfv(pname, params) end
+
+--- glPointParameterfv with integers.
+---@param pname integer
+---@param params integer[]
+function glPointParameteriv(pname, params) end
+
+--- The multisample coverage mask's value (needs sample buffers).
+---@param value number
+---@param invert boolean|integer GL_TRUE or GL_FALSE (1 and 0 work too)
+function glSampleCoverage(value, invert) end
 
 -- }======
 
@@ -5707,6 +5795,12 @@ GL_ALPHA_BLEND_EQUATION_ATI = 0x883D
 
 --- a GL constant
 GL_ALL_CLIENT_ATTRIB_BITS = 0xFFFFFFFF
+
+--- a capability for glEnable/glDisable/glIsEnabled
+GL_CLIP_DISTANCE6 = 0x3006
+
+--- a capability for glEnable/glDisable/glIsEnabled
+GL_CLIP_DISTANCE7 = 0x3007
 
 --- a GLU constant, with <GL/glu.h>'s value
 GLU_AUTO_LOAD_MATRIX = 100200

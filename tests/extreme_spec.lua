@@ -400,14 +400,6 @@ local NUMERIC = {
   {"glClearColor", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
   {"glClearDepth", {"f", "1.0"}},
   {"glClearStencil", {"i", "0"}},
-  {"glColor3d", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor3f", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor3fv", {"t", "{0.5, 0.5, 0.5}"}},
-  {"glColor3ub", {"i", "1"}, {"i", "1"}, {"i", "1"}},
-  {"glColor4d", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor4f", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor4fv", {"t", "{0.5, 0.5, 0.5, 0.5}"}},
-  {"glColor4ub", {"i", "1"}, {"i", "1"}, {"i", "1"}, {"i", "1"}},
   {"glColorMaterial", {"i", "GL_FRONT"}, {"i", "GL_DIFFUSE"}},
   {"glCullFace", {"i", "GL_BACK"}},
   {"glDeleteLists", {"i", "1"}, {"i", "1"}},
@@ -442,9 +434,6 @@ local NUMERIC = {
   {"glMultMatrixd", {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}},
   {"glMultMatrixf", {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}},
   {"glNewList", {"i", "1"}, {"i", "GL_COMPILE"}},
-  {"glNormal3d", {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
-  {"glNormal3f", {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
-  {"glNormal3fv", {"t", "{0.0, 1.0, 0.0}"}},
   {"glOrtho", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"glPointSize", {"f", "1.0"}},
   {"glPolygonMode", {"i", "GL_FRONT_AND_BACK"}, {"i", "GL_FILL"}},
@@ -467,23 +456,8 @@ local NUMERIC = {
   {"glStencilFunc", {"i", "GL_ALWAYS"}, {"i", "0"}, {"i", "255"}},
   {"glStencilMask", {"i", "255"}},
   {"glStencilOp", {"i", "GL_KEEP"}, {"i", "GL_KEEP"}, {"i", "GL_KEEP"}},
-  {"glTexCoord1f", {"f", "0.0"}},
-  {"glTexCoord2d", {"f", "0.0"}, {"f", "0.0"}},
-  {"glTexCoord2f", {"f", "0.0"}, {"f", "0.0"}},
-  {"glTexCoord3f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glTexCoord4f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "1.0"}},
   {"glTranslated", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
   {"glTranslatef", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex2d", {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex2f", {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex2fv", {"t", "{0.0, 0.0}"}},
-  {"glVertex2i", {"i", "0"}, {"i", "0"}},
-  {"glVertex3d", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex3f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex3fv", {"t", "{0.0, 0.0, 0.0}"}},
-  {"glVertex3i", {"i", "0"}, {"i", "0"}, {"i", "0"}},
-  {"glVertex4d", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "1.0"}},
-  {"glVertex4f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "1.0"}},
   {"glViewport", {"i", "0"}, {"i", "0"}, {"i", "16"}, {"i", "16"}},
   {"gluLookAt", {"f", "0.0"}, {"f", "2.0"}, {"f", "5.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"},
                 {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
@@ -628,6 +602,45 @@ for _, p in ipairs{{"TexParameter", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "G
     NUMERIC[#NUMERIC + 1] = {"glGet" .. p[1] .. t .. "v", {"i", p[2]}, {"i", p[3]}}
   end
 end
+-- The per-vertex families (bindings/gl_vertex.c), every count and type.
+for _, f in ipairs{{"Vertex", {2, 3, 4}, "sifd"}, {"Color", {3, 4}, "bsifd", {"ub", "us", "ui"}},
+                   {"Normal", {3}, "bsifd"}, {"TexCoord", {1, 2, 3, 4}, "sifd"}} do
+  local types = {}
+  for t in f[3]:gmatch(".") do types[#types + 1] = t end
+  for _, t in ipairs(f[4] or {}) do types[#types + 1] = t end
+  for _, n in ipairs(f[2]) do
+    for _, t in ipairs(types) do
+      local kind = (t == "f" or t == "d") and "f" or "i"
+      local name = ("gl%s%d%s"):format(f[1], n, t)
+      local args, values = {name}, {}
+      for i = 1, n do
+        args[#args + 1] = {kind, kind == "i" and "1" or "0.5"}
+        values[i] = kind == "i" and "1" or "0.5"
+      end
+      NUMERIC[#NUMERIC + 1] = args
+      NUMERIC[#NUMERIC + 1] = {name .. "v", {n > 1 and "t" or "x", "{" .. table.concat(values, ", ") .. "}"}}
+    end
+  end
+end
+for _, t in ipairs{"f", "d"} do
+  NUMERIC[#NUMERIC + 1] = {"glFogCoord" .. t, {"f", "1.0"}}
+  NUMERIC[#NUMERIC + 1] = {"glFogCoord" .. t .. "v", {"x", "{1.0}"}}
+end
+for _, e in ipairs{
+  {"glClipPlane", {"i", "GL_CLIP_PLANE0"}, {"t", "{0.0, 0.0, 0.0, 0.0}"}},
+  {"glGetClipPlane", {"i", "GL_CLIP_PLANE0"}},
+  {"glFogf", {"i", "GL_FOG_DENSITY"}, {"f", "1.0"}},
+  {"glFogi", {"i", "GL_FOG_MODE"}, {"i", "GL_LINEAR"}},
+  {"glFogfv", {"i", "GL_FOG_COLOR"}, {"t", "{0.0, 0.0, 0.0, 0.0}"}},
+  {"glFogiv", {"i", "GL_FOG_COLOR"}, {"t", "{0, 0, 0, 0}"}},
+  {"glLineStipple", {"i", "1"}, {"i", "1"}},
+  {"glPolygonStipple", {"x", "string.rep('a', 128)"}},
+  {"glPointParameterf", {"i", "GL_POINT_SIZE_MIN"}, {"f", "1.0"}},
+  {"glPointParameteri", {"i", "GL_POINT_SIZE_MIN"}, {"i", "1"}},
+  {"glPointParameterfv", {"i", "GL_POINT_DISTANCE_ATTENUATION"}, {"t", "{1.0, 0.0, 0.0}"}},
+  {"glPointParameteriv", {"i", "GL_POINT_DISTANCE_ATTENUATION"}, {"t", "{1, 0, 0}"}},
+  {"glSampleCoverage", {"f", "1.0"}, {"x", "GL_FALSE"}},
+} do NUMERIC[#NUMERIC + 1] = e end
 for _, f in ipairs{{"glRasterPos%d%s", {2, 3, 4}}, {"glWindowPos%d%s", {2, 3}}, {"glMultiTexCoord%d%s", {1, 2, 3, 4}}} do
   for _, n in ipairs(f[2]) do
     for t in ("sifd"):gmatch(".") do
@@ -662,6 +675,7 @@ local NOT_NUMERIC = {
   glutSolidDodecahedron = true, glutWireDodecahedron = true, glutSolidIcosahedron = true, glutWireIcosahedron = true,
   glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
   gluNewQuadric = true, gluDeleteQuadric = true, gluQuadricTexture = "a boolean",
+  glEdgeFlag = "a boolean", glEdgeFlagv = "a table of a boolean", glGetPolygonStipple = true,
   glInitNames = true, glPopName = true,
   -- A font and a string: no number.
   glutBitmapString = true, glutBitmapLength = true, glutBitmapHeight = true, glutStrokeString = true,
@@ -1145,5 +1159,57 @@ end
 ]])
     assert.equal("extreme.lua:7: gluNurbsSurface: GLU reports decreasing knot sequence knot (GLU_NURBS_ERROR4)",
       err.message)
+  end)
+end)
+
+describe("fog and clip planes at their limits", function()
+  -- A red square at eye distance 0.5, blue fog; the centre pixel's colour.
+  local function fogged(setup)
+    local frame = must_render(([[
+glutInitDisplayMode(GLUT_RGB)
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glEnable(GL_FOG)
+  glFogfv(GL_FOG_COLOR, {0, 0, 1, 1})
+  %s
+  glColor3f(1, 0, 0)
+  glTranslatef(0, 0, -0.5)
+  glRectf(-1, -1, 1, 1)
+end
+]]):format(setup), {size = 8})
+    return {frame:pixel(4, 4)}
+  end
+
+  it("fog with start = end, density 0 and density 1e30 renders, as Mesa computes it", function()
+    local r = fogged("glFogi(GL_FOG_MODE, GL_LINEAR) glFogf(GL_FOG_START, 0.5) glFogf(GL_FOG_END, 0.5)")
+    assert.same({0, 0, 255}, {r[1], r[2], r[3]})
+    r = fogged("glFogi(GL_FOG_MODE, GL_LINEAR) glFogf(GL_FOG_START, 0.1) glFogf(GL_FOG_END, 0.1)")
+    assert(r[1] > 0 and r[3] > 0, "a start = end nearer than the surface leaves part of its colour")
+    r = fogged("glFogi(GL_FOG_MODE, GL_EXP) glFogf(GL_FOG_DENSITY, 0)")
+    assert.same({255, 0, 0}, {r[1], r[2], r[3]})
+    for _, mode in ipairs({"GL_EXP", "GL_EXP2"}) do
+      r = fogged("glFogi(GL_FOG_MODE, " .. mode .. ") glFogf(GL_FOG_DENSITY, 1e30)")
+      assert.same({0, 0, 255}, {r[1], r[2], r[3]})
+    end
+    local err = must_fail("function display() glFogf(GL_FOG_DENSITY, 1e39) end")
+    assert.matches("extreme.lua:1: bad argument #2 to 'glFogf' (overflows a GLfloat)", err.message, 1, true)
+  end)
+
+  it("a clip plane of all zeros clips nothing; {0, 0, 0, -1} clips everything", function()
+    local function centre(eq)
+      local frame = must_render(([[
+glutInitDisplayMode(GLUT_RGB)
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glClipPlane(GL_CLIP_PLANE0, %s)
+  glEnable(GL_CLIP_PLANE0)
+  glColor3f(1, 0, 0)
+  glRectf(-1, -1, 1, 1)
+end
+]]):format(eq), {size = 8})
+      return frame:pixel(4, 4)
+    end
+    assert.equal(255, centre("{0, 0, 0, 0}"))
+    assert.equal(0, centre("{0, 0, 0, -1}"))
   end)
 end)

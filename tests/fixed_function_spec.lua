@@ -28,6 +28,9 @@ end
 describe("the fixed-function twins", function()
   for _, case in ipairs{
     {"vertex_forms", "every type of glVertex, glColor, glNormal, glTexCoord and glEdgeFlag, scaled by GL"},
+    {"fog_teapots", "linear and GL_EXP2 fog over two rows of teapots"},
+    {"clip_sphere", "two clip planes cutting a sphere, one set under a rotation and read back"},
+    {"stipple", "line stipple patterns and factors, glPushAttrib(GL_LINE_BIT), a 128-byte polygon mask"},
   } do
     local name, what = case[1], case[2]
     it(name .. ".lua (" .. what .. ") renders bit for bit what " .. name .. ".c renders", function()
@@ -103,6 +106,124 @@ end
       assert.matches(case[2], err.message, 1, true)
     end)
   end
+end)
+
+-- }======
+
+-- {====== fog, clip planes, stipple, point parameters, multisample
+
+describe("fog", function()
+  it("keeps every value as GL state, read back by its glGet name and restored by glPopAttrib(GL_FOG_BIT)", function()
+    local R = scene.state([[
+  glFogi(GL_FOG_MODE, GL_EXP2) glFogf(GL_FOG_DENSITY, 0.25) glFogfv(GL_FOG_START, 2) glFogiv(GL_FOG_END, {9})
+  glFogfv(GL_FOG_COLOR, {0.5, 0.25, 1, 1}) glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD) glFogCoordf(3)
+  emit("mode", glGetIntegerv(GL_FOG_MODE)) emit("density", glGetFloatv(GL_FOG_DENSITY))
+  emit("start", glGetFloatv(GL_FOG_START)) emit("end", glGetFloatv(GL_FOG_END))
+  emit("color", glGetFloatv(GL_FOG_COLOR)) emit("src", glGetIntegerv(GL_FOG_COORD_SRC))
+  emit("coord", glGetFloatv(GL_CURRENT_FOG_COORD))
+  glPushAttrib(GL_FOG_BIT) glFogi(GL_FOG_MODE, GL_LINEAR) glFogf(GL_FOG_DENSITY, 3) glPopAttrib()
+  emit("mode2", glGetIntegerv(GL_FOG_MODE)) emit("density2", glGetFloatv(GL_FOG_DENSITY))
+]])
+    assert.equal(0x0801, R.mode)  -- GL_EXP2
+    assert.equal(0.25, R.density)
+    assert.same({2, 9}, {R.start, R["end"]})
+    assert.same({0.5, 0.25, 1, 1}, R.color)
+    assert.equal(0x8451, R.src)  -- GL_FOG_COORD
+    assert.equal(3, R.coord)
+    assert.same({0x0801, 0.25}, {R.mode2, R.density2})
+  end)
+
+  it("gives GL's error at the line for a negative density, and its own for GL_FOG_COLOR's count", function()
+    local err = scene.fail(scene.source("  glFogf(GL_FOG_DENSITY, -1)"))
+    assert.matches("inline.lua:3: glFogf: GL_INVALID_VALUE", err.message, 1, true)
+    err = scene.fail(scene.source("  glFogf(GL_FOG_COLOR, 1)"))
+    assert.matches("inline.lua:3: bad argument #1 to 'glFogf' (GL_FOG_COLOR takes 4 values: use glFogfv", err.message, 1, true)
+    err = scene.fail(scene.source("  glFogfv(GL_FOG_COLOR, {1, 1, 1})"))
+    assert.matches("table of 4 numbers expected, got 3", err.message, 1, true)
+    err = scene.fail(scene.source("  glFogi(GL_FOG_MODE, GL_LESS)"))
+    assert.matches("inline.lua:3: glFogi: GL_INVALID_ENUM", err.message, 1, true)
+  end)
+end)
+
+describe("clip planes", function()
+  it("reach every plane GL_MAX_CLIP_PLANES gives, and refuse the next with the range", function()
+    local R = scene.state([[
+  local max = glGetIntegerv(GL_MAX_CLIP_PLANES)
+  emit("max", max)
+  glClipPlane(GL_CLIP_PLANE0 + max - 1, {1, 2, 3, 4})
+  emit("last", glGetClipPlane(GL_CLIP_PLANE0 + max - 1))
+  glPushAttrib(GL_TRANSFORM_BIT) glClipPlane(GL_CLIP_PLANE0 + max - 1, {0, 0, 0, 0}) glPopAttrib()
+  emit("popped", glGetClipPlane(GL_CLIP_PLANE0 + max - 1))
+  emit("ok", pcall(glClipPlane, GL_CLIP_PLANE0 + max, {0, 0, 0, 0}))
+]])
+    assert(R.max >= 6)
+    assert.same({1, 2, 3, 4}, R.last)
+    assert.same({1, 2, 3, 4}, R.popped)
+    assert.is_false(R.ok)
+    local err = scene.fail(scene.source("  glClipPlane(GL_CLIP_PLANE0 + 99, {0, 0, 0, 0})"))
+    assert.matches("inline.lua:3: bad argument #1 to 'glClipPlane' (12387 is no clip plane", err.message, 1, true)
+  end)
+end)
+
+describe("stipple", function()
+  it("takes the polygon mask as a string or a table, returns it as a string, whatever the pixel store says", function()
+    local R = scene.state([[
+  local t = {}
+  for i = 1, 128 do t[i] = (i * 37) % 256 end
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 8) glPixelStorei(GL_UNPACK_ROW_LENGTH, 100) glPixelStorei(GL_PACK_SKIP_ROWS, 5)
+  glPolygonStipple(t)
+  local back = glGetPolygonStipple()
+  emit("same", back == string.char(table.unpack(t)))
+  glPolygonStipple(string.rep("\170", 128))
+  emit("s", glGetPolygonStipple() == string.rep("\170", 128))
+  emit("align", glGetIntegerv(GL_UNPACK_ALIGNMENT))
+  glLineStipple(3, 0xF0F0)
+  emit("pattern", glGetIntegerv(GL_LINE_STIPPLE_PATTERN)) emit("repeat", glGetIntegerv(GL_LINE_STIPPLE_REPEAT))
+]])
+    assert.is_true(R.same)
+    assert.is_true(R.s)
+    assert.equal(8, R.align)
+    assert.same({0xF0F0, 3}, {R.pattern, R["repeat"]})
+    local err = scene.fail(scene.source("  glPolygonStipple(string.rep('x', 127))"))
+    assert.matches("inline.lua:3: bad argument #1 to 'glPolygonStipple' (a mask is 32x32 bits, 128 bytes: this string has 127)",
+      err.message, 1, true)
+    err = scene.fail(scene.source("  glLineStipple(1, 0x10000)"))
+    assert.matches("65536 is out of range [0, 65535]", err.message, 1, true)
+  end)
+end)
+
+describe("point parameters and multisample", function()
+  it("keep the point parameters as GL state and name the pnames they take", function()
+    local R = scene.state([[
+  glPointParameterf(GL_POINT_SIZE_MIN, 2) glPointParameteri(GL_POINT_SIZE_MAX, 9)
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, {1, 0.5, 0.25})
+  emit("min", glGetFloatv(GL_POINT_SIZE_MIN)) emit("max", glGetFloatv(GL_POINT_SIZE_MAX))
+  emit("att", glGetFloatv(GL_POINT_DISTANCE_ATTENUATION))
+  glSampleCoverage(0.5, GL_TRUE)
+  emit("cov", glGetFloatv(GL_SAMPLE_COVERAGE_VALUE)) emit("inv", glGetBooleanv(GL_SAMPLE_COVERAGE_INVERT))
+]])
+    assert.same({2, 9}, {R.min, R.max})
+    assert.same({1, 0.5, 0.25}, R.att)
+    assert.same({0.5, true}, {R.cov, R.inv})
+    local err = scene.fail(scene.source("  glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 1)"))
+    assert.matches("GL_POINT_DISTANCE_ATTENUATION takes 3 values", err.message, 1, true)
+    err = scene.fail(scene.source("  glPointParameterf(GL_FOG, 1)"))
+    assert.matches("inline.lua:3: bad argument #1 to 'glPointParameterf' (not a point parameter", err.message, 1, true)
+  end)
+
+  it("GLUT_MULTISAMPLE where the backend has no sample buffers: GL_SAMPLE_BUFFERS is 0 and a warning says so", function()
+    local R, _, extras = scene.state([[
+  emit("buffers", glGetIntegerv(GL_SAMPLE_BUFFERS))
+]], {header = "glutInitDisplayMode(GLUT_RGB | GLUT_MULTISAMPLE)\n"})
+    if R.buffers == 0 then
+      assert.equal(1, #extras.warnings)
+      assert.matches("GLUT_MULTISAMPLE: the %w+ backend gives no multisample buffers", extras.warnings[1])
+    else
+      assert.same({}, extras.warnings)
+    end
+    local R2 = scene.state([[ emit("buffers", glGetIntegerv(GL_SAMPLE_BUFFERS)) ]])
+    assert.equal(0, R2.buffers)
+  end)
 end)
 
 -- }======

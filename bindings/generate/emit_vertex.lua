@@ -1,6 +1,7 @@
 -- Writes bindings/gl_vertex.c: every per-vertex call of GL 1.x
 -- (glVertex{2,3,4}{s,i,f,d}{,v}, glColor{3,4}{b,s,i,f,d,ub,us,ui}{,v},
--- glNormal3{b,s,i,f,d}{,v}, glTexCoord{1,2,3,4}{s,i,f,d}{,v}, glEdgeFlag{,v}),
+-- glNormal3{b,s,i,f,d}{,v}, glTexCoord{1,2,3,4}{s,i,f,d}{,v}, glFogCoord{f,d}{,v},
+-- glEdgeFlag{,v}),
 -- each from its gl.xml signature. The readers are vertex_args.h's.
 local M = {}
 
@@ -24,6 +25,10 @@ local function calls()
   add("Color", {3, 4}, {"b", "s", "i", "f", "d", "ub", "us", "ui"})
   add("Normal", {3}, {"b", "s", "i", "f", "d"})
   add("TexCoord", {1, 2, 3, 4}, {"s", "i", "f", "d"})
+  for _, t in ipairs({"f", "d"}) do
+    list[#list + 1] = {base = "FogCoord", n = 1, name = "glFogCoord" .. t}
+    list[#list + 1] = {base = "FogCoord", n = 1, name = "glFogCoord" .. t .. "v", vector = true}
+  end
   list[#list + 1] = {base = "EdgeFlag", n = 1, name = "glEdgeFlag"}
   list[#list + 1] = {base = "EdgeFlag", n = 1, name = "glEdgeFlagv", vector = true}
   return list

@@ -37,5 +37,8 @@ return {
   -- equation names and GL 3.0's framebuffer error, which GL 1.x code meets
   -- in Mesa's answers.
   later = {"GL_SHADING_LANGUAGE_VERSION", "GL_BLEND_EQUATION_RGB", "GL_BLEND_EQUATION_ALPHA",
-           "GL_INVALID_FRAMEBUFFER_OPERATION"},
+           "GL_INVALID_FRAMEBUFFER_OPERATION",
+           -- GL_CLIP_PLANE0 + 6 and + 7, which Mesa's 8 clip planes reach
+           -- (GL_MAX_CLIP_PLANES), under GL 3.0's names for those values.
+           "GL_CLIP_DISTANCE6", "GL_CLIP_DISTANCE7"},
 }

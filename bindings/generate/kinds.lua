@@ -16,7 +16,7 @@ return {
   {"K_CAP", "a capability for glEnable/glDisable/glIsEnabled", groups = {"EnableCap"},
    -- The GL 1.2-1.5 capabilities gl.xml leaves out of EnableCap.
    -- GL_LOGIC_OP is GL 1.0's name of GL_INDEX_LOGIC_OP, listed first.
-   add = {"GL_RESCALE_NORMAL", "GL_COLOR_SUM", "GL_TEXTURE_3D", "GL_LOGIC_OP"},
+   add = {"GL_RESCALE_NORMAL", "GL_COLOR_SUM", "GL_TEXTURE_3D", "GL_LOGIC_OP", "GL_CLIP_DISTANCE6", "GL_CLIP_DISTANCE7"},
    -- Client-side arrays are EnableCap for glIsEnabled, but glEnable refuses
    -- them: they are glEnableClientState's.
    drop = {"GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_INDEX_ARRAY",

@@ -42,6 +42,29 @@ family(vertex, "TexCoord", {1, 2, 3, 4}, {"s", "i", "f", "d"},
 vertex[#vertex + 1] = {"glEdgeFlag", "flag:boolean", "Whether the next vertices start boundary edges (GL_LINE polygon mode)."}
 vertex[#vertex + 1] = {"glEdgeFlagv", "v:boolean[]", "glEdgeFlag from a table {flag}."}
 
+for _, t in ipairs({"f", "d"}) do
+  vertex[#vertex + 1] = {"glFogCoord" .. t, "coord:number", "The current fog coordinate (with GL_FOG_COORD_SRC = GL_FOG_COORD)."}
+  vertex[#vertex + 1] = {"glFogCoord" .. t .. "v", "v:number[]", "glFogCoord" .. t .. " from a table {coord}."}
+end
+
+local fog = {
+  {"glFogf", "pname:K_FOG_PARAM param:number", "A fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, ..."},
+  {"glFogi", "pname:K_FOG_PARAM param:integer", "glFogf with an integer (glFogi(GL_FOG_MODE, GL_EXP))."},
+  {"glFogfv", "pname:K_FOG_PARAM params:number[]", "A fog parameter from a table: GL_FOG_COLOR takes {r, g, b, a}."},
+  {"glFogiv", "pname:K_FOG_PARAM params:integer[]", "glFogfv with integers, scaled by GL for GL_FOG_COLOR."},
+  {"glClipPlane", "plane:integer equation:number[]", "Clip plane GL_CLIP_PLANE0 + i: {a, b, c, d}, in eye coordinates."},
+  {"glGetClipPlane", "plane:integer", "The clip plane's {a, b, c, d} in eye coordinates.", "number[]"},
+  {"glLineStipple", "factor:integer pattern:integer", "The 16-bit line pattern, each bit repeated factor times."},
+  {"glPolygonStipple", "mask:string|integer[]", "The 32x32 polygon mask: 128 bytes as a string or a table."},
+  {"glGetPolygonStipple", "", "The polygon mask's 128 bytes.", "string"},
+  {"glPointParameterf", "pname:integer param:number", "GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX or GL_POINT_FADE_THRESHOLD_SIZE."},
+  {"glPointParameteri", "pname:integer param:integer", "glPointParameterf with an integer."},
+  {"glPointParameterfv", "pname:integer params:number[]", "A point parameter from a table: GL_POINT_DISTANCE_ATTENUATION takes {a, b, c}."},
+  {"glPointParameteriv", "pname:integer params:integer[]", "glPointParameterfv with integers."},
+  {"glSampleCoverage", "value:number invert:boolean", "The multisample coverage mask's value (needs sample buffers)."},
+}
+
 return {
   {"Per-vertex calls, every form", vertex},
+  {"Fog, clip planes, stipple, points, multisample", fog},
 }
