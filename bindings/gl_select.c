@@ -37,9 +37,13 @@ typedef struct {
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
 
-static HitBuffer *registered(lua_State *L, const char *meta)
+/* The buffer GL holds, select [0] and feedback [1], is kept at its own
+ * registry key: the metatables' names are taken by luaL_newmetatable. */
+static const char held_keys[2];
+
+static HitBuffer *registered(lua_State *L, int feedback)
 {
-  lua_getfield(L, LUA_REGISTRYINDEX, meta);
+  lua_rawgetp(L, LUA_REGISTRYINDEX, &held_keys[feedback != 0]);
   HitBuffer *b = lua_touserdata(L, -1);
   lua_pop(L, 1);  /* the registry keeps it alive */
   return b;
@@ -60,7 +64,7 @@ static int buffer_gc(lua_State *L)
   HitBuffer *b = lua_touserdata(L, 1);
   BindState *B = bind_state(L);
   if (!b || b->size < 0 || !B || !B->has_context) return 0;
-  if (registered(L, b->feedback ? FEEDBACK_META : SELECT_META) != b) return 0;
+  if (registered(L, b->feedback) != b) return 0;
   if (render_mode() == (b->feedback ? GL_FEEDBACK : GL_SELECT)) glRenderMode(GL_RENDER);
   if (b->feedback) glFeedbackBuffer(0, GL_2D, NULL);
   else glSelectBuffer(0, NULL);
@@ -84,10 +88,10 @@ static HitBuffer *new_buffer(lua_State *L, lua_Integer size, int feedback)
 }
 
 /* GL took the new buffer: the registry lets the old one go. */
-static void keep_buffer(lua_State *L, HitBuffer *b, lua_Integer size, const char *meta)
+static void keep_buffer(lua_State *L, HitBuffer *b, lua_Integer size)
 {
   b->size = (GLsizei)size;
-  lua_setfield(L, LUA_REGISTRYINDEX, meta);
+  lua_rawsetp(L, LUA_REGISTRYINDEX, &held_keys[b->feedback != 0]);
 }
 
 static int l_glSelectBuffer(lua_State *L)
@@ -100,7 +104,7 @@ static int l_glSelectBuffer(lua_State *L)
                       "(GL_INVALID_OPERATION); call glRenderMode(GL_RENDER) first");
   glSelectBuffer((GLsizei)size, &b->v[0].u);
   gl_check(L, "glSelectBuffer");
-  keep_buffer(L, b, size, SELECT_META);
+  keep_buffer(L, b, size);
   return 0;
 }
 
@@ -119,7 +123,7 @@ static int l_glFeedbackBuffer(lua_State *L)
                       "(GL_INVALID_OPERATION); call glRenderMode(GL_RENDER) first");
   glFeedbackBuffer((GLsizei)size, type, &b->v[0].f);
   gl_check(L, "glFeedbackBuffer");
-  keep_buffer(L, b, size, FEEDBACK_META);
+  keep_buffer(L, b, size);
   return 0;
 }
 
@@ -140,8 +144,7 @@ static int l_glRenderMode(lua_State *L)
   CALL("glRenderMode", 1);
   if (bind_state(L)->in_begin) begin_left_open(L, "glRenderMode");
   GLenum mode = glu_check_name(L, 1, render_modes, "glRenderMode");
-  const char *meta = mode == GL_SELECT ? SELECT_META : FEEDBACK_META;
-  if (mode != GL_RENDER && !registered(L, meta))
+  if (mode != GL_RENDER && !registered(L, mode == GL_FEEDBACK))
     return luaL_error(L, "glRenderMode(%s) before %s: GL has no buffer to write into "
                       "(GL_INVALID_OPERATION); call %s(size%s) first", glu_name_of(render_modes, mode),
                       mode == GL_SELECT ? "glSelectBuffer" : "glFeedbackBuffer",
@@ -150,8 +153,7 @@ static int l_glRenderMode(lua_State *L)
   GLint r = glRenderMode(mode);
   gl_check(L, "glRenderMode");
   lua_pushinteger(L, r);
-  HitBuffer *b = leaving == GL_SELECT ? registered(L, SELECT_META)
-               : leaving == GL_FEEDBACK ? registered(L, FEEDBACK_META) : NULL;
+  HitBuffer *b = leaving == GL_SELECT ? registered(L, 0) : leaving == GL_FEEDBACK ? registered(L, 1) : NULL;
   if (!b) {
     lua_newtable(L);
     return 2;
