@@ -344,12 +344,14 @@ static int l_gluDeleteTess(lua_State *L)
 {
   check_nargs(L, 1, "gluDeleteTess");
   Tess *t = check_tess(L, "gluDeleteTess");
-  /* GLU calls the error callback for a polygon left open. */
+  /* GLU calls the error callback for a polygon left open. The charge and
+   * the state table go before an error GLU reported is raised: the
+   * collector's tess_free skips a tessellator already deleted. */
   tess_enter(L, t);
   gluDeleteTess(t->t);
   t->t = NULL;
-  tess_leave(L, t, "gluDeleteTess");
   tess_free(L, t);
+  tess_leave(L, t, "gluDeleteTess");
   return 0;
 }
 
