@@ -1011,6 +1011,159 @@ function gluPwlCurve(nurb, count, points, stride, type) end
 
 -- }======
 
+-- {====== Evaluators
+
+--- A one-dimensional evaluator: points nested as C's array or flat, read with the stride.
+---@param target integer
+---@param u1 number
+---@param u2 number
+---@param stride integer
+---@param order integer
+---@param points table
+function glMap1f(target, u1, u2, stride, order, points) end
+
+--- glMap1f in double precision.
+---@param target integer
+---@param u1 number
+---@param u2 number
+---@param stride integer
+---@param order integer
+---@param points table
+function glMap1d(target, u1, u2, stride, order, points) end
+
+--- A two-dimensional evaluator: points[u][v] = {x, y, z} or flat, read with the strides.
+---@param target integer
+---@param u1 number
+---@param u2 number
+---@param ustride integer
+---@param uorder integer
+---@param v1 number
+---@param v2 number
+---@param vstride integer
+---@param vorder integer
+---@param points table
+function glMap2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points) end
+
+--- glMap2f in double precision.
+---@param target integer
+---@param u1 number
+---@param u2 number
+---@param ustride integer
+---@param uorder integer
+---@param v1 number
+---@param v2 number
+---@param vstride integer
+---@param vorder integer
+---@param points table
+function glMap2d(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points) end
+
+--- The grid glEvalMesh1 and glEvalPoint1 step over.
+---@param un integer
+---@param u1 number
+---@param u2 number
+function glMapGrid1f(un, u1, u2) end
+
+--- glMapGrid1f in double precision.
+---@param un integer
+---@param u1 number
+---@param u2 number
+function glMapGrid1d(un, u1, u2) end
+
+--- The grid glEvalMesh2 and glEvalPoint2 step over.
+---@param un integer
+---@param u1 number
+---@param u2 number
+---@param vn integer
+---@param v1 number
+---@param v2 number
+function glMapGrid2f(un, u1, u2, vn, v1, v2) end
+
+--- glMapGrid2f in double precision.
+---@param un integer
+---@param u1 number
+---@param u2 number
+---@param vn integer
+---@param v1 number
+---@param v2 number
+function glMapGrid2d(un, u1, u2, vn, v1, v2) end
+
+--- Evaluates the enabled one-dimensional maps at u (a vertex).
+---@param u number
+function glEvalCoord1f(u) end
+
+--- glEvalCoord1f in double precision.
+---@param u number
+function glEvalCoord1d(u) end
+
+--- Evaluates the enabled two-dimensional maps at (u, v).
+---@param u number
+---@param v number
+function glEvalCoord2f(u, v) end
+
+--- glEvalCoord2f in double precision.
+---@param u number
+---@param v number
+function glEvalCoord2d(u, v) end
+
+--- glEvalCoord1f from a table.
+---@param u number[]
+function glEvalCoord1fv(u) end
+
+--- glEvalCoord1d from a table.
+---@param u number[]
+function glEvalCoord1dv(u) end
+
+--- glEvalCoord2f from a table.
+---@param uv number[]
+function glEvalCoord2fv(uv) end
+
+--- glEvalCoord2d from a table.
+---@param uv number[]
+function glEvalCoord2dv(uv) end
+
+--- Evaluates at grid point i.
+---@param i integer
+function glEvalPoint1(i) end
+
+--- Evaluates at grid point (i, j).
+---@param i integer
+---@param j integer
+function glEvalPoint2(i, j) end
+
+--- Draws the grid's points i1..i2: GL_POINT or GL_LINE. One draw.
+---@param mode integer
+---@param i1 integer
+---@param i2 integer
+function glEvalMesh1(mode, i1, i2) end
+
+--- Draws the grid's mesh: GL_POINT, GL_LINE or GL_FILL. One draw.
+---@param mode integer
+---@param i1 integer
+---@param i2 integer
+---@param j1 integer
+---@param j2 integer
+function glEvalMesh2(mode, i1, i2, j1, j2) end
+
+--- GL_ORDER, GL_DOMAIN or GL_COEFF of a map.
+---@param target integer
+---@param query integer
+---@return number|table
+function glGetMapfv(target, query) end
+
+--- glGetMapfv in double precision.
+---@param target integer
+---@param query integer
+---@return number|table
+function glGetMapdv(target, query) end
+
+--- glGetMapfv rounded to integers.
+---@param target integer
+---@param query integer
+---@return integer|table
+function glGetMapiv(target, query) end
+
+-- }======
+
 -- {====== Pixels
 
 --- How pixel data is laid out in the script's strings and tables: GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_PACK_*, ...

@@ -490,6 +490,31 @@ local NUMERIC = {
   {"gluOrtho2D", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"gluPerspective", {"f", "45.0"}, {"f", "1.0"}, {"f", "0.1"}, {"f", "10.0"}},
   {"gluErrorString", {"i", "GLU_INVALID_ENUM"}},
+  {"glMap1f", {"i", "GL_MAP1_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"t", "{0.0, 0, 0, 1, 1, 1}"}},
+  {"glMap1d", {"i", "GL_MAP1_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"t", "{0.0, 0, 0, 1, 1, 1}"}},
+  {"glMap2f", {"i", "GL_MAP2_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "6"}, {"i", "2"},
+             {"t", "{0.0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3}"}},
+  {"glMap2d", {"i", "GL_MAP2_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "6"}, {"i", "2"},
+             {"t", "{0.0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3}"}},
+  {"glMapGrid1f", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid1d", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid2f", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid2d", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glEvalCoord1f", {"f", "0.5"}},
+  {"glEvalCoord1d", {"f", "0.5"}},
+  {"glEvalCoord2f", {"f", "0.5"}, {"f", "0.5"}},
+  {"glEvalCoord2d", {"f", "0.5"}, {"f", "0.5"}},
+  {"glEvalCoord1fv", {"t", "{0.5, 0}"}},
+  {"glEvalCoord1dv", {"t", "{0.5, 0}"}},
+  {"glEvalCoord2fv", {"t", "{0.5, 0.5}"}},
+  {"glEvalCoord2dv", {"t", "{0.5, 0.5}"}},
+  {"glEvalPoint1", {"i", "1"}},
+  {"glEvalPoint2", {"i", "1"}, {"i", "1"}},
+  {"glEvalMesh1", {"i", "GL_LINE"}, {"i", "0"}, {"i", "4"}},
+  {"glEvalMesh2", {"i", "GL_FILL"}, {"i", "0"}, {"i", "4"}, {"i", "0"}, {"i", "4"}},
+  {"glGetMapfv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
+  {"glGetMapdv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
+  {"glGetMapiv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
   {"gluNurbsCallback", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_NURBS_ERROR"}, {"x", "nil"}},
   {"gluNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}, {"f", "25.0"}},
   {"gluGetNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}},
@@ -1113,6 +1138,35 @@ end
 ]])
     assert.equal("extreme.lua:5: gluTessEndPolygon: GLU reports need combine callback (GLU_TESS_NEED_COMBINE_CALLBACK)",
       err.message)
+  end)
+
+  it("glMap with order 1 is a constant map, and with GL_MAX_EVAL_ORDER one past it is refused at the argument", function()
+    local _, extras = must_render([[
+function display()
+  glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 1, {{0.25, 0.5, 0}})
+  glEnable(GL_MAP1_VERTEX_3)
+  glFeedbackBuffer(64, GL_3D)
+  glRenderMode(GL_FEEDBACK)
+  glBegin(GL_POINTS) glEvalCoord1f(0) glEvalCoord1f(0.9) glEnd()
+  local n, v = glRenderMode(GL_RENDER)
+  print(n, v[2], v[3], v[6], v[7])
+  local max = glGetIntegerv(GL_MAX_EVAL_ORDER)
+  local pts = {}
+  for i = 1, max do pts[i] = {math.cos(i), math.sin(i), 0, 1} end
+  glMap1d(GL_MAP1_VERTEX_4, 0, 1, 4, max, pts)
+  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3 * max, max, 0, 1, 3, max, (function()
+    local g = {}
+    for u = 1, max do g[u] = {} for v = 1, max do g[u][v] = {u, v, 0} end end
+    return g
+  end)())
+  print(max, glGetMapiv(GL_MAP1_VERTEX_4, GL_ORDER), table.concat(glGetMapiv(GL_MAP2_VERTEX_3, GL_ORDER), " "))
+  print(select(2, pcall(glMap1d, GL_MAP1_VERTEX_4, 0, 1, 4, max + 1, pts)))
+end
+]])
+    -- Two points at the map's one control point, wherever u is (window coordinates of a 32 x 32 frame).
+    assert.equal("8\t20.0\t24.0\t20.0\t24.0\n30\t30\t30 30\n"
+      .. "bad argument #5 to 'glMap1d' (the order must be 1 to GL_MAX_EVAL_ORDER (30), got 31)\n",
+      extras.output)
   end)
 
   it("a NURBS surface with its knots out of order is GLU's own error at the line, not a crash", function()

@@ -376,3 +376,37 @@ gluBeginSurface(nurb)]]) .. "\nemit('n', n) emit('begins', begins) emit('last', 
     assert.equal("inline.lua:15: in vertex (in a callback gluEndSurface ran)", R.e)
   end)
 end)
+
+describe("evaluators", function()
+  it("bezier.lua draws the Bezier curve and surface bit for bit as bezier.c does, and reads the same maps back", function()
+    local _, out = same_as_c("bezier")
+    assert.equal("order 4 4 domain 0 1 0 1\ncurve coeff -4 -4 0 ... 0\n", out)
+  end)
+
+  it("refuse orders outside 1..GL_MAX_EVAL_ORDER, strides that read past the table and an empty domain", function()
+    assert.equal("inline.lua:3: bad argument #5 to 'glMap1f' (the order must be 1 to GL_MAX_EVAL_ORDER (30), got 31)",
+      fails("glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 31, {})"))
+    assert.equal("inline.lua:3: bad argument #6 to 'glMap1f' (the orders and strides reach value 12 but the table "
+      .. "holds 9 (C would read past its array))", fails("glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}})"))
+    assert.equal("inline.lua:3: bad argument #3 to 'glMap2d' (the domain is empty: u1 == u2 (GL would raise "
+      .. "GL_INVALID_VALUE))", fails("glMap2d(GL_MAP2_VERTEX_3, 1, 1, 3, 2, 0, 1, 6, 2, {})"))
+    assert.equal("inline.lua:3: glEvalMesh2: 4198401 grid points in one mesh, more than 4194304 (one C call the time "
+      .. "budget can't stop); draw it in parts or use a coarser glMapGrid", fails("glEvalMesh2(GL_FILL, 0, 2048, 0, 2048)"))
+  end)
+
+  it("glPushAttrib(GL_EVAL_BIT) keeps GL_AUTO_NORMAL and the maps' enables; glGetMap gives one value as itself", function()
+    local R = scene.state([[
+glMap1d(GL_MAP1_VERTEX_3, 0, 2, 3, 2, {0, 0, 0, 1, 1, 1})
+glPushAttrib(GL_EVAL_BIT)
+glEnable(GL_AUTO_NORMAL) glEnable(GL_MAP1_VERTEX_3)
+emit("inside", {glIsEnabled(GL_AUTO_NORMAL), glIsEnabled(GL_MAP1_VERTEX_3)})
+glPopAttrib()
+emit("after", {glIsEnabled(GL_AUTO_NORMAL), glIsEnabled(GL_MAP1_VERTEX_3)})
+emit("order", glGetMapiv(GL_MAP1_VERTEX_3, GL_ORDER))
+emit("domain", glGetMapdv(GL_MAP1_VERTEX_3, GL_DOMAIN))]])
+    assert.same({true, true}, R.inside)
+    assert.same({false, false}, R.after)
+    assert.equal(2, R.order)
+    assert.same({0, 2}, R.domain)
+  end)
+end)

@@ -9,7 +9,7 @@ include config.mk
 TWIN_BUILD = build/twins
 TWIN_NAMES = identity reshape_projection stencil_reshape timers_idle callbacks
 # The GLU twins (tests/glu_spec.lua).
-GLU_TWIN_NAMES = quadrics select feedback tess nurbs
+GLU_TWIN_NAMES = quadrics select feedback tess nurbs bezier
 # The texture and pixel twins (tests/images_spec.lua).
 IMAGE_TWIN_NAMES = tex_filters tex_units pixel_ops picture
 HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(GLU_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) \
