@@ -8,7 +8,7 @@ COMMON_SRC = \
   core/frame.c core/compare.c core/render.c core/watch.c core/isolate.c core/worker.c core/module.c \
   core/output_file.c core/c_habits.c core/buffer_views.c core/bitmap_font.c core/frame_views.c core/gif_writer.c \
   core/backends/backend_choice.c core/backends/backend_exe.c
-HEADLESS_SRC = core/main.c core/surface_fbo.c
+HEADLESS_SRC = core/main.c
 WINDOW_SRC = core/window.c core/window_args.c core/window_live.c core/window_check.c core/window_views.c \
   core/window_shot.c core/backends/backend_glut.c core/keep.c
 
@@ -72,6 +72,15 @@ build/gen/font_8x13.h: tools/font_from_freeglut.c | build/.deps-build
 
 build/obj/core/bitmap_font.o: build/gen/font_8x13.h
 build/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
+
+# Every GLUT font, for glutBitmapCharacter and glutStrokeCharacter headless.
+build/gen/glut_fonts.h: tools/glut_fonts_from_freeglut.c | build/.deps-build
+	@mkdir -p build/gen build/tools
+	$(CC) $(ALL_CFLAGS) -o build/tools/glut_fonts_from_freeglut $< $(shell $(PKG_CONFIG) --libs glut)
+	build/tools/glut_fonts_from_freeglut $@
+
+build/obj/bindings/glut_fonts.o: build/gen/glut_fonts.h
+build/obj/bindings/glut_fonts.o: ALL_CFLAGS += -Ibuild/gen
 
 build/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
@@ -137,6 +146,8 @@ SANITIZE_WINDOW_OBJ = $(WINDOW_SRC:%.c=$(SANITIZE_DIR)/obj/%.o)
 
 $(SANITIZE_DIR)/obj/core/bitmap_font.o: build/gen/font_8x13.h
 $(SANITIZE_DIR)/obj/core/bitmap_font.o: ALL_CFLAGS += -Ibuild/gen
+$(SANITIZE_DIR)/obj/bindings/glut_fonts.o: build/gen/glut_fonts.h
+$(SANITIZE_DIR)/obj/bindings/glut_fonts.o: ALL_CFLAGS += -Ibuild/gen
 
 $(SANITIZE_DIR)/obj/%.o: %.c $(HEADERS) | build/.deps-build
 	@mkdir -p $(dir $@)
@@ -164,7 +175,7 @@ $(SANITIZE_DIR)/build/glsandbox-%: $(SANITIZE_COMMON_OBJ) $(SANITIZE_HEADLESS_OB
 sanitize: $(SANITIZE_DIR)/build/glsandbox $(BACKENDS:%=$(SANITIZE_DIR)/build/glsandbox-%) \
   $(SANITIZE_DIR)/build/glsandbox-window
 
-test-sanitize: sanitize build/.deps-test freeglut-ref
+test-sanitize: sanitize build/.deps-test freeglut-ref build/glsandbox.1
 	@sh .ci/test-sanitize $(SANITIZE_DIR)
 
 # The watch soak at length: 1000 mixed saves (a short one is in `make test`).
@@ -209,4 +220,10 @@ build/tests/freeglut-shapes-osmesa: $(FREEGLUT_REF_SRC) $(HEADERS) | build/.deps
 	$(CC) $(ALL_CFLAGS) -DSHAPES_OSMESA -o $@ $(FREEGLUT_REF_SRC) \
 	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng lua5.4) -lm
 
-freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa
+# freeglut's fonts drawn by libglut into OSMesa (tests/fonts_spec.lua).
+build/tests/freeglut-fonts-osmesa: tests/freeglut/fonts.c core/image.c core/output_file.c $(HEADERS) | build/.deps-build
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -o $@ tests/freeglut/fonts.c core/image.c core/output_file.c \
+	  $(shell $(PKG_CONFIG) --libs osmesa) $(shell $(PKG_CONFIG) --libs glut libpng lua5.4) -lm
+
+freeglut-ref: build/tests/freeglut-shapes-glx build/tests/freeglut-shapes-osmesa build/tests/freeglut-fonts-osmesa
