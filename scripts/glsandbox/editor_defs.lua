@@ -101,32 +101,6 @@ local SIGNATURES = {
   {"Drawing", {
     {"glBegin", "mode:K_PRIMITIVE", "Starts a primitive: the vertices up to glEnd are one draw (step mode stops after each)."},
     {"glEnd", "", "Ends the primitive glBegin started."},
-    {"glVertex2f", "x:number y:number", "A vertex with z = 0."},
-    {"glVertex3f", "x:number y:number z:number", "A vertex."},
-    {"glVertex4f", "x:number y:number z:number w:number", "A vertex in homogeneous coordinates."},
-    {"glVertex2d", "x:number y:number", "glVertex2f in double precision."},
-    {"glVertex3d", "x:number y:number z:number", "glVertex3f in double precision."},
-    {"glVertex4d", "x:number y:number z:number w:number", "glVertex4f in double precision."},
-    {"glVertex2i", "x:integer y:integer", "A vertex with integer coordinates."},
-    {"glVertex3i", "x:integer y:integer z:integer", "A vertex with integer coordinates."},
-    {"glVertex2fv", "v:number[]", "A vertex from a table {x, y}."},
-    {"glVertex3fv", "v:number[]", "A vertex from a table {x, y, z}."},
-    {"glColor3f", "red:number green:number blue:number", "The current colour, each in 0..1; alpha 1."},
-    {"glColor4f", "red:number green:number blue:number alpha:number", "The current colour with alpha, each in 0..1."},
-    {"glColor3d", "red:number green:number blue:number", "glColor3f in double precision."},
-    {"glColor4d", "red:number green:number blue:number alpha:number", "glColor4f in double precision."},
-    {"glColor3ub", "red:integer green:integer blue:integer", "The current colour, each in 0..255."},
-    {"glColor4ub", "red:integer green:integer blue:integer alpha:integer", "The current colour with alpha, each in 0..255."},
-    {"glColor3fv", "v:number[]", "The current colour from a table {r, g, b}."},
-    {"glColor4fv", "v:number[]", "The current colour from a table {r, g, b, a}."},
-    {"glNormal3f", "nx:number ny:number nz:number", "The current normal, for lighting."},
-    {"glNormal3d", "nx:number ny:number nz:number", "glNormal3f in double precision."},
-    {"glNormal3fv", "v:number[]", "The current normal from a table {x, y, z}."},
-    {"glTexCoord1f", "s:number", "The current texture coordinate."},
-    {"glTexCoord2f", "s:number t:number", "The current texture coordinates."},
-    {"glTexCoord3f", "s:number t:number r:number", "The current texture coordinates."},
-    {"glTexCoord4f", "s:number t:number r:number q:number", "The current texture coordinates."},
-    {"glTexCoord2d", "s:number t:number", "glTexCoord2f in double precision."},
     {"glRectf", "x1:number y1:number x2:number y2:number", "A filled rectangle in the z = 0 plane: one draw."},
     {"glRectd", "x1:number y1:number x2:number y2:number", "glRectf in double precision."},
     {"glRecti", "x1:integer y1:integer x2:integer y2:integer", "glRectf with integer corners."},
@@ -437,11 +411,15 @@ local STD_LIBS = {"coroutine", "math", "os", "string", "table", "utf8"}
 
 -- A scene that prints each global of its sandbox: name, type, value, and
 -- for the standard library tables their fields.
+-- Listed in two renders, the constants and the rest, so that neither
+-- answer passes the output a render captures (MAX_CAPTURED_OUTPUT).
 local LIST_GLOBALS = [[
 local lines = {}
 for name, value in pairs(_G) do
   local t = type(value)
-  if t == "table" and name ~= "_G" and name ~= "keep" then
+  if not name:match(PATTERN) then
+    -- listed by the other render
+  elseif t == "table" and name ~= "_G" and name ~= "keep" then
     local fields = {}
     for k in pairs(value) do fields[#fields + 1] = k end
     table.sort(fields)
@@ -459,10 +437,15 @@ local M = {}
 
 -- The sandbox's globals: {name = {type=, value=, fields=}}.
 function M.sandbox_globals()
-  local frame, err, extras = gs.render("(glsandbox globals)", {source = LIST_GLOBALS, size = 1})
-  if not frame then error("listing the sandbox's globals failed: " .. err.message, 0) end
+  local output = {}
+  for _, pattern in ipairs({"^[A-Z]", "^[^A-Z]"}) do
+    local source = ("local PATTERN = %q\n"):format(pattern) .. LIST_GLOBALS
+    local frame, err, extras = gs.render("(glsandbox globals)", {source = source, size = 1})
+    if not frame then error("listing the sandbox's globals failed: " .. err.message, 0) end
+    output[#output + 1] = extras.output
+  end
   local globals = {}
-  for line in extras.output:gmatch("[^\n]+") do
+  for line in table.concat(output):gmatch("[^\n]+") do
     local name, t, rest = line:match("^([^\t]+)\t([^\t]+)\t?(.*)$")
     local g = {type = t}
     if t == "number" then g.value = math.tointeger(tonumber(rest)) or tonumber(rest)
@@ -580,9 +563,13 @@ local function literal(name, value)
   return tostring(value)
 end
 
--- The image calls' sections, before GLUT's.
+-- The image calls' sections and the rest of GL 1.x's, before GLUT's.
 local glut_at = #SIGNATURES
 for k, section in ipairs(require "glsandbox.editor_defs_images") do
+  table.insert(SIGNATURES, glut_at + k - 1, section)
+end
+glut_at = #SIGNATURES
+for k, section in ipairs(require "glsandbox.editor_defs_fixed") do
   table.insert(SIGNATURES, glut_at + k - 1, section)
 end
 
