@@ -126,11 +126,11 @@ static int l_glColor3ub(lua_State *L) { vertex_call(L, 3, "glColor3ub"); GLubyte
 static int l_glColor4ub(lua_State *L) { vertex_call(L, 4, "glColor4ub"); GLubyte r = A(ub, 1), g = A(ub, 2), b = A(ub, 3), a = A(ub, 4); glColor4ub(r, g, b, a); return 0; }
 static int l_glNormal3f(lua_State *L) { vertex_call(L, 3, "glNormal3f")->silent.normals_given = 1; GLfloat x = A(f, 1), y = A(f, 2), z = A(f, 3); glNormal3f(x, y, z); return 0; }
 static int l_glNormal3d(lua_State *L) { vertex_call(L, 3, "glNormal3d")->silent.normals_given = 1; GLdouble x = A(d, 1), y = A(d, 2), z = A(d, 3); glNormal3d(x, y, z); return 0; }
-static int l_glTexCoord1f(lua_State *L) { vertex_call(L, 1, "glTexCoord1f"); GLfloat s = A(f, 1); glTexCoord1f(s); return 0; }
-static int l_glTexCoord2f(lua_State *L) { vertex_call(L, 2, "glTexCoord2f"); GLfloat s = A(f, 1), t = A(f, 2); glTexCoord2f(s, t); return 0; }
-static int l_glTexCoord3f(lua_State *L) { vertex_call(L, 3, "glTexCoord3f"); GLfloat s = A(f, 1), t = A(f, 2), r = A(f, 3); glTexCoord3f(s, t, r); return 0; }
-static int l_glTexCoord4f(lua_State *L) { vertex_call(L, 4, "glTexCoord4f"); GLfloat s = A(f, 1), t = A(f, 2), r = A(f, 3), q = A(f, 4); glTexCoord4f(s, t, r, q); return 0; }
-static int l_glTexCoord2d(lua_State *L) { vertex_call(L, 2, "glTexCoord2d"); GLdouble s = A(d, 1), t = A(d, 2); glTexCoord2d(s, t); return 0; }
+static int l_glTexCoord1f(lua_State *L) { vertex_call(L, 1, "glTexCoord1f")->silent.texcoords_given = 1; GLfloat s = A(f, 1); glTexCoord1f(s); return 0; }
+static int l_glTexCoord2f(lua_State *L) { vertex_call(L, 2, "glTexCoord2f")->silent.texcoords_given = 1; GLfloat s = A(f, 1), t = A(f, 2); glTexCoord2f(s, t); return 0; }
+static int l_glTexCoord3f(lua_State *L) { vertex_call(L, 3, "glTexCoord3f")->silent.texcoords_given = 1; GLfloat s = A(f, 1), t = A(f, 2), r = A(f, 3); glTexCoord3f(s, t, r); return 0; }
+static int l_glTexCoord4f(lua_State *L) { vertex_call(L, 4, "glTexCoord4f")->silent.texcoords_given = 1; GLfloat s = A(f, 1), t = A(f, 2), r = A(f, 3), q = A(f, 4); glTexCoord4f(s, t, r, q); return 0; }
+static int l_glTexCoord2d(lua_State *L) { vertex_call(L, 2, "glTexCoord2d")->silent.texcoords_given = 1; GLdouble s = A(d, 1), t = A(d, 2); glTexCoord2d(s, t); return 0; }
 
 /* The "v" forms take a table, as C takes an array. */
 static void vector_arg(lua_State *L, int n, const char *fn, GLfloat *out)

@@ -11,6 +11,7 @@
 #include "list_book.h"
 #include "pixel_data.h"
 #include "textures.h"
+#include "texture_warnings.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -69,6 +70,7 @@ static int tex_image(lua_State *L, const char *fn, int dims)
     break;
   }
   gl_check(L, fn);
+  if (level == 0) texture_warn_size(L, fn, target, size, dims, border);
   return 0;
 }
 
@@ -542,7 +544,7 @@ static int multi_tex_coord(lua_State *L)
   }
   if (t == 2) glMultiTexCoord4f((GLenum)unit, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]);
   else glMultiTexCoord4d((GLenum)unit, v[0], v[1], v[2], v[3]);
-  textures_note_coords(L);
+  B->silent.texcoords_given = 1;
   return 0;
 }
 

@@ -1,4 +1,5 @@
 #include "silent.h"
+#include "texture_warnings.h"
 #include "check.h"
 
 #include <math.h>
@@ -101,6 +102,7 @@ void silent_draw(lua_State *L, const char *fn, int gives_normals)
 {
   BindState *B = bind_state(L);
   B->silent.lit_begin = 0;
+  if (!B->in_list) texture_warn_draw(L, fn);
   if (B->in_list || !glIsEnabled(GL_LIGHTING)) return;
   int light = first_light_on();
   if (light >= 0 && (gives_normals || B->silent.normals_given)) return;
@@ -121,6 +123,7 @@ void silent_draw(lua_State *L, const char *fn, int gives_normals)
 void silent_end(lua_State *L)
 {
   BindState *B = bind_state(L);
+  if (!B->in_list) texture_warn_end(L);
   int light = B->silent.lit_begin - 1;
   B->silent.lit_begin = 0;
   if (light >= 0 && !B->silent.normals_given) warn_no_normals(L, &B->begin_pos, light);

@@ -10,6 +10,7 @@
 
 typedef struct {
   int normals_given;        /* a glNormal call has run in this scene */
+  int texcoords_given;      /* a glTexCoord or glMultiTexCoord call has run in this scene */
   int lit_begin;            /* the open glBegin draws with lighting and a light on */
 } SilentState;
 

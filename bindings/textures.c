@@ -11,7 +11,6 @@
 #include <stdio.h>
 
 static const char levels_key = 0;  /* registry: place -> bytes */
-static const char coords_key = 0;  /* registry: true once coordinates are given */
 static GLuint high_water;
 
 void textures_note_name(GLuint name)
@@ -102,17 +101,4 @@ void textures_forget(lua_State *L, GLuint name)
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
-}
-
-void textures_note_coords(lua_State *L)
-{
-  lua_pushboolean(L, 1);
-  lua_rawsetp(L, LUA_REGISTRYINDEX, &coords_key);
-}
-
-int textures_coords_given(lua_State *L)
-{
-  int given = lua_rawgetp(L, LUA_REGISTRYINDEX, &coords_key) == LUA_TBOOLEAN;
-  lua_pop(L, 1);
-  return given;
 }

@@ -22,8 +22,6 @@ void textures_forget(lua_State *L, GLuint name);
 void textures_note_name(GLuint name);
 /* The highest texture name any scene of this process used. */
 GLuint textures_high_water(void);
-/* glTexCoord or glMultiTexCoord was called: coordinates were given. */
-void textures_note_coords(lua_State *L);
-int textures_coords_given(lua_State *L);
+
 
 #endif

@@ -300,3 +300,41 @@ describe("load_image", function()
       err.message, 1, true)
   end)
 end)
+
+-- {====== teaching warnings
+
+describe("texture warnings", function()
+  local function warnings(body)
+    local _, _, extras = scene.state(body, {render = {size = 8}})
+    return extras.warnings
+  end
+
+  it("GL_TEXTURE_2D on with a one-level texture and the default mipmap filter: incomplete, drawn untextured", function()
+    local w = warnings([[
+  glBindTexture(GL_TEXTURE_2D, 1)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, string.rep("\255", 16))
+  glEnable(GL_TEXTURE_2D)
+  glBegin(GL_TRIANGLES) glTexCoord2f(0, 0) glVertex2f(0, 0) glVertex2f(1, 0) glVertex2f(0, 1) glEnd()
+]])
+    assert.same({"inline.lua:6: warning: glBegin draws with GL_TEXTURE_2D on, but texture 1 is incomplete: its "
+      .. "GL_TEXTURE_MIN_FILTER is GL_NEAREST_MIPMAP_LINEAR (GL's default), which needs every mipmap level down to "
+      .. "1x1, and it has not all of them, so GL draws as if texturing were off. Set "
+      .. "glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR), or build the levels with "
+      .. "gluBuild2DMipmaps"}, w)
+  end)
+
+  it("a textured glBegin in a scene that never gives texture coordinates, and a size that is not a power of two", function()
+    local w = warnings([[
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 3, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, string.rep("\255", 24))
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+  glEnable(GL_TEXTURE_2D)
+  glBegin(GL_TRIANGLES) glVertex2f(0, 0) glVertex2f(1, 0) glVertex2f(0, 1) glEnd()
+]])
+    assert.same({"inline.lua:3: warning: glTexImage2D of a 3x2 image: a side that is not a power of two (without 2 * "
+      .. "border) is refused by OpenGL before 2.0 (GL_INVALID_VALUE), which many course machines run; glsandbox's "
+      .. "Mesa takes it. Use 64, 128, 256, ... or scale the image with gluScaleImage or gluBuild2DMipmaps",
+      "inline.lua:6: warning: this glBegin draws with GL_TEXTURE_2D on, but the script has given no texture "
+      .. "coordinates: every vertex samples the texel at (0, 0), so the shape comes out one flat colour. Call "
+      .. "glTexCoord2f(s, t) before each glVertex, or turn on glTexGen"}, w)
+  end)
+end)
