@@ -1147,3 +1147,66 @@ end
       err.message)
   end)
 end)
+
+describe("Images at their limits", function()
+  it("a 1x1 texture covers a quad in its one texel; 16384 texels wide is GL's maximum, and a proxy says so as in C", function()
+    local frame, extras = must_render([[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, {10, 200, 30})
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+  glEnable(GL_TEXTURE_2D)
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+  glBegin(GL_QUADS) glTexCoord2f(0, 0) glVertex2f(-1, -1) glVertex2f(1, -1) glVertex2f(1, 1) glVertex2f(-1, 1) glEnd()
+  glDisable(GL_TEXTURE_2D)
+  local max = glGetIntegerv(GL_MAX_TEXTURE_SIZE)
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, max, max, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  local fits = glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH)
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, max * 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  local too_wide = glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH)
+  glBindTexture(GL_TEXTURE_1D, 2)
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, max, 0, GL_RGBA, GL_UNSIGNED_BYTE, string.rep("\1\2\3\4", max))
+  print(max, fits, too_wide, glGetTexLevelParameteriv(GL_TEXTURE_1D, 0, GL_TEXTURE_WIDTH))
+end
+]], {size = 8})
+    assert.equal(64, frame:count{color = {10, 200, 30}})
+    assert.equal("16384\t16384\t0\t16384\n", extras.output)
+  end)
+
+  it("a maximum-size 2D texture is refused by the memory budget before GL allocates its 1 GiB", function()
+    local err = must_fail("function display()\n  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16384, 16384, 0, GL_RGBA, "
+      .. "GL_UNSIGNED_BYTE, nil)\nend\n")
+    assert.matches("^extreme.lua:2: glTexImage2D: this texture level takes 1024 MiB of GL memory, more than the "
+      .. "script's memory budget has left", err.message)
+  end)
+
+  it("a 0x0 image needs no data, and nil is C's NULL for it", function()
+    local _, extras = must_render([[
+function display()
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  glDrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, "")
+  print(glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), #glReadPixels(0, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE))
+end
+]], {size = 4})
+    assert.equal("0\t0\n", extras.output)
+  end)
+
+  it("a 16384-wide glDrawPixels is clipped to the frame, each visible pixel where C puts it", function()
+    local frame = must_render([[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  local row = {}
+  for x = 0, 16383 do row[#row + 1] = string.char(x % 256, 255 - x % 256, 7) end
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+  glWindowPos2i(-16380, 0)
+  glDrawPixels(16384, 1, GL_RGB, GL_UNSIGNED_BYTE, table.concat(row))
+end
+]], {size = 8})
+    -- window x 0 is image column 16380: 16380 % 256 = 252
+    local function rgb(x) local r, g, b = frame:pixel(x, 0) return {r, g, b} end
+    assert.same({252, 3, 7}, rgb(0))
+    assert.same({255, 0, 7}, rgb(3))
+    assert.equal(4, frame:count{where = function(_, _, b) return b == 7 end})
+  end)
+end)
