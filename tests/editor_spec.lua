@@ -238,6 +238,17 @@ describe("editor support", function()
       assert.are.equal("Total: 0 warnings / 0 errors in 5 files\nexit 0\n", out:match("Total:.*$"))
     end)
 
+    it("passes every script of the course labs, and their correct variants", function()
+      local files = {}
+      for _, lab in ipairs({"transforms", "lighting", "blending", "shadows", "textures"}) do
+        for _, f in ipairs({"lab.lua", "solution.lua", "step*.lua", "corpus/ok_*.lua"}) do
+          files[#files + 1] = "examples/" .. lab .. "/" .. f
+        end
+      end
+      local out = run("cd " .. ROOT .. " && " .. luacheck .. " " .. table.concat(files, " "))
+      assert.matches("^Total: 0 warnings / 0 errors in %d+ files\nexit 0\n$", out:match("Total:.*$"))
+    end)
+
     it("reports a misspelled GL name, a call outside the sandbox and a stray global at their lines", function()
       local path = temp.path("stray.lua")
       local f = assert(io.open(path, "wb"))
