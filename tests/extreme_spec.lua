@@ -464,6 +464,31 @@ local NUMERIC = {
   {"gluOrtho2D", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"gluPerspective", {"f", "45.0"}, {"f", "1.0"}, {"f", "0.1"}, {"f", "10.0"}},
   {"gluErrorString", {"i", "GLU_INVALID_ENUM"}},
+  {"glMap1f", {"i", "GL_MAP1_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"t", "{0.0, 0, 0, 1, 1, 1}"}},
+  {"glMap1d", {"i", "GL_MAP1_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"t", "{0.0, 0, 0, 1, 1, 1}"}},
+  {"glMap2f", {"i", "GL_MAP2_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "6"}, {"i", "2"},
+             {"t", "{0.0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3}"}},
+  {"glMap2d", {"i", "GL_MAP2_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "6"}, {"i", "2"},
+             {"t", "{0.0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3}"}},
+  {"glMapGrid1f", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid1d", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid2f", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid2d", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glEvalCoord1f", {"f", "0.5"}},
+  {"glEvalCoord1d", {"f", "0.5"}},
+  {"glEvalCoord2f", {"f", "0.5"}, {"f", "0.5"}},
+  {"glEvalCoord2d", {"f", "0.5"}, {"f", "0.5"}},
+  {"glEvalCoord1fv", {"t", "{0.5, 0}"}},
+  {"glEvalCoord1dv", {"t", "{0.5, 0}"}},
+  {"glEvalCoord2fv", {"t", "{0.5, 0.5}"}},
+  {"glEvalCoord2dv", {"t", "{0.5, 0.5}"}},
+  {"glEvalPoint1", {"i", "1"}},
+  {"glEvalPoint2", {"i", "1"}, {"i", "1"}},
+  {"glEvalMesh1", {"i", "GL_LINE"}, {"i", "0"}, {"i", "4"}},
+  {"glEvalMesh2", {"i", "GL_FILL"}, {"i", "0"}, {"i", "4"}, {"i", "0"}, {"i", "4"}},
+  {"glGetMapfv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
+  {"glGetMapdv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
+  {"glGetMapiv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
   {"gluNurbsCallback", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_NURBS_ERROR"}, {"x", "nil"}},
   {"gluNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}, {"f", "25.0"}},
   {"gluGetNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}},
@@ -1145,6 +1170,35 @@ end
       err.message)
   end)
 
+  it("glMap with order 1 is a constant map, and with GL_MAX_EVAL_ORDER one past it is refused at the argument", function()
+    local _, extras = must_render([[
+function display()
+  glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 1, {{0.25, 0.5, 0}})
+  glEnable(GL_MAP1_VERTEX_3)
+  glFeedbackBuffer(64, GL_3D)
+  glRenderMode(GL_FEEDBACK)
+  glBegin(GL_POINTS) glEvalCoord1f(0) glEvalCoord1f(0.9) glEnd()
+  local n, v = glRenderMode(GL_RENDER)
+  print(n, v[2], v[3], v[6], v[7])
+  local max = glGetIntegerv(GL_MAX_EVAL_ORDER)
+  local pts = {}
+  for i = 1, max do pts[i] = {math.cos(i), math.sin(i), 0, 1} end
+  glMap1d(GL_MAP1_VERTEX_4, 0, 1, 4, max, pts)
+  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3 * max, max, 0, 1, 3, max, (function()
+    local g = {}
+    for u = 1, max do g[u] = {} for v = 1, max do g[u][v] = {u, v, 0} end end
+    return g
+  end)())
+  print(max, glGetMapiv(GL_MAP1_VERTEX_4, GL_ORDER), table.concat(glGetMapiv(GL_MAP2_VERTEX_3, GL_ORDER), " "))
+  print(select(2, pcall(glMap1d, GL_MAP1_VERTEX_4, 0, 1, 4, max + 1, pts)))
+end
+]])
+    -- Two points at the map's one control point, wherever u is (window coordinates of a 32 x 32 frame).
+    assert.equal("8\t20.0\t24.0\t20.0\t24.0\n30\t30\t30 30\n"
+      .. "bad argument #5 to 'glMap1d' (the order must be 1 to GL_MAX_EVAL_ORDER (30), got 31)\n",
+      extras.output)
+  end)
+
   it("a NURBS surface with its knots out of order is GLU's own error at the line, not a crash", function()
     local err = must_fail([[
 function display()
@@ -1159,6 +1213,69 @@ end
 ]])
     assert.equal("extreme.lua:7: gluNurbsSurface: GLU reports decreasing knot sequence knot (GLU_NURBS_ERROR4)",
       err.message)
+  end)
+end)
+
+describe("Images at their limits", function()
+  it("a 1x1 texture covers a quad in its one texel; 16384 texels wide is GL's maximum, and a proxy says so as in C", function()
+    local frame, extras = must_render([[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, {10, 200, 30})
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+  glEnable(GL_TEXTURE_2D)
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+  glBegin(GL_QUADS) glTexCoord2f(0, 0) glVertex2f(-1, -1) glVertex2f(1, -1) glVertex2f(1, 1) glVertex2f(-1, 1) glEnd()
+  glDisable(GL_TEXTURE_2D)
+  local max = glGetIntegerv(GL_MAX_TEXTURE_SIZE)
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, max, max, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  local fits = glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH)
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, max * 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  local too_wide = glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH)
+  glBindTexture(GL_TEXTURE_1D, 2)
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, max, 0, GL_RGBA, GL_UNSIGNED_BYTE, string.rep("\1\2\3\4", max))
+  print(max, fits, too_wide, glGetTexLevelParameteriv(GL_TEXTURE_1D, 0, GL_TEXTURE_WIDTH))
+end
+]], {size = 8})
+    assert.equal(64, frame:count{color = {10, 200, 30}})
+    assert.equal("16384\t16384\t0\t16384\n", extras.output)
+  end)
+
+  it("a maximum-size 2D texture is refused by the memory budget before GL allocates its 1 GiB", function()
+    local err = must_fail("function display()\n  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16384, 16384, 0, GL_RGBA, "
+      .. "GL_UNSIGNED_BYTE, nil)\nend\n")
+    assert.matches("^extreme.lua:2: glTexImage2D: this texture level takes 1024 MiB of GL memory, more than the "
+      .. "script's memory budget has left", err.message)
+  end)
+
+  it("a 0x0 image needs no data, and nil is C's NULL for it", function()
+    local _, extras = must_render([[
+function display()
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  glDrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, "")
+  print(glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), #glReadPixels(0, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE))
+end
+]], {size = 4})
+    assert.equal("0\t0\n", extras.output)
+  end)
+
+  it("a 16384-wide glDrawPixels is clipped to the frame, each visible pixel where C puts it", function()
+    local frame = must_render([[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  local row = {}
+  for x = 0, 16383 do row[#row + 1] = string.char(x % 256, 255 - x % 256, 7) end
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+  glWindowPos2i(-16380, 0)
+  glDrawPixels(16384, 1, GL_RGB, GL_UNSIGNED_BYTE, table.concat(row))
+end
+]], {size = 8})
+    -- window x 0 is image column 16380: 16380 % 256 = 252
+    local function rgb(x) local r, g, b = frame:pixel(x, 0) return {r, g, b} end
+    assert.same({252, 3, 7}, rgb(0))
+    assert.same({255, 0, 7}, rgb(3))
+    assert.equal(4, frame:count{where = function(_, _, b) return b == 7 end})
   end)
 end)
 

@@ -49,6 +49,8 @@ local function body(c, suffix, v, gl_call)
       lines[#lines + 1] = ("  silent_color(L, \"%s\", %d, %s, %s, %s, %s);"):format(c.name, c.n, v[1], v[2], v[3], v[4] or "1")
     elseif c.base == "Normal" then
       lines[#lines + 1] = "  B->silent.normals_given = 1;"
+    elseif c.base == "TexCoord" then
+      lines[#lines + 1] = "  B->silent.texcoords_given = 1;"
     end
     -- Current colour, normal, texture coordinate and edge flag are state
     -- that outlives the draw, so they are set even inside a skipped draw.
@@ -110,7 +112,7 @@ function M.emit(reg, header, fail)
       end
       lines[#lines + 1] = body(c, suffix, v, ("%s(%s)"):format(c.name, table.concat(v, ", ")))
     end
-    if not (c.base == "Vertex" or c.base == "Normal") then lines[#lines + 1] = "  (void)B;" end
+    if not (c.base == "Vertex" or c.base == "Normal" or c.base == "TexCoord") then lines[#lines + 1] = "  (void)B;" end
     lines[#lines + 1] = "  return 0;"
     out[#out + 1] = ("\nstatic int l_%s(lua_State *L)\n{\n%s\n}"):format(c.name, table.concat(lines, "\n"))
     regs[#regs + 1] = ("  {\"%s\", l_%s},"):format(c.name, c.name)
