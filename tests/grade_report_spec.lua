@@ -139,3 +139,33 @@ describe("DIR/index.html in headless chromium", function()
     assert.is_true(ink > 1000, "dark pixels: " .. ink)
   end)
 end)
+
+describe("a class graded in shards with GNU parallel", function()
+  local dir
+  setup(function() dir = temp.dir() end)
+  teardown(function() os.execute("rm -rf " .. q(dir)) end)
+
+  it("merges 4 shards into the same summary.csv and index.html as one run", function()
+    local subs = {}
+    for i, n in ipairs({"ok_scaled", "ok_always", "bug_no_cull", "bug_no_blend", "bug_wrong_axis", "err_runtime",
+                        "ok_incr"}) do
+      subs[i] = q(CORPUS .. "/" .. n .. ".lua")
+    end
+    local common = ("%s grade --reference %s --size 64x64 --jobs 1 --quiet"):format(q(EXE), q(SOLUTION))
+    -- A script that errs is graded (score 0), so every run exits 0.
+    assert(os.execute(("%s --out %s %s"):format(common, q(dir .. "/one"), table.concat(subs, " "))))
+    local ok = os.execute(("cd %s && parallel --halt now,fail=1 -j 2 %s --shard {}/4 --out shard{} %s ::: 1 2 3 4 " ..
+      ">%s 2>&1"):format(q(dir), common, table.concat(subs, " "), q(dir .. "/parallel.log")))
+    assert.is_true(ok == true or ok == 0, read(dir .. "/parallel.log"))
+    local shard_rows = 0
+    for k = 1, 4 do
+      for _ in read(dir .. "/shard" .. k .. "/summary.csv"):gmatch("\n") do shard_rows = shard_rows + 1 end
+      shard_rows = shard_rows - 1
+    end
+    assert.are.equal(7, shard_rows)
+    assert(os.execute(("%s grade-merge %s/shard1 %s/shard2 %s/shard3 %s/shard4 --out %s/merged --quiet"):format(q(EXE),
+      q(dir), q(dir), q(dir), q(dir), q(dir))))
+    assert.are.equal(read(dir .. "/one/summary.csv"), read(dir .. "/merged/summary.csv"))
+    assert.are.equal(read(dir .. "/one/index.html"), read(dir .. "/merged/index.html"))
+  end)
+end)

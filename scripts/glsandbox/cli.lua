@@ -12,6 +12,7 @@ local commands = {
   watch = "glsandbox.watch",
   test = "glsandbox.test",
   grade = "glsandbox.grade",
+  ["grade-merge"] = "glsandbox.grade_merge",
   exec = "glsandbox.exec",
   -- Started by the live window, not listed for people.
   ["check-server"] = "glsandbox.check_server",
@@ -27,6 +28,8 @@ commands:
   test [PATH...]             run busted specs written with require "glsandbox"
   grade --reference REF.lua SUBMISSION... --out DIR
                              grade student variants of a lab
+  grade-merge DIR... [--out OUT]
+                             join shards graded with grade --shard K/N
   exec FILE [ARGS...]        run a trusted Lua program with require "glsandbox"
                              (benchmarks, an instructor's tooling)
   --version                  the backends built in, and the one in use

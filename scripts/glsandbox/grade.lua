@@ -37,6 +37,9 @@ local BATCHES_PER_WORKER = 4   -- so the last batches still spread over the work
 local PARTIAL = ".grade-answer.json"
 -- The script's text kept for the report's identical-submission groups.
 local MAX_SOURCE = 256 * 1024
+-- The run's title, for grade-merge to write the same report.
+local RUN_INFO = ".grade-run.json"
+M.RUN_INFO = RUN_INFO
 -- A worker's answer when it could not save a submission's result: the disk
 -- is at fault, not the submission, so nothing is graded again.
 local UNSAVED = "unsaved: "
@@ -83,6 +86,11 @@ by e-mail or uid, with the student's name from the metadata.
                            links (by default they are refused with the reason:
                            a link can point at any file on this machine, whose
                            text the results would then show the student)
+  --shard K/N              grade only the K-th of N slices of the class (every
+                           N-th submission from the K-th, in a fixed order), for
+                           a class spread over machines: run the N shards into
+                           N folders, then glsandbox grade-merge DIR... joins
+                           them into one report
   --quiet                  don't print the table
 
 Submissions always run sandboxed: grade has no --trusted.
@@ -108,6 +116,7 @@ M.spec = {
   ["--trusted"] = options.flag,
   ["--follow-links"] = options.flag,
   ["--quiet"] = options.flag,
+  ["--shard"] = options.text,
   ["--help"] = options.flag,
 }
 
@@ -231,6 +240,15 @@ function M.main(args)
   if not opts.reference then options.usage_error("grade: give the lab's solution with --reference REF.lua") end
   if not opts.out then options.usage_error("grade: give the output folder with --out DIR") end
   if #subs == 0 then options.usage_error("grade: give at least one SUBMISSION (a .lua file or a folder)") end
+  local shard_k, shard_n = 1, 1
+  if opts.shard then
+    local k, n = opts.shard:match("^(%d+)/(%d+)$")
+    k, n = tonumber(k), tonumber(n)
+    if not k or n < 1 or k < 1 or k > n then
+      options.usage_error("grade: --shard takes K/N with 1 <= K <= N, such as 2/4, not '" .. opts.shard .. "'")
+    end
+    shard_k, shard_n = k, n
+  end
   local format = opts.format or "json"
   local timeout = opts.timeout or M.DEFAULT_TIMEOUT
   local jobs = opts.jobs or cpu_count()
@@ -384,9 +402,21 @@ function M.main(args)
     if job.dir and lfs.attributes(e.origin, "mode") == "directory" then job.rel = job.rel .. "/" .. job.shown end
     resolved[i] = job
   end
+  -- Names are given over the whole class, so every shard names a
+  -- submission alike; then the shard keeps its slice.
+  for i, job in ipairs(resolved) do
+    job.order = i
+    job.name = files.unique(files.sanitize(job.raw_name), used)
+  end
+  if shard_n > 1 then
+    local slice = {}
+    for i, job in ipairs(resolved) do
+      if (i - 1) % shard_n == shard_k - 1 then slice[#slice + 1] = job end
+    end
+    resolved = slice
+  end
   for i, job in ipairs(resolved) do
     job.index = i
-    job.name = files.unique(files.sanitize(job.raw_name), used)
     jobs_by_index[i] = job
     local dir = out_dir .. "/" .. job.name
     local made, merr = files.make_dirs(dir)
@@ -408,7 +438,7 @@ function M.main(args)
   local function finish(job, res)
     res.status = status_of(res)
     job = jobs_by_index[job.index] or job
-    res.path, res.student, res.email = job.rel, job.student, job.email
+    res.path, res.student, res.email, res.order = job.rel, job.student, job.email, job.order
     if job.dir and job.script then
       local text = report.read_file(job.dir .. "/" .. job.script)
       if text and #text <= MAX_SOURCE then res.source = utf8_text.repair(text) end
@@ -502,6 +532,7 @@ function M.main(args)
     io.stderr:write("glsandbox grade: ", werr, "\n")
     return 3
   end
+  report.write_json(out_dir .. "/" .. RUN_INFO, {title = spec.title or "Class report"})
   local reported, rerr = class_report.write(out_dir, spec.title)
   if not reported then
     io.stderr:write("glsandbox grade: ", rerr, "\n")
