@@ -553,7 +553,8 @@ describe("glsandbox grade on awkward submissions", function()
       if e ~= "." and e ~= ".." then made[#made + 1] = e end
     end
     table.sort(made)
-    assert.are.same({"___", "_rf", "a", "alice", "ambiguous", "b", "b-2", "empty", "evil", "index.html", "missing",
+    assert.are.same({".grade-run.json", "___", "_rf", "a", "alice", "ambiguous", "b", "b-2", "empty", "evil",
+                     "index.html", "missing",
                      "nested",
                      "several", "summary.csv", "summary.csv-2", "we_ird___touch_pwned_"}, made)
     assert.are.equal("file", lfs.attributes(out .. "/summary.csv", "mode"))
