@@ -1077,8 +1077,8 @@
   X(GL_UNSIGNED_SHORT_1_15_REV_MESA, 0x8754, 0) \
   X(GL_ALPHA_BLEND_EQUATION_ATI, 0x883D, 0) \
   X(GL_ALL_CLIENT_ATTRIB_BITS, 0xFFFFFFFF, 0) \
-  X(GL_CLIP_DISTANCE6, 0x3006, K_CAP) \
-  X(GL_CLIP_DISTANCE7, 0x3007, K_CAP)
+  X(GL_CLIP_DISTANCE6, 0x3006, K_CAP | K_GET) \
+  X(GL_CLIP_DISTANCE7, 0x3007, K_CAP | K_GET)
 
 /* Indices into GL_ENUM_LIST sorted by value, ties in list order, for
  * the binary search of enum_find(). */

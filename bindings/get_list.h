@@ -9,7 +9,7 @@
 #ifndef GLSANDBOX_GET_LIST_H
 #define GLSANDBOX_GET_LIST_H
 
-/* X(NAME, value, count, type, counted_by): 305 names, gl.xml's GetPName group
+/* X(NAME, value, count, type, counted_by): 307 names, gl.xml's GetPName group
  * (GL 1.0-1.5) and bindings/generate/glget.lua's extra ones. count is how many
  * values glGet*v writes (the GL 1.5 specification's state tables); a name
  * whose count is another name's value (GL_COMPRESSED_TEXTURE_FORMATS) has
@@ -283,6 +283,8 @@
   X(GL_MAX_TEXTURE_LOD_BIAS, 0x84FD, 1, GET_FLOAT, 0) \
   X(GL_ARRAY_BUFFER_BINDING, 0x8894, 1, GET_INT, 0) \
   X(GL_ELEMENT_ARRAY_BUFFER_BINDING, 0x8895, 1, GET_INT, 0) \
+  X(GL_CLIP_DISTANCE6, 0x3006, 1, GET_BOOL, 0) \
+  X(GL_CLIP_DISTANCE7, 0x3007, 1, GET_BOOL, 0) \
   X(GL_BLEND_EQUATION, 0x8009, 1, GET_ENUM, 0) \
   X(GL_BLEND_EQUATION_ALPHA, 0x883D, 1, GET_ENUM, 0) \
   X(GL_CLIENT_ACTIVE_TEXTURE, 0x84E1, 1, GET_ENUM, 0) \

@@ -475,22 +475,22 @@ function glIsList(list) end
 -- {====== Reading state
 
 --- Reads state as booleans: one value, or a table of several.
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (307 in all)
 ---@return boolean|boolean[]
 function glGetBooleanv(pname) end
 
 --- Reads state in its own type: a boolean, an integer (an enum as its value) or a number; a table for several values.
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (307 in all)
 ---@return integer|number|boolean|table
 function glGetIntegerv(pname) end
 
 --- Reads state in its own type; a table for several values (a matrix is 16 numbers, column-major).
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (307 in all)
 ---@return number|boolean|table
 function glGetFloatv(pname) end
 
 --- Reads state in its own type, in double precision; a table for several values.
----@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (305 in all)
+---@param pname integer a state name for glGet: GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_STENCIL_TEST, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE, ... (307 in all)
 ---@return number|boolean|table
 function glGetDoublev(pname) end
 
@@ -5949,10 +5949,10 @@ GL_ALPHA_BLEND_EQUATION_ATI = 0x883D
 --- a GL constant
 GL_ALL_CLIENT_ATTRIB_BITS = 0xFFFFFFFF
 
---- a capability for glEnable/glDisable/glIsEnabled
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
 GL_CLIP_DISTANCE6 = 0x3006
 
---- a capability for glEnable/glDisable/glIsEnabled
+--- a capability for glEnable/glDisable/glIsEnabled; a state name for glGet
 GL_CLIP_DISTANCE7 = 0x3007
 
 --- a GLU constant, with <GL/glu.h>'s value

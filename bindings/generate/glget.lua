@@ -7,6 +7,8 @@ return {
   -- tables 6.5-6.33), each under the first name of its value, and the GL
   -- 2.0 blend equation name the sandbox has had since glBlendEquationSeparate.
   extra = {
+    -- Mesa's 7th and 8th clip planes, capabilities like GL_CLIP_PLANE0..5.
+    "GL_CLIP_DISTANCE6", "GL_CLIP_DISTANCE7",
     "GL_BLEND_EQUATION", "GL_BLEND_EQUATION_ALPHA",
     "GL_CLIENT_ACTIVE_TEXTURE", "GL_MAX_TEXTURE_UNITS",
     "GL_TRANSPOSE_MODELVIEW_MATRIX", "GL_TRANSPOSE_PROJECTION_MATRIX", "GL_TRANSPOSE_TEXTURE_MATRIX",
