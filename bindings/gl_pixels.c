@@ -209,9 +209,9 @@ static int l_glBitmap(lua_State *L)
   pixel_store_get(0, &ps);
   size_t bytes;
   const char *why;
-  if (pixel_extent(GL_COLOR_INDEX, GL_BITMAP, w, h, 1, 2, &ps, &bytes, &why) != 0) luaL_error(L, "%s", why);
   char what[96];
   snprintf(what, sizeof what, "a %ldx%ld bitmap", w, h);
+  if (pixel_extent(GL_COLOR_INDEX, GL_BITMAP, w, h, 1, 2, &ps, &bytes, &why) != 0) pixel_too_large(L, why, what, 0);
   const void *data = pixel_data_arg(L, 7, "glBitmap", GL_BITMAP, bytes, what);
   glBitmap((GLsizei)w, (GLsizei)h, xo, yo, xm, ym, data);
   gl_check(L, "glBitmap");

@@ -12,6 +12,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void pixel_store_get(int pack, PixelStore *ps)
@@ -99,11 +100,21 @@ int pixel_extent(GLenum format, GLenum type, long w, long h, long d, int dims, c
     total = (skip_images + d - 1) * row * rows + (ps->skip_rows + h - 1) * row + (ps->skip_pixels + w) * pixel;
   }
   if (total > (double)PIXEL_MAX_BYTES) {
-    *why = "the image is larger than glsandbox hands GL in one call (2 GiB)";
+    *why = "it takes more bytes than glsandbox hands GL in one call (2 GiB)";
     return -1;
   }
   *bytes = (size_t)total;
   return 0;
+}
+
+void pixel_too_large(lua_State *L, const char *why, const char *what, int pack)
+{
+  /* The running binding's name, as luaL_argerror finds it. */
+  lua_Debug ar;
+  const char *fn = lua_getstack(L, 0, &ar) && lua_getinfo(L, "n", &ar) && ar.name ? ar.name : "?";
+  luaL_error(L, "%s: %s: %s with the pixel-store state in force; check the sizes, and the %s row length, image "
+             "height and skips set with glPixelStorei", fn, what, why, pack ? "GL_PACK_*" : "GL_UNPACK_*");
+  abort();  /* luaL_error does not return */
 }
 
 size_t pixel_bytes_args(lua_State *L, int format_arg, int type_arg, long w, long h, long d, int dims, int pack,
@@ -120,8 +131,8 @@ size_t pixel_bytes_args(lua_State *L, int format_arg, int type_arg, long w, long
   pixel_store_get(pack, &ps);
   size_t bytes;
   const char *why;
-  if (pixel_extent(format, type, w, h, d, dims, &ps, &bytes, &why) != 0) luaL_error(L, "%s", why);
   pixel_describe(what, what_size, w, h, d, dims, format, type);
+  if (pixel_extent(format, type, w, h, d, dims, &ps, &bytes, &why) != 0) pixel_too_large(L, why, what, pack);
   return bytes;
 }
 

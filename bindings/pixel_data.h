@@ -60,6 +60,11 @@ void *pixel_out_buffer(lua_State *L, size_t n);
 size_t pixel_bytes_args(lua_State *L, int format_arg, int type_arg, long w, long h, long d, int dims, int pack,
                         char *what, size_t what_size);
 
+/* Raises pixel_extent's refusal (why) for the image described by what,
+ * naming the running binding and the GL_PACK_* (pack != 0) or GL_UNPACK_*
+ * state that may have made it large. */
+_Noreturn void pixel_too_large(lua_State *L, const char *why, const char *what, int pack);
+
 /* "a 64x64 GL_RGB GL_UNSIGNED_BYTE image" into buf. */
 const char *pixel_describe(char *buf, size_t size, long w, long h, long d, int dims, GLenum format, GLenum type);
 

@@ -71,3 +71,21 @@ describe("origin + size past the largest GLint", function()
     assert.truthy(R.sub:find("glTexSubImage2D: GL_INVALID_VALUE", 1, true), R.sub)
   end)
 end)
+
+describe("an image past the bytes one call hands GL", function()
+  it("is refused naming the call, the image and the pixel-store state to check", function()
+    local R = scene.state([[
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 2^30)
+  emit("tex", select(2, pcall(function() glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, "") end)))
+  emit("bitmap", select(2, pcall(function() glBitmap(64, 64, 0, 0, 0, 0, "") end)))
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0)
+  glPixelStorei(GL_PACK_SKIP_ROWS, 2^30)
+  emit("read", select(2, pcall(function() glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE) end)))
+]])
+    local tail = " takes more bytes than glsandbox hands GL in one call (2 GiB) with the pixel-store state in force; "
+      .. "check the sizes, and the %s row length, image height and skips set with glPixelStorei"
+    assert.equal("inline.lua:4: glTexImage2D: a 4x4 GL_RGBA GL_UNSIGNED_BYTE image: it" .. tail:format("GL_UNPACK_*"), R.tex)
+    assert.equal("inline.lua:5: glBitmap: a 64x64 bitmap: it" .. tail:format("GL_UNPACK_*"), R.bitmap)
+    assert.equal("inline.lua:8: glReadPixels: a 4x4 GL_RGBA GL_UNSIGNED_BYTE image: it" .. tail:format("GL_PACK_*"), R.read)
+  end)
+end)
