@@ -18,6 +18,7 @@
 #define GLUT_DOUBLE_BIT 2u
 #define GLUT_ALPHA_BIT 8u
 #define GLUT_MULTISAMPLE_BIT 128u
+#define GLUT_ACCUM_BIT 4u
 
 static Scene *scene_of(lua_State *L)
 {
@@ -498,7 +499,8 @@ static int open_surface(Scene *s)
   }
   /* GL keeps the surface outside the memory budget: charge it to its own
    * before GL allocates it. */
-  unsigned long long pixel_bytes = 4 + ((mode & (GLUT_DEPTH_BIT | GLUT_STENCIL_BIT)) ? 4 : 0);
+  unsigned long long pixel_bytes = 4 + ((mode & (GLUT_DEPTH_BIT | GLUT_STENCIL_BIT)) ? 4 : 0) +
+                                   ((mode & GLUT_ACCUM_BIT) ? 8 : 0);  /* 16 bits a channel */
   unsigned long long surface_bytes = (unsigned long long)(w * ss) * (unsigned long long)(h * ss) * pixel_bytes;
   if (surface_bytes > s->opt.budget.max_surface) {
     const ScriptPos *at = &B->window_size_pos;
@@ -508,7 +510,8 @@ static int open_surface(Scene *s)
     script_error_set(&s->err, "budget", from_script ? at->source : s->path, from_script ? at->line : 0,
                      "surface budget exceeded: a %lldx%lld GL surface%s with %s takes %llu MiB, more than the %zu MiB "
                      "allowed; ask for a smaller window, or raise the budget with --max-surface",
-                     w * ss, h * ss, sampled, pixel_bytes > 4 ? "colour and depth/stencil (8 bytes a pixel)"
+                     w * ss, h * ss, sampled, pixel_bytes > 8 ? "colour, accumulation and more (up to 16 bytes a pixel)"
+                     : pixel_bytes > 4 ? "colour and depth/stencil (8 bytes a pixel)"
                      : "colour only (4 bytes a pixel)", surface_bytes >> 20, s->opt.budget.max_surface >> 20);
     return -1;
   }
@@ -518,6 +521,7 @@ static int open_surface(Scene *s)
   s->spec.stencil_bits = (mode & GLUT_STENCIL_BIT) ? 8 : 0;
   s->spec.double_buffer = (mode & GLUT_DOUBLE_BIT) != 0;
   s->spec.alpha = (mode & GLUT_ALPHA_BIT) != 0;
+  s->spec.accum_bits = (mode & GLUT_ACCUM_BIT) ? 16 : 0;
   s->spec.allow_reuse = s->opt.reuse_context;
   char why[256];
   s->surface = surface_open(&s->spec, why, sizeof why);
@@ -546,6 +550,15 @@ static int open_surface(Scene *s)
    * the script believes smoothed. */
   bits = 0;
   if (mode & GLUT_MULTISAMPLE_BIT) glGetIntegerv(GL_SAMPLE_BUFFERS, &bits);
+  GLint accum = 0;
+  if (mode & GLUT_ACCUM_BIT) glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
+  if ((mode & GLUT_ACCUM_BIT) && accum == 0) {
+    char msg[300];
+    snprintf(msg, sizeof msg, "GLUT_ACCUM: the %s backend gives no accumulation buffer (GL_ACCUM_RED_BITS is 0), so "
+             "glAccum fails with GL_INVALID_OPERATION; render with the osmesa backend (--backend osmesa) for one",
+             surface_backend_name());
+    bind_warn_at(B, B->window_pos.line > 0 ? B->window_pos.source : s->path, B->window_pos.line, msg);
+  }
   if ((mode & GLUT_MULTISAMPLE_BIT) && bits == 0) {
     char msg[400];
     snprintf(msg, sizeof msg, "GLUT_MULTISAMPLE: the %s backend gives no multisample buffers (GL_SAMPLE_BUFFERS is 0), "

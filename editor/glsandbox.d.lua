@@ -2445,7 +2445,7 @@ function glFogCoorddv(v) end
 
 -- }======
 
--- {====== Fog, clip planes, stipple, points, multisample
+-- {====== Fog, clip planes, stipple, points, multisample, accumulation
 
 --- A fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, ...
 ---@param pname integer a fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_COLOR, GL_FOG_INDEX
@@ -2514,6 +2514,18 @@ function glPointParameteriv(pname, params) end
 ---@param value number
 ---@param invert boolean|integer GL_TRUE or GL_FALSE (1 and 0 work too)
 function glSampleCoverage(value, invert) end
+
+--- GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT or GL_ADD on the accumulation buffer (GLUT_ACCUM).
+---@param op integer
+---@param value number
+function glAccum(op, value) end
+
+--- The accumulation buffer's clear value.
+---@param red number
+---@param green number
+---@param blue number
+---@param alpha number
+function glClearAccum(red, green, blue, alpha) end
 
 -- }======
 

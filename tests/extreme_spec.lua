@@ -665,6 +665,8 @@ for _, e in ipairs{
   {"glPointParameterfv", {"i", "GL_POINT_DISTANCE_ATTENUATION"}, {"t", "{1.0, 0.0, 0.0}"}},
   {"glPointParameteriv", {"i", "GL_POINT_DISTANCE_ATTENUATION"}, {"t", "{1, 0, 0}"}},
   {"glSampleCoverage", {"f", "1.0"}, {"x", "GL_FALSE"}},
+  {"glAccum", {"i", "GL_LOAD"}, {"f", "1.0"}},
+  {"glClearAccum", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
 } do NUMERIC[#NUMERIC + 1] = e end
 for _, f in ipairs{{"glRasterPos%d%s", {2, 3, 4}}, {"glWindowPos%d%s", {2, 3}}, {"glMultiTexCoord%d%s", {1, 2, 3, 4}}} do
   for _, n in ipairs(f[2]) do

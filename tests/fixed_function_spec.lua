@@ -31,6 +31,7 @@ describe("the fixed-function twins", function()
     {"fog_teapots", "linear and GL_EXP2 fog over two rows of teapots"},
     {"clip_sphere", "two clip planes cutting a sphere, one set under a rotation and read back"},
     {"stipple", "line stipple patterns and factors, glPushAttrib(GL_LINE_BIT), a 128-byte polygon mask"},
+    {"accum_aa", "an antialiased scene from eight jittered passes averaged with glAccum"},
   } do
     local name, what = case[1], case[2]
     it(name .. ".lua (" .. what .. ") renders bit for bit what " .. name .. ".c renders", function()
@@ -223,6 +224,39 @@ describe("point parameters and multisample", function()
     end
     local R2 = scene.state([[ emit("buffers", glGetIntegerv(GL_SAMPLE_BUFFERS)) ]])
     assert.equal(0, R2.buffers)
+  end)
+end)
+
+-- }======
+
+-- {====== the accumulation buffer
+
+describe("the accumulation buffer", function()
+  it("exists only with GLUT_ACCUM: GL_ACCUM_*_BITS say so, and glAccum without it is GL's error at the line", function()
+    local R = scene.state([[
+  emit("bits", {glGetIntegerv(GL_ACCUM_RED_BITS), glGetIntegerv(GL_ACCUM_GREEN_BITS),
+                glGetIntegerv(GL_ACCUM_BLUE_BITS), glGetIntegerv(GL_ACCUM_ALPHA_BITS)})
+]])
+    assert.same({0, 0, 0, 0}, R.bits)
+    local err = scene.fail(scene.source("  glAccum(GL_LOAD, 1)"))
+    assert.matches("inline.lua:3: glAccum: GL_INVALID_OPERATION: there is no accumulation buffer; add GLUT_ACCUM",
+      err.message, 1, true)
+    local header = "glutInitDisplayMode(GLUT_RGB | GLUT_ACCUM)\n"
+    local A, _, extras = scene.state([[
+  emit("red", glGetIntegerv(GL_ACCUM_RED_BITS))
+  glClearAccum(0.25, 0.5, 0.75, 1)
+  glPushAttrib(GL_ACCUM_BUFFER_BIT) glClearAccum(0, 0, 0, 0) glPopAttrib()
+  emit("clear", glGetFloatv(GL_ACCUM_CLEAR_VALUE))
+]], {header = header})
+    if A.red == 0 then
+      -- A backend without accumulation buffers (EGL has none) says so.
+      assert.matches("GLUT_ACCUM: the %w+ backend gives no accumulation buffer", extras.warnings[1])
+    else
+      assert(A.red >= 16, "16 bits a channel")
+    end
+    assert.same({0.25, 0.5, 0.75, 1}, A.clear)
+    err = scene.fail(scene.source("  glAccum(GL_LESS, 1)", {header = header}))
+    assert.matches("not an accumulation operation", err.message, 1, true)
   end)
 end)
 

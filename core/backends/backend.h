@@ -14,6 +14,8 @@ typedef struct {
   int stencil_bits;  /* 0 unless the script asked for GLUT_STENCIL */
   int double_buffer; /* GLUT_DOUBLE; headless backends render to one buffer */
   int alpha;         /* GLUT_ALPHA */
+  int accum_bits;    /* per channel, 0 unless the script asked for GLUT_ACCUM; a backend without
+                      * accumulation buffers gives none (GL_ACCUM_RED_BITS then says 0) */
   /* The caller resets GL state itself (core/gl_defaults.c), so a backend
    * may hand back a context kept from an earlier surface with the same
    * buffers, and keep this one when it is closed. Backends may ignore it. */

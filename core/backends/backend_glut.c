@@ -82,6 +82,7 @@ static unsigned display_mode(const SurfaceSpec *spec)
   if (spec->depth_bits) mode |= GLUT_DEPTH;
   if (spec->stencil_bits) mode |= GLUT_STENCIL;
   if (spec->alpha) mode |= GLUT_ALPHA;
+  if (spec->accum_bits) mode |= GLUT_ACCUM;
   return mode;
 }
 

@@ -19,7 +19,7 @@ struct Surface {
   OSMesaContext ctx;
   unsigned char *pixels;
   int width, height;
-  int depth_bits, stencil_bits, alpha, reusable;
+  int depth_bits, stencil_bits, alpha, accum_bits, reusable;
 };
 
 /* One kept context: the grader renders the views of a submission one after
@@ -62,7 +62,7 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
     return NULL;
   }
   if (spec->allow_reuse && kept && kept->depth_bits == spec->depth_bits && kept->stencil_bits == spec->stencil_bits &&
-      kept->alpha == spec->alpha) {
+      kept->alpha == spec->alpha && kept->accum_bits == spec->accum_bits) {
     Surface *s = kept;
     kept = NULL;
     if (surface_resize(s, spec->width, spec->height, err, errlen) == 0) return s;
@@ -73,7 +73,7 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
     OSMESA_FORMAT, OSMESA_RGBA,
     OSMESA_DEPTH_BITS, spec->depth_bits,
     OSMESA_STENCIL_BITS, spec->stencil_bits,
-    OSMESA_ACCUM_BITS, 0,
+    OSMESA_ACCUM_BITS, spec->accum_bits,
     OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
     0
   };
@@ -92,6 +92,7 @@ Surface *surface_open(const SurfaceSpec *spec, char *err, size_t errlen)
   s->depth_bits = spec->depth_bits;
   s->stencil_bits = spec->stencil_bits;
   s->alpha = spec->alpha;
+  s->accum_bits = spec->accum_bits;
   s->reusable = spec->allow_reuse;
   if (surface_resize(s, spec->width, spec->height, err, errlen) != 0) {
     destroy(s);

@@ -62,9 +62,11 @@ local fog = {
   {"glPointParameterfv", "pname:integer params:number[]", "A point parameter from a table: GL_POINT_DISTANCE_ATTENUATION takes {a, b, c}."},
   {"glPointParameteriv", "pname:integer params:integer[]", "glPointParameterfv with integers."},
   {"glSampleCoverage", "value:number invert:boolean", "The multisample coverage mask's value (needs sample buffers)."},
+  {"glAccum", "op:integer value:number", "GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT or GL_ADD on the accumulation buffer (GLUT_ACCUM)."},
+  {"glClearAccum", "red:number green:number blue:number alpha:number", "The accumulation buffer's clear value."},
 }
 
 return {
   {"Per-vertex calls, every form", vertex},
-  {"Fog, clip planes, stipple, points, multisample", fog},
+  {"Fog, clip planes, stipple, points, multisample, accumulation", fog},
 }

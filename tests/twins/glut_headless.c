@@ -80,7 +80,7 @@ int glutCreateWindow(const char *title)
     OSMESA_FORMAT, OSMESA_RGBA,
     OSMESA_DEPTH_BITS, depth,
     OSMESA_STENCIL_BITS, stencil,
-    OSMESA_ACCUM_BITS, 0,
+    OSMESA_ACCUM_BITS, (display_mode & GLUT_ACCUM) ? 16 : 0,
     OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
     0
   };
