@@ -539,6 +539,13 @@ local backend_cmp = backends.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, 
 
 -- }======
 
+-- {====== 10: GLU's tessellator and NURBS against C (bench/glu.lua)
+
+say("GLU: tessellation and NURBS against C")
+local glu_lines = dofile("bench/glu.lua")
+
+-- }======
+
 -- {====== the report
 
 local total_s = gs.clock() - started
@@ -932,6 +939,15 @@ w("")
 w("## 9. Headless backends: OSMesa and EGL")
 w("")
 for _, line in ipairs(backend_cmp.lines) do w("%s", line) end
+w("")
+
+w("## 10. GLU: tessellation and NURBS against C")
+w("")
+w("The C twin and its Lua translation (tests/twins/tess and nurbs) link the same static libGLU; a frame's cost")
+w("is (time for 300 frames - time for 1) / 299, median of 5 rounds run interleaved, with min-max. The tessellator's")
+w("vertex and combine callbacks are Lua functions in glsandbox; the NURBS surface is GLU's C++ alone.")
+w("")
+for _, line in ipairs(glu_lines) do w("%s", line) end
 w("")
 
 local report = table.concat(L, "\n") .. "\n"
