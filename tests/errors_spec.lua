@@ -20,7 +20,7 @@ local function fails_with(source, message, opts)
 end
 
 local CAPS = "GL_ALPHA_TEST, GL_BLEND, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHT0, "
-  .. "GL_LIGHTING, GL_NORMALIZE, GL_POLYGON_OFFSET_FILL, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_TEXTURE_2D and 56 more"
+  .. "GL_LIGHTING, GL_NORMALIZE, GL_POLYGON_OFFSET_FILL, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_TEXTURE_2D and 58 more"
 
 describe("arguments", function()
   it("a wrong argument type names the call, the argument and what it takes", function()
