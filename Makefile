@@ -185,6 +185,7 @@ soak: all build/.deps-test
 bench: all
 	@sh .ci/ensure-debs $(BENCH_DEBS)
 	@build/glsandbox exec bench/run.lua
+	@build/glsandbox exec bench/textures.lua
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)/scripts/glsandbox
