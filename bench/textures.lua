@@ -28,7 +28,7 @@ local first, err = gs.render("bench/scenes/teximage_table.lua", {frames = 1})
 assert(first, err and err.message)
 first:save(TMP .. "/teximage.png")
 do
-  local src = assert(io.open("bench/scenes/teximage_picture.lua", "rb"))
+  local src = assert(io.open("bench/picture/teximage_picture.lua", "rb"))
   local dst = assert(io.open(TMP .. "/teximage_picture.lua", "wb"))
   dst:write(src:read("a"))
   src:close()

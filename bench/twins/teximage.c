@@ -1,5 +1,5 @@
 /* Twin of bench/scenes/teximage_table.lua and, with --picture, of
- * bench/scenes/teximage_picture.lua: every frame uploads a 512x512 RGBA
+ * bench/picture/teximage_picture.lua: every frame uploads a 512x512 RGBA
  * image with glTexImage2D and draws it on a quad filling the frame. The
  * image is made in code, or with --picture decoded by libpng from the PNG
  * named by TEXIMAGE_PNG (the file the picture scene loads). */

@@ -1,5 +1,6 @@
 -- Every frame uploads a 512x512 RGBA picture loaded with load_image (the
--- PNG beside the scene) and draws it on a quad filling the frame
+-- PNG beside the scene; bench/textures.lua puts both in its own folder)
+-- and draws it on a quad filling the frame
 -- (bench/twins/teximage.c --picture).
 local N = 512
 local picture = load_image("teximage.png")
