@@ -326,8 +326,11 @@ end
   end)
 
   it("stops at 20000 draws and says it was truncated", function()
+    -- The trace reads the framebuffer around each draw: 20001 of them take
+    -- about 4 s here, past the 10 s default under the sanitizers on a loaded
+    -- machine. The time is not what this tests.
     local frame = render("many.lua", "function display() for i = 1, 20001 do glRectf(-1, -1, 1, 1) end end",
-                         {trace = true, size = 4})
+                         {trace = true, size = 4, max_seconds = 120})
     local t = frame:trace()
     assert.same({20000, true}, {#t.draws, t.truncated})
   end)
