@@ -876,3 +876,52 @@ submission_102:
     assert.are.equal(8, results(out, "frank").score)
   end)
 end)
+
+describe("the PrairieLearn question folder, run as PrairieLearn's external grader runs it", function()
+  local QUESTION = ROOT .. "/examples/reflection/prairielearn"
+  local root
+  setup(function()
+    -- The files where PrairieLearn puts them, under a root of our own.
+    root = tmpdir()
+    os.execute(("mkdir -p %s/grade/student %s/grade/results && cp -rL %s/tests %s/grade/tests"):format(q(root),
+      q(root), q(QUESTION), q(root)))
+    write(root .. "/grade/student/lab.lua", read(CORPUS .. "/bug_no_cull.lua"))
+  end)
+  teardown(function() rm_rf(root) end)
+
+  it("declares an external grader whose entrypoint is in the tests folder", function()
+    local info = json.decode(read(QUESTION .. "/info.json"))
+    assert.are.equal("External", info.gradingMethod)
+    assert.is_true(info.externalGradingOptions.enabled)
+    assert.are.equal("/grade/tests/run.sh", info.externalGradingOptions.entrypoint)
+    assert.is_true(find(read(QUESTION .. "/question.html"), '<pl-file-editor file-name="lab.lua"'))
+    assert.is_true(find(read(QUESTION .. "/question.html"), "<pl-external-grader-results>"))
+  end)
+
+  it("writes /grade/results/results.json as PrairieLearn's schema has it", function()
+    local code, _, err = sh(("GRADE_ROOT=%s GLSANDBOX=%s sh %s"):format(q(root .. "/grade"), q(EXE),
+      q(root .. "/grade/tests/run.sh")))
+    assert.are.equal(0, code, err)
+    local r = json.decode(read(root .. "/grade/results/results.json"))
+    assert.are.equal("boolean", type(r.gradable))
+    assert.is_true(r.gradable)
+    assert.is_true(math.abs(r.score - 16 / 19) < 1e-9, tostring(r.score))
+    assert.are.equal("string", type(r.message))
+    assert.are.equal(18, #r.tests)
+    local images = 0
+    for _, t in ipairs(r.tests) do
+      assert.are.equal("string", type(t.name))
+      assert.are.equal("number", type(t.points))
+      assert.are.equal("number", type(t.max_points))
+      assert.is_true(t.points >= 0 and t.points <= t.max_points)
+      assert.are.equal("string", type(t.message))
+      for _, img in ipairs(t.images or {}) do
+        images = images + 1
+        assert.are.equal("string", type(img.label))
+        assert.is_truthy(img.url:match("^data:image/png;base64,"))
+      end
+    end
+    assert.is_true(images > 0)
+    assert.is_true(find(r.message, "draws the floor with culling off"))
+  end)
+end)
