@@ -252,9 +252,10 @@ describe("a write that fails is reported with the system's reason", function()
     assert.are.same({
       "glsandbox grade: cannot write " .. out .. "/ok_scaled/.grade-answer.json: File too large",
       "glsandbox grade: cannot write " .. out .. "/ok_scaled/results.json: File too large",
+      "glsandbox grade: cannot write " .. out .. "/index.html: File too large",
       "glsandbox grade: the grader failed on 1 submission (see above); their results may be wrong",
     }, lines(err))
-    assert.are.same({"ok_scaled", "summary.csv"}, entries(out))
+    assert.are.same({".grade-run.json", "ok_scaled", "summary.csv"}, entries(out))
     assert.are.same({}, entries(out .. "/ok_scaled"))
   end)
 end)

@@ -205,9 +205,10 @@ local function write_result(out_dir, res, format)
   local dir = out_dir .. "/" .. res.name
   local ok, err = files.make_dirs(dir)
   if not ok then return nil, err end
-  ok, err = report.write_json(dir .. "/" .. class_report.RESULT, formats.json(res))
+  -- The student's answer first: on a full disk it is the one that matters.
+  ok, err = report.write_json(dir .. "/results.json", formats[format](res))
   if not ok then return nil, err end
-  return report.write_json(dir .. "/results.json", formats[format](res))
+  return report.write_json(dir .. "/" .. class_report.RESULT, formats.json(res))
 end
 
 local function shorten(s, n)
@@ -533,11 +534,10 @@ function M.main(args)
     return 3
   end
   report.write_json(out_dir .. "/" .. RUN_INFO, {title = spec.title or "Class report"})
+  -- The class report is the instructor's: a failure to write it is told
+  -- and counted, after the students' results.
   local reported, rerr = class_report.write(out_dir, spec.title)
-  if not reported then
-    io.stderr:write("glsandbox grade: ", rerr, "\n")
-    return 3
-  end
+  if not reported then io.stderr:write("glsandbox grade: ", rerr, "\n") end
   if kept + replaced > 0 then
     io.write(("merged into the earlier %s/summary.csv: %d regraded (their rows replaced), %d new, %d kept as they " ..
       "were\n"):format(out_dir, replaced, #rows - replaced, kept))
@@ -545,6 +545,7 @@ function M.main(args)
   if not opts.quiet then print_table(results, gs.clock() - started, out_dir) end
   local failures = 0
   for _ in pairs(broken) do failures = failures + 1 end
+  if not reported and failures == 0 then return 3 end
   if failures > 0 then
     io.stderr:write(("glsandbox grade: the grader failed on %d submission%s (see above); their results may be wrong\n")
       :format(failures, failures == 1 and "" or "s"))
