@@ -776,8 +776,8 @@ static int l_glTexCoord1s(lua_State *L)
 {
   BindState *B = vertex_call(L, 1, "glTexCoord1s");
   GLshort a1 = arg_s(L, 1);
+  B->silent.texcoords_given = 1;
   glTexCoord1s(a1);
-  (void)B;
   return 0;
 }
 
@@ -786,8 +786,8 @@ static int l_glTexCoord1sv(lua_State *L)
   BindState *B = vector_call(L, 1, "glTexCoord1sv");
   GLshort v[1];
   VECTOR_READ(s, v, 1)
+  B->silent.texcoords_given = 1;
   glTexCoord1sv(v);
-  (void)B;
   return 0;
 }
 
@@ -795,8 +795,8 @@ static int l_glTexCoord1i(lua_State *L)
 {
   BindState *B = vertex_call(L, 1, "glTexCoord1i");
   GLint a1 = arg_i(L, 1);
+  B->silent.texcoords_given = 1;
   glTexCoord1i(a1);
-  (void)B;
   return 0;
 }
 
@@ -805,8 +805,8 @@ static int l_glTexCoord1iv(lua_State *L)
   BindState *B = vector_call(L, 1, "glTexCoord1iv");
   GLint v[1];
   VECTOR_READ(i, v, 1)
+  B->silent.texcoords_given = 1;
   glTexCoord1iv(v);
-  (void)B;
   return 0;
 }
 
@@ -814,8 +814,8 @@ static int l_glTexCoord1f(lua_State *L)
 {
   BindState *B = vertex_call(L, 1, "glTexCoord1f");
   GLfloat a1 = arg_f(L, 1);
+  B->silent.texcoords_given = 1;
   glTexCoord1f(a1);
-  (void)B;
   return 0;
 }
 
@@ -824,8 +824,8 @@ static int l_glTexCoord1fv(lua_State *L)
   BindState *B = vector_call(L, 1, "glTexCoord1fv");
   GLfloat v[1];
   VECTOR_READ(f, v, 1)
+  B->silent.texcoords_given = 1;
   glTexCoord1fv(v);
-  (void)B;
   return 0;
 }
 
@@ -833,8 +833,8 @@ static int l_glTexCoord1d(lua_State *L)
 {
   BindState *B = vertex_call(L, 1, "glTexCoord1d");
   GLdouble a1 = arg_d(L, 1);
+  B->silent.texcoords_given = 1;
   glTexCoord1d(a1);
-  (void)B;
   return 0;
 }
 
@@ -843,8 +843,8 @@ static int l_glTexCoord1dv(lua_State *L)
   BindState *B = vector_call(L, 1, "glTexCoord1dv");
   GLdouble v[1];
   VECTOR_READ(d, v, 1)
+  B->silent.texcoords_given = 1;
   glTexCoord1dv(v);
-  (void)B;
   return 0;
 }
 
@@ -853,8 +853,8 @@ static int l_glTexCoord2s(lua_State *L)
   BindState *B = vertex_call(L, 2, "glTexCoord2s");
   GLshort a1 = arg_s(L, 1);
   GLshort a2 = arg_s(L, 2);
+  B->silent.texcoords_given = 1;
   glTexCoord2s(a1, a2);
-  (void)B;
   return 0;
 }
 
@@ -863,8 +863,8 @@ static int l_glTexCoord2sv(lua_State *L)
   BindState *B = vector_call(L, 2, "glTexCoord2sv");
   GLshort v[2];
   VECTOR_READ(s, v, 2)
+  B->silent.texcoords_given = 1;
   glTexCoord2sv(v);
-  (void)B;
   return 0;
 }
 
@@ -873,8 +873,8 @@ static int l_glTexCoord2i(lua_State *L)
   BindState *B = vertex_call(L, 2, "glTexCoord2i");
   GLint a1 = arg_i(L, 1);
   GLint a2 = arg_i(L, 2);
+  B->silent.texcoords_given = 1;
   glTexCoord2i(a1, a2);
-  (void)B;
   return 0;
 }
 
@@ -883,8 +883,8 @@ static int l_glTexCoord2iv(lua_State *L)
   BindState *B = vector_call(L, 2, "glTexCoord2iv");
   GLint v[2];
   VECTOR_READ(i, v, 2)
+  B->silent.texcoords_given = 1;
   glTexCoord2iv(v);
-  (void)B;
   return 0;
 }
 
@@ -893,8 +893,8 @@ static int l_glTexCoord2f(lua_State *L)
   BindState *B = vertex_call(L, 2, "glTexCoord2f");
   GLfloat a1 = arg_f(L, 1);
   GLfloat a2 = arg_f(L, 2);
+  B->silent.texcoords_given = 1;
   glTexCoord2f(a1, a2);
-  (void)B;
   return 0;
 }
 
@@ -903,8 +903,8 @@ static int l_glTexCoord2fv(lua_State *L)
   BindState *B = vector_call(L, 2, "glTexCoord2fv");
   GLfloat v[2];
   VECTOR_READ(f, v, 2)
+  B->silent.texcoords_given = 1;
   glTexCoord2fv(v);
-  (void)B;
   return 0;
 }
 
@@ -913,8 +913,8 @@ static int l_glTexCoord2d(lua_State *L)
   BindState *B = vertex_call(L, 2, "glTexCoord2d");
   GLdouble a1 = arg_d(L, 1);
   GLdouble a2 = arg_d(L, 2);
+  B->silent.texcoords_given = 1;
   glTexCoord2d(a1, a2);
-  (void)B;
   return 0;
 }
 
@@ -923,8 +923,8 @@ static int l_glTexCoord2dv(lua_State *L)
   BindState *B = vector_call(L, 2, "glTexCoord2dv");
   GLdouble v[2];
   VECTOR_READ(d, v, 2)
+  B->silent.texcoords_given = 1;
   glTexCoord2dv(v);
-  (void)B;
   return 0;
 }
 
@@ -934,8 +934,8 @@ static int l_glTexCoord3s(lua_State *L)
   GLshort a1 = arg_s(L, 1);
   GLshort a2 = arg_s(L, 2);
   GLshort a3 = arg_s(L, 3);
+  B->silent.texcoords_given = 1;
   glTexCoord3s(a1, a2, a3);
-  (void)B;
   return 0;
 }
 
@@ -944,8 +944,8 @@ static int l_glTexCoord3sv(lua_State *L)
   BindState *B = vector_call(L, 3, "glTexCoord3sv");
   GLshort v[3];
   VECTOR_READ(s, v, 3)
+  B->silent.texcoords_given = 1;
   glTexCoord3sv(v);
-  (void)B;
   return 0;
 }
 
@@ -955,8 +955,8 @@ static int l_glTexCoord3i(lua_State *L)
   GLint a1 = arg_i(L, 1);
   GLint a2 = arg_i(L, 2);
   GLint a3 = arg_i(L, 3);
+  B->silent.texcoords_given = 1;
   glTexCoord3i(a1, a2, a3);
-  (void)B;
   return 0;
 }
 
@@ -965,8 +965,8 @@ static int l_glTexCoord3iv(lua_State *L)
   BindState *B = vector_call(L, 3, "glTexCoord3iv");
   GLint v[3];
   VECTOR_READ(i, v, 3)
+  B->silent.texcoords_given = 1;
   glTexCoord3iv(v);
-  (void)B;
   return 0;
 }
 
@@ -976,8 +976,8 @@ static int l_glTexCoord3f(lua_State *L)
   GLfloat a1 = arg_f(L, 1);
   GLfloat a2 = arg_f(L, 2);
   GLfloat a3 = arg_f(L, 3);
+  B->silent.texcoords_given = 1;
   glTexCoord3f(a1, a2, a3);
-  (void)B;
   return 0;
 }
 
@@ -986,8 +986,8 @@ static int l_glTexCoord3fv(lua_State *L)
   BindState *B = vector_call(L, 3, "glTexCoord3fv");
   GLfloat v[3];
   VECTOR_READ(f, v, 3)
+  B->silent.texcoords_given = 1;
   glTexCoord3fv(v);
-  (void)B;
   return 0;
 }
 
@@ -997,8 +997,8 @@ static int l_glTexCoord3d(lua_State *L)
   GLdouble a1 = arg_d(L, 1);
   GLdouble a2 = arg_d(L, 2);
   GLdouble a3 = arg_d(L, 3);
+  B->silent.texcoords_given = 1;
   glTexCoord3d(a1, a2, a3);
-  (void)B;
   return 0;
 }
 
@@ -1007,8 +1007,8 @@ static int l_glTexCoord3dv(lua_State *L)
   BindState *B = vector_call(L, 3, "glTexCoord3dv");
   GLdouble v[3];
   VECTOR_READ(d, v, 3)
+  B->silent.texcoords_given = 1;
   glTexCoord3dv(v);
-  (void)B;
   return 0;
 }
 
@@ -1019,8 +1019,8 @@ static int l_glTexCoord4s(lua_State *L)
   GLshort a2 = arg_s(L, 2);
   GLshort a3 = arg_s(L, 3);
   GLshort a4 = arg_s(L, 4);
+  B->silent.texcoords_given = 1;
   glTexCoord4s(a1, a2, a3, a4);
-  (void)B;
   return 0;
 }
 
@@ -1029,8 +1029,8 @@ static int l_glTexCoord4sv(lua_State *L)
   BindState *B = vector_call(L, 4, "glTexCoord4sv");
   GLshort v[4];
   VECTOR_READ(s, v, 4)
+  B->silent.texcoords_given = 1;
   glTexCoord4sv(v);
-  (void)B;
   return 0;
 }
 
@@ -1041,8 +1041,8 @@ static int l_glTexCoord4i(lua_State *L)
   GLint a2 = arg_i(L, 2);
   GLint a3 = arg_i(L, 3);
   GLint a4 = arg_i(L, 4);
+  B->silent.texcoords_given = 1;
   glTexCoord4i(a1, a2, a3, a4);
-  (void)B;
   return 0;
 }
 
@@ -1051,8 +1051,8 @@ static int l_glTexCoord4iv(lua_State *L)
   BindState *B = vector_call(L, 4, "glTexCoord4iv");
   GLint v[4];
   VECTOR_READ(i, v, 4)
+  B->silent.texcoords_given = 1;
   glTexCoord4iv(v);
-  (void)B;
   return 0;
 }
 
@@ -1063,8 +1063,8 @@ static int l_glTexCoord4f(lua_State *L)
   GLfloat a2 = arg_f(L, 2);
   GLfloat a3 = arg_f(L, 3);
   GLfloat a4 = arg_f(L, 4);
+  B->silent.texcoords_given = 1;
   glTexCoord4f(a1, a2, a3, a4);
-  (void)B;
   return 0;
 }
 
@@ -1073,8 +1073,8 @@ static int l_glTexCoord4fv(lua_State *L)
   BindState *B = vector_call(L, 4, "glTexCoord4fv");
   GLfloat v[4];
   VECTOR_READ(f, v, 4)
+  B->silent.texcoords_given = 1;
   glTexCoord4fv(v);
-  (void)B;
   return 0;
 }
 
@@ -1085,8 +1085,8 @@ static int l_glTexCoord4d(lua_State *L)
   GLdouble a2 = arg_d(L, 2);
   GLdouble a3 = arg_d(L, 3);
   GLdouble a4 = arg_d(L, 4);
+  B->silent.texcoords_given = 1;
   glTexCoord4d(a1, a2, a3, a4);
-  (void)B;
   return 0;
 }
 
@@ -1095,7 +1095,45 @@ static int l_glTexCoord4dv(lua_State *L)
   BindState *B = vector_call(L, 4, "glTexCoord4dv");
   GLdouble v[4];
   VECTOR_READ(d, v, 4)
+  B->silent.texcoords_given = 1;
   glTexCoord4dv(v);
+  return 0;
+}
+
+static int l_glFogCoordf(lua_State *L)
+{
+  BindState *B = vertex_call(L, 1, "glFogCoordf");
+  GLfloat a1 = arg_f(L, 1);
+  glFogCoordf(a1);
+  (void)B;
+  return 0;
+}
+
+static int l_glFogCoordfv(lua_State *L)
+{
+  BindState *B = vector_call(L, 1, "glFogCoordfv");
+  GLfloat v[1];
+  VECTOR_READ(f, v, 1)
+  glFogCoordfv(v);
+  (void)B;
+  return 0;
+}
+
+static int l_glFogCoordd(lua_State *L)
+{
+  BindState *B = vertex_call(L, 1, "glFogCoordd");
+  GLdouble a1 = arg_d(L, 1);
+  glFogCoordd(a1);
+  (void)B;
+  return 0;
+}
+
+static int l_glFogCoorddv(lua_State *L)
+{
+  BindState *B = vector_call(L, 1, "glFogCoorddv");
+  GLdouble v[1];
+  VECTOR_READ(d, v, 1)
+  glFogCoorddv(v);
   (void)B;
   return 0;
 }
@@ -1218,6 +1256,10 @@ static const luaL_Reg vertex_funcs[] = {
   {"glTexCoord4fv", l_glTexCoord4fv},
   {"glTexCoord4d", l_glTexCoord4d},
   {"glTexCoord4dv", l_glTexCoord4dv},
+  {"glFogCoordf", l_glFogCoordf},
+  {"glFogCoordfv", l_glFogCoordfv},
+  {"glFogCoordd", l_glFogCoordd},
+  {"glFogCoorddv", l_glFogCoorddv},
   {"glEdgeFlag", l_glEdgeFlag},
   {"glEdgeFlagv", l_glEdgeFlagv},
   {NULL, NULL}

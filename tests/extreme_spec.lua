@@ -400,14 +400,6 @@ local NUMERIC = {
   {"glClearColor", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
   {"glClearDepth", {"f", "1.0"}},
   {"glClearStencil", {"i", "0"}},
-  {"glColor3d", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor3f", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor3fv", {"t", "{0.5, 0.5, 0.5}"}},
-  {"glColor3ub", {"i", "1"}, {"i", "1"}, {"i", "1"}},
-  {"glColor4d", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor4f", {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}, {"f", "0.5"}},
-  {"glColor4fv", {"t", "{0.5, 0.5, 0.5, 0.5}"}},
-  {"glColor4ub", {"i", "1"}, {"i", "1"}, {"i", "1"}, {"i", "1"}},
   {"glColorMaterial", {"i", "GL_FRONT"}, {"i", "GL_DIFFUSE"}},
   {"glCullFace", {"i", "GL_BACK"}},
   {"glDeleteLists", {"i", "1"}, {"i", "1"}},
@@ -442,9 +434,6 @@ local NUMERIC = {
   {"glMultMatrixd", {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}},
   {"glMultMatrixf", {"t", "{1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}"}},
   {"glNewList", {"i", "1"}, {"i", "GL_COMPILE"}},
-  {"glNormal3d", {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
-  {"glNormal3f", {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
-  {"glNormal3fv", {"t", "{0.0, 1.0, 0.0}"}},
   {"glOrtho", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"glPointSize", {"f", "1.0"}},
   {"glPolygonMode", {"i", "GL_FRONT_AND_BACK"}, {"i", "GL_FILL"}},
@@ -467,29 +456,39 @@ local NUMERIC = {
   {"glStencilFunc", {"i", "GL_ALWAYS"}, {"i", "0"}, {"i", "255"}},
   {"glStencilMask", {"i", "255"}},
   {"glStencilOp", {"i", "GL_KEEP"}, {"i", "GL_KEEP"}, {"i", "GL_KEEP"}},
-  {"glTexCoord1f", {"f", "0.0"}},
-  {"glTexCoord2d", {"f", "0.0"}, {"f", "0.0"}},
-  {"glTexCoord2f", {"f", "0.0"}, {"f", "0.0"}},
-  {"glTexCoord3f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glTexCoord4f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "1.0"}},
   {"glTranslated", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
   {"glTranslatef", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex2d", {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex2f", {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex2fv", {"t", "{0.0, 0.0}"}},
-  {"glVertex2i", {"i", "0"}, {"i", "0"}},
-  {"glVertex3d", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex3f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
-  {"glVertex3fv", {"t", "{0.0, 0.0, 0.0}"}},
-  {"glVertex3i", {"i", "0"}, {"i", "0"}, {"i", "0"}},
-  {"glVertex4d", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "1.0"}},
-  {"glVertex4f", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "1.0"}},
   {"glViewport", {"i", "0"}, {"i", "0"}, {"i", "16"}, {"i", "16"}},
   {"gluLookAt", {"f", "0.0"}, {"f", "2.0"}, {"f", "5.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"},
                 {"f", "0.0"}, {"f", "1.0"}, {"f", "0.0"}},
   {"gluOrtho2D", {"f", "-1.0"}, {"f", "1.0"}, {"f", "-1.0"}, {"f", "1.0"}},
   {"gluPerspective", {"f", "45.0"}, {"f", "1.0"}, {"f", "0.1"}, {"f", "10.0"}},
   {"gluErrorString", {"i", "GLU_INVALID_ENUM"}},
+  {"glMap1f", {"i", "GL_MAP1_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"t", "{0.0, 0, 0, 1, 1, 1}"}},
+  {"glMap1d", {"i", "GL_MAP1_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"t", "{0.0, 0, 0, 1, 1, 1}"}},
+  {"glMap2f", {"i", "GL_MAP2_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "6"}, {"i", "2"},
+             {"t", "{0.0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3}"}},
+  {"glMap2d", {"i", "GL_MAP2_VERTEX_3"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "3"}, {"i", "2"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "6"}, {"i", "2"},
+             {"t", "{0.0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3}"}},
+  {"glMapGrid1f", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid1d", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid2f", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glMapGrid2d", {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}, {"i", "4"}, {"f", "0.0"}, {"f", "1.0"}},
+  {"glEvalCoord1f", {"f", "0.5"}},
+  {"glEvalCoord1d", {"f", "0.5"}},
+  {"glEvalCoord2f", {"f", "0.5"}, {"f", "0.5"}},
+  {"glEvalCoord2d", {"f", "0.5"}, {"f", "0.5"}},
+  {"glEvalCoord1fv", {"t", "{0.5, 0}"}},
+  {"glEvalCoord1dv", {"t", "{0.5, 0}"}},
+  {"glEvalCoord2fv", {"t", "{0.5, 0.5}"}},
+  {"glEvalCoord2dv", {"t", "{0.5, 0.5}"}},
+  {"glEvalPoint1", {"i", "1"}},
+  {"glEvalPoint2", {"i", "1"}, {"i", "1"}},
+  {"glEvalMesh1", {"i", "GL_LINE"}, {"i", "0"}, {"i", "4"}},
+  {"glEvalMesh2", {"i", "GL_FILL"}, {"i", "0"}, {"i", "4"}, {"i", "0"}, {"i", "4"}},
+  {"glGetMapfv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
+  {"glGetMapdv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
+  {"glGetMapiv", {"i", "GL_MAP1_VERTEX_3"}, {"i", "GL_ORDER"}},
   {"gluNurbsCallback", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_NURBS_ERROR"}, {"x", "nil"}},
   {"gluNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}, {"f", "25.0"}},
   {"gluGetNurbsProperty", {"x", "gluNewNurbsRenderer()"}, {"i", "GLU_SAMPLING_TOLERANCE"}},
@@ -628,6 +627,47 @@ for _, p in ipairs{{"TexParameter", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "G
     NUMERIC[#NUMERIC + 1] = {"glGet" .. p[1] .. t .. "v", {"i", p[2]}, {"i", p[3]}}
   end
 end
+-- The per-vertex families (bindings/gl_vertex.c), every count and type.
+for _, f in ipairs{{"Vertex", {2, 3, 4}, "sifd"}, {"Color", {3, 4}, "bsifd", {"ub", "us", "ui"}},
+                   {"Normal", {3}, "bsifd"}, {"TexCoord", {1, 2, 3, 4}, "sifd"}} do
+  local types = {}
+  for t in f[3]:gmatch(".") do types[#types + 1] = t end
+  for _, t in ipairs(f[4] or {}) do types[#types + 1] = t end
+  for _, n in ipairs(f[2]) do
+    for _, t in ipairs(types) do
+      local kind = (t == "f" or t == "d") and "f" or "i"
+      local name = ("gl%s%d%s"):format(f[1], n, t)
+      local args, values = {name}, {}
+      for i = 1, n do
+        args[#args + 1] = {kind, kind == "i" and "1" or "0.5"}
+        values[i] = kind == "i" and "1" or "0.5"
+      end
+      NUMERIC[#NUMERIC + 1] = args
+      NUMERIC[#NUMERIC + 1] = {name .. "v", {n > 1 and "t" or "x", "{" .. table.concat(values, ", ") .. "}"}}
+    end
+  end
+end
+for _, t in ipairs{"f", "d"} do
+  NUMERIC[#NUMERIC + 1] = {"glFogCoord" .. t, {"f", "1.0"}}
+  NUMERIC[#NUMERIC + 1] = {"glFogCoord" .. t .. "v", {"x", "{1.0}"}}
+end
+for _, e in ipairs{
+  {"glClipPlane", {"i", "GL_CLIP_PLANE0"}, {"t", "{0.0, 0.0, 0.0, 0.0}"}},
+  {"glGetClipPlane", {"i", "GL_CLIP_PLANE0"}},
+  {"glFogf", {"i", "GL_FOG_DENSITY"}, {"f", "1.0"}},
+  {"glFogi", {"i", "GL_FOG_MODE"}, {"i", "GL_LINEAR"}},
+  {"glFogfv", {"i", "GL_FOG_COLOR"}, {"t", "{0.0, 0.0, 0.0, 0.0}"}},
+  {"glFogiv", {"i", "GL_FOG_COLOR"}, {"t", "{0, 0, 0, 0}"}},
+  {"glLineStipple", {"i", "1"}, {"i", "1"}},
+  {"glPolygonStipple", {"x", "string.rep('a', 128)"}},
+  {"glPointParameterf", {"i", "GL_POINT_SIZE_MIN"}, {"f", "1.0"}},
+  {"glPointParameteri", {"i", "GL_POINT_SIZE_MIN"}, {"i", "1"}},
+  {"glPointParameterfv", {"i", "GL_POINT_DISTANCE_ATTENUATION"}, {"t", "{1.0, 0.0, 0.0}"}},
+  {"glPointParameteriv", {"i", "GL_POINT_DISTANCE_ATTENUATION"}, {"t", "{1, 0, 0}"}},
+  {"glSampleCoverage", {"f", "1.0"}, {"x", "GL_FALSE"}},
+  {"glAccum", {"i", "GL_LOAD"}, {"f", "1.0"}},
+  {"glClearAccum", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
+} do NUMERIC[#NUMERIC + 1] = e end
 for _, f in ipairs{{"glRasterPos%d%s", {2, 3, 4}}, {"glWindowPos%d%s", {2, 3}}, {"glMultiTexCoord%d%s", {1, 2, 3, 4}}} do
   for _, n in ipairs(f[2]) do
     for t in ("sifd"):gmatch(".") do
@@ -662,6 +702,7 @@ local NOT_NUMERIC = {
   glutSolidDodecahedron = true, glutWireDodecahedron = true, glutSolidIcosahedron = true, glutWireIcosahedron = true,
   glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
   gluNewQuadric = true, gluDeleteQuadric = true, gluQuadricTexture = "a boolean",
+  glEdgeFlag = "a boolean", glEdgeFlagv = "a table of a boolean", glGetPolygonStipple = true,
   glInitNames = true, glPopName = true,
   -- A font and a string: no number.
   glutBitmapString = true, glutBitmapLength = true, glutBitmapHeight = true, glutStrokeString = true,
@@ -1131,6 +1172,35 @@ end
       err.message)
   end)
 
+  it("glMap with order 1 is a constant map, and with GL_MAX_EVAL_ORDER one past it is refused at the argument", function()
+    local _, extras = must_render([[
+function display()
+  glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 1, {{0.25, 0.5, 0}})
+  glEnable(GL_MAP1_VERTEX_3)
+  glFeedbackBuffer(64, GL_3D)
+  glRenderMode(GL_FEEDBACK)
+  glBegin(GL_POINTS) glEvalCoord1f(0) glEvalCoord1f(0.9) glEnd()
+  local n, v = glRenderMode(GL_RENDER)
+  print(n, v[2], v[3], v[6], v[7])
+  local max = glGetIntegerv(GL_MAX_EVAL_ORDER)
+  local pts = {}
+  for i = 1, max do pts[i] = {math.cos(i), math.sin(i), 0, 1} end
+  glMap1d(GL_MAP1_VERTEX_4, 0, 1, 4, max, pts)
+  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3 * max, max, 0, 1, 3, max, (function()
+    local g = {}
+    for u = 1, max do g[u] = {} for v = 1, max do g[u][v] = {u, v, 0} end end
+    return g
+  end)())
+  print(max, glGetMapiv(GL_MAP1_VERTEX_4, GL_ORDER), table.concat(glGetMapiv(GL_MAP2_VERTEX_3, GL_ORDER), " "))
+  print(select(2, pcall(glMap1d, GL_MAP1_VERTEX_4, 0, 1, 4, max + 1, pts)))
+end
+]])
+    -- Two points at the map's one control point, wherever u is (window coordinates of a 32 x 32 frame).
+    assert.equal("8\t20.0\t24.0\t20.0\t24.0\n30\t30\t30 30\n"
+      .. "bad argument #5 to 'glMap1d' (the order must be 1 to GL_MAX_EVAL_ORDER (30), got 31)\n",
+      extras.output)
+  end)
+
   it("a NURBS surface with its knots out of order is GLU's own error at the line, not a crash", function()
     local err = must_fail([[
 function display()
@@ -1145,5 +1215,120 @@ end
 ]])
     assert.equal("extreme.lua:7: gluNurbsSurface: GLU reports decreasing knot sequence knot (GLU_NURBS_ERROR4)",
       err.message)
+  end)
+end)
+
+describe("Images at their limits", function()
+  it("a 1x1 texture covers a quad in its one texel; 16384 texels wide is GL's maximum, and a proxy says so as in C", function()
+    local frame, extras = must_render([[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, {10, 200, 30})
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+  glEnable(GL_TEXTURE_2D)
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+  glBegin(GL_QUADS) glTexCoord2f(0, 0) glVertex2f(-1, -1) glVertex2f(1, -1) glVertex2f(1, 1) glVertex2f(-1, 1) glEnd()
+  glDisable(GL_TEXTURE_2D)
+  local max = glGetIntegerv(GL_MAX_TEXTURE_SIZE)
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, max, max, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  local fits = glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH)
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, max * 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  local too_wide = glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH)
+  glBindTexture(GL_TEXTURE_1D, 2)
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, max, 0, GL_RGBA, GL_UNSIGNED_BYTE, string.rep("\1\2\3\4", max))
+  print(max, fits, too_wide, glGetTexLevelParameteriv(GL_TEXTURE_1D, 0, GL_TEXTURE_WIDTH))
+end
+]], {size = 8})
+    assert.equal(64, frame:count{color = {10, 200, 30}})
+    assert.equal("16384\t16384\t0\t16384\n", extras.output)
+  end)
+
+  it("a maximum-size 2D texture is refused by the memory budget before GL allocates its 1 GiB", function()
+    local err = must_fail("function display()\n  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16384, 16384, 0, GL_RGBA, "
+      .. "GL_UNSIGNED_BYTE, nil)\nend\n")
+    assert.matches("^extreme.lua:2: glTexImage2D: this texture level takes 1024 MiB of GL memory, more than the "
+      .. "script's memory budget has left", err.message)
+  end)
+
+  it("a 0x0 image needs no data, and nil is C's NULL for it", function()
+    local _, extras = must_render([[
+function display()
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  glDrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, "")
+  print(glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), #glReadPixels(0, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE))
+end
+]], {size = 4})
+    assert.equal("0\t0\n", extras.output)
+  end)
+
+  it("a 16384-wide glDrawPixels is clipped to the frame, each visible pixel where C puts it", function()
+    local frame = must_render([[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  local row = {}
+  for x = 0, 16383 do row[#row + 1] = string.char(x % 256, 255 - x % 256, 7) end
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+  glWindowPos2i(-16380, 0)
+  glDrawPixels(16384, 1, GL_RGB, GL_UNSIGNED_BYTE, table.concat(row))
+end
+]], {size = 8})
+    -- window x 0 is image column 16380: 16380 % 256 = 252
+    local function rgb(x) local r, g, b = frame:pixel(x, 0) return {r, g, b} end
+    assert.same({252, 3, 7}, rgb(0))
+    assert.same({255, 0, 7}, rgb(3))
+    assert.equal(4, frame:count{where = function(_, _, b) return b == 7 end})
+  end)
+end)
+
+describe("fog and clip planes at their limits", function()
+  -- A red square at eye distance 0.5, blue fog; the centre pixel's colour.
+  local function fogged(setup)
+    local frame = must_render(([[
+glutInitDisplayMode(GLUT_RGB)
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glEnable(GL_FOG)
+  glFogfv(GL_FOG_COLOR, {0, 0, 1, 1})
+  %s
+  glColor3f(1, 0, 0)
+  glTranslatef(0, 0, -0.5)
+  glRectf(-1, -1, 1, 1)
+end
+]]):format(setup), {size = 8})
+    return {frame:pixel(4, 4)}
+  end
+
+  it("fog with start = end, density 0 and density 1e30 renders, as Mesa computes it", function()
+    local r = fogged("glFogi(GL_FOG_MODE, GL_LINEAR) glFogf(GL_FOG_START, 0.5) glFogf(GL_FOG_END, 0.5)")
+    assert.same({0, 0, 255}, {r[1], r[2], r[3]})
+    r = fogged("glFogi(GL_FOG_MODE, GL_LINEAR) glFogf(GL_FOG_START, 0.1) glFogf(GL_FOG_END, 0.1)")
+    assert(r[1] > 0 and r[3] > 0, "a start = end nearer than the surface leaves part of its colour")
+    r = fogged("glFogi(GL_FOG_MODE, GL_EXP) glFogf(GL_FOG_DENSITY, 0)")
+    assert.same({255, 0, 0}, {r[1], r[2], r[3]})
+    for _, mode in ipairs({"GL_EXP", "GL_EXP2"}) do
+      r = fogged("glFogi(GL_FOG_MODE, " .. mode .. ") glFogf(GL_FOG_DENSITY, 1e30)")
+      assert.same({0, 0, 255}, {r[1], r[2], r[3]})
+    end
+    local err = must_fail("function display() glFogf(GL_FOG_DENSITY, 1e39) end")
+    assert.matches("extreme.lua:1: bad argument #2 to 'glFogf' (overflows a GLfloat)", err.message, 1, true)
+  end)
+
+  it("a clip plane of all zeros clips nothing; {0, 0, 0, -1} clips everything", function()
+    local function centre(eq)
+      local frame = must_render(([[
+glutInitDisplayMode(GLUT_RGB)
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glClipPlane(GL_CLIP_PLANE0, %s)
+  glEnable(GL_CLIP_PLANE0)
+  glColor3f(1, 0, 0)
+  glRectf(-1, -1, 1, 1)
+end
+]]):format(eq), {size = 8})
+      return frame:pixel(4, 4)
+    end
+    assert.equal(255, centre("{0, 0, 0, 0}"))
+    assert.equal(0, centre("{0, 0, 0, -1}"))
   end)
 end)
