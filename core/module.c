@@ -218,9 +218,11 @@ static unsigned char *get_only(lua_State *L, int t, RenderRequest *req)
   unsigned char *only = NULL;
   if (type != LUA_TNIL) {
     if (type != LUA_TTABLE) luaL_error(L, "render: only must be a list of draw numbers");
-    lua_Integer n = luaL_len(L, -1), top = 0;
+    /* Raw reads: a __len or __index could answer differently on the
+     * second pass and write past the buffer sized by the first. */
+    lua_Integer n = (lua_Integer)lua_rawlen(L, -1), top = 0;
     for (lua_Integer i = 1; i <= n; i++) {
-      lua_geti(L, -1, i);
+      lua_rawgeti(L, -1, i);
       int ok;
       lua_Integer k = lua_tointegerx(L, -1, &ok);
       if (!ok || k < 1 || k > (1 << 24)) luaL_error(L, "render: only[%I] must be a draw number in 1..%d", i, 1 << 24);
@@ -232,7 +234,7 @@ static unsigned char *get_only(lua_State *L, int t, RenderRequest *req)
     only = lua_newuserdatauv(L, (size_t)top + 1, 0);
     memset(only, 0, (size_t)top + 1);
     for (lua_Integer i = 1; i <= n; i++) {
-      lua_geti(L, -2, i);
+      lua_rawgeti(L, -2, i);
       only[lua_tointeger(L, -1) - 1] = 1;
       lua_pop(L, 1);
     }

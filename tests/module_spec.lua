@@ -58,6 +58,23 @@ describe("gs.render", function()
     assert.equal(0, none:count{nonzero_stencil = true})
   end)
 
+  it("reads `only` raw, so a proxy whose __len and __index answer differently each time changes nothing", function()
+    local body = "function display()\n  glClear(GL_COLOR_BUFFER_BIT)\n"
+      .. "  glColor3f(1, 0, 0) glRectf(-1, -1, 0, 1)\n  glColor3f(0, 1, 0) glRectf(0, -1, 1, 1)\nend\n"
+    local calls = 0
+    -- Before the raw reads, the first pass sized the buffer from 1 and the
+    -- second wrote only[2^24 - 1]: past the end of the heap block.
+    local proxy = setmetatable({2}, {
+      __len = function() calls = calls + 1 return calls == 1 and 1 or 3 end,
+      __index = function() calls = calls + 1 return calls == 1 and 1 or (1 << 24) end})
+    local got = assert(scene(body, {size = 16, only = proxy}))
+    local want = assert(scene(body, {size = 16, only = {2}}))
+    assert.equal(0, calls)
+    assert.equal(0, got:count{color = {255, 0, 0}, tolerance = 8})
+    assert.equal(8 * 16, got:count{color = {0, 255, 0}, tolerance = 8})
+    assert.equal(want:count{color = {0, 255, 0}, tolerance = 8}, got:count{color = {0, 255, 0}, tolerance = 8})
+  end)
+
   it("returns a structured error, not a raise, for a failing script", function()
     local frame, err = scene("function display()\n  local t = nil\n  return t.x\nend\n")
     assert.is_nil(frame)
