@@ -19,6 +19,13 @@
 #define EVAL_MAX_VALUES (30 * 30 * 4)
 #define EVAL_MAX_GRID 1024
 #define EVAL_MAX_MESH_POINTS (1L << 22)
+/* GL evaluates every enabled map at every mesh point, a cost that grows as
+ * uorder * vorder: measured on llvmpipe (2 cores), an order-30x30
+ * GL_MAP2_VERTEX_3 costs ~7.6 ns per point per order product (256x256 mesh:
+ * 0.45 s), and GL_AUTO_NORMAL's derivatives ~9x that at order 30 (128x128:
+ * 1 s) but little at order 4. 2^26 units (~0.5 s plain) keeps the cubic
+ * 2048x2048 mesh the point limit already allows. */
+#define EVAL_MAX_MESH_WORK (1LL << 26)
 
 #define CALL(fn, n) need_context(L, fn); check_nargs(L, n, fn)
 
@@ -283,6 +290,26 @@ static int l_glEvalPoint2(lua_State *L)
 static const GluName mesh1_modes[] = {{"GL_POINT", GL_POINT}, {"GL_LINE", GL_LINE}, {NULL, 0}};
 static const GluName mesh2_modes[] = {{"GL_POINT", GL_POINT}, {"GL_LINE", GL_LINE}, {"GL_FILL", GL_FILL}, {NULL, 0}};
 
+/* The work of evaluating every enabled map of the mesh at one point, in
+ * order products; the vertex map counts again for GL_AUTO_NORMAL's
+ * derivatives, which cost more as the order grows. */
+static long long point_work(int two)
+{
+  const GluName *maps = two ? map2_targets : map1_targets;
+  int autonormal = two && glIsEnabled(GL_AUTO_NORMAL);
+  long long work = 0;
+  for (int i = 0; maps[i].name; i++) {
+    if (!glIsEnabled(maps[i].value)) continue;
+    GLint order[2] = {1, 1};
+    glGetMapiv(maps[i].value, GL_ORDER, order);
+    long long w = (long long)order[0] * (two ? order[1] : 1);
+    if (autonormal && (maps[i].value == GL_MAP2_VERTEX_3 || maps[i].value == GL_MAP2_VERTEX_4))
+      w += w * (order[0] > order[1] ? order[0] : order[1]) / 4;
+    work += w;
+  }
+  return work;
+}
+
 /* A mesh is a draw, as a glBegin/glEnd is. */
 static void mesh_call(lua_State *L, const char *fn, int n, long points)
 {
@@ -291,6 +318,12 @@ static void mesh_call(lua_State *L, const char *fn, int n, long points)
   if (points > EVAL_MAX_MESH_POINTS)
     luaL_error(L, "%s: %I grid points in one mesh, more than %I (one C call the time budget can't stop); "
                "draw it in parts or use a coarser glMapGrid", fn, (lua_Integer)points, (lua_Integer)EVAL_MAX_MESH_POINTS);
+  long long work = points * point_work(n == 5);
+  if (work > EVAL_MAX_MESH_WORK)
+    luaL_error(L, "%s: %I grid points times the enabled maps' orders (uorder x vorder summed, more with "
+               "GL_AUTO_NORMAL) is %I, more than %I (one C call the time budget can't stop); draw it in parts, "
+               "use a coarser glMapGrid or lower the maps' orders", fn, (lua_Integer)points, (lua_Integer)work,
+               (lua_Integer)EVAL_MAX_MESH_WORK);
   BindState *B = bind_state(L);
   if (B->in_list) list_charge(L, B, points);
   silent_draw(L, fn, 1);

@@ -392,6 +392,18 @@ describe("evaluators", function()
       .. "GL_INVALID_VALUE))", fails("glMap2d(GL_MAP2_VERTEX_3, 1, 1, 3, 2, 0, 1, 6, 2, {})"))
     assert.equal("inline.lua:3: glEvalMesh2: 4198401 grid points in one mesh, more than 4194304 (one C call the time "
       .. "budget can't stop); draw it in parts or use a coarser glMapGrid", fails("glEvalMesh2(GL_FILL, 0, 2048, 0, 2048)"))
+    -- An order-30x30 map on a 1024x1024 grid ran 27 s inside one glEvalMesh2.
+    local order30 = "local p = {} for i = 1, 30 * 30 * 3 do p[i] = i % 7 end\n"
+      .. "glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 30, 0, 1, 90, 30, p) glEnable(GL_MAP2_VERTEX_3)\n"
+      .. "glMapGrid2f(1024, 0, 1, 1024, 0, 1)\n"
+    assert.equal("inline.lua:6: glEvalMesh2: 1050625 grid points times the enabled maps' orders (uorder x vorder "
+      .. "summed, more with GL_AUTO_NORMAL) is 945562500, more than 67108864 (one C call the time budget can't "
+      .. "stop); draw it in parts, use a coarser glMapGrid or lower the maps' orders",
+      fails(order30 .. "glEvalMesh2(GL_FILL, 0, 1024, 0, 1024)"))
+    assert.equal("inline.lua:6: glEvalMesh2: 16641 grid points times the enabled maps' orders (uorder x vorder "
+      .. "summed, more with GL_AUTO_NORMAL) is 127303650, more than 67108864 (one C call the time budget can't "
+      .. "stop); draw it in parts, use a coarser glMapGrid or lower the maps' orders",
+      fails(order30 .. "glEnable(GL_AUTO_NORMAL) glEvalMesh2(GL_FILL, 0, 128, 0, 128)"))
   end)
 
   it("glPushAttrib(GL_EVAL_BIT) keeps GL_AUTO_NORMAL and the maps' enables; glGetMap gives one value as itself", function()
