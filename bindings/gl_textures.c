@@ -62,7 +62,7 @@ static int tex_image(lua_State *L, const char *fn, int dims)
   GLenum format = (GLenum)lua_tointeger(L, fa), type = (GLenum)lua_tointeger(L, ta);
   /* nil is C's NULL: storage with undefined contents, as in C. */
   const void *data = proxy || lua_isnoneornil(L, da) ? NULL : pixel_data_arg(L, da, fn, type, bytes, what);
-  textures_charge(L, fn, target, level, size, border);
+  textures_charge(L, fn, target, level, size, border, ifmt);
   switch (dims) {
   case 1: glTexImage1D(target, level, ifmt, (GLsizei)size[0], border, format, type, data); break;
   case 2: glTexImage2D(target, level, ifmt, (GLsizei)size[0], (GLsizei)size[1], border, format, type, data); break;
@@ -120,7 +120,7 @@ static int l_glCopyTexImage1D(lua_State *L)
   long size[3] = {size_arg(L, 6), 1, 1};
   GLint border = int_arg(L, 7);
   check_gl_span(L, "glCopyTexImage1D", 4, "x", 6, "width");
-  textures_charge(L, "glCopyTexImage1D", target, level, size, border);
+  textures_charge(L, "glCopyTexImage1D", target, level, size, border, ifmt);
   glCopyTexImage1D(target, level, (GLenum)ifmt, x, y, (GLsizei)size[0], border);
   gl_check(L, "glCopyTexImage1D");
   return 0;
@@ -135,7 +135,7 @@ static int l_glCopyTexImage2D(lua_State *L)
   GLint border = int_arg(L, 8);
   check_gl_span(L, "glCopyTexImage2D", 4, "x", 6, "width");
   check_gl_span(L, "glCopyTexImage2D", 5, "y", 7, "height");
-  textures_charge(L, "glCopyTexImage2D", target, level, size, border);
+  textures_charge(L, "glCopyTexImage2D", target, level, size, border, ifmt);
   glCopyTexImage2D(target, level, (GLenum)ifmt, x, y, (GLsizei)size[0], (GLsizei)size[1], border);
   gl_check(L, "glCopyTexImage2D");
   return 0;

@@ -21,14 +21,14 @@ static long glu_side(long n)
   return p;
 }
 
-static void charge_levels(lua_State *L, const char *fn, GLenum target, long w, long h)
+static void charge_levels(lua_State *L, const char *fn, GLenum target, GLint ifmt, long w, long h)
 {
   if (w <= 0 || h <= 0) return;
   w = glu_side(w);
   h = glu_side(h);
   for (GLint level = 0;; level++) {
     long size[3] = {w, h, 1};
-    textures_charge(L, fn, target, level, size, 0);
+    textures_charge(L, fn, target, level, size, 0, ifmt);
     if (w == 1 && h == 1) break;
     if (w > 1) w /= 2;
     if (h > 1) h /= 2;
@@ -52,7 +52,7 @@ static int l_gluBuild2DMipmaps(lua_State *L)
   size_t bytes = pixel_bytes_args(L, 5, 6, w, h, 1, 2, 0, what, sizeof what);
   GLenum format = (GLenum)lua_tointeger(L, 5), type = (GLenum)lua_tointeger(L, 6);
   const void *data = pixel_data_arg(L, 7, "gluBuild2DMipmaps", type, bytes, what);
-  charge_levels(L, "gluBuild2DMipmaps", target, w, h);
+  charge_levels(L, "gluBuild2DMipmaps", target, ifmt, w, h);
   glu_check(L, "gluBuild2DMipmaps", gluBuild2DMipmaps(target, ifmt, (GLsizei)w, (GLsizei)h, format, type, data));
   lua_pushinteger(L, 0);
   return 1;
@@ -69,7 +69,7 @@ static int l_gluBuild1DMipmaps(lua_State *L)
   size_t bytes = pixel_bytes_args(L, 4, 5, w, 1, 1, 1, 0, what, sizeof what);
   GLenum format = (GLenum)lua_tointeger(L, 4), type = (GLenum)lua_tointeger(L, 5);
   const void *data = pixel_data_arg(L, 6, "gluBuild1DMipmaps", type, bytes, what);
-  charge_levels(L, "gluBuild1DMipmaps", target, w, 1);
+  charge_levels(L, "gluBuild1DMipmaps", target, ifmt, w, 1);
   glu_check(L, "gluBuild1DMipmaps", gluBuild1DMipmaps(target, ifmt, (GLsizei)w, format, type, data));
   lua_pushinteger(L, 0);
   return 1;

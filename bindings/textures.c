@@ -59,7 +59,42 @@ static void push_levels(lua_State *L)
   lua_rawsetp(L, LUA_REGISTRYINDEX, &levels_key);
 }
 
-void textures_charge(lua_State *L, const char *fn, GLenum target, GLint level, const long size[3], GLint border)
+/* The bytes a texel of this internal format can take in GL's memory. Mesa
+ * keeps the formats of 8 bits or fewer per channel in 4 bytes at most, the
+ * 12- and 16-bit ones in 8; anything else (float, 32-bit, a format this list
+ * doesn't know) is charged as four 32-bit channels, the most any takes, so
+ * no format escapes the budget. */
+static int texel_bytes(GLint internal_format)
+{
+  switch (internal_format) {
+  case 1: case 2: case 3: case 4:
+  case GL_ALPHA: case GL_LUMINANCE: case GL_LUMINANCE_ALPHA: case GL_INTENSITY: case GL_RGB: case GL_RGBA:
+  case GL_ALPHA4: case GL_ALPHA8: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE4_ALPHA4:
+  case GL_LUMINANCE6_ALPHA2: case GL_LUMINANCE8_ALPHA8: case GL_INTENSITY4: case GL_INTENSITY8:
+  case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGBA2: case GL_RGBA4:
+  case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
+  case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+  case GL_COMPRESSED_RGB: case GL_COMPRESSED_RGBA: case GL_COMPRESSED_ALPHA: case GL_COMPRESSED_LUMINANCE:
+  case GL_COMPRESSED_LUMINANCE_ALPHA: case GL_COMPRESSED_INTENSITY:
+    return 4;
+  case GL_ALPHA12: case GL_ALPHA16: case GL_LUMINANCE12: case GL_LUMINANCE16: case GL_LUMINANCE12_ALPHA4:
+  case GL_LUMINANCE12_ALPHA12: case GL_LUMINANCE16_ALPHA16: case GL_INTENSITY12: case GL_INTENSITY16:
+  case GL_RGB12: case GL_RGB16: case GL_RGBA12: case GL_RGBA16:
+    return 8;
+  default:
+    return 16;
+  }
+}
+
+/* A cube map's faces share the cube map's parameters. */
+static GLenum parameter_target(GLenum target)
+{
+  if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) return GL_TEXTURE_CUBE_MAP;
+  return target;
+}
+
+void textures_charge(lua_State *L, const char *fn, GLenum target, GLint level, const long size[3], GLint border,
+                     GLint internal_format)
 {
   int slot = target_slot(target);
   if (slot == 0 || level < 0 || level >= 64 || border < 0 || border > 1) return;  /* GL refuses or stores nothing */
@@ -71,7 +106,13 @@ void textures_charge(lua_State *L, const char *fn, GLenum target, GLint level, c
   double texels = 1;
   int dims = slot == 1 ? 1 : slot == 3 ? 3 : 2;
   for (int i = 0; i < dims; i++) texels *= (double)size[i] + 2.0 * border;
-  long long bytes = texels * 4 > 1e15 ? (long long)1e15 : (long long)(texels * 4);
+  double cost = texels * texel_bytes(internal_format);
+  /* With GL_GENERATE_MIPMAP on, storing level 0 makes GL build every
+   * smaller level too: a third more again. */
+  GLint generate = GL_FALSE;
+  if (level == 0) glGetTexParameteriv(parameter_target(target), GL_GENERATE_MIPMAP, &generate);
+  if (generate) cost = cost * 4 / 3;
+  long long bytes = cost > 1e15 ? (long long)1e15 : (long long)cost;
   push_levels(L);
   lua_Integer key = place_key((GLuint)name, unit - GL_TEXTURE0, slot, level);
   lua_rawgeti(L, -1, key);

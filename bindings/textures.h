@@ -13,10 +13,13 @@
  * reused context must delete. */
 #define TEXTURE_MAX_NAME 65536
 
-/* Before a glTexImage or glCopyTexImage: charges the level's texels (four
- * bytes each, as GL keeps RGBA8) to the budget, in place of what that
- * level held, or raises the error naming fn. A proxy target costs nothing. */
-void textures_charge(lua_State *L, const char *fn, GLenum target, GLint level, const long size[3], GLint border);
+/* Before a glTexImage or glCopyTexImage: charges the level's texels (the
+ * bytes GL can take for each in internal_format, and the smaller levels
+ * GL_GENERATE_MIPMAP will build from level 0) to the budget, in place of
+ * what that level held, or raises the error naming fn. A proxy target
+ * costs nothing. */
+void textures_charge(lua_State *L, const char *fn, GLenum target, GLint level, const long size[3], GLint border,
+                     GLint internal_format);
 /* glDeleteTextures: the name's levels are refunded. */
 void textures_forget(lua_State *L, GLuint name);
 void textures_note_name(GLuint name);

@@ -95,6 +95,24 @@ describe("textures", function()
     assert.matches("^inline.lua:3: glTexImage2D: this texture level takes 64 MiB of GL memory, more than the script's "
       .. "memory budget has left", err.message)
   end)
+
+  it("a texture is charged what its internal format takes: 16 bytes a float texel, a third more with GL_GENERATE_MIPMAP", function()
+    -- 2048² RGBA8 is 16 MiB and fits a 24 MiB budget; as GL_RGBA32F it is 64 MiB.
+    local fits = scene.state("glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2048, 2048, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)\n"
+      .. "emit('err', glGetError())", {render = {size = 16}, max_memory = 24})
+    assert.equal(0, fits.err)
+    -- GL_RGBA32F (0x8814) is GL 3.0, so no constant names it; GL takes the number.
+    local err = scene.fail(scene.source("glTexImage2D(GL_TEXTURE_2D, 0, 0x8814, 2048, 2048, 0, GL_RGBA, GL_FLOAT, nil)"),
+      {max_memory = 24})
+    assert.matches("^inline.lua:3: glTexImage2D: this texture level takes 64 MiB of GL memory", err.message)
+    err = scene.fail(scene.source("glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16, 2048, 2048, 0, GL_RGBA, GL_UNSIGNED_SHORT, nil)"),
+      {max_memory = 24})
+    assert.matches("^inline.lua:3: glTexImage2D: this texture level takes 32 MiB of GL memory", err.message)
+    -- 16 MiB and the 5.3 MiB of levels GL builds from it pass a 20 MiB budget's remainder.
+    err = scene.fail(scene.source("glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE)\n"
+      .. "glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2048, 2048, 0, GL_RGBA, GL_UNSIGNED_BYTE, nil)"), {max_memory = 20})
+    assert.matches("^inline.lua:4: glTexImage2D: this texture level takes 21 MiB of GL memory", err.message)
+  end)
 end)
 
 describe("pixel operations", function()
