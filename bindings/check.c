@@ -14,7 +14,8 @@
  * there, or refuse it in words of their own. */
 static int handles_begin(const char *fn)
 {
-  static const char *const own[] = {"glBegin", "glEnd", "glRectf", "glNewList", "glEndList", "glCallList", NULL};
+  static const char *const own[] = {"glBegin", "glEnd", "glRectf", "glNewList", "glEndList", "glCallList",
+                                    "glArrayElement", NULL};
   if (strncmp(fn, "glMaterial", 10) == 0 || strncmp(fn, "glGet", 5) == 0 || strncmp(fn, "glut", 4) == 0) return 1;
   for (int i = 0; own[i]; i++)
     if (strcmp(fn, own[i]) == 0) return 1;

@@ -1,0 +1,134 @@
+-- Client-side vertex arrays: gl*Pointer takes a Lua table, read at the draw.
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
+local scene = require "helpers.scene"
+
+local function same_frames(a, b)
+  for y = 0, 15 do
+    for x = 0, 15 do
+      local r1, g1, b1 = a:pixel(x, y)
+      local r2, g2, b2 = b:pixel(x, y)
+      if r1 ~= r2 or g1 ~= g2 or b1 ~= b2 then return false, ("pixel %d,%d differs"):format(x, y) end
+    end
+  end
+  return true
+end
+
+local function render(body)
+  local frame, err = scene.render(scene.source("  glClear(GL_COLOR_BUFFER_BIT)\n" .. body))
+  if not frame then error(err.message, 2) end
+  return frame
+end
+
+-- Two coloured triangles, as immediate mode draws them.
+local IMMEDIATE = [[
+  glBegin(GL_TRIANGLES)
+  glColor3ub(255, 0, 0) glVertex2f(-1, -1) glColor3ub(0, 255, 0) glVertex2f(1, -1)
+  glColor3ub(0, 0, 255) glVertex2f(0, 1)
+  glColor3ub(255, 255, 0) glVertex2f(-1, 1) glColor3ub(0, 255, 255) glVertex2f(-0.5, 1)
+  glColor3ub(255, 0, 255) glVertex2f(-1, 0.5)
+  glEnd()
+]]
+local SET = [[
+  glEnableClientState(GL_VERTEX_ARRAY)
+  glEnableClientState(GL_COLOR_ARRAY)
+  glVertexPointer(2, GL_FLOAT, 0, {-1, -1, 1, -1, 0, 1, -1, 1, -0.5, 1, -1, 0.5})
+  glColorPointer(3, GL_UNSIGNED_BYTE, 0, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0, 0, 255, 255, 255, 0, 255})
+]]
+
+describe("vertex arrays", function()
+  local reference
+  setup(function() reference = render(IMMEDIATE) end)
+
+  for name, draw in pairs{
+    glDrawArrays = "glDrawArrays(GL_TRIANGLES, 0, 6)",
+    glDrawElements = "glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, {0, 1, 2, 3, 4, 5})",
+    glDrawRangeElements = "glDrawRangeElements(GL_TRIANGLES, 0, 5, 6, GL_UNSIGNED_INT, {0, 1, 2, 3, 4, 5})",
+    glMultiDrawArrays = "glMultiDrawArrays(GL_TRIANGLES, {0, 3}, {3, 3})",
+    glArrayElement = "glBegin(GL_TRIANGLES) for i = 0, 5 do glArrayElement(i) end glEnd()",
+    list = "glNewList(1, GL_COMPILE) glDrawArrays(GL_TRIANGLES, 0, 6) glEndList() glCallList(1)",
+  } do
+    it(name .. " draws what immediate mode draws", function()
+      local frame = render(SET .. draw)
+      assert(same_frames(reference, frame))
+      assert.is_true(select(1, frame:pixel(8, 3)) > 0)  -- something was drawn
+    end)
+  end
+
+  it("nested {x, y} tables per vertex and a stride in bytes read as C would", function()
+    local nested = render(SET .. "glVertexPointer(2, GL_DOUBLE, 0, {{-1, -1}, {1, -1}, {0, 1}, {-1, 1}, {-0.5, 1}, {-1, 0.5}})\n"
+      .. "glDrawArrays(GL_TRIANGLES, 0, 6)")
+    assert(same_frames(reference, nested))
+    -- stride 12 bytes of GL_FLOAT: x, y and one unused float per vertex
+    local strided = render(SET .. "glVertexPointer(2, GL_FLOAT, 12, {-1, -1, 9, 1, -1, 9, 0, 1, 9, -1, 1, 9, -0.5, 1, 9, -1, 0.5})\n"
+      .. "glDrawArrays(GL_TRIANGLES, 0, 6)")
+    assert(same_frames(reference, strided))
+  end)
+
+  it("the table is read at the draw: a change between draws is seen", function()
+    local R = scene.state([[
+  local v = {-1, -1, 1, -1, 0, 1}
+  glEnableClientState(GL_VERTEX_ARRAY)
+  glVertexPointer(2, GL_FLOAT, 0, v)
+  glClear(GL_COLOR_BUFFER_BIT)
+  glDrawArrays(GL_TRIANGLES, 0, 3)
+  emit("first", glReadPixels(8, 3, 1, 1, GL_RGB, GL_UNSIGNED_BYTE):byte(1))
+  for i = 1, 6 do v[i] = v[i] * 0.01 + 0.9 end   -- moved into the top-right corner
+  glClear(GL_COLOR_BUFFER_BIT)
+  glDrawArrays(GL_TRIANGLES, 0, 3)
+  emit("second", glReadPixels(8, 3, 1, 1, GL_RGB, GL_UNSIGNED_BYTE):byte(1))
+]])
+    assert.equal(255, R.first)
+    assert.equal(0, R.second)
+  end)
+
+  it("glGet answers the array state, and glPopClientAttrib puts it back", function()
+    local R = scene.state([[
+  glEnableClientState(GL_VERTEX_ARRAY)
+  glVertexPointer(3, GL_DOUBLE, 48, {0, 0, 0, 0, 0, 0})
+  emit("set", {glGetBooleanv(GL_VERTEX_ARRAY), glGetIntegerv(GL_VERTEX_ARRAY_SIZE),
+               glGetIntegerv(GL_VERTEX_ARRAY_TYPE) == GL_DOUBLE, glGetIntegerv(GL_VERTEX_ARRAY_STRIDE)})
+  glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT)
+  glVertexPointer(2, GL_SHORT, 0, {-1, -1, 1, -1, 0, 1})
+  glDisableClientState(GL_VERTEX_ARRAY)
+  emit("pushed", {glGetBooleanv(GL_VERTEX_ARRAY), glGetIntegerv(GL_VERTEX_ARRAY_SIZE)})
+  glPopClientAttrib()
+  emit("popped", {glGetBooleanv(GL_VERTEX_ARRAY), glGetIntegerv(GL_VERTEX_ARRAY_SIZE),
+                  glGetIntegerv(GL_VERTEX_ARRAY_STRIDE)})
+  glDrawArrays(GL_POINTS, 0, 1)   -- the popped table (48-byte stride: 1 vertex)
+  emit("after_draw", glGetIntegerv(GL_VERTEX_ARRAY_STRIDE))
+]])
+    assert.same({true, 3, true, 48}, R.set)
+    assert.same({false, 2}, R.pushed)
+    assert.same({true, 3, 48}, R.popped)
+    assert.equal(48, R.after_draw)
+  end)
+
+  for _, case in ipairs{
+    {"glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, {0, 1, 2, 3, 12, 5})",
+     "glDrawElements: index 12 (indices[5]) is past the end of the vertex array (6 vertices in the table given to glVertexPointer)"},
+    {"glDrawArrays(GL_TRIANGLES, 4, 3)",
+     "glDrawArrays: index 6 (first + count - 1) is past the end of the vertex array (6 vertices in the table given to glVertexPointer)"},
+    {"glDrawArrays(GL_TRIANGLES, 0, -1)", "bad argument #3 to 'glDrawArrays' (count -1 is negative (GL_INVALID_VALUE))"},
+    {"glVertexPointer(5, GL_FLOAT, 0, {})", "bad argument #1 to 'glVertexPointer' (size 5 must be 2 to 4 (GL_INVALID_VALUE))"},
+    {"glVertexPointer(2, GL_UNSIGNED_BYTE, 0, {})", "bad argument #2 to 'glVertexPointer' (type must be GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE (GL_INVALID_ENUM))"},
+    {"glColorPointer(3, GL_FLOAT, -4, {})", "bad argument #3 to 'glColorPointer' (stride -4 is negative (GL_INVALID_VALUE))"},
+    {"glVertexPointer(2, GL_FLOAT, 6, {})", "stride 6 bytes is not a multiple of the GL_FLOAT size (4 bytes)"},
+    {"glEnableClientState(GL_LIGHTING)", "bad argument #1 to 'glEnableClientState' (array must be GL_VERTEX_ARRAY"},
+    {"glDrawElements(GL_TRIANGLES, 3, GL_INT, {0, 1, 2})", "type must be GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (GL_INVALID_ENUM)"},
+    {"glVertexPointer(2, GL_FLOAT, 0, {0, 0/0, 1, 1, 2, 2}) glDrawArrays(GL_POINTS, 0, 3)",
+     "glDrawArrays: element 2 of vertex 0 in the table given to glVertexPointer is NaN; pass finite numbers"},
+    {"glColorPointer(3, GL_UNSIGNED_BYTE, 0, {0, 256, 0}) glDrawArrays(GL_POINTS, 0, 1)",
+     "element 2 of vertex 0 in the table given to glColorPointer is 256, not a GL_UNSIGNED_BYTE"},
+    {"glEnableClientState(GL_NORMAL_ARRAY) glDrawArrays(GL_POINTS, 0, 1)",
+     "glDrawArrays: GL_NORMAL_ARRAY is enabled but no table was given to glNormalPointer; call glNormalPointer first (in C, GL would read a NULL pointer), or glDisableClientState(GL_NORMAL_ARRAY)"},
+    {"glArrayElement(0)", "glArrayElement: call it between glBegin and glEnd"},
+    {"glDrawRangeElements(GL_POINTS, 0, 1, 1, GL_UNSIGNED_INT, {3})", "index 3 (indices[1]) is outside start..end = 0..1"},
+  } do
+    it("refuses " .. case[1] .. " at its line", function()
+      local err = scene.fail(scene.source(SET .. "  " .. case[2] and SET .. "  " .. case[1]))
+      assert.matches(scene.CHUNK .. ":7:", err.message, 1, true)
+      assert.matches(case[2], err.message, 1, true)
+    end)
+  end
+end)
