@@ -2445,6 +2445,95 @@ function glFogCoorddv(v) end
 
 -- }======
 
+-- {====== Vertex arrays
+
+--- Turns on an array: GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY.
+---@param array integer
+function glEnableClientState(array) end
+
+--- Turns off an array glEnableClientState turned on.
+---@param array integer
+function glDisableClientState(array) end
+
+--- Saves client state: GL_CLIENT_VERTEX_ARRAY_BIT, GL_CLIENT_PIXEL_STORE_BIT, GL_CLIENT_ALL_ATTRIB_BITS.
+---@param mask integer
+function glPushClientAttrib(mask) end
+
+--- Restores what the last glPushClientAttrib saved.
+function glPopClientAttrib() end
+
+--- Positions (size 2..4; GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE); table: flat numbers of the C type (stride in bytes, 0 = packed) or one {..} per vertex; read at each draw.
+---@param size integer
+---@param type integer
+---@param stride integer
+---@param table table
+function glVertexPointer(size, type, stride, table) end
+
+--- Colours (size 3 or 4, any integer or float type); table: flat numbers of the C type (stride in bytes, 0 = packed) or one {..} per vertex; read at each draw.
+---@param size integer
+---@param type integer
+---@param stride integer
+---@param table table
+function glColorPointer(size, type, stride, table) end
+
+--- Normals (3 each; GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE); table: flat numbers of the C type (stride in bytes, 0 = packed) or one {..} per vertex; read at each draw.
+---@param type integer
+---@param stride integer
+---@param table table
+function glNormalPointer(type, stride, table) end
+
+--- Texture coordinates (size 1..4); table: flat numbers of the C type (stride in bytes, 0 = packed) or one {..} per vertex; read at each draw.
+---@param size integer
+---@param type integer
+---@param stride integer
+---@param table table
+function glTexCoordPointer(size, type, stride, table) end
+
+--- Colour indices (colour-index mode); table: flat numbers of the C type (stride in bytes, 0 = packed) or one {..} per vertex; read at each draw.
+---@param type integer
+---@param stride integer
+---@param table table
+function glIndexPointer(type, stride, table) end
+
+--- Edge flags (booleans or 0/1); table: flat numbers of the C type (stride in bytes, 0 = packed) or one {..} per vertex; read at each draw.
+---@param stride integer
+---@param table table
+function glEdgeFlagPointer(stride, table) end
+
+--- Draws vertices first..first+count-1 of the enabled arrays: one draw.
+---@param mode integer a primitive: GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, ... (10 in all)
+---@param first integer
+---@param count integer
+function glDrawArrays(mode, first, count) end
+
+--- glDrawArrays for each firsts[i], counts[i].
+---@param mode integer a primitive: GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, ... (10 in all)
+---@param firsts integer[]
+---@param counts integer[]
+function glMultiDrawArrays(mode, firsts, counts) end
+
+--- Draws the vertices the first count indices name (type GL_UNSIGNED_BYTE/SHORT/INT): one draw.
+---@param mode integer a primitive: GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, ... (10 in all)
+---@param count integer
+---@param type integer
+---@param indices integer[]
+function glDrawElements(mode, count, type, indices) end
+
+--- glDrawElements with every index in start..last (C names last `end`).
+---@param mode integer a primitive: GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, ... (10 in all)
+---@param start integer
+---@param last integer
+---@param count integer
+---@param type integer
+---@param indices integer[]
+function glDrawRangeElements(mode, start, last, count, type, indices) end
+
+--- Vertex i of the enabled arrays, between glBegin and glEnd.
+---@param i integer
+function glArrayElement(i) end
+
+-- }======
+
 -- {====== Fog, clip planes, stipple, points, multisample, accumulation
 
 --- A fog parameter: GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, ...

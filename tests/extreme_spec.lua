@@ -667,6 +667,19 @@ for _, e in ipairs{
   {"glSampleCoverage", {"f", "1.0"}, {"x", "GL_FALSE"}},
   {"glAccum", {"i", "GL_LOAD"}, {"f", "1.0"}},
   {"glClearAccum", {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}, {"f", "0.0"}},
+  {"glEnableClientState", {"i", "GL_VERTEX_ARRAY"}},
+  {"glDisableClientState", {"i", "GL_VERTEX_ARRAY"}},
+  {"glPushClientAttrib", {"i", "GL_CLIENT_VERTEX_ARRAY_BIT"}},
+  {"glVertexPointer", {"i", "2"}, {"i", "GL_FLOAT"}, {"i", "0"}, {"x", "{}"}},
+  {"glColorPointer", {"i", "3"}, {"i", "GL_FLOAT"}, {"i", "0"}, {"x", "{}"}},
+  {"glTexCoordPointer", {"i", "2"}, {"i", "GL_FLOAT"}, {"i", "0"}, {"x", "{}"}},
+  {"glNormalPointer", {"i", "GL_FLOAT"}, {"i", "0"}, {"x", "{}"}},
+  {"glIndexPointer", {"i", "GL_FLOAT"}, {"i", "0"}, {"x", "{}"}},
+  {"glEdgeFlagPointer", {"i", "0"}, {"x", "{}"}},
+  {"glDrawArrays", {"i", "GL_POINTS"}, {"i", "0"}, {"i", "0"}},
+  {"glMultiDrawArrays", {"i", "GL_POINTS"}, {"x", "{0}"}, {"x", "{0}"}},
+  {"glDrawElements", {"i", "GL_POINTS"}, {"i", "0"}, {"i", "GL_UNSIGNED_INT"}, {"x", "{}"}},
+  {"glDrawRangeElements", {"i", "GL_POINTS"}, {"i", "0"}, {"i", "0"}, {"i", "0"}, {"i", "GL_UNSIGNED_INT"}, {"x", "{}"}},
 } do NUMERIC[#NUMERIC + 1] = e end
 for _, f in ipairs{{"glRasterPos%d%s", {2, 3, 4}}, {"glWindowPos%d%s", {2, 3}}, {"glMultiTexCoord%d%s", {1, 2, 3, 4}}} do
   for _, n in ipairs(f[2]) do
@@ -703,7 +716,8 @@ local NOT_NUMERIC = {
   glutSolidRhombicDodecahedron = true, glutWireRhombicDodecahedron = true,
   gluNewQuadric = true, gluDeleteQuadric = true, gluQuadricTexture = "a boolean",
   glEdgeFlag = "a boolean", glEdgeFlagv = "a table of a boolean", glGetPolygonStipple = true,
-  glInitNames = true, glPopName = true,
+  glInitNames = true, glPopName = true, glPopClientAttrib = true,
+  glArrayElement = "an index, only between glBegin and glEnd",
   -- A font and a string: no number.
   glutBitmapString = true, glutBitmapLength = true, glutBitmapHeight = true, glutStrokeString = true,
   glutStrokeLength = true, glutStrokeLengthf = true, glutStrokeHeight = true,

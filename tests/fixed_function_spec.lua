@@ -32,6 +32,7 @@ describe("the fixed-function twins", function()
     {"clip_sphere", "two clip planes cutting a sphere, one set under a rotation and read back"},
     {"stipple", "line stipple patterns and factors, glPushAttrib(GL_LINE_BIT), a 128-byte polygon mask"},
     {"accum_aa", "an antialiased scene from eight jittered passes averaged with glAccum"},
+    {"arrays_mesh", "a grid by glDrawElements (its colour table changed between draws), a lit cube by glDrawArrays"},
   } do
     local name, what = case[1], case[2]
     it(name .. ".lua (" .. what .. ") renders bit for bit what " .. name .. ".c renders", function()

@@ -66,7 +66,27 @@ local fog = {
   {"glClearAccum", "red:number green:number blue:number alpha:number", "The accumulation buffer's clear value."},
 }
 
+local T = "table: flat numbers of the C type (stride in bytes, 0 = packed) or one {..} per vertex; read at each draw"
+local arrays = {
+  {"glEnableClientState", "array:integer", "Turns on an array: GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY."},
+  {"glDisableClientState", "array:integer", "Turns off an array glEnableClientState turned on."},
+  {"glPushClientAttrib", "mask:integer", "Saves client state: GL_CLIENT_VERTEX_ARRAY_BIT, GL_CLIENT_PIXEL_STORE_BIT, GL_CLIENT_ALL_ATTRIB_BITS."},
+  {"glPopClientAttrib", "", "Restores what the last glPushClientAttrib saved."},
+  {"glVertexPointer", "size:integer type:integer stride:integer table:table", "Positions (size 2..4; GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE); " .. T .. "."},
+  {"glColorPointer", "size:integer type:integer stride:integer table:table", "Colours (size 3 or 4, any integer or float type); " .. T .. "."},
+  {"glNormalPointer", "type:integer stride:integer table:table", "Normals (3 each; GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE); " .. T .. "."},
+  {"glTexCoordPointer", "size:integer type:integer stride:integer table:table", "Texture coordinates (size 1..4); " .. T .. "."},
+  {"glIndexPointer", "type:integer stride:integer table:table", "Colour indices (colour-index mode); " .. T .. "."},
+  {"glEdgeFlagPointer", "stride:integer table:table", "Edge flags (booleans or 0/1); " .. T .. "."},
+  {"glDrawArrays", "mode:K_PRIMITIVE first:integer count:integer", "Draws vertices first..first+count-1 of the enabled arrays: one draw."},
+  {"glMultiDrawArrays", "mode:K_PRIMITIVE firsts:integer[] counts:integer[]", "glDrawArrays for each firsts[i], counts[i]."},
+  {"glDrawElements", "mode:K_PRIMITIVE count:integer type:integer indices:integer[]", "Draws the vertices the first count indices name (type GL_UNSIGNED_BYTE/SHORT/INT): one draw."},
+  {"glDrawRangeElements", "mode:K_PRIMITIVE start:integer last:integer count:integer type:integer indices:integer[]", "glDrawElements with every index in start..last (C names last `end`)."},
+  {"glArrayElement", "i:integer", "Vertex i of the enabled arrays, between glBegin and glEnd."},
+}
+
 return {
   {"Per-vertex calls, every form", vertex},
+  {"Vertex arrays", arrays},
   {"Fog, clip planes, stipple, points, multisample, accumulation", fog},
 }

@@ -13,7 +13,7 @@ GLU_TWIN_NAMES = quadrics select feedback tess nurbs bezier
 # The texture and pixel twins (tests/images_spec.lua).
 IMAGE_TWIN_NAMES = tex_filters tex_units pixel_ops picture
 # The rest of fixed-function GL 1.x (tests/fixed_function_spec.lua).
-FIXED_TWIN_NAMES = vertex_forms fog_teapots clip_sphere stipple accum_aa
+FIXED_TWIN_NAMES = vertex_forms fog_teapots clip_sphere stipple accum_aa arrays_mesh
 HEADLESS_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(GLU_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) \
   $(IMAGE_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless) $(FIXED_TWIN_NAMES:%=$(TWIN_BUILD)/%-headless)
 WINDOW_TWINS = $(TWIN_NAMES:%=$(TWIN_BUILD)/%-window)
