@@ -431,7 +431,6 @@ static void store(void *dst, GLenum type, lua_Number x)
  * (vertex lo at its start) and GL pointed there. */
 static void convert(lua_State *L, Arrays *A, const char *fn, Source *src, int n, lua_Integer lo, lua_Integer hi)
 {
-  BindState *B = bind_state(L);
   for (int j = 0; j < n; j++) {
     Source *s = &src[j];
     ArrayRec *r = &A->a[s->k];
@@ -440,13 +439,8 @@ static void convert(lua_State *L, Arrays *A, const char *fn, Source *src, int n,
     size_t count = hi >= lo ? (size_t)(hi - lo + 1) : 0;
     unsigned char *p = scratch(L, A, s->k, count * vsz);
     for (lua_Integer v = lo; v <= hi; v++) {
-      double xyzw[4] = {0, 0, 0, 1};
-      for (int c = 0; c < r->size; c++) {
-        lua_Number x = element(L, fn, r, s, v, c);
-        store(p + (size_t)(v - lo) * vsz + (size_t)c * esz, type, x);
-        xyzw[c] = x;
-      }
-      if (s->k == A_VERTEX && B->trace) trace_vertex(B->trace, xyzw[0], xyzw[1], xyzw[2], xyzw[3]);
+      for (int c = 0; c < r->size; c++)
+        store(p + (size_t)(v - lo) * vsz + (size_t)c * esz, type, element(L, fn, r, s, v, c));
     }
     gl_pointer(s->k, r->size, type, 0, p);
   }
@@ -483,10 +477,27 @@ static void run_draw(lua_State *L, const char *fn, const Draw *d, Source *src, i
   BindState *B = bind_state(L);
   Arrays *A = arrays(L);
   if (B->in_list) list_charge(L, B, d->count);
-  if (!draw_begin(L)) return;
   gl_check(L, fn);
-  silent_draw(L, fn, A->a[A_NORMAL].enabled);
+  /* Converted (and refused) before the draw counts, whether or not step
+   * mode lets it through; GL's enables follow the script's, whatever a
+   * shape or an earlier scene did with them. */
   convert(L, A, fn, src, n, d->lo, d->hi);
+  for (int k = 0; k < A_N; k++)
+    if (A->a[k].enabled) glEnableClientState(array_cap[k]); else glDisableClientState(array_cap[k]);
+  if (!draw_begin(L)) {
+    restore(A, src, n);
+    return;
+  }
+  silent_draw(L, fn, A->a[A_NORMAL].enabled);
+  for (int j = 0; j < n && B->trace; j++) {
+    if (src[j].k != A_VERTEX) continue;
+    const ArrayRec *r = &A->a[A_VERTEX];
+    for (lua_Integer v = d->lo; v <= d->hi; v++) {
+      double xyzw[4] = {0, 0, 0, 1};
+      for (int c = 0; c < r->size; c++) xyzw[c] = element(L, fn, r, &src[j], v, c);
+      trace_vertex(B->trace, xyzw[0], xyzw[1], xyzw[2], xyzw[3]);
+    }
+  }
   if (d->count > 0) {
     if (d->indices) glDrawElements(d->mode, d->count, GL_UNSIGNED_INT, d->indices);
     else glDrawArrays(d->mode, 0, d->count);

@@ -73,6 +73,19 @@ void gl_defaults_reset(int width, int height)
   while (depth-- > 0) glPopAttrib();
   if (list_high_water) glDeleteLists(1, (GLsizei)list_high_water);
   reset_matrices();
+  /* Client arrays: the last scene's pointers name its Lua tables, which are
+   * gone; none may stay enabled or pushed (bindings/gl_arrays.c). */
+  glGetIntegerv(GL_CLIENT_ATTRIB_STACK_DEPTH, &depth);
+  while (depth-- > 0) glPopClientAttrib();
+  static const GLenum client_arrays[] = {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY,
+                                         GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY};
+  for (size_t i = 0; i < sizeof client_arrays / sizeof client_arrays[0]; i++) glDisableClientState(client_arrays[i]);
+  glVertexPointer(4, GL_FLOAT, 0, NULL);
+  glColorPointer(4, GL_FLOAT, 0, NULL);
+  glNormalPointer(GL_FLOAT, 0, NULL);
+  glTexCoordPointer(4, GL_FLOAT, 0, NULL);
+  glIndexPointer(GL_FLOAT, 0, NULL);
+  glEdgeFlagPointer(0, NULL);
 
   for (size_t i = 0; i < enum_count(); i++) {
     const GlEnum *e = enum_at(i);

@@ -2,8 +2,16 @@
  * shape_emit.h. */
 #include "shape_emit.h"
 
+/* The script's own arrays are saved and turned off around a shape: their
+ * pointers between draws name Lua tables, not vertices (bindings/gl_arrays.c),
+ * so GL must not read them here. */
 void shape_arrays_begin(const GLfloat *v, const GLfloat *n, const GLfloat *t)
 {
+  glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_INDEX_ARRAY);
+  glDisableClientState(GL_EDGE_FLAG_ARRAY);
+  if (!t) glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, v);
@@ -20,4 +28,5 @@ void shape_arrays_end(const GLfloat *t)
   glDisableClientState(GL_NORMAL_ARRAY);
   if (t)
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glPopClientAttrib();
 }

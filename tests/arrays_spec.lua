@@ -104,6 +104,36 @@ describe("vertex arrays", function()
     assert.equal(48, R.after_draw)
   end)
 
+  it("each array draw is one draw in the trace, and a GLUT shape between them leaves the arrays alone", function()
+    local frame = assert(scene.render(scene.source("  glClear(GL_COLOR_BUFFER_BIT)\n" .. SET .. [[
+  glEnableClientState(GL_NORMAL_ARRAY)   -- no glNormalPointer: disabled again before the draw
+  glDisableClientState(GL_NORMAL_ARRAY)
+  glDrawArrays(GL_TRIANGLES, 0, 3)
+  glutSolidCube(0.1)
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, {3, 4, 5})
+]]), {trace = true}))
+    local draws = frame:trace().draws
+    assert.same({"glDrawArrays", "glutSolidCube", "glDrawElements"}, {draws[1].call, draws[2].call, draws[3].call})
+    assert.same({10, 12}, {draws[1].line, draws[3].line})
+    assert.equal(GL_TRIANGLES, draws[3].primitive)
+  end)
+
+  it("a list compiled from arrays keeps the vertices of its compile, as GL copies them", function()
+    local R = scene.state([[
+  local v = {-1, -1, 1, -1, 0, 1}
+  glEnableClientState(GL_VERTEX_ARRAY)
+  glVertexPointer(2, GL_FLOAT, 0, v)
+  glNewList(1, GL_COMPILE)
+  glDrawArrays(GL_TRIANGLES, 0, 3)
+  glEndList()
+  for i = 1, 6 do v[i] = 0.95 end   -- changed after the compile: the list does not see it
+  glClear(GL_COLOR_BUFFER_BIT)
+  glCallList(1)
+  emit("centre", glReadPixels(8, 3, 1, 1, GL_RGB, GL_UNSIGNED_BYTE):byte(1))
+]])
+    assert.equal(255, R.centre)
+  end)
+
   for _, case in ipairs{
     {"glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, {0, 1, 2, 3, 12, 5})",
      "glDrawElements: index 12 (indices[5]) is past the end of the vertex array (6 vertices in the table given to glVertexPointer)"},
