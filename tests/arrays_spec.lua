@@ -115,7 +115,7 @@ describe("vertex arrays", function()
     local draws = frame:trace().draws
     assert.same({"glDrawArrays", "glutSolidCube", "glDrawElements"}, {draws[1].call, draws[2].call, draws[3].call})
     assert.same({10, 12}, {draws[1].line, draws[3].line})
-    assert.equal(GL_TRIANGLES, draws[3].primitive)
+    assert.equal("GL_TRIANGLES", draws[3].primitive)
   end)
 
   it("a list compiled from arrays keeps the vertices of its compile, as GL copies them", function()
