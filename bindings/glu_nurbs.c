@@ -26,6 +26,12 @@
 /* Below these GLU subdivides without end inside one C call. */
 #define NURBS_MIN_TOLERANCE 0.5
 #define NURBS_MAX_STEP 1024
+/* Samples per direction of one curve or surface. GLU samples it inside
+ * one C call the budgets can't stop, and a surface costs the square:
+ * 4096^2 = 16M points is ~20 s on llvmpipe (measured: a 1500^2-sample
+ * patch took 3 s), so the limit catches what the step and tolerance caps
+ * can't: a knot range of 1e6 at GLU_U_STEP 1024 is 1e9 samples. */
+#define NURBS_MAX_SAMPLES 4096.0
 
 typedef struct Nurbs {
   GLUnurbs *n;
@@ -34,6 +40,12 @@ typedef struct Nurbs {
   GLenum glu_error;
   int in_begin_before;
   struct Nurbs *outer;
+  /* The sampling properties as set (GLU's defaults until then), and the
+   * widest knot range and control polygon of the curves and surfaces given
+   * since gluBegin*: GLU samples them at gluEnd* with the properties of
+   * that moment, so both are checked whenever either changes. */
+  GLfloat method, u_step, v_step, tolerance;
+  double range[2], length[2];
 } Nurbs;
 
 /* The renderer of the GLU call running now (GLU's error callback has no
@@ -174,6 +186,9 @@ static int l_gluNewNurbsRenderer(lua_State *L)
   check_nargs(L, 0, "gluNewNurbsRenderer");
   Nurbs *n = lua_newuserdatauv(L, sizeof *n, 0);
   *n = (Nurbs){0};
+  n->method = GLU_PATH_LENGTH;
+  n->u_step = n->v_step = 100;
+  n->tolerance = 50;
   luaL_setmetatable(L, NURBS_META);
   lua_newtable(L);
   lua_rawsetp(L, LUA_REGISTRYINDEX, n);
@@ -245,6 +260,28 @@ static const GluName display_modes[] = {
 static const GluName nurbs_modes[] = {
   {"GLU_NURBS_RENDERER", GLU_NURBS_RENDERER}, {"GLU_NURBS_TESSELLATOR", GLU_NURBS_TESSELLATOR}, {NULL, 0}};
 
+/* Refuses what would make GLU sample more than NURBS_MAX_SAMPLES points in
+ * a direction: with GLU_DOMAIN_DISTANCE the knot range times the step,
+ * with GLU_OBJECT_PATH_LENGTH the control polygon's length (the curve is
+ * no longer) over the tolerance. */
+static void check_samples(lua_State *L, const Nurbs *n, const char *fn)
+{
+  static const char *const dir[2] = {"u", "v"};
+  for (int d = 0; d < 2; d++) {
+    GLfloat step = d ? n->v_step : n->u_step;
+    if (n->method == GLU_DOMAIN_DISTANCE && n->range[d] * step > NURBS_MAX_SAMPLES)
+      luaL_error(L, "%s: GLU_DOMAIN_DISTANCE at GLU_%s_STEP %f over a knot range of %f samples %f points in %s, more "
+                 "than %d (one GLU call the time budget can't stop); lower GLU_%s_STEP or use knots spanning "
+                 "a smaller range", fn, d ? "V" : "U", (double)step, n->range[d], n->range[d] * step, dir[d],
+                 (int)NURBS_MAX_SAMPLES, d ? "V" : "U");
+    if (n->method == GLU_OBJECT_PATH_LENGTH && !(n->length[d] / n->tolerance <= NURBS_MAX_SAMPLES))
+      luaL_error(L, "%s: GLU_OBJECT_PATH_LENGTH at GLU_SAMPLING_TOLERANCE %f over a control polygon %f long "
+                 "samples up to %f points in %s, more than %d (one GLU call the time budget can't stop); raise "
+                 "GLU_SAMPLING_TOLERANCE or make the control points span less", fn, (double)n->tolerance,
+                 n->length[d], n->length[d] / n->tolerance, dir[d], (int)NURBS_MAX_SAMPLES);
+  }
+}
+
 static int l_gluNurbsProperty(lua_State *L)
 {
   check_nargs(L, 3, "gluNurbsProperty");
@@ -276,6 +313,16 @@ static int l_gluNurbsProperty(lua_State *L)
     break;
   }
   }
+  Nurbs want = *n;
+  if (which == GLU_SAMPLING_METHOD) want.method = v;
+  else if (which == GLU_U_STEP) want.u_step = v;
+  else if (which == GLU_V_STEP) want.v_step = v;
+  else if (which == GLU_SAMPLING_TOLERANCE) want.tolerance = v;
+  check_samples(L, &want, "gluNurbsProperty");
+  n->method = want.method;
+  n->u_step = want.u_step;
+  n->v_step = want.v_step;
+  n->tolerance = want.tolerance;
   nurbs_enter(L, n);
   gluNurbsProperty(n->n, which, v);
   nurbs_leave(L, n, "gluNurbsProperty");
@@ -328,7 +375,7 @@ static int l_gluLoadSamplingMatrices(lua_State *L)
 
 /* {====== begin/end: the drawing happens at gluEndCurve and gluEndSurface */
 
-#define NURBS_BRACKET(NAME, DRAWS) \
+#define NURBS_BRACKET(NAME, DRAWS, NEW_SHAPE) \
   static int l_##NAME(lua_State *L) \
   { \
     check_nargs(L, 1, #NAME); \
@@ -338,18 +385,20 @@ static int l_gluLoadSamplingMatrices(lua_State *L)
       if (bind_state(L)->in_begin) begin_left_open(L, #NAME); \
       sandbox_note_position(L); \
     } \
+    if (NEW_SHAPE) n->range[0] = n->range[1] = n->length[0] = n->length[1] = 0; \
     nurbs_enter(L, n); \
     NAME(n->n); \
     nurbs_leave(L, n, #NAME); \
+    if (DRAWS) n->range[0] = n->range[1] = n->length[0] = n->length[1] = 0; \
     return 0; \
   }
 
-NURBS_BRACKET(gluBeginSurface, 0)
-NURBS_BRACKET(gluEndSurface, 1)
-NURBS_BRACKET(gluBeginCurve, 0)
-NURBS_BRACKET(gluEndCurve, 1)
-NURBS_BRACKET(gluBeginTrim, 0)
-NURBS_BRACKET(gluEndTrim, 0)
+NURBS_BRACKET(gluBeginSurface, 0, 1)
+NURBS_BRACKET(gluEndSurface, 1, 0)
+NURBS_BRACKET(gluBeginCurve, 0, 1)
+NURBS_BRACKET(gluEndCurve, 1, 0)
+NURBS_BRACKET(gluBeginTrim, 0, 0)
+NURBS_BRACKET(gluEndTrim, 0, 0)
 
 /* }====== */
 
@@ -462,6 +511,47 @@ static GLint check_stride(lua_State *L, int arg, int size)
   return (GLint)s;
 }
 
+/* The knot span GLU samples: from knot order-1 to knot count-order. */
+static double knot_range(const GLfloat *k, GLint count, GLint order)
+{
+  return (double)k[count - order] - (double)k[order - 1];
+}
+
+/* The length of the control polygon through count points from p, step
+ * values apart (a curve is no longer than its control polygon); rational
+ * points are divided by w, and a w of 0 makes it infinite. */
+static double polygon_length(const GLfloat *p, GLint count, lua_Integer step, int size)
+{
+  double len = 0, prev[3] = {0, 0, 0};
+  for (GLint i = 0; i < count; i++) {
+    const GLfloat *q = p + i * step;
+    double w = size == 4 ? q[3] : 1, c[3] = {q[0] / w, q[1] / w, q[2] / w};
+    if (i > 0) len += sqrt((c[0] - prev[0]) * (c[0] - prev[0]) + (c[1] - prev[1]) * (c[1] - prev[1])
+                           + (c[2] - prev[2]) * (c[2] - prev[2]));
+    memcpy(prev, c, sizeof prev);
+  }
+  return isfinite(len) ? len : INFINITY;
+}
+
+static int is_vertex_map(GLenum type)
+{
+  return type == GL_MAP1_VERTEX_3 || type == GL_MAP1_VERTEX_4 || type == GL_MAP2_VERTEX_3 || type == GL_MAP2_VERTEX_4;
+}
+
+/* Widens the shape's ranges to include this piece's, refused (GLU never
+ * sees the piece) if that would sample past NURBS_MAX_SAMPLES. */
+static void add_piece(lua_State *L, Nurbs *n, const char *fn, const double range[2], const double length[2])
+{
+  Nurbs want = *n;
+  for (int d = 0; d < 2; d++) {
+    if (range[d] > want.range[d]) want.range[d] = range[d];
+    if (length[d] > want.length[d]) want.length[d] = length[d];
+  }
+  check_samples(L, &want, fn);
+  memcpy(n->range, want.range, sizeof n->range);
+  memcpy(n->length, want.length, sizeof n->length);
+}
+
 /* gluNurbsCurve(nobj, knotCount, knots, stride, control, order, type) */
 static int l_gluNurbsCurve(lua_State *L)
 {
@@ -476,6 +566,12 @@ static int l_gluNurbsCurve(lua_State *L)
   lua_Integer have;
   GLfloat *ctl = numbers(L, 5, NURBS_MAX_VALUES, &have);
   check_reach(L, 5, have, (lua_Integer)(nk - order - 1) * stride + size, "the control points");
+  /* A trim curve is sampled in the surface's (u, v) domain: either step. */
+  int trim = type == GLU_MAP1_TRIM_2 || type == GLU_MAP1_TRIM_3;
+  double r = knot_range(k, nk, order);
+  double range[2] = {r, trim ? r : 0};
+  double length[2] = {is_vertex_map(type) ? polygon_length(ctl, nk - order, stride, size) : 0, 0};
+  add_piece(L, n, "gluNurbsCurve", range, length);
   nurbs_enter(L, n);
   gluNurbsCurve(n->n, nk, k, stride, ctl, order, type);
   nurbs_leave(L, n, "gluNurbsCurve");
@@ -499,6 +595,16 @@ static int l_gluNurbsSurface(lua_State *L)
   GLfloat *ctl = numbers(L, 8, NURBS_MAX_VALUES, &have);
   check_reach(L, 8, have, (lua_Integer)(ns - so - 1) * ss + (lua_Integer)(nt - to - 1) * ts + size,
               "the control points");
+  double range[2] = {knot_range(sk, ns, so), knot_range(tk, nt, to)};
+  double length[2] = {0, 0};
+  if (is_vertex_map(type)) {
+    /* The longest row of the control net in each direction. */
+    for (GLint j = 0; j < nt - to; j++)
+      length[0] = fmax(length[0], polygon_length(ctl + (lua_Integer)j * ts, ns - so, ss, size));
+    for (GLint i = 0; i < ns - so; i++)
+      length[1] = fmax(length[1], polygon_length(ctl + (lua_Integer)i * ss, nt - to, ts, size));
+  }
+  add_piece(L, n, "gluNurbsSurface", range, length);
   nurbs_enter(L, n);
   gluNurbsSurface(n->n, ns, sk, nt, tk, ss, ts, ctl, so, to, type);
   nurbs_leave(L, n, "gluNurbsSurface");

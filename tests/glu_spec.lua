@@ -360,6 +360,44 @@ print(ok, e)]]))
       fails("gluNurbsProperty(gluNewNurbsRenderer(), GLU_SAMPLING_TOLERANCE, 0.001)"))
   end)
 
+  it("refuse a surface or curve GLU would sample at more than 4096 points a direction, before GLU sees it", function()
+    local header = "local nurb = gluNewNurbsRenderer()\n"
+      .. "local ctl = {} for i = 1, 48 do ctl[i] = i % 5 end\n"
+      .. "local u = {0, 0, 0, 0, 5, 5, 5, 5}\n"
+    -- A knot range of 1e6 at 1024 samples a unit: 1e9 x 1e9 points in one gluEndSurface.
+    assert.equal("inline.lua:9: gluNurbsSurface: GLU_DOMAIN_DISTANCE at GLU_U_STEP 1024.0 over a knot range of "
+      .. "1000000.0 samples 1024000000.0 points in u, more than 4096 (one GLU call the time budget can't stop); "
+      .. "lower GLU_U_STEP or use knots spanning a smaller range", fails(header
+      .. "local k = {0, 0, 0, 0, 1e6, 1e6, 1e6, 1e6}\n"
+      .. "gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE)\n"
+      .. "gluNurbsProperty(nurb, GLU_U_STEP, 1024) gluNurbsProperty(nurb, GLU_V_STEP, 1024) gluBeginSurface(nurb)\n"
+      .. "gluNurbsSurface(nurb, 8, k, 8, k, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)"))
+    -- GLU samples at gluEndSurface with the properties of then: a step raised after the surface counts too.
+    assert.equal("inline.lua:9: gluNurbsProperty: GLU_DOMAIN_DISTANCE at GLU_V_STEP 1000.0 over a knot range of "
+      .. "5.0 samples 5000.0 points in v, more than 4096 (one GLU call the time budget can't stop); "
+      .. "lower GLU_V_STEP or use knots spanning a smaller range", fails(header
+      .. "gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE)\n"
+      .. "gluNurbsProperty(nurb, GLU_U_STEP, 800) gluNurbsProperty(nurb, GLU_V_STEP, 800) gluBeginSurface(nurb)\n"
+      .. "gluNurbsSurface(nurb, 8, u, 8, u, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)\n"
+      .. "gluNurbsProperty(nurb, GLU_V_STEP, 1000)"))
+    -- In object units a tolerance of 0.5 over a net 1e7 long is 2.5e7 samples.
+    assert.equal("inline.lua:9: gluNurbsCurve: GLU_OBJECT_PATH_LENGTH at GLU_SAMPLING_TOLERANCE 0.5 over a control "
+      .. "polygon 12277623.000579 long samples up to 24555246.001158 points in u, more than 4096 (one GLU call the "
+      .. "time budget can't stop); raise GLU_SAMPLING_TOLERANCE or make the control points span less", fails(header
+      .. "gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_OBJECT_PATH_LENGTH)\n"
+      .. "gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 0.5) for i = 1, 48 do ctl[i] = ctl[i] * 1e6 end\n"
+      .. "gluBeginCurve(nurb)\n"
+      .. "gluNurbsCurve(nurb, 8, u, 3, ctl, 4, GL_MAP1_VERTEX_3)"))
+    local R = scene.state(header .. "gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE)\n"
+      .. "gluNurbsProperty(nurb, GLU_U_STEP, 800) gluNurbsProperty(nurb, GLU_V_STEP, 800)\n"
+      .. "gluNurbsProperty(nurb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR) n = 0\n"
+      .. "gluNurbsCallback(nurb, GLU_NURBS_VERTEX, function() n = n + 1 end)\n"
+      .. "u = {0, 0, 0, 0, 0.1, 0.1, 0.1, 0.1} gluBeginSurface(nurb)\n"
+      .. "gluNurbsSurface(nurb, 8, u, 8, u, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3) gluEndSurface(nurb)\n"
+      .. "emit('n', n)")
+    assert.is_true(R.n > 80 * 80, "a 0.1-wide range at 800 a unit samples 80 a direction, got " .. R.n)
+  end)
+
   it("in GLU_NURBS_TESSELLATOR mode the callbacks get the vertices; an error in one is raised after GLU returns", function()
     local R = scene.state(surface("{0, 0, 0, 0, 1, 1, 1, 1}"):gsub("gluBeginSurface%(nurb%)", [[
 gluNurbsProperty(nurb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR)
