@@ -32,6 +32,8 @@
  * patch took 3 s), so the limit catches what the step and tolerance caps
  * can't: a knot range of 1e6 at GLU_U_STEP 1024 is 1e9 samples. */
 #define NURBS_MAX_SAMPLES 4096.0
+/* ... and of the two directions together: 2M points, ~3 s. */
+#define NURBS_MAX_SURFACE_SAMPLES (double)(1 << 21)
 
 typedef struct Nurbs {
   GLUnurbs *n;
@@ -280,6 +282,11 @@ static void check_samples(lua_State *L, const Nurbs *n, const char *fn)
                  "GLU_SAMPLING_TOLERANCE or make the control points span less", fn, (double)n->tolerance,
                  n->length[d], n->length[d] / n->tolerance, dir[d], (int)NURBS_MAX_SAMPLES);
   }
+  if (n->method == GLU_DOMAIN_DISTANCE && n->range[0] * n->u_step * n->range[1] * n->v_step > NURBS_MAX_SURFACE_SAMPLES)
+    luaL_error(L, "%s: GLU_DOMAIN_DISTANCE at GLU_U_STEP %f and GLU_V_STEP %f over knot ranges of %f by %f samples "
+               "%f points, more than %d (one GLU call the time budget can't stop); lower the steps or use knots "
+               "spanning a smaller range", fn, (double)n->u_step, (double)n->v_step, n->range[0], n->range[1],
+               n->range[0] * n->u_step * n->range[1] * n->v_step, (int)NURBS_MAX_SURFACE_SAMPLES);
 }
 
 static int l_gluNurbsProperty(lua_State *L)

@@ -378,8 +378,15 @@ print(ok, e)]]))
       .. "lower GLU_V_STEP or use knots spanning a smaller range", fails(header
       .. "gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE)\n"
       .. "gluNurbsProperty(nurb, GLU_U_STEP, 800) gluNurbsProperty(nurb, GLU_V_STEP, 800) gluBeginSurface(nurb)\n"
-      .. "gluNurbsSurface(nurb, 8, u, 8, u, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)\n"
+      .. "gluNurbsSurface(nurb, 8, {0, 0, 0, 0, 0.1, 0.1, 0.1, 0.1}, 8, u, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)\n"
       .. "gluNurbsProperty(nurb, GLU_V_STEP, 1000)"))
+    -- Each direction inside 4096, but together 2.56M points.
+    assert.equal("inline.lua:8: gluNurbsSurface: GLU_DOMAIN_DISTANCE at GLU_U_STEP 800.0 and GLU_V_STEP 800.0 over "
+      .. "knot ranges of 2.0 by 2.0 samples 2560000.0 points, more than 2097152 (one GLU call the time budget can't "
+      .. "stop); lower the steps or use knots spanning a smaller range", fails(header
+      .. "gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE)\n"
+      .. "gluNurbsProperty(nurb, GLU_U_STEP, 800) gluNurbsProperty(nurb, GLU_V_STEP, 800) gluBeginSurface(nurb)\n"
+      .. "u = {0, 0, 0, 0, 2, 2, 2, 2} gluNurbsSurface(nurb, 8, u, 8, u, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)"))
     -- In object units a tolerance of 0.5 over a net 1e7 long is 2.5e7 samples.
     assert.equal("inline.lua:9: gluNurbsCurve: GLU_OBJECT_PATH_LENGTH at GLU_SAMPLING_TOLERANCE 0.5 over a control "
       .. "polygon 12277623.000579 long samples up to 24555246.001158 points in u, more than 4096 (one GLU call the "
