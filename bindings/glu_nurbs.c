@@ -27,12 +27,13 @@
 #define NURBS_MIN_TOLERANCE 0.5
 #define NURBS_MAX_STEP 1024
 /* Samples per direction of one curve or surface. GLU samples it inside
- * one C call the budgets can't stop, and a surface costs the square:
- * 4096^2 = 16M points is ~20 s on llvmpipe (measured: a 1500^2-sample
- * patch took 3 s), so the limit catches what the step and tolerance caps
- * can't: a knot range of 1e6 at GLU_U_STEP 1024 is 1e9 samples. */
+ * one C call the budgets can't stop; the step and tolerance caps alone
+ * don't bound it (a knot range of 1e6 at GLU_U_STEP 1024 is 1e9 samples).
+ * 4096 is finer than any window glsandbox renders. */
 #define NURBS_MAX_SAMPLES 4096.0
-/* ... and of the two directions together: 2M points, ~3 s. */
+/* ... and of the two directions together: measured on llvmpipe (2 cores),
+ * 2048 x 1024 domain-distance samples take 0.8 s, so 2M points stays near
+ * a second where 4096 x 4096 would be ~7 s. */
 #define NURBS_MAX_SURFACE_SAMPLES (double)(1 << 21)
 
 typedef struct Nurbs {
