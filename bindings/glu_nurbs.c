@@ -29,7 +29,7 @@
 /* Samples per direction of one curve or surface. GLU samples it inside
  * one C call the budgets can't stop; the step and tolerance caps alone
  * don't bound it (a knot range of 1e6 at GLU_U_STEP 1024 is 1e9 samples).
- * 4096 is finer than any window glsandbox renders. */
+ * 4096 is a sample a pixel across a 4096-pixel-wide render. */
 #define NURBS_MAX_SAMPLES 4096.0
 /* ... and of the two directions together: measured on llvmpipe (2 cores),
  * 2048 x 1024 domain-distance samples take 0.8 s, so 2M points stays near
