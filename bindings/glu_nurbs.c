@@ -48,7 +48,11 @@ typedef struct Nurbs {
    * since gluBegin*: GLU samples them at gluEnd* with the properties of
    * that moment, so both are checked whenever either changes. */
   GLfloat method, u_step, v_step, tolerance;
-  double range[2], length[2];
+  double range[2], length[2], pixels[2];
+  /* The sampling matrices GLU uses when GLU_AUTO_LOAD_MATRIX is off. */
+  int auto_load, loaded;
+  double mvp[16];
+  GLint view[4];
 } Nurbs;
 
 /* The renderer of the GLU call running now (GLU's error callback has no
@@ -192,6 +196,7 @@ static int l_gluNewNurbsRenderer(lua_State *L)
   n->method = GLU_PATH_LENGTH;
   n->u_step = n->v_step = 100;
   n->tolerance = 50;
+  n->auto_load = 1;
   luaL_setmetatable(L, NURBS_META);
   lua_newtable(L);
   lua_rawsetp(L, LUA_REGISTRYINDEX, n);
@@ -264,14 +269,20 @@ static const GluName nurbs_modes[] = {
   {"GLU_NURBS_RENDERER", GLU_NURBS_RENDERER}, {"GLU_NURBS_TESSELLATOR", GLU_NURBS_TESSELLATOR}, {NULL, 0}};
 
 /* Refuses what would make GLU sample more than NURBS_MAX_SAMPLES points in
- * a direction: with GLU_DOMAIN_DISTANCE the knot range times the step,
- * with GLU_OBJECT_PATH_LENGTH the control polygon's length (the curve is
- * no longer) over the tolerance. */
+ * a direction (or NURBS_MAX_SURFACE_SAMPLES in all): with
+ * GLU_DOMAIN_DISTANCE the knot range times the step, with
+ * GLU_OBJECT_PATH_LENGTH the control polygon's length (the curve is no
+ * longer) over the tolerance, with GLU_PATH_LENGTH the same in pixels. */
 static void check_samples(lua_State *L, const Nurbs *n, const char *fn)
 {
   static const char *const dir[2] = {"u", "v"};
   for (int d = 0; d < 2; d++) {
     GLfloat step = d ? n->v_step : n->u_step;
+    if (n->method == GLU_PATH_LENGTH && n->pixels[d] / n->tolerance > NURBS_MAX_SAMPLES)
+      luaL_error(L, "%s: GLU_PATH_LENGTH at GLU_SAMPLING_TOLERANCE %f over a control polygon %f pixels long on "
+                 "screen samples up to %f points in %s, more than %d (one GLU call the time budget can't stop); "
+                 "raise GLU_SAMPLING_TOLERANCE or draw it smaller", fn, (double)n->tolerance, n->pixels[d],
+                 n->pixels[d] / n->tolerance, dir[d], (int)NURBS_MAX_SAMPLES);
     if (n->method == GLU_DOMAIN_DISTANCE && n->range[d] * step > NURBS_MAX_SAMPLES)
       luaL_error(L, "%s: GLU_DOMAIN_DISTANCE at GLU_%s_STEP %f over a knot range of %f samples %f points in %s, more "
                  "than %d (one GLU call the time budget can't stop); lower GLU_%s_STEP or use knots spanning "
@@ -283,6 +294,12 @@ static void check_samples(lua_State *L, const Nurbs *n, const char *fn)
                  "GLU_SAMPLING_TOLERANCE or make the control points span less", fn, (double)n->tolerance,
                  n->length[d], n->length[d] / n->tolerance, dir[d], (int)NURBS_MAX_SAMPLES);
   }
+  if (n->method == GLU_PATH_LENGTH && n->pixels[0] / n->tolerance * (n->pixels[1] / n->tolerance)
+                                       > NURBS_MAX_SURFACE_SAMPLES)
+    luaL_error(L, "%s: GLU_PATH_LENGTH at GLU_SAMPLING_TOLERANCE %f over a control net %f by %f pixels on screen "
+               "samples up to %f points, more than %d (one GLU call the time budget can't stop); raise "
+               "GLU_SAMPLING_TOLERANCE or draw it smaller", fn, (double)n->tolerance, n->pixels[0], n->pixels[1],
+               n->pixels[0] / n->tolerance * (n->pixels[1] / n->tolerance), (int)NURBS_MAX_SURFACE_SAMPLES);
   if (n->method == GLU_DOMAIN_DISTANCE && n->range[0] * n->u_step * n->range[1] * n->v_step > NURBS_MAX_SURFACE_SAMPLES)
     luaL_error(L, "%s: GLU_DOMAIN_DISTANCE at GLU_U_STEP %f and GLU_V_STEP %f over knot ranges of %f by %f samples "
                "%f points, more than %d (one GLU call the time budget can't stop); lower the steps or use knots "
@@ -326,11 +343,13 @@ static int l_gluNurbsProperty(lua_State *L)
   else if (which == GLU_U_STEP) want.u_step = v;
   else if (which == GLU_V_STEP) want.v_step = v;
   else if (which == GLU_SAMPLING_TOLERANCE) want.tolerance = v;
+  else if (which == GLU_AUTO_LOAD_MATRIX) want.auto_load = v != 0;
   check_samples(L, &want, "gluNurbsProperty");
   n->method = want.method;
   n->u_step = want.u_step;
   n->v_step = want.v_step;
   n->tolerance = want.tolerance;
+  n->auto_load = want.auto_load;
   nurbs_enter(L, n);
   gluNurbsProperty(n->n, which, v);
   nurbs_leave(L, n, "gluNurbsProperty");
@@ -373,6 +392,14 @@ static int l_gluLoadSamplingMatrices(lua_State *L)
     if (vd[i] != floor(vd[i]) || fabs(vd[i]) > 1e9) luaL_argerror(L, 4, "the viewport is 4 integers");
     view[i] = (GLint)vd[i];
   }
+  for (int c = 0; c < 4; c++)
+    for (int r = 0; r < 4; r++) {
+      double sum = 0;
+      for (int k = 0; k < 4; k++) sum += (double)proj[k * 4 + r] * model[c * 4 + k];
+      n->mvp[c * 4 + r] = sum;
+    }
+  memcpy(n->view, view, sizeof view);
+  n->loaded = 1;
   nurbs_enter(L, n);
   gluLoadSamplingMatrices(n->n, model, proj, view);
   nurbs_leave(L, n, "gluLoadSamplingMatrices");
@@ -393,11 +420,11 @@ static int l_gluLoadSamplingMatrices(lua_State *L)
       if (bind_state(L)->in_begin) begin_left_open(L, #NAME); \
       sandbox_note_position(L); \
     } \
-    if (NEW_SHAPE) n->range[0] = n->range[1] = n->length[0] = n->length[1] = 0; \
+    if (NEW_SHAPE) n->range[0] = n->range[1] = n->length[0] = n->length[1] = n->pixels[0] = n->pixels[1] = 0; \
     nurbs_enter(L, n); \
     NAME(n->n); \
     nurbs_leave(L, n, #NAME); \
-    if (DRAWS) n->range[0] = n->range[1] = n->length[0] = n->length[1] = 0; \
+    if (DRAWS) n->range[0] = n->range[1] = n->length[0] = n->length[1] = n->pixels[0] = n->pixels[1] = 0; \
     return 0; \
   }
 
@@ -541,6 +568,49 @@ static double polygon_length(const GLfloat *p, GLint count, lua_Integer step, in
   return isfinite(len) ? len : INFINITY;
 }
 
+/* The same polygon's length in window pixels through the sampling
+ * matrices, as GLU_PATH_LENGTH measures it; 0 (not bounded here) when a
+ * point is at or behind the eye, which GLU does not subdivide by. */
+static double screen_length(const GLfloat *p, GLint count, lua_Integer step, int size, const double *m,
+                            const GLint *view)
+{
+  double len = 0, prev[2] = {0, 0};
+  for (GLint i = 0; i < count; i++) {
+    const GLfloat *q = p + i * step;
+    double in[4] = {q[0], q[1], q[2], size == 4 ? q[3] : 1}, out[4];
+    for (int r = 0; r < 4; r++) out[r] = m[r] * in[0] + m[4 + r] * in[1] + m[8 + r] * in[2] + m[12 + r] * in[3];
+    if (!(out[3] > 0)) return 0;
+    double c[2] = {(out[0] / out[3] + 1) * 0.5 * view[2], (out[1] / out[3] + 1) * 0.5 * view[3]};
+    if (i > 0) len += hypot(c[0] - prev[0], c[1] - prev[1]);
+    memcpy(prev, c, sizeof prev);
+  }
+  return isfinite(len) ? len : 0;
+}
+
+/* GL's matrices (GLU_AUTO_LOAD_MATRIX) or the loaded ones; 0 if neither
+ * can be read now. */
+static int sampling_matrices(lua_State *L, const Nurbs *n, double *mvp, GLint *view)
+{
+  if (!n->auto_load) {
+    if (!n->loaded) return 0;
+    memcpy(mvp, n->mvp, sizeof n->mvp);
+    memcpy(view, n->view, sizeof n->view);
+    return 1;
+  }
+  if (!bind_state(L)->has_context || bind_state(L)->in_begin) return 0;
+  GLdouble model[16], proj[16];
+  glGetDoublev(GL_MODELVIEW_MATRIX, model);
+  glGetDoublev(GL_PROJECTION_MATRIX, proj);
+  glGetIntegerv(GL_VIEWPORT, view);
+  for (int c = 0; c < 4; c++)
+    for (int r = 0; r < 4; r++) {
+      double sum = 0;
+      for (int k = 0; k < 4; k++) sum += proj[k * 4 + r] * model[c * 4 + k];
+      mvp[c * 4 + r] = sum;
+    }
+  return 1;
+}
+
 static int is_vertex_map(GLenum type)
 {
   return type == GL_MAP1_VERTEX_3 || type == GL_MAP1_VERTEX_4 || type == GL_MAP2_VERTEX_3 || type == GL_MAP2_VERTEX_4;
@@ -548,16 +618,19 @@ static int is_vertex_map(GLenum type)
 
 /* Widens the shape's ranges to include this piece's, refused (GLU never
  * sees the piece) if that would sample past NURBS_MAX_SAMPLES. */
-static void add_piece(lua_State *L, Nurbs *n, const char *fn, const double range[2], const double length[2])
+static void add_piece(lua_State *L, Nurbs *n, const char *fn, const double range[2], const double length[2],
+                      const double pixels[2])
 {
   Nurbs want = *n;
   for (int d = 0; d < 2; d++) {
     if (range[d] > want.range[d]) want.range[d] = range[d];
     if (length[d] > want.length[d]) want.length[d] = length[d];
+    if (pixels[d] > want.pixels[d]) want.pixels[d] = pixels[d];
   }
   check_samples(L, &want, fn);
   memcpy(n->range, want.range, sizeof n->range);
   memcpy(n->length, want.length, sizeof n->length);
+  memcpy(n->pixels, want.pixels, sizeof n->pixels);
 }
 
 /* gluNurbsCurve(nobj, knotCount, knots, stride, control, order, type) */
@@ -579,7 +652,11 @@ static int l_gluNurbsCurve(lua_State *L)
   double r = knot_range(k, nk, order);
   double range[2] = {r, trim ? r : 0};
   double length[2] = {is_vertex_map(type) ? polygon_length(ctl, nk - order, stride, size) : 0, 0};
-  add_piece(L, n, "gluNurbsCurve", range, length);
+  double pixels[2] = {0, 0}, mvp[16];
+  GLint view[4];
+  if (is_vertex_map(type) && sampling_matrices(L, n, mvp, view))
+    pixels[0] = screen_length(ctl, nk - order, stride, size, mvp, view);
+  add_piece(L, n, "gluNurbsCurve", range, length, pixels);
   nurbs_enter(L, n);
   gluNurbsCurve(n->n, nk, k, stride, ctl, order, type);
   nurbs_leave(L, n, "gluNurbsCurve");
@@ -604,15 +681,21 @@ static int l_gluNurbsSurface(lua_State *L)
   check_reach(L, 8, have, (lua_Integer)(ns - so - 1) * ss + (lua_Integer)(nt - to - 1) * ts + size,
               "the control points");
   double range[2] = {knot_range(sk, ns, so), knot_range(tk, nt, to)};
-  double length[2] = {0, 0};
+  double length[2] = {0, 0}, pixels[2] = {0, 0}, mvp[16];
+  GLint view[4];
   if (is_vertex_map(type)) {
+    int screen = sampling_matrices(L, n, mvp, view);
     /* The longest row of the control net in each direction. */
-    for (GLint j = 0; j < nt - to; j++)
+    for (GLint j = 0; j < nt - to; j++) {
       length[0] = fmax(length[0], polygon_length(ctl + (lua_Integer)j * ts, ns - so, ss, size));
-    for (GLint i = 0; i < ns - so; i++)
+      if (screen) pixels[0] = fmax(pixels[0], screen_length(ctl + (lua_Integer)j * ts, ns - so, ss, size, mvp, view));
+    }
+    for (GLint i = 0; i < ns - so; i++) {
       length[1] = fmax(length[1], polygon_length(ctl + (lua_Integer)i * ss, nt - to, ts, size));
+      if (screen) pixels[1] = fmax(pixels[1], screen_length(ctl + (lua_Integer)i * ss, nt - to, ts, size, mvp, view));
+    }
   }
-  add_piece(L, n, "gluNurbsSurface", range, length);
+  add_piece(L, n, "gluNurbsSurface", range, length, pixels);
   nurbs_enter(L, n);
   gluNurbsSurface(n->n, ns, sk, nt, tk, ss, ts, ctl, so, to, type);
   nurbs_leave(L, n, "gluNurbsSurface");

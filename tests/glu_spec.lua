@@ -395,6 +395,14 @@ print(ok, e)]]))
       .. "gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 0.5) for i = 1, 48 do ctl[i] = ctl[i] * 1e6 end\n"
       .. "gluBeginCurve(nurb)\n"
       .. "gluNurbsCurve(nurb, 8, u, 3, ctl, 4, GL_MAP1_VERTEX_3)"))
+    -- In pixels (GLU_PATH_LENGTH, the default): a net 2048 pixels wide at 0.5 a sample.
+    assert.equal("inline.lua:9: gluNurbsSurface: GLU_PATH_LENGTH at GLU_SAMPLING_TOLERANCE 0.5 over a control net "
+      .. "2048.0 by 2048.0 pixels on screen samples up to 16777216.0 points, more than 2097152 (one GLU call the "
+      .. "time budget can't stop); raise GLU_SAMPLING_TOLERANCE or draw it smaller", fails(header
+      .. "local I = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1} gluNurbsProperty(nurb, GLU_AUTO_LOAD_MATRIX, false)\n"
+      .. "gluLoadSamplingMatrices(nurb, I, I, {0, 0, 4096, 4096}) gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 0.5)\n"
+      .. "for i = 0, 15 do ctl[3 * i + 1] = (i // 4) / 3 ctl[3 * i + 2] = (i % 4) / 3 ctl[3 * i + 3] = 0 end\n"
+      .. "gluBeginSurface(nurb) gluNurbsSurface(nurb, 8, u, 8, u, 12, 3, ctl, 4, 4, GL_MAP2_VERTEX_3)"))
     local R = scene.state(header .. "gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE)\n"
       .. "gluNurbsProperty(nurb, GLU_U_STEP, 800) gluNurbsProperty(nurb, GLU_V_STEP, 800)\n"
       .. "gluNurbsProperty(nurb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR) n = 0\n"
