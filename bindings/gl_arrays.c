@@ -442,7 +442,12 @@ static void convert(lua_State *L, Arrays *A, const char *fn, Source *src, int n,
       for (int c = 0; c < r->size; c++)
         store(p + (size_t)(v - lo) * vsz + (size_t)c * esz, type, element(L, fn, r, s, v, c));
     }
-    gl_pointer(s->k, r->size, type, 0, p);
+  }
+  /* Pointed at only once every table converted: a refused element leaves
+   * GL holding the tokens, never a scratch buffer that may be regrown. */
+  for (int j = 0; j < n; j++) {
+    ArrayRec *r = &A->a[src[j].k];
+    gl_pointer(src[j].k, r->size, src[j].k == A_EDGE ? GL_UNSIGNED_BYTE : r->type, 0, A->scratch[src[j].k]);
   }
 }
 
