@@ -44,6 +44,7 @@ typedef struct {
   GLenum type;
   GLsizei stride;           /* bytes, as given */
   const void *token;        /* what GL holds between draws; NULL: no table given */
+  int inter_per, inter_off; /* glInterleavedArrays: numbers a vertex, this array's first; 0, 0 otherwise */
 } ArrayRec;
 
 typedef struct {
@@ -55,6 +56,7 @@ typedef struct {
 static const char ARRAYS_KEY[] = "glsandbox.arrays";          /* the Arrays userdata */
 static const char TABLES_KEY[] = "glsandbox.arrays.tables";   /* [kind] = {[token] = table} */
 static const char SCRATCH_KEY[] = "glsandbox.arrays.scratch"; /* [kind] = scratch userdata */
+static const char INTER_KEY[] = "glsandbox.arrays.inter";     /* [kind] = {[token] = per * 256 + off} */
 
 static Arrays *arrays(lua_State *L)
 {
@@ -72,6 +74,8 @@ static Arrays *arrays(lua_State *L)
     lua_setfield(L, LUA_REGISTRYINDEX, TABLES_KEY);
     lua_newtable(L);
     lua_setfield(L, LUA_REGISTRYINDEX, SCRATCH_KEY);
+    lua_newtable(L);
+    lua_setfield(L, LUA_REGISTRYINDEX, INTER_KEY);
     lua_getfield(L, LUA_REGISTRYINDEX, ARRAYS_KEY);
   }
   Arrays *A = lua_touserdata(L, -1);
@@ -168,6 +172,33 @@ static void gl_pointer(int k, GLint size, GLenum type, GLsizei stride, const voi
 
 /* {====== gl*Pointer */
 
+/* Keeps the table at table_arg under its token for array k (the table's
+ * address plus byte_off), with its interleaved layout (inter, 0: none).
+ * With nothing pushed by glPushClientAttrib no older token can come back,
+ * so the older tables are let go. */
+static const void *keep_table(lua_State *L, int k, int table_arg, size_t byte_off, lua_Integer inter)
+{
+  const void *token = (const void *)((uintptr_t)lua_topointer(L, table_arg) + byte_off);
+  GLint depth = 0;
+  glGetIntegerv(GL_CLIENT_ATTRIB_STACK_DEPTH, &depth);
+  static const char *const keys[2] = {TABLES_KEY, INTER_KEY};
+  for (int m = 0; m < 2; m++) {
+    lua_getfield(L, LUA_REGISTRYINDEX, keys[m]);
+    if (depth == 0 || lua_geti(L, -1, k) != LUA_TTABLE) {
+      if (depth != 0) lua_pop(L, 1);
+      lua_newtable(L);
+      lua_pushvalue(L, -1);
+      lua_seti(L, -3, k);
+    }
+    if (m == 0) lua_pushvalue(L, table_arg);
+    else if (inter) lua_pushinteger(L, inter);
+    else lua_pushnil(L);
+    lua_rawsetp(L, -2, token);
+    lua_pop(L, 2);
+  }
+  return token;
+}
+
 static int set_pointer(lua_State *L, int k, GLint size, int size_arg, int type_arg, int stride_arg, int table_arg)
 {
   BindState *B = bind_state(L);
@@ -202,21 +233,7 @@ static int set_pointer(lua_State *L, int k, GLint size, int size_arg, int type_a
       stride, (int)(esz * (size_t)size)));
   luaL_checktype(L, table_arg, LUA_TTABLE);
   if (B->in_begin) begin_left_open(L, fn);
-  const void *token = lua_topointer(L, table_arg);
-  /* Keep the table under its token. With nothing pushed by glPushClientAttrib
-   * no older token can come back, so the older tables are let go. */
-  GLint depth = 0;
-  glGetIntegerv(GL_CLIENT_ATTRIB_STACK_DEPTH, &depth);
-  lua_getfield(L, LUA_REGISTRYINDEX, TABLES_KEY);
-  if (depth == 0 || lua_geti(L, -1, k) != LUA_TTABLE) {
-    if (depth != 0) lua_pop(L, 1);
-    lua_newtable(L);
-    lua_pushvalue(L, -1);
-    lua_seti(L, -3, k);
-  }
-  lua_pushvalue(L, table_arg);
-  lua_rawsetp(L, -2, token);
-  lua_pop(L, 2);
+  const void *token = keep_table(L, k, table_arg, 0, 0);
   gl_pointer(k, size, type, (GLsizei)stride, token);
   gl_check(L, fn);
   ArrayRec *r = &A->a[k];
@@ -224,6 +241,7 @@ static int set_pointer(lua_State *L, int k, GLint size, int size_arg, int type_a
   r->type = type;
   r->stride = (GLsizei)stride;
   r->token = token;
+  r->inter_per = r->inter_off = 0;
   return 0;
 }
 
@@ -233,6 +251,69 @@ static int l_glTexCoordPointer(lua_State *L) { check_nargs(L, 4, "glTexCoordPoin
 static int l_glNormalPointer(lua_State *L) { check_nargs(L, 3, "glNormalPointer"); return set_pointer(L, A_NORMAL, 3, 0, 1, 2, 3); }
 static int l_glIndexPointer(lua_State *L) { check_nargs(L, 3, "glIndexPointer"); return set_pointer(L, A_INDEX, 1, 0, 1, 2, 3); }
 static int l_glEdgeFlagPointer(lua_State *L) { check_nargs(L, 2, "glEdgeFlagPointer"); return set_pointer(L, A_EDGE, 1, 0, 0, 1, 2); }
+
+/* glInterleavedArrays(format, stride, t): t holds each vertex's numbers in
+ * the format's order (GL_T2F_C4UB_V3F: s, t, r, g, b, a, x, y, z); stride
+ * 0 or the format's own size in bytes, as C's struct would have it. */
+static const struct {
+  GLenum format;
+  int tc, cc, ub, nn, vc;
+} FORMATS[] = {
+  {GL_V2F, 0, 0, 0, 0, 2}, {GL_V3F, 0, 0, 0, 0, 3}, {GL_C4UB_V2F, 0, 4, 1, 0, 2}, {GL_C4UB_V3F, 0, 4, 1, 0, 3},
+  {GL_C3F_V3F, 0, 3, 0, 0, 3}, {GL_N3F_V3F, 0, 0, 0, 3, 3}, {GL_C4F_N3F_V3F, 0, 4, 0, 3, 3},
+  {GL_T2F_V3F, 2, 0, 0, 0, 3}, {GL_T4F_V4F, 4, 0, 0, 0, 4}, {GL_T2F_C4UB_V3F, 2, 4, 1, 0, 3},
+  {GL_T2F_C3F_V3F, 2, 3, 0, 0, 3}, {GL_T2F_N3F_V3F, 2, 0, 0, 3, 3}, {GL_T2F_C4F_N3F_V3F, 2, 4, 0, 3, 3},
+  {GL_T4F_C4F_N3F_V4F, 4, 4, 0, 3, 4},
+};
+
+static int l_glInterleavedArrays(lua_State *L)
+{
+  BindState *B = bind_state(L);
+  const char *fn = "glInterleavedArrays";
+  need_context(L, fn);
+  check_nargs(L, 3, fn);
+  Arrays *A = arrays(L);
+  lua_Integer format = luaL_checkinteger(L, 1);
+  size_t f = 0, nf = sizeof FORMATS / sizeof FORMATS[0];
+  while (f < nf && (lua_Integer)FORMATS[f].format != format) f++;
+  if (f == nf) return luaL_argerror(L, 1, "format must be one of GL_V2F .. GL_T4F_C4F_N3F_V4F (GL_INVALID_ENUM)");
+  int tc = FORMATS[f].tc, cc = FORMATS[f].cc, nn = FORMATS[f].nn, vc = FORMATS[f].vc;
+  int cbytes = FORMATS[f].ub ? cc : 4 * cc;
+  int size = 4 * tc + cbytes + 4 * nn + 4 * vc;
+  lua_Integer stride = luaL_checkinteger(L, 2);
+  if (stride < 0) return luaL_argerror(L, 2, lua_pushfstring(L, "stride %I is negative (GL_INVALID_VALUE)", stride));
+  if (stride != 0 && stride != size)
+    return luaL_argerror(L, 2, lua_pushfstring(L,
+      "stride %I: a Lua table holds no padding, so the stride is 0 or the format's size (%d bytes)", stride, size));
+  luaL_checktype(L, 3, LUA_TTABLE);
+  if (B->in_begin) begin_left_open(L, fn);
+  int per = tc + cc + nn + vc;
+  struct { int k, n, on; GLenum type; int byte_off, off; } parts[4] = {
+    {A_TEXCOORD, tc, tc > 0, GL_FLOAT, 0, 0},
+    {A_COLOR, cc, cc > 0, FORMATS[f].ub ? GL_UNSIGNED_BYTE : GL_FLOAT, 4 * tc, tc},
+    {A_NORMAL, 3, nn > 0, GL_FLOAT, 4 * tc + cbytes, tc + cc},
+    {A_VERTEX, vc, 1, GL_FLOAT, 4 * tc + cbytes + 4 * nn, tc + cc + nn},
+  };
+  glDisableClientState(GL_EDGE_FLAG_ARRAY);
+  glDisableClientState(GL_INDEX_ARRAY);
+  A->a[A_EDGE].enabled = A->a[A_INDEX].enabled = 0;
+  for (int j = 0; j < 4; j++) {
+    ArrayRec *r = &A->a[parts[j].k];
+    r->enabled = parts[j].on;
+    if (!parts[j].on) { glDisableClientState(array_cap[parts[j].k]); continue; }
+    glEnableClientState(array_cap[parts[j].k]);
+    const void *token = keep_table(L, parts[j].k, 3, (size_t)parts[j].byte_off, (lua_Integer)per * 256 + parts[j].off);
+    r->size = parts[j].n;
+    r->type = parts[j].type;
+    r->stride = size;
+    r->token = token;
+    r->inter_per = per;
+    r->inter_off = parts[j].off;
+    gl_pointer(parts[j].k, r->size, r->type, size, token);
+  }
+  gl_check(L, fn);
+  return 0;
+}
 
 /* }====== */
 
@@ -308,6 +389,18 @@ static int l_glPopClientAttrib(lua_State *L)
     r->token = p;
     if (push_table(L, k, p) != LUA_TTABLE) r->token = NULL;
     lua_pop(L, 1);
+    lua_Integer inter = 0;
+    if (p) {
+      lua_getfield(L, LUA_REGISTRYINDEX, INTER_KEY);
+      if (lua_geti(L, -1, k) == LUA_TTABLE) {
+        lua_rawgetp(L, -1, p);
+        inter = lua_tointeger(L, -1);
+        lua_pop(L, 1);
+      }
+      lua_pop(L, 2);
+    }
+    r->inter_per = (int)(inter / 256);
+    r->inter_off = (int)(inter % 256);
   }
   gl_check(L, "glPopClientAttrib");
   return 0;
@@ -321,6 +414,7 @@ typedef struct {
   int k;
   int nested;
   lua_Integer per_vertex;   /* elements from one vertex to the next (flat tables) */
+  lua_Integer offset;       /* elements before this array's first (glInterleavedArrays) */
   lua_Integer nverts;       /* vertices the table holds */
   int tab;                  /* stack index of the table */
 } Source;
@@ -343,7 +437,14 @@ static int gather(lua_State *L, Arrays *A, const char *fn, Source src[A_N])
     lua_Integer len = luaL_len(L, s->tab);
     s->nested = lua_geti(L, s->tab, 1) == LUA_TTABLE;
     lua_pop(L, 1);
-    if (s->nested) {
+    s->offset = r->inter_off;
+    if (r->inter_per) {
+      if (s->nested)
+        luaL_error(L, "%s: the table given to glInterleavedArrays holds tables; it takes each vertex's numbers "
+                   "one after another, in the format's order", fn);
+      s->per_vertex = r->inter_per;
+      s->nverts = len < r->inter_off + r->size ? 0 : (len - r->inter_off - r->size) / s->per_vertex + 1;
+    } else if (s->nested) {
       if (r->stride != 0 && (size_t)r->stride != esz * (size_t)r->size)
         luaL_error(L, "%s: the table given to %s holds one table per vertex, so its stride must be 0 (it is %d)",
                    fn, array_call[k], (int)r->stride);
@@ -376,7 +477,7 @@ static lua_Number element(lua_State *L, const char *fn, const ArrayRec *r, const
     lua_remove(L, -2);
     at = c + 1;
   } else {
-    at = v * s->per_vertex + c + 1;
+    at = v * s->per_vertex + s->offset + c + 1;
     t = lua_geti(L, s->tab, at);
   }
   lua_Number x;
@@ -742,6 +843,7 @@ static const luaL_Reg arrays_funcs[] = {
   {"glVertexPointer", l_glVertexPointer}, {"glColorPointer", l_glColorPointer},
   {"glNormalPointer", l_glNormalPointer}, {"glTexCoordPointer", l_glTexCoordPointer},
   {"glIndexPointer", l_glIndexPointer}, {"glEdgeFlagPointer", l_glEdgeFlagPointer},
+  {"glInterleavedArrays", l_glInterleavedArrays},
   {"glDrawArrays", l_glDrawArrays}, {"glMultiDrawArrays", l_glMultiDrawArrays},
   {"glDrawElements", l_glDrawElements}, {"glDrawRangeElements", l_glDrawRangeElements},
   {"glArrayElement", l_glArrayElement},

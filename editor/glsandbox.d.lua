@@ -2500,6 +2500,12 @@ function glIndexPointer(type, stride, table) end
 ---@param table table
 function glEdgeFlagPointer(stride, table) end
 
+--- Enables and sets the arrays of a format (GL_C4UB_V3F, GL_T2F_N3F_V3F, ...); each vertex's numbers in the format's order, stride 0 or the format's size.
+---@param format integer
+---@param stride integer
+---@param table number[]
+function glInterleavedArrays(format, stride, table) end
+
 --- Draws vertices first..first+count-1 of the enabled arrays: one draw.
 ---@param mode integer a primitive: GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, ... (10 in all)
 ---@param first integer

@@ -65,6 +65,30 @@ describe("vertex arrays", function()
     assert(same_frames(reference, strided))
   end)
 
+  it("glInterleavedArrays: each vertex's numbers in the format's order, as C's struct holds them", function()
+    local frame = render([[
+  glInterleavedArrays(GL_C4UB_V2F, 0, {
+    255, 0, 0, 255, -1, -1,   0, 255, 0, 255, 1, -1,   0, 0, 255, 255, 0, 1,
+    255, 255, 0, 255, -1, 1,  0, 255, 255, 255, -0.5, 1,  255, 0, 255, 255, -1, 0.5})
+  glDrawArrays(GL_TRIANGLES, 0, 6)
+]])
+    assert(same_frames(reference, frame))
+    local R = scene.state([[
+  glEnableClientState(GL_EDGE_FLAG_ARRAY)
+  glInterleavedArrays(GL_T2F_C4UB_V3F, 0, {0, 0, 1, 2, 3, 4, 0, 0, 0})
+  emit("state", {glGetIntegerv(GL_COLOR_ARRAY_STRIDE), glGetIntegerv(GL_COLOR_ARRAY_TYPE) == GL_UNSIGNED_BYTE,
+                 glGetIntegerv(GL_TEXTURE_COORD_ARRAY_SIZE), glGetBooleanv(GL_NORMAL_ARRAY), glGetBooleanv(GL_EDGE_FLAG_ARRAY)})
+  glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT)
+  glInterleavedArrays(GL_V2F, 0, {0, 0})
+  glPopClientAttrib()
+  glBegin(GL_POINTS) glArrayElement(0) glEnd()
+  emit("color", glGetIntegerv(GL_CURRENT_COLOR))
+  emit("tex", glGetDoublev(GL_CURRENT_TEXTURE_COORDS))
+]])
+    assert.same({24, true, 2, false, false}, R.state)
+    assert.same({0, 0, 0, 0}, {R.tex[1], R.tex[2], R.tex[3], R.tex[4] - 1})
+  end)
+
   it("the table is read at the draw: a change between draws is seen", function()
     local R = scene.state([[
   local v = {-1, -1, 1, -1, 0, 1}
@@ -153,6 +177,10 @@ describe("vertex arrays", function()
     {"glEnableClientState(GL_NORMAL_ARRAY) glDrawArrays(GL_POINTS, 0, 1)",
      "glDrawArrays: GL_NORMAL_ARRAY is enabled but no table was given to glNormalPointer; call glNormalPointer first (in C, GL would read a NULL pointer), or glDisableClientState(GL_NORMAL_ARRAY)"},
     {"glArrayElement(0)", "glArrayElement: call it between glBegin and glEnd"},
+    {"glInterleavedArrays(GL_FLOAT, 0, {})", "bad argument #1 to 'glInterleavedArrays' (format must be one of GL_V2F .. GL_T4F_C4F_N3F_V4F (GL_INVALID_ENUM))"},
+    {"glInterleavedArrays(GL_V3F, 16, {})", "stride 16: a Lua table holds no padding, so the stride is 0 or the format's size (12 bytes)"},
+    {"glInterleavedArrays(GL_C4UB_V2F, 0, {255, 0, 0, 300, 0, 0}) glDrawArrays(GL_POINTS, 0, 1)",
+     "glDrawArrays: element 4 of vertex 0 in the table given to glColorPointer is 300, not a GL_UNSIGNED_BYTE"},
     {"glDrawRangeElements(GL_POINTS, 0, 1, 1, GL_UNSIGNED_INT, {3})", "index 3 (indices[1]) is outside start..end = 0..1"},
   } do
     it("refuses " .. case[1] .. " at its line", function()

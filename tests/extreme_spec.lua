@@ -676,6 +676,7 @@ for _, e in ipairs{
   {"glNormalPointer", {"i", "GL_FLOAT"}, {"i", "0"}, {"x", "{}"}},
   {"glIndexPointer", {"i", "GL_FLOAT"}, {"i", "0"}, {"x", "{}"}},
   {"glEdgeFlagPointer", {"i", "0"}, {"x", "{}"}},
+  {"glInterleavedArrays", {"i", "GL_V2F"}, {"i", "0"}, {"x", "{}"}},
   {"glDrawArrays", {"i", "GL_POINTS"}, {"i", "0"}, {"i", "0"}},
   {"glMultiDrawArrays", {"i", "GL_POINTS"}, {"x", "{0}"}, {"x", "{0}"}},
   {"glDrawElements", {"i", "GL_POINTS"}, {"i", "0"}, {"i", "GL_UNSIGNED_INT"}, {"x", "{}"}},

@@ -78,6 +78,7 @@ local arrays = {
   {"glTexCoordPointer", "size:integer type:integer stride:integer table:table", "Texture coordinates (size 1..4); " .. T .. "."},
   {"glIndexPointer", "type:integer stride:integer table:table", "Colour indices (colour-index mode); " .. T .. "."},
   {"glEdgeFlagPointer", "stride:integer table:table", "Edge flags (booleans or 0/1); " .. T .. "."},
+  {"glInterleavedArrays", "format:integer stride:integer table:number[]", "Enables and sets the arrays of a format (GL_C4UB_V3F, GL_T2F_N3F_V3F, ...); each vertex's numbers in the format's order, stride 0 or the format's size."},
   {"glDrawArrays", "mode:K_PRIMITIVE first:integer count:integer", "Draws vertices first..first+count-1 of the enabled arrays: one draw."},
   {"glMultiDrawArrays", "mode:K_PRIMITIVE firsts:integer[] counts:integer[]", "glDrawArrays for each firsts[i], counts[i]."},
   {"glDrawElements", "mode:K_PRIMITIVE count:integer type:integer indices:integer[]", "Draws the vertices the first count indices name (type GL_UNSIGNED_BYTE/SHORT/INT): one draw."},
