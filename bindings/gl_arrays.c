@@ -665,7 +665,8 @@ static int l_glMultiDrawArrays(lua_State *L)
     snprintf(what, sizeof what, " (firsts[%d] + counts[%d] - 1)", (int)i, (int)i);
     if (count > 0) check_range_in(L, fn, src, n, first + count - 1, what);
   }
-  /* One draw, as GL counts glMultiDrawArrays: each part through the same path. */
+  /* Each part is one draw in the trace and step mode, as the glDrawArrays
+   * calls it stands for would be. */
   for (lua_Integer i = 1; i <= nf; i++) {
     lua_Integer first = (lua_Integer)table_element(L, 2, i, 1, 0, INT32_MAX);
     lua_Integer count = (lua_Integer)table_element(L, 3, i, 1, 0, INT32_MAX);
