@@ -142,6 +142,35 @@ describe("vertex arrays", function()
     assert.equal("GL_TRIANGLES", draws[3].primitive)
   end)
 
+  it("a GLUT shape never reads a script's texture coordinate array on another unit", function()
+    -- Unit 1 samples a red|green texture at the current coordinate (0.25: red). A
+    -- coordinate array left enabled on unit 1 must not reach the shape: if GL read
+    -- that table's place in memory as coordinates, the cube's colours would change.
+    local TEXTURED = [[
+  glActiveTexture(GL_TEXTURE1)
+  glBindTexture(GL_TEXTURE_2D, 1)
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, {255, 0, 0, 0, 255, 0})
+  glEnable(GL_TEXTURE_2D)
+  glActiveTexture(GL_TEXTURE0)
+  glMultiTexCoord2f(GL_TEXTURE1, 0.25, 0.5)
+]]
+    local ARRAY_ON_UNIT_1 = [[
+  local coords = {}
+  for i = 1, 4096 do coords[i] = 0.75 end
+  glClientActiveTexture(GL_TEXTURE1)
+  glTexCoordPointer(2, GL_FLOAT, 0, coords)
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY)
+  glClientActiveTexture(GL_TEXTURE0)
+]]
+    local plain = render(TEXTURED .. "  glutSolidCube(1.2)\n")
+    local with_array = render(TEXTURED .. ARRAY_ON_UNIT_1 .. "  glutSolidCube(1.2)\n")
+    local r, g = plain:pixel(8, 8)
+    assert.same({255, 0}, {r, g})
+    assert.is_true(same_frames(plain, with_array))
+  end)
+
   it("a list compiled from arrays keeps the vertices of its compile, as GL copies them", function()
     local R = scene.state([[
   local v = {-1, -1, 1, -1, 0, 1}
