@@ -742,15 +742,6 @@ static const luaL_Reg nurbs_funcs[] = {
 
 void open_glu_nurbs(lua_State *L)
 {
-  luaL_newmetatable(L, NURBS_META);
-  lua_pushcfunction(L, nurbs_gc);
-  lua_setfield(L, -2, "__gc");
-  lua_pushcfunction(L, nurbs_tostring);
-  lua_setfield(L, -2, "__tostring");
-  lua_pushliteral(L, "GLUnurbs");
-  lua_setfield(L, -2, "__name");
-  lua_pushboolean(L, 0);
-  lua_setfield(L, -2, "__metatable");
-  lua_pop(L, 1);
+  glu_object_metatable(L, NURBS_META, "GLUnurbs", nurbs_gc, nurbs_tostring);
   bind_register(L, nurbs_funcs);
 }

@@ -235,15 +235,6 @@ static const luaL_Reg quadric_funcs[] = {
 
 void open_glu_quadric(lua_State *L)
 {
-  luaL_newmetatable(L, QUADRIC_META);
-  lua_pushcfunction(L, quadric_gc);
-  lua_setfield(L, -2, "__gc");
-  lua_pushcfunction(L, quadric_tostring);
-  lua_setfield(L, -2, "__tostring");
-  lua_pushliteral(L, "GLUquadric");
-  lua_setfield(L, -2, "__name");
-  lua_pushboolean(L, 0);
-  lua_setfield(L, -2, "__metatable");
-  lua_pop(L, 1);
+  glu_object_metatable(L, QUADRIC_META, "GLUquadric", quadric_gc, quadric_tostring);
   bind_register(L, quadric_funcs);
 }

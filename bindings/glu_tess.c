@@ -578,15 +578,6 @@ static const luaL_Reg tess_funcs[] = {
 
 void open_glu_tess(lua_State *L)
 {
-  luaL_newmetatable(L, TESS_META);
-  lua_pushcfunction(L, tess_gc);
-  lua_setfield(L, -2, "__gc");
-  lua_pushcfunction(L, tess_tostring);
-  lua_setfield(L, -2, "__tostring");
-  lua_pushliteral(L, "GLUtesselator");
-  lua_setfield(L, -2, "__name");
-  lua_pushboolean(L, 0);
-  lua_setfield(L, -2, "__metatable");
-  lua_pop(L, 1);
+  glu_object_metatable(L, TESS_META, "GLUtesselator", tess_gc, tess_tostring);
   bind_register(L, tess_funcs);
 }

@@ -81,3 +81,17 @@ void glu_check_coords(lua_State *L, int arg, int n, GLdouble *out)
     out[i] = v;
   }
 }
+
+void glu_object_metatable(lua_State *L, const char *meta, const char *name, lua_CFunction gc, lua_CFunction tostring)
+{
+  luaL_newmetatable(L, meta);
+  lua_pushcfunction(L, gc);
+  lua_setfield(L, -2, "__gc");
+  lua_pushcfunction(L, tostring);
+  lua_setfield(L, -2, "__tostring");
+  lua_pushstring(L, name);
+  lua_setfield(L, -2, "__name");
+  lua_pushboolean(L, 0);
+  lua_setfield(L, -2, "__metatable");
+  lua_pop(L, 1);
+}

@@ -20,6 +20,11 @@ GLenum glu_check_name(lua_State *L, int arg, const GluName *names, const char *f
 void glu_check_coords(lua_State *L, int arg, int n, GLdouble *out);
 /* The name of value in names, or NULL. */
 const char *glu_name_of(const GluName *names, GLenum value);
+/* The metatable of a GLU object's userdata (quadric, tessellator, NURBS
+ * renderer), registered as meta: gc frees the GLU object, tostring names
+ * it, and __metatable hides the table, so a script can't swap __gc and
+ * free an object twice. */
+void glu_object_metatable(lua_State *L, const char *meta, const char *name, lua_CFunction gc, lua_CFunction tostring);
 
 /* {====== Lua called back from inside libGLU
  * An error must never unwind through GLU's frames (its NURBS code is C++,
