@@ -186,6 +186,7 @@ bench: all
 	@sh .ci/ensure-debs $(BENCH_DEBS)
 	@build/glsandbox exec bench/run.lua
 	@build/glsandbox exec bench/textures.lua
+	@build/glsandbox exec bench/arrays.lua
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBEXECDIR) $(DESTDIR)$(SHAREDIR)/scripts/glsandbox

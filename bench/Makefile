@@ -11,7 +11,7 @@ TWIN_COMMON = bench/twins/twin.c core/glu.c core/camera.c core/image.c core/outp
 TWIN_LIBS = $(GLU_LIBS) $(shell $(PKG_CONFIG) --libs osmesa libpng lua5.4) -lm
 TWIN_CFLAGS = $(GS_CFLAGS) $(shell $(PKG_CONFIG) --cflags osmesa libpng lua5.4) $(CFLAGS)
 
-TWINS = $(BENCH_BUILD)/reflection $(BENCH_BUILD)/points $(BENCH_BUILD)/teximage
+TWINS = $(BENCH_BUILD)/reflection $(BENCH_BUILD)/points $(BENCH_BUILD)/points_arrays $(BENCH_BUILD)/teximage
 
 all: $(TWINS) $(BENCH_BUILD)/proc_stat
 
