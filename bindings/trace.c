@@ -216,6 +216,31 @@ void trace_snapshot(TraceState *s)
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &level1);
   s->mipmapped = level1 > 0;
   if (active != GL_TEXTURE0) glActiveTexture((GLenum)active);
+  s->fog = glIsEnabled(GL_FOG);
+  glGetIntegerv(GL_FOG_MODE, &s->fog_mode);
+  glGetFloatv(GL_FOG_DENSITY, &s->fog_density);
+  glGetFloatv(GL_FOG_START, &s->fog_start);
+  glGetFloatv(GL_FOG_END, &s->fog_end);
+  glGetFloatv(GL_FOG_COLOR, s->fog_color);
+  GLint planes = 0;
+  glGetIntegerv(GL_MAX_CLIP_PLANES, &planes);
+  if (planes > TRACE_MAX_CLIP_PLANES) planes = TRACE_MAX_CLIP_PLANES;
+  if (planes < 0) planes = 0;
+  s->max_clip_planes = planes;
+  for (int i = 0; i < planes; i++) {
+    s->clip_plane_enabled[i] = glIsEnabled((GLenum)(GL_CLIP_PLANE0 + i));
+    /* Only enabled planes are read: an off plane's equation draws nothing. */
+    if (s->clip_plane_enabled[i]) glGetClipPlane((GLenum)(GL_CLIP_PLANE0 + i), s->clip_plane[i]);
+  }
+  s->line_stipple = glIsEnabled(GL_LINE_STIPPLE);
+  glGetIntegerv(GL_LINE_STIPPLE_PATTERN, &s->line_stipple_pattern);
+  glGetIntegerv(GL_LINE_STIPPLE_REPEAT, &s->line_stipple_repeat);
+  s->polygon_stipple = glIsEnabled(GL_POLYGON_STIPPLE);
+  s->point_smooth = glIsEnabled(GL_POINT_SMOOTH);
+  s->line_smooth = glIsEnabled(GL_LINE_SMOOTH);
+  glGetFloatv(GL_POINT_SIZE, &s->point_size);
+  glGetFloatv(GL_LINE_WIDTH, &s->line_width);
+  glGetIntegerv(GL_RENDER_MODE, &s->render_mode);
 }
 
 TraceDraw *trace_after_draw(Trace *t)

@@ -15,6 +15,8 @@
 #define TRACE_SOURCE_CHARS 1024
 #define TRACE_SOURCE_BYTES (4u << 20)
 #define TRACE_UNKNOWN_SOURCE "?"
+/* GL 1.x guarantees 6 clip planes; Mesa has 8. More are not traced. */
+#define TRACE_MAX_CLIP_PLANES 8
 
 typedef struct {
   GLboolean stencil_test, depth_test, cull_face, blend, lighting;
@@ -36,6 +38,18 @@ typedef struct {
    * its level 0 size and whether it has a level 1 (mipmaps). */
   GLint texture_binding, min_filter, mag_filter, wrap_s, wrap_t;
   GLint texture_width, texture_height, mipmapped;
+  /* Fog, clip planes (equations in eye coordinates, as GL keeps them; zero
+   * for planes off), stipple, point and line rasterization, render mode. */
+  GLboolean fog;
+  GLint fog_mode;
+  GLfloat fog_density, fog_start, fog_end, fog_color[4];
+  GLboolean clip_plane_enabled[TRACE_MAX_CLIP_PLANES];
+  GLdouble clip_plane[TRACE_MAX_CLIP_PLANES][4];
+  GLint max_clip_planes;
+  GLboolean line_stipple, polygon_stipple, point_smooth, line_smooth;
+  GLint line_stipple_pattern, line_stipple_repeat;
+  GLfloat point_size, line_width;
+  GLint render_mode;
 } TraceState;
 
 typedef struct {

@@ -321,10 +321,28 @@ static void set_texture_enum(lua_State *L, const char *key, GLint v)
   lua_setfield(L, -2, key);
 }
 
+/* A fog or render mode by its name. */
+static void set_named(lua_State *L, const char *key, GLint v)
+{
+  static const struct { GLint value; const char *name; } names[] = {
+    {GL_LINEAR, "GL_LINEAR"}, {GL_EXP, "GL_EXP"}, {GL_EXP2, "GL_EXP2"},
+    {GL_RENDER, "GL_RENDER"}, {GL_SELECT, "GL_SELECT"}, {GL_FEEDBACK, "GL_FEEDBACK"},
+  };
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    if (names[i].value == v) {
+      lua_pushstring(L, names[i].name);
+      lua_setfield(L, -2, key);
+      return;
+    }
+  }
+  lua_pushinteger(L, v);
+  lua_setfield(L, -2, key);
+}
+
 /* The state of one draw keyed by glGet names, enums as their names. */
 static void push_state(lua_State *L, const TraceState *s)
 {
-  lua_createtable(L, 0, 40);
+  lua_createtable(L, 0, 80);
   set_bool(L, "GL_STENCIL_TEST", s->stencil_test);
   set_enum(L, "GL_STENCIL_FUNC", s->stencil_func);
   lua_pushinteger(L, s->stencil_ref);
@@ -393,6 +411,50 @@ static void push_state(lua_State *L, const TraceState *s)
   lua_pushinteger(L, s->texture_height);
   lua_setfield(L, -2, "GL_TEXTURE_HEIGHT");
   set_bool(L, "mipmapped", (GLboolean)s->mipmapped);
+  set_bool(L, "GL_FOG", s->fog);
+  set_named(L, "GL_FOG_MODE", s->fog_mode);
+  lua_pushnumber(L, s->fog_density);
+  lua_setfield(L, -2, "GL_FOG_DENSITY");
+  lua_pushnumber(L, s->fog_start);
+  lua_setfield(L, -2, "GL_FOG_START");
+  lua_pushnumber(L, s->fog_end);
+  lua_setfield(L, -2, "GL_FOG_END");
+  set_floats(L, "GL_FOG_COLOR", s->fog_color, 4);
+  /* GL_CLIP_PLANE0.. as glIsEnabled names them; the enabled ones'
+   * equations, which glGet has no name for, as clip_planes[1..]. */
+  lua_createtable(L, s->max_clip_planes, 0);
+  for (int i = 0; i < s->max_clip_planes; i++) {
+    char name[24];
+    snprintf(name, sizeof name, "GL_CLIP_PLANE%d", i);
+    lua_pushboolean(L, s->clip_plane_enabled[i]);
+    lua_setfield(L, -3, name);
+    lua_createtable(L, 0, 2);
+    lua_pushboolean(L, s->clip_plane_enabled[i]);
+    lua_setfield(L, -2, "enabled");
+    if (s->clip_plane_enabled[i]) {
+      lua_createtable(L, 4, 0);
+      for (int j = 0; j < 4; j++) {
+        lua_pushnumber(L, s->clip_plane[i][j]);
+        lua_rawseti(L, -2, j + 1);
+      }
+      lua_setfield(L, -2, "equation");
+    }
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "clip_planes");
+  set_bool(L, "GL_LINE_STIPPLE", s->line_stipple);
+  lua_pushinteger(L, s->line_stipple_pattern & 0xFFFF);
+  lua_setfield(L, -2, "GL_LINE_STIPPLE_PATTERN");
+  lua_pushinteger(L, s->line_stipple_repeat);
+  lua_setfield(L, -2, "GL_LINE_STIPPLE_REPEAT");
+  set_bool(L, "GL_POLYGON_STIPPLE", s->polygon_stipple);
+  set_bool(L, "GL_POINT_SMOOTH", s->point_smooth);
+  set_bool(L, "GL_LINE_SMOOTH", s->line_smooth);
+  lua_pushnumber(L, s->point_size);
+  lua_setfield(L, -2, "GL_POINT_SIZE");
+  lua_pushnumber(L, s->line_width);
+  lua_setfield(L, -2, "GL_LINE_WIDTH");
+  set_named(L, "GL_RENDER_MODE", s->render_mode);
 }
 
 static const struct { GLbitfield bit; const char *name; } CLEAR_BITS[] = {

@@ -325,6 +325,60 @@ end
     assert.is_true(d[2].state.mipmapped)
   end)
 
+  it("keeps fog, clip planes, stipple, point and line state and the render mode of each draw", function()
+    local frame = render("fog.lua", [[
+function display()
+  glMatrixMode(GL_MODELVIEW)
+  glLoadIdentity()
+  glRectf(-1, -1, 1, 1)
+  glEnable(GL_FOG)
+  glFogi(GL_FOG_MODE, GL_LINEAR)
+  glFogf(GL_FOG_DENSITY, 0.5)
+  glFogf(GL_FOG_START, 2)
+  glFogf(GL_FOG_END, 8)
+  glFogfv(GL_FOG_COLOR, {0.25, 0.5, 0.75, 1})
+  glTranslatef(0, 0, -2)
+  glClipPlane(GL_CLIP_PLANE1, {0, 1, 0, 0.5})
+  glEnable(GL_CLIP_PLANE1)
+  glLoadIdentity()
+  glEnable(GL_LINE_STIPPLE)
+  glLineStipple(3, 0x0F0F)
+  glEnable(GL_POLYGON_STIPPLE)
+  glEnable(GL_POINT_SMOOTH)
+  glEnable(GL_LINE_SMOOTH)
+  glPointSize(4)
+  glLineWidth(2)
+  glRectf(-1, -1, 1, 1)
+  glSelectBuffer(16)
+  glRenderMode(GL_SELECT)
+  glRectf(-1, -1, 1, 1)
+  glRenderMode(GL_RENDER)
+end
+]], {trace = true})
+    local d = frame:trace().draws
+    local off, on = d[1].state, d[2].state
+    assert.same({false, "GL_EXP", 1, 0, 1, {0, 0, 0, 0}},
+      {off.GL_FOG, off.GL_FOG_MODE, off.GL_FOG_DENSITY, off.GL_FOG_START, off.GL_FOG_END, off.GL_FOG_COLOR})
+    assert.same({true, "GL_LINEAR", 0.5, 2, 8, {0.25, 0.5, 0.75, 1}},
+      {on.GL_FOG, on.GL_FOG_MODE, on.GL_FOG_DENSITY, on.GL_FOG_START, on.GL_FOG_END, on.GL_FOG_COLOR})
+    assert.same({false, false, false}, {off.GL_CLIP_PLANE0, off.GL_CLIP_PLANE1, off.clip_planes[2].enabled})
+    assert.is_nil(off.clip_planes[2].equation)
+    assert.same({false, true}, {on.GL_CLIP_PLANE0, on.GL_CLIP_PLANE1})
+    -- Given under a translate by -2 in z, kept in eye coordinates: y + 0.5 >= 0 moves along z only.
+    assert.same({0, 1, 0, 0.5}, on.clip_planes[2].equation)
+    assert.is_nil(on.clip_planes[1].equation)
+    assert.is_true(#on.clip_planes >= 6)
+    assert.same({false, 0xFFFF, 1, false, false, false, 1, 1},
+      {off.GL_LINE_STIPPLE, off.GL_LINE_STIPPLE_PATTERN, off.GL_LINE_STIPPLE_REPEAT, off.GL_POLYGON_STIPPLE,
+       off.GL_POINT_SMOOTH, off.GL_LINE_SMOOTH, off.GL_POINT_SIZE, off.GL_LINE_WIDTH})
+    assert.same({true, 0x0F0F, 3, true, true, true, 4, 2},
+      {on.GL_LINE_STIPPLE, on.GL_LINE_STIPPLE_PATTERN, on.GL_LINE_STIPPLE_REPEAT, on.GL_POLYGON_STIPPLE,
+       on.GL_POINT_SMOOTH, on.GL_LINE_SMOOTH, on.GL_POINT_SIZE, on.GL_LINE_WIDTH})
+    assert.same({"GL_RENDER", "GL_RENDER"}, {off.GL_RENDER_MODE, on.GL_RENDER_MODE})
+    assert.equal(3, #d)
+    assert.equal("GL_SELECT", d[3].state.GL_RENDER_MODE)
+  end)
+
   it("stops at 20000 draws and says it was truncated", function()
     -- The trace reads the framebuffer around each draw: 20001 of them take
     -- about 4 s here, past the 10 s default under the sanitizers on a loaded
