@@ -158,6 +158,35 @@ static long count_changed(Trace *t, GLenum format, int channels, const unsigned 
   return changed;
 }
 
+/* The unit made active by the caller: which target it samples, and that
+ * texture's state. Level sizes of a cube map are read from one face. */
+static void snapshot_unit(TraceUnit *u)
+{
+  static const struct { GLenum target, binding, level; } targets[] = {
+    {GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BINDING_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X},
+    {GL_TEXTURE_3D, GL_TEXTURE_BINDING_3D, GL_TEXTURE_3D},
+    {GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_2D},
+    {GL_TEXTURE_1D, GL_TEXTURE_BINDING_1D, GL_TEXTURE_1D},
+  };
+  for (size_t i = 0; i < sizeof targets / sizeof targets[0]; i++) {
+    if (!glIsEnabled(targets[i].target)) continue;
+    GLenum target = targets[i].target, level = targets[i].level;
+    u->target = target;
+    glGetIntegerv(targets[i].binding, &u->binding);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &u->env_mode);
+    glGetTexParameteriv(target, GL_TEXTURE_MIN_FILTER, &u->min_filter);
+    glGetTexParameteriv(target, GL_TEXTURE_MAG_FILTER, &u->mag_filter);
+    glGetTexParameteriv(target, GL_TEXTURE_WRAP_S, &u->wrap_s);
+    glGetTexParameteriv(target, GL_TEXTURE_WRAP_T, &u->wrap_t);
+    glGetTexLevelParameteriv(level, 0, GL_TEXTURE_WIDTH, &u->width);
+    glGetTexLevelParameteriv(level, 0, GL_TEXTURE_HEIGHT, &u->height);
+    GLint level1 = 0;
+    glGetTexLevelParameteriv(level, 1, GL_TEXTURE_WIDTH, &level1);
+    u->mipmapped = level1 > 0;
+    return;
+  }
+}
+
 void trace_snapshot(TraceState *s)
 {
   s->stencil_test = glIsEnabled(GL_STENCIL_TEST);
@@ -215,7 +244,16 @@ void trace_snapshot(TraceState *s)
   GLint level1 = 0;
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &level1);
   s->mipmapped = level1 > 0;
-  if (active != GL_TEXTURE0) glActiveTexture((GLenum)active);
+  GLint units = 1;
+  glGetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
+  if (units > TRACE_MAX_TEXTURE_UNITS) units = TRACE_MAX_TEXTURE_UNITS;
+  if (units < 1) units = 1;
+  s->texture_units = units;
+  for (int i = 0; i < units; i++) {
+    if (i > 0) glActiveTexture((GLenum)(GL_TEXTURE0 + i));
+    snapshot_unit(&s->unit[i]);
+  }
+  if (active != GL_TEXTURE0 + units - 1) glActiveTexture((GLenum)active);
   s->fog = glIsEnabled(GL_FOG);
   glGetIntegerv(GL_FOG_MODE, &s->fog_mode);
   glGetFloatv(GL_FOG_DENSITY, &s->fog_density);

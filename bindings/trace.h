@@ -17,6 +17,17 @@
 #define TRACE_UNKNOWN_SOURCE "?"
 /* GL 1.x guarantees 6 clip planes; Mesa has 8. More are not traced. */
 #define TRACE_MAX_CLIP_PLANES 8
+/* Fixed-function texture units traced (Mesa has 8). */
+#define TRACE_MAX_TEXTURE_UNITS 8
+
+/* One texture unit with a target enabled: the target GL samples (cube map
+ * over 3D over 2D over 1D), its bound texture and how that samples, and
+ * the unit's environment mode. target is 0 for a unit with none enabled. */
+typedef struct {
+  GLenum target;
+  GLint binding, env_mode, min_filter, mag_filter, wrap_s, wrap_t;
+  GLint width, height, mipmapped;
+} TraceUnit;
 
 typedef struct {
   GLboolean stencil_test, depth_test, cull_face, blend, lighting;
@@ -50,6 +61,8 @@ typedef struct {
   GLint line_stipple_pattern, line_stipple_repeat;
   GLfloat point_size, line_width;
   GLint render_mode;
+  GLint texture_units;      /* units traced: GL_MAX_TEXTURE_UNITS, at most TRACE_MAX_TEXTURE_UNITS */
+  TraceUnit unit[TRACE_MAX_TEXTURE_UNITS];
 } TraceState;
 
 typedef struct {

@@ -321,12 +321,14 @@ static void set_texture_enum(lua_State *L, const char *key, GLint v)
   lua_setfield(L, -2, key);
 }
 
-/* A fog or render mode by its name. */
+/* A fog, render or texture environment mode by its name. */
 static void set_named(lua_State *L, const char *key, GLint v)
 {
   static const struct { GLint value; const char *name; } names[] = {
     {GL_LINEAR, "GL_LINEAR"}, {GL_EXP, "GL_EXP"}, {GL_EXP2, "GL_EXP2"},
     {GL_RENDER, "GL_RENDER"}, {GL_SELECT, "GL_SELECT"}, {GL_FEEDBACK, "GL_FEEDBACK"},
+    {GL_MODULATE, "GL_MODULATE"}, {GL_DECAL, "GL_DECAL"}, {GL_BLEND, "GL_BLEND"},
+    {GL_REPLACE, "GL_REPLACE"}, {GL_ADD, "GL_ADD"}, {GL_COMBINE, "GL_COMBINE"},
   };
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
     if (names[i].value == v) {
@@ -337,6 +339,44 @@ static void set_named(lua_State *L, const char *key, GLint v)
   }
   lua_pushinteger(L, v);
   lua_setfield(L, -2, key);
+}
+
+/* texture_units.GL_TEXTUREi for each unit with a target enabled: that
+ * target (GL_TEXTURE_2D = true ...), its binding by its glGet name, the
+ * unit's GL_TEXTURE_ENV_MODE and the texture's filters, wraps and size. */
+static void push_texture_units(lua_State *L, const TraceState *s)
+{
+  static const struct { GLenum target; const char *name, *binding; } targets[] = {
+    {GL_TEXTURE_1D, "GL_TEXTURE_1D", "GL_TEXTURE_BINDING_1D"},
+    {GL_TEXTURE_2D, "GL_TEXTURE_2D", "GL_TEXTURE_BINDING_2D"},
+    {GL_TEXTURE_3D, "GL_TEXTURE_3D", "GL_TEXTURE_BINDING_3D"},
+    {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_BINDING_CUBE_MAP"},
+  };
+  lua_createtable(L, 0, 1);
+  for (int i = 0; i < s->texture_units; i++) {
+    const TraceUnit *u = &s->unit[i];
+    for (size_t k = 0; k < sizeof targets / sizeof targets[0]; k++) {
+      if (targets[k].target != u->target) continue;
+      lua_createtable(L, 0, 10);
+      set_bool(L, targets[k].name, GL_TRUE);
+      lua_pushinteger(L, u->binding);
+      lua_setfield(L, -2, targets[k].binding);
+      set_named(L, "GL_TEXTURE_ENV_MODE", u->env_mode);
+      set_texture_enum(L, "GL_TEXTURE_MIN_FILTER", u->min_filter);
+      set_texture_enum(L, "GL_TEXTURE_MAG_FILTER", u->mag_filter);
+      set_texture_enum(L, "GL_TEXTURE_WRAP_S", u->wrap_s);
+      set_texture_enum(L, "GL_TEXTURE_WRAP_T", u->wrap_t);
+      lua_pushinteger(L, u->width);
+      lua_setfield(L, -2, "GL_TEXTURE_WIDTH");
+      lua_pushinteger(L, u->height);
+      lua_setfield(L, -2, "GL_TEXTURE_HEIGHT");
+      set_bool(L, "mipmapped", (GLboolean)u->mipmapped);
+      char name[24];
+      snprintf(name, sizeof name, "GL_TEXTURE%d", i);
+      lua_setfield(L, -2, name);
+    }
+  }
+  lua_setfield(L, -2, "texture_units");
 }
 
 /* The state of one draw keyed by glGet names, enums as their names. */
@@ -455,6 +495,7 @@ static void push_state(lua_State *L, const TraceState *s)
   lua_pushnumber(L, s->line_width);
   lua_setfield(L, -2, "GL_LINE_WIDTH");
   set_named(L, "GL_RENDER_MODE", s->render_mode);
+  push_texture_units(L, s);
 }
 
 static const struct { GLbitfield bit; const char *name; } CLEAR_BITS[] = {

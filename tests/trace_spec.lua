@@ -379,6 +379,48 @@ end
     assert.equal("GL_SELECT", d[3].state.GL_RENDER_MODE)
   end)
 
+  it("keeps every texture unit with a target enabled, keyed by unit, with its environment mode", function()
+    local frame = render("units.lua", [[
+function display()
+  local a, b = glGenTextures(2)
+  glBindTexture(GL_TEXTURE_2D, a)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, string.rep("\255", 24))
+  glEnable(GL_TEXTURE_2D)
+  glRectf(-1, -1, 1, 1)
+  glActiveTexture(GL_TEXTURE1)
+  glBindTexture(GL_TEXTURE_1D, b)
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, string.rep("\255", 24))
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+  glEnable(GL_TEXTURE_1D)
+  glRectf(-1, -1, 1, 1)
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL)
+  glRectf(-1, -1, 1, 1)
+  glDeleteTextures(1, a)
+  glDeleteTextures(1, b)
+end
+]], {trace = true})
+    local d = frame:trace().draws
+    local u1, u2 = d[1].state.texture_units, d[2].state.texture_units
+    assert.same({"GL_TEXTURE0"}, (function() local k = {} for name in pairs(u1) do k[#k + 1] = name end return k end)())
+    local t0 = u1.GL_TEXTURE0
+    assert.same({true, "GL_MODULATE", 4, 2, "GL_NEAREST_MIPMAP_LINEAR", "GL_REPEAT", false},
+      {t0.GL_TEXTURE_2D, t0.GL_TEXTURE_ENV_MODE, t0.GL_TEXTURE_WIDTH, t0.GL_TEXTURE_HEIGHT, t0.GL_TEXTURE_MIN_FILTER,
+       t0.GL_TEXTURE_WRAP_S, t0.mipmapped})
+    assert.equal(d[1].state.GL_TEXTURE_BINDING_2D, t0.GL_TEXTURE_BINDING_2D)
+    local t1 = u2.GL_TEXTURE1
+    assert.same({true, "GL_REPLACE", 8, 1, "GL_NEAREST"},
+      {t1.GL_TEXTURE_1D, t1.GL_TEXTURE_ENV_MODE, t1.GL_TEXTURE_WIDTH, t1.GL_TEXTURE_HEIGHT, t1.GL_TEXTURE_MIN_FILTER})
+    assert.is_true(t1.GL_TEXTURE_BINDING_1D > 0)
+    assert.is_nil(t1.GL_TEXTURE_2D)
+    assert.equal("GL_MODULATE", u2.GL_TEXTURE0.GL_TEXTURE_ENV_MODE)
+    -- The trace put back the unit the script left active: its glTexEnvi went to unit 1.
+    local u3 = d[3].state.texture_units
+    assert.same({"GL_MODULATE", "GL_DECAL"}, {u3.GL_TEXTURE0.GL_TEXTURE_ENV_MODE, u3.GL_TEXTURE1.GL_TEXTURE_ENV_MODE})
+    -- Unit 0's own fields stay unit 0's.
+    assert.same({4, 2}, {d[2].state.GL_TEXTURE_WIDTH, d[2].state.GL_TEXTURE_HEIGHT})
+  end)
+
   it("stops at 20000 draws and says it was truncated", function()
     -- The trace reads the framebuffer around each draw: 20001 of them take
     -- about 4 s here, past the 10 s default under the sanitizers on a loaded
