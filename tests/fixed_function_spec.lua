@@ -31,10 +31,23 @@ describe("the fixed-function twins", function()
     {"fog_teapots", "linear and GL_EXP2 fog over two rows of teapots"},
     {"clip_sphere", "two clip planes cutting a sphere, one set under a rotation and read back"},
     {"stipple", "line stipple patterns and factors, glPushAttrib(GL_LINE_BIT), a 128-byte polygon mask"},
-    {"accum_aa", "an antialiased scene from eight jittered passes averaged with glAccum"},
+    {"accum_aa", "an antialiased scene from eight jittered passes averaged with glAccum", accum = true},
     {"arrays_mesh", "a grid by glDrawElements (its colour table changed between draws), a lit cube by glDrawArrays"},
   } do
     local name, what = case[1], case[2]
+    -- The C twins render through OSMesa. EGL's configs have no accumulation
+    -- buffer, so on EGL the accumulation twin's Lua side must stop at its
+    -- first glAccum with the message that names the backend to use instead.
+    if case.accum and gs.backend() ~= "osmesa" then
+      it(name .. ".lua on the " .. gs.backend() .. " backend, which has no accumulation buffer, stops at glAccum "
+        .. "and names the backend that has one", function()
+        local got, err = gs.render(TWINS .. "/" .. name .. ".lua", {frames = 1})
+        assert.is_nil(got)
+        assert.equal("./tests/twins/accum_aa.lua:39: glAccum: GL_INVALID_OPERATION: this backend gave no accumulation "
+          .. "buffer for GLUT_ACCUM; render with --backend osmesa", (err.message:gsub("^.*/tests/twins/", "./tests/twins/")))
+      end)
+      goto next_case
+    end
     it(name .. ".lua (" .. what .. ") renders bit for bit what " .. name .. ".c renders", function()
       assert(build_twins(), build_log)
       local png = temp.path(name .. ".png")
@@ -49,6 +62,7 @@ describe("the fixed-function twins", function()
       local r0, g0, b0 = got:pixel(0, 0)
       assert(got:count{color = {r0, g0, b0}} < got.width * got.height - 100, name .. " draws more than its clear colour")
     end)
+    ::next_case::
   end
 end)
 
