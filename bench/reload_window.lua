@@ -176,15 +176,12 @@ local function main(argv)
     local a = argv[i]
     if a == "--patterns" then
       i = i + 1
-      opts.patterns = {}
-      for p in (argv[i] or ""):gmatch("[^,]+") do
-        if not saves.expected[p] then
-          io.stderr:write("bench/reload_window.lua: no pattern '", p, "'; the patterns are ",
-            table.concat(saves.patterns, ", "), "\n")
-          return 2
-        end
-        opts.patterns[#opts.patterns + 1] = p
+      local list, why = saves.pattern_list(argv[i])
+      if not list then
+        io.stderr:write("bench/reload_window.lua: ", why, "\n")
+        return 2
       end
+      opts.patterns = list
     elseif a == "--polling" then
       opts.polling = true
     elseif math.tointeger(tonumber(a)) and tonumber(a) >= 1 then

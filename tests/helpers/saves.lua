@@ -155,4 +155,17 @@ M.read = read
 M.write = write
 M.sleep = system.sleep
 
+-- A --patterns argument ("vim,emacs") as a list of pattern names, or nil
+-- and the message naming the unknown one and the patterns there are.
+function M.pattern_list(text)
+  local list = {}
+  for p in (text or ""):gmatch("[^,]+") do
+    if not M.expected[p] then
+      return nil, ("no pattern '%s'; the patterns are %s"):format(p, table.concat(M.patterns, ", "))
+    end
+    list[#list + 1] = p
+  end
+  return list
+end
+
 return M
