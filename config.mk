@@ -38,7 +38,7 @@ WINDOW_PKGS = lua5.4 glut gl x11 libpng
 # khronos-api (gl.xml), lua5.4 and lua-expat run bindings/generate/generate.lua,
 # which regenerates the committed bindings/*_list.h (make generate).
 BUILD_DEBS = gcc make pkg-config liblua5.4-dev libpng-dev freeglut3-dev lua-dkjson lua-yaml \
-  lua-filesystem lua-basexx khronos-api lua5.4 lua-expat libgif-dev help2man libegl-dev libegl1-mesa-dev libopengl-dev \
+  lua-filesystem lua-socket khronos-api lua5.4 lua-expat libgif-dev help2man libegl-dev libegl1-mesa-dev libopengl-dev \
   libglu1-mesa-dev libx11-dev
 # Installed where the distribution still has them (Mesa 25.1 removed OSMesa).
 BACKEND_DEBS = libosmesa6-dev

@@ -362,7 +362,7 @@ describe("what the student reads on Gradescope", function()
       if b64 then
         pictures = pictures + 1
         assert.are.equal("failed", t.status)
-        local bytes = require("basexx").from_base64(b64)
+        local bytes = require("mime").unb64(b64)
         assert.is_true(bytes == read(out .. "/bug_no_cull/below-color.png") or
           bytes == read(out .. "/bug_no_cull/below-stencil.png"))
         assert.is_true(find(t.output, "<figcaption>Left to right: yours, the reference, the difference"))
@@ -412,7 +412,7 @@ describe("glsandbox grade --format prairielearn", function()
         pictures = pictures + 1
         local b64 = img.url:match("^data:image/png;base64,([%w+/=]+)$")
         assert.is_not_nil(b64, img.url:sub(1, 40))
-        local bytes = require("basexx").from_base64(b64)
+        local bytes = require("mime").unb64(b64)
         assert.are.equal("\137PNG", bytes:sub(1, 4))
         assert.is_not_nil(saved[bytes], "the data URI is not one of the saved pictures")
       end

@@ -10,7 +10,9 @@
 
 local json = require "dkjson"
 local lfs = require "lfs"
-local basexx = require "basexx"
+-- LuaSocket's mime module: base64 in C. The class page embeds every
+-- failing test's picture, and a pure-Lua encoder cost seconds a class.
+local mime = require "mime"
 local report = require "glsandbox.report"
 local lexer = require "glsandbox.grade_lexer"
 
@@ -85,7 +87,7 @@ end
 local function data_uri(path)
   local bytes = report.read_file(path)
   if not bytes then return nil end
-  return "data:image/png;base64," .. basexx.to_base64(bytes)
+  return "data:image/png;base64," .. (mime.b64(bytes) or "")
 end
 
 local CSS = [[

@@ -282,7 +282,7 @@ end
 local function data_uri(path)
   local bytes = read_file(path)
   if not bytes then return nil end
-  return "data:image/png;base64," .. require("basexx").to_base64(bytes)
+  return "data:image/png;base64," .. (require("mime").b64(bytes) or "")
 end
 
 -- Grades job = {name, dir (absolute), script (file name in dir), shown
