@@ -9,7 +9,9 @@
  * stencil ("exact" | "mask": zero against non-zero, so another reference
  * value still passes), ignore_alpha (true), region {x0, y0, x1, y1},
  * within = FRAME with within_stencil = "nonzero" | "zero": only the pixels
- * where FRAME's stencil is (non-)zero, e.g. on or off a marked floor. */
+ * where FRAME's stencil is (non-)zero, e.g. on or off a marked floor;
+ * diff = "always" (default) | "failed": the diff frame only for a compare
+ * that fails. */
 #include "compare.h"
 #include "frame.h"
 
@@ -56,6 +58,22 @@ static int classify(const Cmp *c, const Frame *p, const Frame *q, int x, int y, 
   return 2;
 }
 
+static int rows_equal(const Cmp *c, int y, int x0, int x1)
+{
+  size_t first = (size_t)y * (size_t)c->a->width + (size_t)x0, n = (size_t)(x1 - x0 + 1);
+  if (c->use_stencil) return memcmp(c->a->stencil + first, c->b->stencil + first, n) == 0;
+  return memcmp(c->a->rgba + first * 4, c->b->rgba + first * 4, n * 4) == 0;
+}
+
+/* A matching pixel in the diff: a faint grey of the first image, for context. */
+static void grey_of(const Frame *a, Frame *diff, size_t i)
+{
+  const unsigned char *s = a->rgba + i * 4;
+  unsigned char *p = diff->rgba + i * 4;
+  p[0] = p[1] = p[2] = (unsigned char)(200 + ((int)s[0] + s[1] + s[2]) / 3 * 55 / 255);
+  p[3] = 255;
+}
+
 CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOptions *o, Frame *diff_out)
 {
   CompareResult r;
@@ -67,7 +85,17 @@ CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOption
   int x0 = o->region[0], y0 = o->region[1];
   int x1 = o->region[2] < a->width ? o->region[2] : a->width - 1;
   int y1 = o->region[3] < a->height ? o->region[3] : a->height - 1;
-  for (int y = y0; y <= y1; y++)
+  for (int y = y0; y <= y1; y++) {
+    /* A row whose bytes are equal in both frames matches everywhere, within
+     * any threshold and slack: most rows of most compares in grading, where
+     * a correct submission renders the reference's pixels exactly. Only
+     * its count (and the diff's grey) is left to do. */
+    if (!o->mask && x0 <= x1 && rows_equal(&c, y, x0, x1)) {
+      r.compared += x1 - x0 + 1;
+      if (diff_out)
+        for (int x = x0; x <= x1; x++) grey_of(a, diff_out, (size_t)y * (size_t)a->width + (size_t)x);
+      continue;
+    }
     for (int x = x0; x <= x1; x++) {
       if (o->mask) {
         size_t m = (size_t)y * (size_t)a->width + (size_t)x;
@@ -98,15 +126,11 @@ CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOption
         unsigned char *p = diff_out->rgba + i * 4;
         if (k == 2) { p[0] = 255; p[1] = 0; p[2] = 0; }
         else if (k == 1) { p[0] = 255; p[1] = 220; p[2] = 0; }
-        else {
-          /* Matching pixels as a faint grey of the first image, for context. */
-          const unsigned char *s = a->rgba + i * 4;
-          unsigned char g = (unsigned char)(200 + ((int)s[0] + s[1] + s[2]) / 3 * 55 / 255);
-          p[0] = p[1] = p[2] = g;
-        }
+        else grey_of(a, diff_out, i);
         p[3] = 255;
       }
     }
+  }
   r.fraction = r.compared ? (double)r.mismatched / (double)r.compared : 0;
   r.passed = r.fraction <= o->allowed;
   return r;
@@ -139,6 +163,7 @@ int l_compare(lua_State *L)
   const Frame *a = frame_check(L, 1), *b = frame_check(L, 2);
   CompareOptions o;
   compare_options_default(&o);
+  int diff_when_failed = 0;
   if (!lua_isnoneornil(L, 3)) {
     luaL_checktype(L, 3, LUA_TTABLE);
     o.threshold = opt_int(L, 3, "threshold", o.threshold, 0, 255);
@@ -185,14 +210,27 @@ int l_compare(lua_State *L)
       else if (strcmp(m, "nonzero") != 0) luaL_error(L, "compare: within_stencil is 'nonzero' or 'zero', not '%s'", m);
     }
     lua_pop(L, 1);
+    if (lua_getfield(L, 3, "diff") != LUA_TNIL) {
+      const char *m = luaL_checkstring(L, -1);
+      if (strcmp(m, "failed") == 0) diff_when_failed = 1;
+      else if (strcmp(m, "always") != 0) luaL_error(L, "compare: diff is 'always' or 'failed', not '%s'", m);
+    }
+    lua_pop(L, 1);
   }
   if (a->width != b->width || a->height != b->height)
     return luaL_error(L, "compare: the frames differ in size (%dx%d against %dx%d)", a->width, a->height, b->width, b->height);
   if (o.use_stencil && (!a->stencil || !b->stencil))
     return luaL_error(L, "compare: buffer 'stencil' needs both frames to have a stencil buffer (GLUT_STENCIL)");
-  Frame *diff = frame_alloc(a->width, a->height, 0, 0);
-  if (!diff) return luaL_error(L, "compare: out of memory");
-  CompareResult r = compare_frames(a, b, &o, diff);
+  /* diff = "failed": a passing compare (most of them, in grading) neither
+   * allocates nor paints a diff; a failing one is run again to paint it. */
+  CompareResult r;
+  Frame *diff = NULL;
+  if (diff_when_failed) r = compare_frames(a, b, &o, NULL);
+  if (!diff_when_failed || !r.passed) {
+    diff = frame_alloc(a->width, a->height, 0, 0);
+    if (!diff) return luaL_error(L, "compare: out of memory");
+    r = compare_frames(a, b, &o, diff);
+  }
   lua_createtable(L, 0, 8);
   lua_pushboolean(L, r.passed);
   lua_setfield(L, -2, "passed");
@@ -214,8 +252,10 @@ int l_compare(lua_State *L)
     }
     lua_setfield(L, -2, "box");
   }
-  frame_push(L, diff);
-  lua_setfield(L, -2, "diff");
+  if (diff) {
+    frame_push(L, diff);
+    lua_setfield(L, -2, "diff");
+  }
   return 1;
 }
 

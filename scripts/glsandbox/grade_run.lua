@@ -120,6 +120,12 @@ local WHAT = {
   depth = "differ from the reference's depth by more than the tolerance",
 }
 
+-- Only a failing test shows a picture, so only its compare paints a diff;
+-- ignored rectangles are recounted from the diff, so theirs always does.
+local function diff_when(test)
+  return test.ignore and "always" or "failed"
+end
+
 local function image_test(test, view, mine, ref, ctx, out_dir, mask)
   local r = {passed = false}
   local w, h = ref.width, ref.height
@@ -130,7 +136,8 @@ local function image_test(test, view, mine, ref, ctx, out_dir, mask)
       return r
     end
     cmp = gs.compare(mine, ref, {buffer = "stencil", stencil = "mask", slack = test.slack, allowed = test.allowed,
-                                 region = test.region, within = mask, within_stencil = mask and WITHIN[test.within]})
+                                 region = test.region, within = mask, within_stencil = mask and WITHIN[test.within],
+                                 diff = diff_when(test)})
     cmp = apply_ignore(test, cmp, w, h)
   elseif test.kind == "depth" then
     if mine.depth_bits == 0 then
@@ -140,7 +147,8 @@ local function image_test(test, view, mine, ref, ctx, out_dir, mask)
     cmp = compare_depth(mine, ref, test)
   else
     cmp = gs.compare(mine, ref, {threshold = test.threshold, slack = test.slack, allowed = test.allowed,
-                                 region = test.region, within = mask, within_stencil = mask and WITHIN[test.within]})
+                                 region = test.region, within = mask, within_stencil = mask and WITHIN[test.within],
+                                 diff = diff_when(test)})
     cmp = apply_ignore(test, cmp, w, h)
   end
   r.passed = cmp.passed
