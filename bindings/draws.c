@@ -258,7 +258,7 @@ void unforce_state(BindState *B)
   }
 }
 
-int draw_begin(lua_State *L)
+static int begin(lua_State *L, int runs_list)
 {
   BindState *B = bind_state(L);
   if (B->in_list && B->list_mode == GL_COMPILE) return 1;  /* compiled, not drawn */
@@ -266,9 +266,21 @@ int draw_begin(lua_State *L)
   if (B->draw_limit >= 0 && index >= B->draw_limit) return 0;
   if (B->draw_only && (index >= B->ndraw_only || !B->draw_only[index])) return 0;
   warn_draw_state(L);
-  if (B->trace) trace_before_draw(B->trace);
+  /* Forced first: the trace reads the buffers the draw can write in the
+   * state it really draws with. Forcing changes no pixel. */
   force_state(B);
+  if (B->trace) trace_before_draw(B->trace, !runs_list);
   return 1;
+}
+
+int draw_begin(lua_State *L)
+{
+  return begin(L, 0);
+}
+
+int draw_begin_list(lua_State *L)
+{
+  return begin(L, 1);
 }
 
 void draw_record(lua_State *L, const char *call, GLenum primitive)

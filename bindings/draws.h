@@ -6,6 +6,9 @@
 
 /* Before a draw: 0 when step mode skips it. Compiling a list draws nothing. */
 int draw_begin(lua_State *L);
+/* draw_begin for a draw that runs display lists, which can change any
+ * state while they draw. */
+int draw_begin_list(lua_State *L);
 /* After a draw that draw_begin let through: records it in the trace under
  * the call's name (a glBegin/glEnd is named by its glBegin's line). */
 void draw_record(lua_State *L, const char *call, GLenum primitive);

@@ -114,7 +114,7 @@ static int l_glCallLists(lua_State *L)
     }
     return 0;
   }
-  if (!draw_begin(L)) return 0;
+  if (!draw_begin_list(L)) return 0;
   sandbox_note_position(L);
   glCallLists((GLsizei)n, type, names);
   gl_check(L, "glCallLists");

@@ -95,7 +95,7 @@ static int l_glNewList(lua_State *L)
  * one draw, as a glCallList there would be. */
 static void execute_closed_list(lua_State *L, BindState *B)
 {
-  if (!draw_begin(L)) return;
+  if (!draw_begin_list(L)) return;
   sandbox_note_position(L);
   glCallList(B->list_name);
   gl_check(L, "glEndList");
@@ -181,7 +181,7 @@ static int l_glCallList(lua_State *L)
     bind_warn(L, 0, "glCallList(%u): list %u was never compiled with glNewList/glEndList, so nothing is drawn",
               list, list);
   }
-  if (!draw_begin(L)) return 0;
+  if (!draw_begin_list(L)) return 0;
   sandbox_note_position(L);  /* nested lists can run for minutes in this one call */
   glCallList(list);
   gl_check(L, "glCallList");

@@ -18,7 +18,8 @@ Trace *trace_new(int width, int height, int has_stencil)
   t->has_stencil = has_stencil;
   t->before_color = malloc(px * 4);
   t->before_stencil = has_stencil ? malloc(px) : NULL;
-  if (!t->before_color || (has_stencil && !t->before_stencil) ||
+  t->after = malloc(px * 4);
+  if (!t->before_color || (has_stencil && !t->before_stencil) || !t->after ||
       add_source(t, TRACE_UNKNOWN_SOURCE, strlen(TRACE_UNKNOWN_SOURCE)) != 0) {
     trace_free(t);
     return NULL;
@@ -35,6 +36,7 @@ void trace_free(Trace *t)
   free(t->source_slots);
   free(t->before_color);
   free(t->before_stencil);
+  free(t->after);
   free(t);
 }
 
@@ -137,24 +139,53 @@ int trace_source(Trace *t, const char *source)
   return t->nsources - 1;
 }
 
-void trace_before_draw(Trace *t)
+/* Whether a draw in the current state can write the colour buffer: not
+ * with every channel masked off. */
+static int color_writable(void)
+{
+  GLboolean m[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+  glGetBooleanv(GL_COLOR_WRITEMASK, m);
+  return m[0] || m[1] || m[2] || m[3];
+}
+
+/* Whether it can write the stencil buffer: only with the test on, a write
+ * mask, and an operation other than GL_KEEP, on either face. */
+static int stencil_writable(void)
+{
+  if (!glIsEnabled(GL_STENCIL_TEST)) return 0;
+  static const GLenum faces[2][4] = {
+    {GL_STENCIL_WRITEMASK, GL_STENCIL_FAIL, GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS},
+    {GL_STENCIL_BACK_WRITEMASK, GL_STENCIL_BACK_FAIL, GL_STENCIL_BACK_PASS_DEPTH_FAIL, GL_STENCIL_BACK_PASS_DEPTH_PASS},
+  };
+  for (int f = 0; f < 2; f++) {
+    GLint v[4] = {~0, GL_INVERT, GL_INVERT, GL_INVERT};  /* unread: assume it writes */
+    for (int i = 0; i < 4; i++) glGetIntegerv(faces[f][i], &v[i]);
+    if (v[0] != 0 && (v[1] != GL_KEEP || v[2] != GL_KEEP || v[3] != GL_KEEP)) return 1;
+  }
+  return 0;
+}
+
+/* Reading a buffer back stalls llvmpipe and copies it: four reads a draw
+ * were most of a traced frame. A buffer the draw cannot change is not read;
+ * its count is exactly 0. */
+void trace_before_draw(Trace *t, int state_fixed)
 {
   t->vertices = 0;
-  pixel_host_read(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
-  if (t->has_stencil)
+  t->read_color = !state_fixed || color_writable();
+  t->read_stencil = t->has_stencil && (!state_fixed || stencil_writable());
+  if (t->read_color) pixel_host_read(0, 0, t->width, t->height, GL_RGBA, GL_UNSIGNED_BYTE, t->before_color);
+  if (t->read_stencil)
     pixel_host_read(0, 0, t->width, t->height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, t->before_stencil);
 }
 
 static long count_changed(Trace *t, GLenum format, int channels, const unsigned char *before)
 {
   size_t n = (size_t)t->width * (size_t)t->height * (size_t)channels;
-  unsigned char *now = malloc(n);
-  if (!now) return -1;
+  unsigned char *now = t->after;
   pixel_host_read(0, 0, t->width, t->height, format, GL_UNSIGNED_BYTE, now);
   long changed = 0;
   for (size_t i = 0; i < n; i += (size_t)channels)
     if (memcmp(now + i, before + i, (size_t)channels) != 0) changed++;
-  free(now);
   return changed;
 }
 
@@ -300,8 +331,8 @@ TraceDraw *trace_after_draw(Trace *t)
   TraceDraw *d = &t->draws[t->count++];
   memset(d, 0, sizeof *d);
   trace_snapshot(&d->state);
-  d->changed_color = count_changed(t, GL_RGBA, 4, t->before_color);
-  d->changed_stencil = t->has_stencil ? count_changed(t, GL_STENCIL_INDEX, 1, t->before_stencil) : 0;
+  d->changed_color = t->read_color ? count_changed(t, GL_RGBA, 4, t->before_color) : 0;
+  d->changed_stencil = t->read_stencil ? count_changed(t, GL_STENCIL_INDEX, 1, t->before_stencil) : 0;
   d->vertices = t->vertices;
   for (int i = 0; i < 3 && t->vertices > 0; i++) {
     d->bounds[i] = (float)t->lo[i];

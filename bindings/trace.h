@@ -106,9 +106,12 @@ typedef struct Trace {
   int nsources, cap_sources;
   int *source_slots;        /* index + 1 into sources, 0 empty; nslots a power of two */
   size_t nslots, source_bytes;
-  /* Pixels before the current draw, for the change counts. */
-  unsigned char *before_color, *before_stencil;
+  /* Pixels before the current draw, for the change counts, and room for
+   * them after it. A buffer the draw cannot write (trace_before_draw) is
+   * not read at all: its count is 0. */
+  unsigned char *before_color, *before_stencil, *after;
   int width, height, has_stencil;
+  int read_color, read_stencil;
   /* The box of the draw in progress, fed by trace_vertex. */
   double lo[3], hi[3];
   long vertices;
@@ -119,7 +122,10 @@ void trace_free(Trace *t);
 void trace_reset(Trace *t);           /* start of a traced frame */
 /* The index of source in t->sources, added if new (0 when it can't be). */
 int trace_source(Trace *t, const char *source);
-void trace_before_draw(Trace *t);     /* reads the buffers */
+/* Reads the buffers the draw about to run can change, judged from the GL
+ * state in force (write masks, stencil test and ops); state_fixed is 0 for
+ * a draw that can change that state itself (a display list). */
+void trace_before_draw(Trace *t, int state_fixed);
 /* Appends a draw with the state in force now; returns NULL when full. */
 TraceDraw *trace_after_draw(Trace *t);
 /* Appends a glClear of bits with the write masks in force now; returns

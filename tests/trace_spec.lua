@@ -256,6 +256,52 @@ end
     assert.is_nil(draws[2].primitive)
   end)
 
+  -- The trace reads back only the buffers a draw can write (a write mask
+  -- on; for stencil the test on and an operation other than GL_KEEP); a
+  -- display list can change that state while it runs, so it is always read.
+  it("counts the pixels a draw changed whether or not the buffers were read back", function()
+    local frame = render("skips.lua", [[
+glutInitDisplayMode(GLUT_RGBA | GLUT_STENCIL)
+function init()
+  glNewList(1, GL_COMPILE)
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)
+  glEnable(GL_STENCIL_TEST)
+  glStencilOp(GL_INCR, GL_INCR, GL_INCR)
+  glRectf(0, 0, 1, 1)
+  glEndList()
+end
+function display()
+  glMatrixMode(GL_PROJECTION) glLoadIdentity() glMatrixMode(GL_MODELVIEW) glLoadIdentity()
+  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)
+  glEnable(GL_STENCIL_TEST)
+  glStencilFunc(GL_ALWAYS, 1, 255)
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)
+  glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)
+  glRectf(-1, -1, 0, 1)
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP)
+  glRectf(-1, -1, 1, 0)
+  glStencilMask(0)
+  glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO)
+  glRectf(0, -1, 1, 1)
+  glStencilMask(255)
+  glDisable(GL_STENCIL_TEST)
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)
+  glCallList(1)
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)
+  glDisable(GL_STENCIL_TEST)
+end
+]], {trace = true})
+    local counts = {}
+    for i, d in ipairs(frame:trace().draws) do counts[i] = {d.call, d.changed_color, d.changed_stencil} end
+    assert.same({
+      {"glRectf", 0, 128},    -- colour masked off: only the left half's stencil
+      {"glRectf", 128, 0},    -- GL_KEEP: the bottom half's colour only
+      {"glRectf", 64, 0},     -- stencil mask 0: the right half's 64 new white pixels only
+      {"glCallList", 0, 64},  -- the list turns the test and GL_INCR on itself: the top right quarter
+    }, counts)
+  end)
+
   it("reads stencil masks as unsigned values, 0xFFFFFFFF included", function()
     local frame = render("masks.lua", [[
 glutInitDisplayMode(GLUT_STENCIL)
