@@ -206,9 +206,12 @@ local function write_result(out_dir, res, format)
   local ok, err = files.make_dirs(dir)
   if not ok then return nil, err end
   -- The student's answer first: on a full disk it is the one that matters.
-  ok, err = report.write_json(dir .. "/results.json", formats[format](res))
+  -- In glsandbox's own format the two are the same text: encoded once.
+  local rich = report.encode(formats.json(res)) .. "\n"
+  ok, err = report.write_file(dir .. "/results.json", format == "json" and rich or
+    report.encode(formats[format](res)) .. "\n")
   if not ok then return nil, err end
-  return report.write_json(dir .. "/" .. class_report.RESULT, formats.json(res))
+  return report.write_file(dir .. "/" .. class_report.RESULT, rich)
 end
 
 local function shorten(s, n)
@@ -536,7 +539,9 @@ function M.main(args)
   report.write_json(out_dir .. "/" .. RUN_INFO, {title = spec.title or "Class report"})
   -- The class report is the instructor's: a failure to write it is told
   -- and counted, after the students' results.
-  local reported, rerr = class_report.write(out_dir, spec.title)
+  local graded = {}
+  for _, res in pairs(results) do graded[res.name] = res end
+  local reported, rerr = class_report.write(out_dir, spec.title, graded)
   if not reported then io.stderr:write("glsandbox grade: ", rerr, "\n") end
   if kept + replaced > 0 then
     io.write(("merged into the earlier %s/summary.csv: %d regraded (their rows replaced), %d new, %d kept as they " ..

@@ -15,27 +15,34 @@ local lfs = require "lfs"
 local mime = require "mime"
 local report = require "glsandbox.report"
 local lexer = require "glsandbox.grade_lexer"
+local utf8_text = require "glsandbox.utf8_text"
 
 local M = {}
 
 M.RESULT = "glsandbox.json"
 
+-- Repaired to UTF-8 here too: a result graded in this run comes from
+-- memory, where the student's output may still hold stray bytes.
 local function esc(s)
-  return (tostring(s == nil and "" or s):gsub("[&<>\"']", {["&"] = "&amp;", ["<"] = "&lt;", [">"] = "&gt;",
+  return (utf8_text.repair(tostring(s == nil and "" or s)):gsub("[&<>\"']", {["&"] = "&amp;", ["<"] = "&lt;", [">"] = "&gt;",
     ['"'] = "&quot;", ["'"] = "&#39;"}))
 end
 
 local function anchor(name) return "s-" .. tostring(name):gsub("[^%w_-]", "_") end
 
--- Every student's rich result in dir, by name.
-function M.load(dir)
+-- Every student's rich result in dir, by name. known (optional) holds
+-- results already in memory by name, which are not read again.
+function M.load(dir, known)
   local list = {}
   local ok, iter, state = pcall(lfs.dir, dir)
   if not ok then return list end
   for e in iter, state do
     if e:sub(1, 1) ~= "." then
-      local text = report.read_file(dir .. "/" .. e .. "/" .. M.RESULT)
-      local r = text and json.decode(text)
+      local r = known and known[e]
+      if not r then
+        local text = report.read_file(dir .. "/" .. e .. "/" .. M.RESULT)
+        r = text and json.decode(text)
+      end
       if type(r) == "table" and r.name then list[#list + 1] = r end
     end
   end
@@ -265,8 +272,8 @@ local function student_section(dir, r)
   return table.concat(out, "\n")
 end
 
-function M.html(dir, title)
-  local results = M.load(dir)
+function M.html(dir, title, known)
+  local results = M.load(dir, known)
   local tests, groups = pass_rates(results)
   local out = {"<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
                "<title>" .. esc(title or "Class report") .. "</title><style>" .. CSS .. "</style></head>",
@@ -331,8 +338,8 @@ function M.html(dir, title)
   return table.concat(out, "\n") .. "\n"
 end
 
-function M.write(dir, title)
-  return report.write_file(dir .. "/index.html", M.html(dir, title))
+function M.write(dir, title, known)
+  return report.write_file(dir .. "/index.html", M.html(dir, title, known))
 end
 
 return M
