@@ -4,7 +4,12 @@
  * once. fn returns a string (the child's whole answer, e.g. JSON). Each
  * result is {ok = true, value = string} or {ok = false, reason = "..."} for
  * a child that raised, crashed, was killed at the timeout or exceeded the
- * output cap. The parent never runs task code. */
+ * output cap. The parent never runs task code.
+ *
+ * gs.parallel_progress(), called in a task, restarts its wall-time budget:
+ * a task that works through many items (the grader's batch of submissions)
+ * calls it after each, so the timeout bounds one item, not the batch, and a
+ * batch can be as long as it likes. Outside a task it does nothing. */
 #include "isolate.h"
 #include "sandbox.h"
 
@@ -24,14 +29,31 @@ typedef struct {
   pid_t pid;
   int fd;                 /* read end of the child's pipe */
   int index;
-  double deadline;
+  double deadline, timeout;
   char *buf;
   size_t len, cap;
   int killed_for_time, overflow;
+  int answering;          /* the answer's tag came: no more progress bytes */
 } Child;
+
+/* A task's progress beats go up the answer's pipe ahead of the answer: a
+ * PROGRESS byte each, which the answer's tag ('V' or 'E') never is. */
+#define PROGRESS 'P'
+static int progress_fd = -1;
+
+static int l_parallel_progress(lua_State *L)
+{
+  (void)L;
+  if (progress_fd >= 0) {
+    char beat = PROGRESS;
+    while (write(progress_fd, &beat, 1) < 0 && errno == EINTR) {}
+  }
+  return 0;
+}
 
 static void child_main(lua_State *L, int fn, int index, int fd)
 {
+  progress_fd = fd;
   /* The child's stdout and stderr stay the parent's: students' prints are
    * captured by the scene, not here. */
   lua_pushvalue(L, fn);
@@ -77,8 +99,24 @@ static int spawn(lua_State *L, int fn, int index, double timeout, Child *c)
   c->pid = pid;
   c->fd = p[0];
   c->index = index;
+  c->timeout = timeout;
   c->deadline = monotonic_seconds() + timeout;
   return 0;
+}
+
+/* Progress beats at the front of what the child sent: each restarts its
+ * wall-time budget, and is dropped. */
+static void take_beats(Child *c)
+{
+  size_t beats = 0;
+  while (!c->answering && beats < c->len) {
+    if (c->buf[beats] == PROGRESS) beats++;
+    else c->answering = 1;
+  }
+  if (beats == 0) return;
+  memmove(c->buf, c->buf + beats, c->len - beats);
+  c->len -= beats;
+  if (!c->killed_for_time) c->deadline = monotonic_seconds() + c->timeout;
 }
 
 static void drain(Child *c)
@@ -103,7 +141,10 @@ static void drain(Child *c)
       c->cap = cap;
     }
     ssize_t n = read(c->fd, c->buf + c->len, c->cap - c->len);
-    if (n > 0) c->len += (size_t)n;
+    if (n > 0) {
+      c->len += (size_t)n;
+      take_beats(c);
+    }
     else if (n < 0 && errno == EINTR) continue;
     else return;  /* EAGAIN or EOF */
   }
@@ -236,4 +277,6 @@ void isolate_open(lua_State *L)
 {
   lua_pushcfunction(L, l_parallel);
   lua_setfield(L, -2, "parallel");
+  lua_pushcfunction(L, l_parallel_progress);
+  lua_setfield(L, -2, "parallel_progress");
 }

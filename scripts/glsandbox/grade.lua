@@ -31,9 +31,12 @@ M.DEFAULT_TIMEOUT = 10
 -- second instead of letting it page the machine.
 M.DEFAULT_MAX_MEMORY = 64
 -- Submissions per worker: a fork and the first render in a fresh worker
--- cost more than grading one more submission in a warm one.
-local MAX_BATCH = 8
-local BATCHES_PER_WORKER = 4   -- so the last batches still spread over the workers
+-- cost more than grading one more submission in a warm one (each fork of
+-- this process, with the reference's context and frames, costs about as
+-- much CPU as grading three submissions). The timeout stays per submission:
+-- a worker reports progress after each (gs.parallel_progress).
+local MAX_BATCH = 100
+local BATCHES_PER_WORKER = 2   -- so the last batches still spread over the workers
 local PARTIAL = ".grade-answer.json"
 -- The script's text kept for the report's identical-submission groups.
 local MAX_SOURCE = 256 * 1024
@@ -488,6 +491,7 @@ function M.main(args)
         local text = report.encode(done and res or {internal_error = tostring(res)})
         local written, werr = report.write_file(partial_path(job), text)
         if not written then return UNSAVED .. werr end
+        gs.parallel_progress()
         collectgarbage()
       end
       return "done"

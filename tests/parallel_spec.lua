@@ -1,0 +1,43 @@
+-- gs.parallel's wall-time budget is per task, and gs.parallel_progress()
+-- restarts it: the grader's batch of submissions is bounded per
+-- submission, however many a batch holds.
+
+local gs = require "glsandbox"
+
+-- A task of `items` steps of `seconds` each, beating after each when asked.
+local function steps(items, seconds, beat)
+  return function()
+    for _ = 1, items do
+      os.execute(("sleep %g"):format(seconds))
+      if beat then gs.parallel_progress() end
+    end
+    return "finished"
+  end
+end
+
+describe("gs.parallel's timeout", function()
+  it("lets a task that reports progress run past its timeout, each step within it", function()
+    local results = gs.parallel(1, 1, steps(4, 0.3, true), {timeout = 1})
+    assert.same({ok = true, value = "finished"}, results[1])
+  end)
+
+  it("still ends the same task at its timeout when it reports no progress", function()
+    local results = gs.parallel(1, 1, steps(4, 0.3, false), {timeout = 1})
+    assert.is_false(results[1].ok)
+    assert.equal("killed after the wall-time budget of 1 s (a hang, or an endless loop in C)", results[1].reason)
+  end)
+
+  it("ends a task that reported progress once a step runs past the timeout", function()
+    local results = gs.parallel(1, 1, function()
+      gs.parallel_progress()
+      os.execute("sleep 2")
+      return "finished"
+    end, {timeout = 0.5})
+    assert.is_false(results[1].ok)
+    assert.equal("killed after the wall-time budget of 0.5 s (a hang, or an endless loop in C)", results[1].reason)
+  end)
+
+  it("does nothing outside a task", function()
+    assert.has_no.errors(function() gs.parallel_progress() end)
+  end)
+end)
