@@ -1,10 +1,15 @@
 /* The harness every twin shares.
  *
- *   twin --size N [--frames F] [--out OUT.png] [--default-malloc] [VARIANT_FLAG]
+ *   twin --size N [--frames F] [--out OUT.png] [--default-malloc] [--grading] [VARIANT_FLAG]
  *
  * prints "frame_ms t1 t2 ... tF" (each frame from the camera load to
  * glFinish, as gs.render's timing=true measures it) and writes the last
- * frame to OUT.png. Exit status 0, 1 on a GL failure, 2 on bad usage. */
+ * frame to OUT.png. With --grading each frame is what grading one view
+ * costs at the least: the camera moves round grade's four default views
+ * (above, below, grazing, above), and the frame's colour, depth and stencil
+ * are read back after it, inside its time; the sum of the times is the
+ * floor the bench sets grading against. Exit status 0, 1 on a GL failure,
+ * 2 on bad usage. */
 #include "twin.h"
 #include "../../core/camera.h"
 #include "../../core/glu.h"
@@ -13,6 +18,7 @@
 
 #include <GL/osmesa.h>
 #include <malloc.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,7 +33,7 @@ static double now_ms(void)
 
 static int usage(const char *prog)
 {
-  fprintf(stderr, "usage: %s --size N [--frames F] [--out OUT.png] [--default-malloc]%s%s\n", prog,
+  fprintf(stderr, "usage: %s --size N [--frames F] [--out OUT.png] [--default-malloc] [--grading]%s%s\n", prog,
           twin_scene.variant_flag ? " " : "", twin_scene.variant_flag ? twin_scene.variant_flag : "");
   return 2;
 }
@@ -46,13 +52,14 @@ static void load_camera(const Camera *c, int width, int height)
 
 int main(int argc, char **argv)
 {
-  int size = 0, frames = 1, variant = 0, default_malloc = 0;
+  int size = 0, frames = 1, variant = 0, default_malloc = 0, grading = 0;
   const char *out = NULL;
   for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) size = atoi(argv[++i]);
     else if (strcmp(argv[i], "--frames") == 0 && i + 1 < argc) frames = atoi(argv[++i]);
     else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) out = argv[++i];
     else if (strcmp(argv[i], "--default-malloc") == 0) default_malloc = 1;
+    else if (strcmp(argv[i], "--grading") == 0) grading = 1;
     else if (twin_scene.variant_flag && strcmp(argv[i], twin_scene.variant_flag) == 0) variant = 1;
     else return usage(argv[0]);
   }
@@ -86,14 +93,38 @@ int main(int argc, char **argv)
 
   twin_scene.init(variant);
   double *ms = malloc((size_t)frames * sizeof *ms);
-  if (!ms) return 1;
+  size_t px = (size_t)size * (size_t)size;
+  unsigned char *read_rgba = grading ? malloc(px * 4) : NULL, *read_stencil = grading ? malloc(px) : NULL;
+  float *read_depth = grading ? malloc(px * sizeof *read_depth) : NULL;
+  if (!ms || (grading && (!read_rgba || !read_stencil || !read_depth))) return 1;
+  /* grade's default views (scripts/glsandbox/grade_views.lua), elevation
+   * and azimuth in degrees, at the lab camera's distance from its target. */
+  static const double views[4][2] = {{35, 30}, {-35, 90}, {4, 270}, {55, 150}};
+  double dx = camera.eye[0] - camera.target[0], dy = camera.eye[1] - camera.target[1];
+  double dz = camera.eye[2] - camera.target[2];
+  double distance = sqrt(dx * dx + dy * dy + dz * dz);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
   for (int f = 0; f < frames; f++) {
     double t0 = now_ms();
+    if (grading) {
+      double el = views[f % 4][0] * M_PI / 180, az = views[f % 4][1] * M_PI / 180;
+      camera.eye[0] = camera.target[0] + distance * cos(el) * sin(az);
+      camera.eye[1] = camera.target[1] + distance * sin(el);
+      camera.eye[2] = camera.target[2] + distance * cos(el) * cos(az);
+    }
     if (twin_scene.host_camera) load_camera(&camera, size, size);
     twin_scene.display();
+    if (grading) {
+      glReadPixels(0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, read_rgba);
+      glReadPixels(0, 0, size, size, GL_DEPTH_COMPONENT, GL_FLOAT, read_depth);
+      glReadPixels(0, 0, size, size, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, read_stencil);
+    }
     glFinish();
     ms[f] = now_ms() - t0;
   }
+  free(read_rgba);
+  free(read_stencil);
+  free(read_depth);
   GLenum e = glGetError();
   if (e != GL_NO_ERROR) {
     fprintf(stderr, "%s: GL error 0x%04x\n", twin_scene.name, e);
