@@ -15,6 +15,7 @@
 #include <lauxlib.h>
 
 #include "enums.h"
+#include "selection_log.h"
 #include "silent.h"
 #include "warn_log.h"
 
@@ -145,6 +146,7 @@ typedef struct BindState {
   int display_wrote_stencil;
   int stencil_kept;         /* cleared or written outside display() */
   SilentState silent;       /* what the silent-mistake warnings track */
+  SelectionLog selections;  /* each glRenderMode that left GL_SELECT */
 } BindState;
 
 enum { STACK_MODELVIEW, STACK_PROJECTION, STACK_TEXTURE };

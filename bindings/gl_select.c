@@ -139,6 +139,25 @@ static lua_Integer hit_words(const HitBuffer *b, GLint hits)
   return at < b->size ? at : b->size;
 }
 
+/* Keeps what leaving GL_SELECT returned, for gs.render's extras. */
+static void log_selection(lua_State *L, const HitBuffer *b, GLint hits, lua_Integer words)
+{
+  SelectionLog *log = &bind_state(L)->selections;
+  if (log->count >= MAX_SELECTIONS) {
+    log->dropped++;
+    return;
+  }
+  Selection *sel = &log->item[log->count++];
+  ScriptPos at;
+  caller_line(L, &at);
+  memcpy(sel->source, at.source, sizeof sel->source);
+  sel->line = at.line;
+  sel->hits = hits;
+  sel->cut = words > SELECTION_WORDS;
+  sel->nwords = (int)(sel->cut ? SELECTION_WORDS : words);
+  for (int i = 0; i < sel->nwords; i++) sel->words[i] = b->v[i].u;
+}
+
 static int l_glRenderMode(lua_State *L)
 {
   CALL("glRenderMode", 1);
@@ -159,6 +178,7 @@ static int l_glRenderMode(lua_State *L)
     return 2;
   }
   lua_Integer n = r < 0 ? b->size : leaving == GL_SELECT ? hit_words(b, r) : (r < b->size ? r : b->size);
+  if (leaving == GL_SELECT) log_selection(L, b, r, n);
   lua_createtable(L, (int)n, 0);
   for (lua_Integer i = 0; i < n; i++) {
     if (b->feedback) lua_pushnumber(L, b->v[i].f);

@@ -110,6 +110,55 @@ static int error_tostring(lua_State *L)
   return 1;
 }
 
+/* extras.selections: each time the script left GL_SELECT, {hits = n,
+ * records = {{names = {...}, zmin = z, zmax = z}, ...}, source =, line =},
+ * the records read from the words as a C program walks its buffer; cut =
+ * true when the words kept ran out before the hits; extras.selections_dropped
+ * counts the selections past the ones kept. */
+static void push_selections(lua_State *L, const SelectionLog *log)
+{
+  lua_createtable(L, log->count, 0);
+  for (int i = 0; i < log->count; i++) {
+    const Selection *sel = &log->item[i];
+    lua_createtable(L, 0, 5);
+    lua_pushinteger(L, sel->hits);
+    lua_setfield(L, -2, "hits");
+    lua_newtable(L);
+    int at = 0, cut = sel->cut;
+    for (int h = 0; h < sel->hits; h++) {
+      if (at + 3 > sel->nwords || at + 3 + (long long)sel->words[at] > sel->nwords) {
+        cut = 1;
+        break;
+      }
+      int names = (int)sel->words[at];
+      lua_createtable(L, 0, 3);
+      lua_pushinteger(L, sel->words[at + 1]);
+      lua_setfield(L, -2, "zmin");
+      lua_pushinteger(L, sel->words[at + 2]);
+      lua_setfield(L, -2, "zmax");
+      lua_createtable(L, names, 0);
+      for (int k = 0; k < names; k++) {
+        lua_pushinteger(L, sel->words[at + 3 + k]);
+        lua_rawseti(L, -2, k + 1);
+      }
+      lua_setfield(L, -2, "names");
+      lua_rawseti(L, -2, h + 1);
+      at += 3 + names;
+    }
+    lua_setfield(L, -2, "records");
+    lua_pushboolean(L, cut);
+    lua_setfield(L, -2, "cut");
+    lua_pushstring(L, sel->source);
+    lua_setfield(L, -2, "source");
+    lua_pushinteger(L, sel->line);
+    lua_setfield(L, -2, "line");
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "selections");
+  lua_pushinteger(L, log->dropped);
+  lua_setfield(L, -2, "selections_dropped");
+}
+
 static void push_result_extras(lua_State *L, const RenderResult *r)
 {
   lua_createtable(L, 0, 4);
@@ -134,6 +183,7 @@ static void push_result_extras(lua_State *L, const RenderResult *r)
   static const char *const cameras[] = {"none", "script", "options"};
   lua_pushstring(L, cameras[r->camera]);
   lua_setfield(L, -2, "camera");
+  if (r->selections) push_selections(L, r->selections);
   if (r->frame_ms) {
     lua_createtable(L, r->nframe_ms, 0);
     for (int i = 0; i < r->nframe_ms; i++) {
@@ -202,6 +252,49 @@ static void get_path(lua_State *L, int t, RenderRequest *req)
   }
   req->npath = (int)n;
   if (req->frames < req->npath + 1) req->frames = req->npath + 1;
+  lua_pop(L, 1);
+}
+
+/* clicks = {{x = X, y = Y, button = "left"}, ...}: mouse clicks before
+ * the last frame, at window coordinates (y = 0 the top row, as GLUT gives
+ * them); see RenderRequest.clicks. */
+static void get_clicks(lua_State *L, int t, RenderRequest *req)
+{
+  static const char *const buttons[] = {"left", "middle", "right", NULL};
+  int type = lua_getfield(L, t, "clicks");
+  if (type == LUA_TNIL) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (type != LUA_TTABLE) luaL_error(L, "render: clicks must be a list of {x = X, y = Y, button = \"left\"}");
+  lua_Integer n = (lua_Integer)lua_rawlen(L, -1);
+  if (n > RENDER_MAX_CLICKS) luaL_error(L, "render: clicks has %I clicks, at most %d", n, RENDER_MAX_CLICKS);
+  for (lua_Integer i = 1; i <= n; i++) {
+    if (lua_rawgeti(L, -1, i) != LUA_TTABLE) luaL_error(L, "render: clicks[%I] must be {x = X, y = Y, button = \"left\"}", i);
+    RenderClick *c = &req->clicks[i - 1];
+    int *xy[2] = {&c->x, &c->y};
+    for (int k = 0; k < 2; k++) {
+      lua_getfield(L, -1, k ? "y" : "x");
+      int ok;
+      lua_Integer v = lua_tointegerx(L, -1, &ok);
+      if (!ok || v < 0 || v > 1 << 16)
+        luaL_error(L, "render: clicks[%I].%s must be a whole number of pixels >= 0 (window coordinates, y from "
+                   "the top)", i, k ? "y" : "x");
+      *xy[k] = (int)v;
+      lua_pop(L, 1);
+    }
+    c->button = 0;
+    if (lua_getfield(L, -1, "button") != LUA_TNIL) {
+      const char *b = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+      int found = -1;
+      for (int k = 0; b && buttons[k]; k++)
+        if (strcmp(b, buttons[k]) == 0) found = k;
+      if (found < 0) luaL_error(L, "render: clicks[%I].button must be \"left\", \"middle\" or \"right\"", i);
+      c->button = found;  /* GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON, GLUT_RIGHT_BUTTON */
+    }
+    lua_pop(L, 2);
+  }
+  req->nclicks = (int)n;
   lua_pop(L, 1);
 }
 
@@ -277,6 +370,7 @@ static int l_render(lua_State *L)
     req.scene.has_target = opt_vec3_field(L, 2, "target", req.scene.target, "render", 1);
     req.frames = (int)get_int(L, 2, "frames", 1, 1, MAX_FRAMES);
     get_path(L, 2, &req);
+    get_clicks(L, 2, &req);
     get_only(L, 2, &req);
     req.time = get_num(L, 2, "time", 0);
     req.scene.trace = get_bool(L, 2, "trace");

@@ -133,6 +133,52 @@ static int move_camera(Scene *s, const RenderRequest *req, int i)
   return 0;
 }
 
+/* The clicks of the request, each a press and a release at its place, as
+ * GLUT reports a click in the window. Nothing is traced or left out
+ * meanwhile: the trace and the grader's `only` are the last display()'s. */
+enum { CLICK_DOWN = 0, CLICK_UP = 1 };  /* GLUT_DOWN, GLUT_UP */
+
+static int deliver_clicks(Scene *s, const RenderRequest *req, double now_ms)
+{
+  BindState *B = &s->bind;
+  /* A supersampled render draws at ss times the size: a click lands on
+   * the middle of its pixel's ss x ss block. */
+  int ss = s->opt.supersample > 1 ? s->opt.supersample : 1;
+  int w = B->width / ss, h = B->height / ss;
+  for (int i = 0; i < req->nclicks; i++) {
+    const RenderClick *c = &req->clicks[i];
+    if (c->x < 0 || c->y < 0 || c->x >= w || c->y >= h) {
+      script_error_set(&s->err, "usage", s->path, 0, "click %d at (%d, %d) is outside the %dx%d window: a click is "
+                       "in window coordinates, x in 0..%d and y in 0..%d from the top, as GLUT gives them", i + 1,
+                       c->x, c->y, w, h, w - 1, h - 1);
+      return -1;
+    }
+  }
+  if (!scene_has_callback(s, "mouse")) return 0;  /* GLUT calls nothing that was not registered */
+  Trace *trace = B->trace;
+  const unsigned char *only = B->draw_only;
+  int limit = B->draw_limit;
+  B->trace = NULL;
+  B->draw_only = NULL;
+  B->draw_limit = -1;
+  B->time_ms = now_ms;
+  int rc = 0;
+  for (int i = 0; rc == 0 && i < req->nclicks; i++) {
+    for (int up = 0; rc == 0 && up < 2; up++) {
+      lua_Integer a[4] = {req->clicks[i].button, up ? CLICK_UP : CLICK_DOWN, req->clicks[i].x * ss + ss / 2,
+                          req->clicks[i].y * ss + ss / 2};
+      B->in_input = 1;
+      B->modifiers = 0;
+      rc = scene_callback(s, "mouse", 4, a);
+      B->in_input = 0;
+    }
+  }
+  B->trace = trace;
+  B->draw_only = only;
+  B->draw_limit = limit;
+  return rc;
+}
+
 int render_run(const RenderRequest *req, RenderResult *result)
 {
   memset(result, 0, sizeof *result);
@@ -173,6 +219,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
     /* One pass of GLUT's main loop per frame, at 60 Hz in simulated time:
      * the timers due, the display, then idle. */
     double now = (req->time + i / 60.0) * 1000.0;
+    if (i == frames - 1 && req->nclicks) ok = deliver_clicks(s, req, now) == 0;
     ok = ok && scene_run_timers(s, now) == 0;
     double frame_start = req->timing ? monotonic_seconds() : 0;
     ok = ok && scene_frame(s, now) == 0;
@@ -187,6 +234,10 @@ int render_run(const RenderRequest *req, RenderResult *result)
   result->camera = s->script_asked_camera ? RENDER_CAMERA_SCRIPT : s->camera_on ? RENDER_CAMERA_OPTIONS : RENDER_CAMERA_NONE;
   Frame *f = ok ? capture_final(s, &s->err) : NULL;
   result->err = s->err;
+  if (s->bind.selections.count || s->bind.selections.dropped) {
+    result->selections = malloc(sizeof *result->selections);
+    if (result->selections) *result->selections = s->bind.selections;
+  }
   result->nfiles = s->nfiles;
   memcpy(result->files, s->files, sizeof result->files);
   active_script = NULL;
@@ -208,5 +259,7 @@ void render_result_free(RenderResult *r)
   r->output = NULL;
   free(r->frame_ms);
   r->frame_ms = NULL;
+  free(r->selections);
+  r->selections = NULL;
   r->nframe_ms = 0;
 }

@@ -10,6 +10,15 @@
 /* A camera path: where the host's camera is for the frames before the last. */
 #define RENDER_MAX_PATH 16
 #define MAX_CAPTURED_OUTPUT 65536
+/* Mouse clicks delivered to the script before the last frame. */
+#define RENDER_MAX_CLICKS 16
+
+/* A click at window coordinates as GLUT gives them (y = 0 the top row):
+ * the script's mouse callback gets GLUT_DOWN, then GLUT_UP, there. */
+typedef struct {
+  int x, y;
+  int button;                /* GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON or GLUT_RIGHT_BUTTON */
+} RenderClick;
 
 typedef struct {
   const char *path;          /* the chunk name, and the file unless text is set */
@@ -31,6 +40,11 @@ typedef struct {
    * back and handed to on_frame, which owns the frame it gets. It returns 0,
    * or -1 with a sentence in err, which stops the render (error kind "output"). */
   int every;
+  /* Clicks, in order, after the frame before the last (its idle included)
+   * and before the last frame's timers and display(): the last frame shows
+   * what they did, as the window's next frame does after a click. */
+  int nclicks;
+  RenderClick clicks[RENDER_MAX_CLICKS];
   int (*on_frame)(void *ud, int index, Frame *f, char *err, size_t errlen);
   void *on_frame_ud;
 } RenderRequest;
@@ -52,6 +66,7 @@ typedef struct {
   double *frame_ms;          /* with timing: each frame's display() to glFinish, in ms */
   int nframe_ms;
   int camera;                /* whose camera the host loaded: RENDER_CAMERA_* */
+  SelectionLog *selections;  /* what leaving GL_SELECT returned, or NULL when it never did */
 } RenderResult;
 
 enum { RENDER_CAMERA_NONE, RENDER_CAMERA_SCRIPT, RENDER_CAMERA_OPTIONS };

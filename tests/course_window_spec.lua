@@ -2,7 +2,10 @@
 -- Xvfb server) against its headless render: the same picture, to the
 -- pixel. The window runs the solution where it lies, as a student runs it;
 -- the spec polls the screen until the window shows a frame of the lab's
--- size, then compares exactly (no threshold, no slack).
+-- size, then compares exactly (no threshold, no slack). The picking lab is
+-- also clicked, with xdotool, on its red cube: the window's next frame
+-- shows the cube picked, and equals the headless render of the same click
+-- (gs.render's clicks), to the pixel.
 
 local gs = require "glsandbox"
 local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
@@ -16,7 +19,10 @@ local BIN = ROOT .. "/build/glsandbox"
 local DEADLINE = 15   -- seconds for a window to show: a loaded machine is slow
 local EXACT = {threshold = 0, slack = 0, allowed = 0}
 
-local LABS = {"transforms", "lighting", "blending", "shadows", "textures"}
+local LABS = {"transforms", "lighting", "blending", "shadows", "textures", "picking"}
+-- Where the picking lab's red cube is in its 512x512 window (y from the top).
+local CUBE_CLICK = {x = 140, y = 100}
+local YELLOW = {255, 230, 26}
 
 local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
 local function sh(cmd) return os.execute(cmd) == true end
@@ -51,42 +57,70 @@ describe("the course labs' solutions in the window", function()
 
   local function x(cmd) return "DISPLAY=:" .. display .. " " .. cmd end
 
-  for _, lab in ipairs(LABS) do
-    it(lab .. ": the window shows exactly the headless render, 0 pixels differ", function()
-      local path = ROOT .. "/examples/" .. lab .. "/solution.lua"
-      local ref = assert(gs.render(path, {size = 512}))
-      local dir = tmp .. "/" .. lab
-      assert(sh("mkdir -p " .. q(dir)))
-      assert(sh(x(("%s run %s >%s 2>%s & echo $! >%s"):format(q(BIN), q(path), q(dir .. "/out.txt"),
-        q(dir .. "/err.txt"), q(dir .. "/pid")))))
-      local pid = read(dir .. "/pid"):match("%d+")
-      local ok, err = pcall(function()
-        local id = poll(function()
-          local p = io.popen(x("xdotool search --name '^glsandbox: solution[.]lua' 2>/dev/null"))
-          local found = p:read("l")
-          p:close()
-          return found
-        end)
-        assert(id, "the window did not open; its stderr: " .. read(dir .. "/err.txt"))
-        local shot_path = dir .. "/shot.png"
-        local result
-        local shot = poll(function()
+  -- The lab's solution in the window; click (optional) is made with
+  -- xdotool once the window shows its first frame. The window's picture
+  -- must come to equal the headless render with the same click.
+  local function window_matches(lab, click)
+    local path = ROOT .. "/examples/" .. lab .. "/solution.lua"
+    local ref = assert(gs.render(path, {size = 512, clicks = click and {click}}))
+    local dir = tmp .. "/" .. lab .. (click and "-click" or "")
+    assert(sh("mkdir -p " .. q(dir)))
+    assert(sh(x(("%s run %s >%s 2>%s & echo $! >%s"):format(q(BIN), q(path), q(dir .. "/out.txt"),
+      q(dir .. "/err.txt"), q(dir .. "/pid")))))
+    local pid = read(dir .. "/pid"):match("%d+")
+    local ok, err = pcall(function()
+      local id = poll(function()
+        local p = io.popen(x("xdotool search --name '^glsandbox: solution[.]lua' 2>/dev/null"))
+        local found = p:read("l")
+        p:close()
+        return found
+      end)
+      assert(id, "the window did not open; its stderr: " .. read(dir .. "/err.txt"))
+      local shot_path = dir .. "/shot.png"
+      local result
+      if click then
+        -- The first frame first (a click before it would reach no scene).
+        local shown = poll(function()
           os.remove(shot_path)
           if not sh(x(("import -window %s png:%s 2>/dev/null"):format(id, q(shot_path)))) then return nil end
           local s = gs.load_png(shot_path)
-          if not s or s.width ~= ref.width or s.height ~= ref.height then return nil end
-          result = gs.compare(ref, s, EXACT)
-          return result.mismatched == 0 and s
+          return s and s.width == ref.width and s:count{color = {235, 235, 224}, tolerance = 2} > 0
         end)
-        assert(result, "no screenshot of the window's size came")
-        assert.are.equal(0, result.mismatched, ("%d of %d pixels differ (max difference %s)"):format(
-          result.mismatched, result.compared, tostring(result.max_diff)))
-        assert.is_truthy(shot)
+        assert(shown, "the window showed no frame of the lab before the click")
+        assert(sh(x(("xdotool mousemove --window %s %d %d click 1"):format(id, click.x, click.y))))
+      end
+      local shot = poll(function()
+        os.remove(shot_path)
+        if not sh(x(("import -window %s png:%s 2>/dev/null"):format(id, q(shot_path)))) then return nil end
+        local s = gs.load_png(shot_path)
+        if not s or s.width ~= ref.width or s.height ~= ref.height then return nil end
+        result = gs.compare(ref, s, EXACT)
+        return result.mismatched == 0 and s
       end)
-      if pid then sh("kill " .. pid .. " 2>/dev/null") end
-      -- The next lab's window has the same title: wait until this one is gone.
-      poll(function() return not sh("kill -0 " .. (pid or "0") .. " 2>/dev/null") end)
-      assert(ok, err)
+      assert(result, "no screenshot of the window's size came")
+      assert.are.equal(0, result.mismatched, ("%d of %d pixels differ (max difference %s)"):format(
+        result.mismatched, result.compared, tostring(result.max_diff)))
+      assert.is_truthy(shot)
+    end)
+    if pid then sh("kill " .. pid .. " 2>/dev/null") end
+    -- The next lab's window has the same title: wait until this one is gone.
+    poll(function() return not sh("kill -0 " .. (pid or "0") .. " 2>/dev/null") end)
+    assert(ok, err)
+    return ref
+  end
+
+  for _, lab in ipairs(LABS) do
+    it(lab .. ": the window shows exactly the headless render, 0 pixels differ", function()
+      window_matches(lab)
     end)
   end
+
+  it("picking: a click on the cube in the window highlights it, as the headless render of the click shows", function()
+    local ref = window_matches("picking", CUBE_CLICK)
+    -- The highlight is there, where the click was (frame rows count from the bottom).
+    local n, box = ref:count{color = YELLOW, tolerance = 2}
+    assert.is_true(n > 1000, "the clicked cube is not drawn yellow: " .. n .. " yellow pixels")
+    assert.is_true(box[1] <= CUBE_CLICK.x and CUBE_CLICK.x <= box[3] and box[2] <= 511 - CUBE_CLICK.y and
+      511 - CUBE_CLICK.y <= box[4], "the yellow is not under the click")
+  end)
 end)
