@@ -16,7 +16,7 @@ local BIN = ROOT .. "/build/glsandbox"
 local DEADLINE = 15   -- seconds for a window to show: a loaded machine is slow
 local EXACT = {threshold = 0, slack = 0, allowed = 0}
 
-local LABS = {"transforms", "lighting", "blending", "shadows", "textures"}
+local LABS = {"transforms", "lighting", "blending", "shadows", "textures", "clipplane"}
 
 local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
 local function sh(cmd) return os.execute(cmd) == true end

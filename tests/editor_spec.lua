@@ -247,7 +247,7 @@ describe("editor support", function()
 
     it("passes every script of the course labs, and their correct variants", function()
       local files = {}
-      for _, lab in ipairs({"transforms", "lighting", "blending", "shadows", "textures"}) do
+      for _, lab in ipairs({"transforms", "lighting", "blending", "shadows", "textures", "clipplane"}) do
         for _, f in ipairs({"lab.lua", "solution.lua", "step*.lua", "corpus/ok_*.lua"}) do
           files[#files + 1] = "examples/" .. lab .. "/" .. f
         end
