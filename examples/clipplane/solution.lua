@@ -32,7 +32,7 @@ function drawFloor()
 end
 
 -- The cube floats above the floor: centre (0, 1, 0), edge 1. Under the
--- floor, at (-0.9, -0.8, 0.6), stands a green box (a crate under a glass
+-- floor, at (0.8, -0.75, 0.8), stands a green box (a crate under a glass
 -- floor): nothing of it is above the floor, so nothing of it may show in
 -- the floor's mirror. Each face has its own shade, so the boxes read as
 -- solid without lighting.
@@ -64,7 +64,7 @@ end
 -- Everything the floor mirrors: the cube above it and the crate below it.
 function drawObjects()
   drawBox(0, 1, 0, 0.5, {0.1, 0.2, 1.0})
-  drawBox(-0.9, -0.8, 0.6, 0.35, {0.1, 0.8, 0.2})
+  drawBox(0.8, -0.75, 0.8, 0.35, {0.1, 0.8, 0.2})
 end
 
 function init()

@@ -13,6 +13,7 @@ checks.describe_lab {
   bugs = {
     bug_plane_after_mirror = {step = 1, hint = "keeps the wrong half: in the world it keeps y >= 0"},
     bug_plane_sign = {step = 1, hint = "keeps the wrong half: in the world it keeps y >= 0"},
+    bug_plane_in_init = {step = 1, hint = "is not the floor's plane: in the world it keeps"},
     bug_no_enable = {step = 1, hint = "is drawn with no clip plane enabled"},
     bug_stencil_only = {step = 1, hint = "is drawn with no clip plane enabled"},
     bug_clip_left_on = {step = 2, hint = "clip plane is still enabled when drawFloor() at line"},
