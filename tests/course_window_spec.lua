@@ -19,7 +19,7 @@ local BIN = ROOT .. "/build/glsandbox"
 local DEADLINE = 15   -- seconds for a window to show: a loaded machine is slow
 local EXACT = {threshold = 0, slack = 0, allowed = 0}
 
-local LABS = {"transforms", "lighting", "blending", "shadows", "textures", "picking"}
+local LABS = {"transforms", "lighting", "blending", "shadows", "textures", "clipplane", "picking"}
 -- Where the picking lab's red cube is in its 512x512 window (y from the top).
 local CUBE_CLICK = {x = 140, y = 100}
 local YELLOW = {255, 230, 26}
