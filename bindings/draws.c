@@ -266,6 +266,7 @@ int draw_begin(lua_State *L)
   if (B->draw_limit >= 0 && index >= B->draw_limit) return 0;
   if (B->draw_only && (index >= B->ndraw_only || !B->draw_only[index])) return 0;
   warn_draw_state(L);
+  selection_note_draw(&B->selections);
   if (B->trace) trace_before_draw(B->trace);
   force_state(B);
   return 1;

@@ -156,6 +156,9 @@ static void log_selection(lua_State *L, const HitBuffer *b, GLint hits, lua_Inte
   sel->cut = words > SELECTION_WORDS;
   sel->nwords = (int)(sel->cut ? SELECTION_WORDS : words);
   for (int i = 0; i < sel->nwords; i++) sel->words[i] = b->v[i].u;
+  sel->drew = log->drew;
+  memcpy(sel->projection, log->projection, sizeof sel->projection);
+  memcpy(sel->viewport, log->viewport, sizeof sel->viewport);
 }
 
 static int l_glRenderMode(lua_State *L)
@@ -171,6 +174,11 @@ static int l_glRenderMode(lua_State *L)
   GLint leaving = render_mode();
   GLint r = glRenderMode(mode);
   gl_check(L, "glRenderMode");
+  if (mode == GL_SELECT && leaving != GL_SELECT) {
+    SelectionLog *log = &bind_state(L)->selections;
+    log->awaiting_draw = 1;
+    log->drew = 0;
+  }
   lua_pushinteger(L, r);
   HitBuffer *b = leaving == GL_SELECT ? registered(L, 0) : leaving == GL_FEEDBACK ? registered(L, 1) : NULL;
   if (!b) {

@@ -19,12 +19,33 @@ typedef struct {
   GLuint words[SELECTION_WORDS];   /* {names, zmin, zmax, name..., names, ...} */
   char source[256];
   int line;                        /* the glRenderMode call */
+  /* The projection and viewport of the first draw in GL_SELECT (a pick
+   * matrix times the scene's projection, when it is right), so a spec can
+   * tell a pick matrix thrown away from one around the wrong point. */
+  int drew;
+  GLdouble projection[16];
+  GLint viewport[4];
 } Selection;
 
 typedef struct {
   Selection item[MAX_SELECTIONS];
   int count;                       /* kept */
   int dropped;                     /* left GL_SELECT again past MAX_SELECTIONS */
+  /* Since entering GL_SELECT: waiting for its first draw, then what it drew with. */
+  int awaiting_draw;
+  int drew;
+  GLdouble projection[16];
+  GLint viewport[4];
 } SelectionLog;
+
+/* The first draw since entering GL_SELECT: its projection and viewport. */
+static inline void selection_note_draw(SelectionLog *log)
+{
+  if (!log->awaiting_draw) return;
+  log->awaiting_draw = 0;
+  log->drew = 1;
+  glGetDoublev(GL_PROJECTION_MATRIX, log->projection);
+  glGetIntegerv(GL_VIEWPORT, log->viewport);
+}
 
 #endif

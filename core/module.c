@@ -112,7 +112,8 @@ static int error_tostring(lua_State *L)
 
 /* extras.selections: each time the script left GL_SELECT, {hits = n,
  * records = {{names = {...}, zmin = z, zmax = z}, ...}, source =, line =},
- * the records read from the words as a C program walks its buffer; cut =
+ * the records read from the words as a C program walks its buffer;
+ * projection and viewport: those of the first draw in GL_SELECT; cut =
  * true when the words kept ran out before the hits; extras.selections_dropped
  * counts the selections past the ones kept. */
 static void push_selections(lua_State *L, const SelectionLog *log)
@@ -148,6 +149,20 @@ static void push_selections(lua_State *L, const SelectionLog *log)
     lua_setfield(L, -2, "records");
     lua_pushboolean(L, cut);
     lua_setfield(L, -2, "cut");
+    if (sel->drew) {
+      lua_createtable(L, 16, 0);
+      for (int k = 0; k < 16; k++) {
+        lua_pushnumber(L, sel->projection[k]);
+        lua_rawseti(L, -2, k + 1);
+      }
+      lua_setfield(L, -2, "projection");
+      lua_createtable(L, 4, 0);
+      for (int k = 0; k < 4; k++) {
+        lua_pushinteger(L, sel->viewport[k]);
+        lua_rawseti(L, -2, k + 1);
+      }
+      lua_setfield(L, -2, "viewport");
+    }
     lua_pushstring(L, sel->source);
     lua_setfield(L, -2, "source");
     lua_pushinteger(L, sel->line);
@@ -184,6 +199,8 @@ static void push_result_extras(lua_State *L, const RenderResult *r)
   lua_pushstring(L, cameras[r->camera]);
   lua_setfield(L, -2, "camera");
   if (r->selections) push_selections(L, r->selections);
+  lua_pushboolean(L, r->mouse_callback);
+  lua_setfield(L, -2, "mouse_callback");
   if (r->frame_ms) {
     lua_createtable(L, r->nframe_ms, 0);
     for (int i = 0; i < r->nframe_ms; i++) {

@@ -234,6 +234,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
   result->camera = s->script_asked_camera ? RENDER_CAMERA_SCRIPT : s->camera_on ? RENDER_CAMERA_OPTIONS : RENDER_CAMERA_NONE;
   Frame *f = ok ? capture_final(s, &s->err) : NULL;
   result->err = s->err;
+  result->mouse_callback = s->L && scene_has_callback(s, "mouse");
   if (s->bind.selections.count || s->bind.selections.dropped) {
     result->selections = malloc(sizeof *result->selections);
     if (result->selections) *result->selections = s->bind.selections;

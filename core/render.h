@@ -67,6 +67,7 @@ typedef struct {
   int nframe_ms;
   int camera;                /* whose camera the host loaded: RENDER_CAMERA_* */
   SelectionLog *selections;  /* what leaving GL_SELECT returned, or NULL when it never did */
+  int mouse_callback;        /* the script has a mouse callback, so clicks reach it */
 } RenderResult;
 
 enum { RENDER_CAMERA_NONE, RENDER_CAMERA_SCRIPT, RENDER_CAMERA_OPTIONS };

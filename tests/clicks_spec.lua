@@ -108,6 +108,10 @@ describe("extras.selections", function()
     assert.is_false(s[1].cut)
     assert.are.equal("clicks.lua", s[1].source)
     assert.are.equal(20, s[1].line)
+    -- The first draw's projection: the pick matrix alone (over the identity), 2x2 pixels around
+    -- (16, 32 - 10) of the 32x32 viewport: scale 32 / 2, translation (32 - 2 * 16) / 2 and (32 - 2 * 22) / 2.
+    assert.are.same({0, 0, 32, 32}, s[1].viewport)
+    assert.are.same({16, 0, 0, 0, 0, 16, 0, 0, 0, 0, 1, 0, 0, -6, 0, 1}, s[1].projection)
     assert.are.equal(0, extras.selections_dropped)
     -- What the script itself got back.
     assert.are.equal("2\n1\n1\n", extras.output)

@@ -65,7 +65,10 @@ by e-mail or uid, with the student's name from the metadata.
                            a stencil compare worth a point, and hints from the
                            state trace; each view is graded on its second
                            frame, the first drawn from the view before it in
-                           the same context, so buffers left uncleared show
+                           the same context, so buffers left uncleared show;
+                           a reference with a mouse callback is also graded
+                           after a click on each of its first four objects
+                           on screen and after one beside them all
   --out DIR                DIR/<name>/results.json and its pictures, and
                            DIR/summary.csv (path in the class folder, name,
                            student, e-mail, score, status, one column per test
@@ -283,13 +286,37 @@ function M.main(args)
     report.script_error(rerr)
     return usage_exit("the reference %s fails, so nothing can be graded against it", opts.reference)
   end
-  if not spec then spec = specs.default(info.stencil_bits > 0, info.own_view) end
-  if opts.size then
-    for _, v in ipairs(spec.views) do
-      if not v.size_set then v.size = opts.size end
+  local default = not spec
+  if default then spec = specs.default(info.stencil_bits > 0, info.own_view) end
+  local function sized(sp)
+    if opts.size then
+      for _, v in ipairs(sp.views) do
+        if not v.size_set then
+          if v.clicks then v.clicks = specs.scale_clicks(v.clicks, v.size, opts.size) end
+          v.size = opts.size
+        end
+      end
+    end
+    return sp
+  end
+  spec = sized(spec)
+  local placed, unplaced = place_views(spec, info)
+  -- Without a spec, a reference that picks with the mouse is clicked too:
+  -- on its draws, from the first view, and once beside them all.
+  if default and placed and info.mouse_callback then
+    local first = placed[1]
+    local o = run.view_options(render, first, spec)
+    o.trace, o.frames, o.path = true, 1, nil
+    local frame = gs.render(opts.reference, o)
+    if frame then
+      local points, nothing = views.click_points(frame, frame:trace())
+      if #points > 0 then
+        spec = sized(specs.default(info.stencil_bits > 0, info.own_view, {from = first, size = first.size,
+          points = points, nothing = nothing}))
+        placed, unplaced = place_views(spec, info)
+      end
     end
   end
-  local placed, unplaced = place_views(spec, info)
   if not placed then
     report.warnings(info.warnings)
     return usage_exit("%s: the view '%s' is placed by elevation and azimuth around the scene, which moves the "
@@ -307,23 +334,22 @@ function M.main(args)
     f:close()
     return text
   end)())
+  local ref_views = {}
   for _, v in ipairs(placed) do
-    local o = {}
-    for k, x in pairs(render) do o[k] = x end
-    o.size, o.eye, o.target, o.time, o.frames, o.path = v.size, v.eye, v.target, v.time, v.frames, v.path
-    o.trace = v.name == spec.trace_view
-    local frame, e = gs.render(opts.reference, o)
+    local o = run.view_options(render, v, spec)
+    local frame, e, extras = gs.render(opts.reference, o)
     if not frame then
       report.script_error(e)
       return usage_exit("the reference %s fails from the view '%s'", opts.reference, v.name)
     end
     ref_frames[v.name] = frame
-    if o.trace then
-      local raw = frame:trace()
-      ref_trace = T.wrap(raw, v, ref_lines)
-      views.check_camera(info, raw, opts.reference)
+    ref_views[v.name] = run.view_record(v, frame, extras, o.trace and ref_lines)
+    if v.name == spec.trace_view then
+      ref_trace = ref_views[v.name].trace
+      views.check_camera(info, frame:trace(), opts.reference)
     end
   end
+  ref_trace.views = ref_views
   for _, t in ipairs(spec.tests) do
     if t.within and ref_frames[t.view].stencil_bits == 0 then
       return usage_exit("%s: the test '%s' compares within = '%s', the reference's stencil marks, but the reference " ..

@@ -185,6 +185,35 @@ local function image_test(test, view, mine, ref, ctx, out_dir, mask)
   return r
 end
 
+-- {====== a view's render, and what rules may read of it
+
+-- gs.render's options for a view: its size, camera, frames and clicks.
+-- The trace view is traced, and so is every view with clicks: a rule
+-- judges a pick by what the frame after it drew.
+function M.view_options(render, view, spec)
+  local o = copy(render)
+  o.size, o.eye, o.target, o.time, o.frames, o.path = view.size, view.eye, view.target, view.time, view.frames,
+    view.path
+  o.clicks = view.clicks
+  o.trace = view.name == spec.trace_view or view.clicks ~= nil
+  return o
+end
+
+-- What rules read of a view (trace.views[name]): its clicks and size, the
+-- hit records of each glRenderMode that left GL_SELECT (extras.selections),
+-- and its wrapped trace when it was traced (lines: the script's text lines).
+function M.view_record(view, frame, extras, lines)
+  local rec = {name = view.name, clicks = view.clicks, size = view.size,
+               selections = extras and extras.selections or {}}
+  if lines then
+    rec.trace = T.wrap(frame:trace(), view, lines)
+    rec.trace.selections = rec.selections
+  end
+  return rec
+end
+
+-- }======
+
 -- {====== one step's draws on their own (a test's `draws`)
 
 -- Tests that render the same draws of the same view with the same state
@@ -205,6 +234,7 @@ function M.render_isolated(script, view, test, trace, render)
   local o = copy(render)
   o.size, o.eye, o.target, o.time, o.frames, o.path = view.size, view.eye, view.target, view.time, view.frames,
     view.path
+  o.clicks = view.clicks
   o.only = trace:role_indices(test.draws)
   o.force = test.force
   return gs.render(script, o)
@@ -297,12 +327,10 @@ function M.grade(job, ctx)
   if not moved then
     res.graded, res.reason = false, ("cannot enter %s: %s"):format(job.shown, why)
   end
-  local frames, err, seen = {}, nil, {}
+  local frames, err, seen, recorded = {}, nil, {}, {}
+  local lines = T.split_lines(read_file(job.script))
   for i, view in ipairs(moved and ctx.views or {}) do
-    local o = copy(ctx.render)
-    o.size, o.eye, o.target, o.time, o.frames, o.path = view.size, view.eye, view.target, view.time, view.frames,
-      view.path
-    o.trace = view.name == ctx.spec.trace_view
+    local o = M.view_options(ctx.render, view, ctx.spec)
     local f, e, extras = gs.render(job.script, o)
     for _, w in ipairs(extras and extras.warnings or {}) do
       if not seen[w] then
@@ -316,6 +344,7 @@ function M.grade(job, ctx)
       break
     end
     frames[view.name] = f
+    recorded[view.name] = M.view_record(view, f, extras, o.trace and lines)
   end
   if err then
     -- What the student reads leaves out what only the instructor can act
@@ -330,8 +359,8 @@ function M.grade(job, ctx)
   end
   local s
   if not res.reason then
-    local traced = frames[ctx.spec.trace_view]
-    s = T.wrap(traced:trace(), ctx.view_by_name[ctx.spec.trace_view], T.split_lines(read_file(job.script)))
+    s = recorded[ctx.spec.trace_view].trace
+    s.views = recorded
   end
   local rctx = {words = ctx.spec.words, plane = ctx.plane}
   -- Hints first: failing image tests carry them.

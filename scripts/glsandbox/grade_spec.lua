@@ -18,6 +18,11 @@
 --        path = {{elevation = 60, azimuth = 90}, {eye = {0, -2, 5}, target = {0, 0, 0}}}},  -- and 2 from here
 --       -- without path: frames = 2 (default), frame 1 from the view listed before this one
 --       -- (frames = 1: a first frame only; own views: frames of the same view)
+--       {name = "picked", own = true, clicks = {{x = 35, y = 25}, {x = 5, y = 120, button = "left"}}},
+--       -- clicks (at most 16): window pixels of the view, y = 0 the top row as GLUT gives it;
+--       -- button "left" (default), "middle" or "right". Each is a press then a release to the
+--       -- script's mouse callback, after the frame before the graded one; the graded frame shows
+--       -- what they did. grade --size moves them with the view.
 --     },
 --     trace_view = "above",            -- the view whose trace rules read (default: the first)
 --     hints = "default",               -- grade.hints rules shown with failing tests; false for none
@@ -45,6 +50,11 @@
 -- `tests = {...}` may stand in for `groups` when there is a single group.
 -- Rule functions see the student's and the reference's traces through
 -- glsandbox.grade_trace (s:mirrored(), s:stencil_pass(), s:where(d) ...).
+-- Both also have s.views[name] for every view: {clicks, size, selections =
+-- what each glRenderMode leaving GL_SELECT returned there (gs.render's
+-- extras.selections), trace = the view's wrapped trace (the trace view's
+-- and every view with clicks)}; glsandbox.grade_pick judges a pick from them
+-- (examples/picking/grading.lua).
 
 local hints = require "glsandbox.grade_hints"
 local views = require "glsandbox.grade_views"
@@ -78,7 +88,8 @@ function M.is_spec_error(e) return getmetatable(e) == SpecError end
 local KNOWN = {
   spec = {title = 1, size = 1, words = 1, visibility = 1, views = 1, trace_view = 1, hints = 1, groups = 1, tests = 1},
   view = {name = 1, label = 1, eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1, size = 1, time = 1,
-          own = 1, frames = 1, path = 1},
+          own = 1, frames = 1, path = 1, clicks = 1},
+  click = {x = 1, y = 1, button = 1},
   camera = {eye = 1, target = 1, elevation = 1, azimuth = 1, distance = 1},
   group = {name = 1, tests = 1},
   test = {name = 1, view = 1, compare = 1, points = 1, threshold = 1, slack = 1, allowed = 1, region = 1,
@@ -106,6 +117,121 @@ local function vec3(path, where, v, key)
   end
   return {v[1], v[2], v[3]}
 end
+
+-- {====== clicks: the line of the spec they are on, for their errors
+
+-- The spec's text lines, read once per spec file; {} for a spec given as a
+-- table (the default spec) or a file that can't be read.
+local spec_lines = {}
+
+local function lines_of(path)
+  if not spec_lines[path] then
+    local lines, f = {}, io.open(path, "rb")
+    if f then
+      for line in (f:read("a") or ""):gmatch("([^\n]*)\n?") do lines[#lines + 1] = line end
+      f:close()
+    end
+    spec_lines[path] = lines
+  end
+  return spec_lines[path]
+end
+
+-- The line of click k of the view called name: the k-th "x =" from the
+-- view's clicks field on (the view found by its name), or the clicks line.
+local function click_line(path, name, k)
+  local lines = lines_of(path)
+  local quoted = "name%s*=%s*[\"']" .. tostring(name):gsub("%p", "%%%0") .. "[\"']"
+  local from
+  for i, line in ipairs(lines) do
+    if line:match(quoted) then from = i break end
+  end
+  local clicks
+  for i = from or 1, #lines do
+    if lines[i]:match("clicks%s*=") then clicks = i break end
+  end
+  if not clicks then return nil end
+  local seen = 0
+  for i = clicks, #lines do
+    local text = i == clicks and lines[i]:match("clicks%s*=(.*)$") or lines[i]
+    for _ in text:gmatch("[%s{,]x%s*=") do
+      seen = seen + 1
+      if seen == k then return i end
+    end
+    if i > clicks and lines[i]:match("^%s*[%w_]+%s*=") and not lines[i]:match("^%s*[xy]%s*=") and
+       not lines[i]:match("^%s*button%s*=") then break end
+  end
+  return clicks
+end
+
+local function fail_click(path, view, k, where, fmt, ...)
+  local line = click_line(path, view, k)
+  if line then path = path .. ":" .. line end
+  fail(path, where, fmt, ...)
+end
+
+M.BUTTONS = {left = true, middle = true, right = true}
+M.MAX_CLICKS = 16   -- core/render.h RENDER_MAX_CLICKS
+
+-- clicks = {{x =, y =, button = "left"}, ...}: window coordinates of the
+-- view (y = 0 the top row, as GLUT gives them), delivered to the script's
+-- mouse callback before the view's graded frame.
+local function check_clicks(path, where, name, v, size)
+  if type(v) ~= "table" or #v < 1 or #v > M.MAX_CLICKS then
+    fail_click(path, name, 1, where, "clicks must be a list of 1..%d clicks {x = X, y = Y, button = \"left\"}",
+      M.MAX_CLICKS)
+  end
+  local out = {}
+  for k, c in ipairs(v) do
+    local at = ("%s.clicks[%d]"):format(where, k)
+    if type(c) ~= "table" then
+      fail_click(path, name, k, at, "a click is {x = X, y = Y, button = \"left\"} (button may be left out)")
+    end
+    for key in pairs(c) do
+      if not KNOWN.click[key] then
+        fail_click(path, name, k, at, "unknown field '%s' (a click has x, y and button)", tostring(key))
+      end
+    end
+    for i, key in ipairs({"x", "y"}) do
+      local n = c[key]
+      if math.type(n) ~= "integer" then
+        fail_click(path, name, k, at, "%s must be a whole number of pixels, not %s", key,
+          type(n) == "number" and tostring(n) or type(n))
+      end
+      if n < 0 or n >= size[i] then
+        fail_click(path, name, k, at, "the click (%s, %s) is outside the view's %dx%d pixels: x in 0..%d and y in " ..
+          "0..%d, y counted from the top as GLUT gives it", tostring(c.x), tostring(c.y), size[1], size[2],
+          size[1] - 1, size[2] - 1)
+      end
+    end
+    if c.button ~= nil and not M.BUTTONS[c.button] then
+      fail_click(path, name, k, at, "button must be \"left\", \"middle\" or \"right\", not %s",
+        type(c.button) == "string" and ("'" .. c.button .. "'") or tostring(c.button))
+    end
+    out[k] = {x = c.x, y = c.y, button = c.button or "left"}
+  end
+  return out
+end
+
+-- Clicks made for one view size, moved to another (grade --size): each to
+-- the pixel under its pixel's centre.
+function M.scale_clicks(clicks, from, to)
+  local out = {}
+  for k, c in ipairs(clicks) do
+    out[k] = {x = math.min(to[1] - 1, math.floor((c.x + 0.5) * to[1] / from[1])),
+              y = math.min(to[2] - 1, math.floor((c.y + 0.5) * to[2] / from[2])), button = c.button}
+  end
+  return out
+end
+
+local function clicks_words(clicks)
+  local parts = {}
+  for k, c in ipairs(clicks) do
+    parts[k] = ("(%d, %d)%s"):format(c.x, c.y, (c.button or "left") ~= "left" and (" with the " .. c.button .. " button") or "")
+  end
+  return (#clicks == 1 and " after a click at " or " after clicks at ") .. table.concat(parts, ", then ")
+end
+
+-- }======
 
 function M.size(path, where, v, default)
   if v == nil then return default end
@@ -192,16 +318,18 @@ local function check_view(path, where, v, spec_size)
   -- By default a view is graded on its second frame: what the first left
   -- in the buffers shows, as in the window (see grade_views.path_before).
   out.frames = v.frames or (out.path and #out.path + 1) or M.DEFAULT_FRAMES
+  if v.clicks ~= nil then out.clicks = check_clicks(path, where, v.name, v.clicks, out.size) end
+  local after = out.clicks and not v.label and clicks_words(out.clicks) or ""
   if out.own then
-    out.label = out.label or "the script's own view"
+    out.label = (out.label or "the script's own view") .. after
     return out
   end
   if not out.eye and not out.elevation and not out.azimuth then out.elevation, out.azimuth = 30, 0 end
   if out.elevation and (out.elevation <= -90 or out.elevation >= 90) then
     fail(path, where, "elevation must be between -90 and 90 degrees, exclusive")
   end
-  out.label = out.label or (out.eye and ("from the view '%s'"):format(out.name)
-    or ("from the view '%s' (azimuth %g°, elevation %g°)"):format(out.name, out.azimuth or 0, out.elevation))
+  out.label = (out.label or (out.eye and ("from the view '%s'"):format(out.name)
+    or ("from the view '%s' (azimuth %g°, elevation %g°)"):format(out.name, out.azimuth or 0, out.elevation))) .. after
   return out
 end
 
@@ -400,10 +528,30 @@ end
 -- without a host camera, its own view), a colour and a stencil compare of
 -- each worth a point (no stencil compare when the reference has no stencil
 -- buffer), the default hints.
-function M.default(with_stencil, own_view)
+--
+-- picks, for a reference with a mouse callback: {from = a placed view (its
+-- eye and target, or own), size = {w, h}, points = {{x =, y =}, ...},
+-- nothing = {x =, y =} or nil}: one more view per point, a click there,
+-- and one clicking the first point then nothing (views.click_points), each
+-- from the first view's camera.
+function M.default(with_stencil, own_view, picks)
   local s = {views = {}, tests = {}, hints = "default", title = own_view and "The script's own view" or "Default views"}
-  for _, v in ipairs(own_view and {views.OWN} or views.DEFAULT) do
-    s.views[#s.views + 1] = {name = v.name, label = v.label, elevation = v.elevation, azimuth = v.azimuth, own = v.own}
+  local list = own_view and {views.OWN} or {table.unpack(views.DEFAULT)}
+  if picks then
+    local sets = {}
+    for k, p in ipairs(picks.points) do sets[k] = {name = "click-" .. k, clicks = {p}} end
+    if picks.nothing and picks.points[1] then
+      sets[#sets + 1] = {name = "click-away", clicks = {picks.points[1], picks.nothing}}
+    end
+    for _, set in ipairs(sets) do
+      list[#list + 1] = {name = set.name, own = picks.from.own or nil, eye = picks.from.eye, target = picks.from.target,
+                         size = picks.size, clicks = set.clicks,
+                         label = (picks.from.label or picks.from.name) .. clicks_words(set.clicks)}
+    end
+  end
+  for _, v in ipairs(list) do
+    s.views[#s.views + 1] = {name = v.name, label = v.label, elevation = v.elevation, azimuth = v.azimuth, own = v.own,
+                             eye = v.eye, target = v.target, size = v.size, clicks = v.clicks}
     s.tests[#s.tests + 1] = {id = v.name .. "-color", name = "Colour " .. v.label, view = v.name, compare = "color",
                              points = 1}
     if with_stencil then

@@ -14,6 +14,7 @@
 
 local gs = require "glsandbox"
 local T = require "glsandbox.grade_trace"
+local W = require "glsandbox.grade_world"
 
 local M = {}
 
@@ -59,7 +60,8 @@ function M.measure(reference, render_opts)
   local frame, _, extras = gs.render(reference, opts)
   if not frame or extras.camera ~= "script" then return M.measure_own(reference, render_opts) end
   local t = T.wrap(frame:trace(), PROBE)
-  local info = {warnings = {}, stencil_bits = frame.stencil_bits, depth_bits = frame.depth_bits}
+  local info = {warnings = {}, stencil_bits = frame.stencil_bits, depth_bits = frame.depth_bits,
+                mouse_callback = extras.mouse_callback}
   local scene, floor, floor_area, floor_axis
   local boxes = {}
   for _, d in ipairs(t.draws) do
@@ -128,6 +130,7 @@ function M.measure_own(reference, render_opts)
     and "loads its own modelview in display(), which replaces the host's camera every frame"
     or "asks for no camera{}, so it draws with its own matrices (GL's identity where it sets none, as in C)"
   return {own_view = true, stencil_bits = frame.stencil_bits, depth_bits = frame.depth_bits,
+          mouse_callback = extras.mouse_callback,
           warnings = {reference .. ": the reference " .. why .. "; views placed around the scene move that " ..
             "camera, so the grader grades the script's own view instead. Add camera{} to the reference for " ..
             "the default views, or give views with an eye in a spec"}}
@@ -235,5 +238,77 @@ function M.path_before(placed, i)
   end
   return path
 end
+
+-- {====== clicks for the default views of a reference that picks
+
+M.MAX_CLICK_VIEWS = 4
+
+-- Where each of the reference's draws is on screen: the window pixel (y
+-- from the top, as GLUT gives it) of its object-space box's centre, through
+-- its modelview and projection, over the whole window; only where the
+-- frame shows something (its depth is not the cleared depth), moved, when
+-- it is near an edge, to the nearest pixel well inside one surface (the
+-- same colour and a smooth depth CLICK_MARGIN pixels around: a pick region
+-- of a few pixels and a one-pixel read then agree), and at most
+-- MAX_CLICK_VIEWS of them, each some pixels from the others. Then a pixel
+-- showing nothing, for a click beside every object: a corner's, or nil.
+M.CLICK_MARGIN = 3
+local CLICK_SEARCH = 10
+
+function M.click_points(frame, trace)
+  local w, h = frame.width, frame.height
+  local function shows(x, y)
+    return frame.depth_bits == 0 or frame:depth(x, h - 1 - y) < 1
+  end
+  local function inside(x, y)
+    local m = M.CLICK_MARGIN
+    if x < m or y < m or x >= w - m or y >= h - m or not shows(x, y) then return false end
+    local r0, g0, b0 = frame:pixel(x, h - 1 - y)
+    local d0 = frame.depth_bits > 0 and frame:depth(x, h - 1 - y)
+    for dy = -m, m do
+      for dx = -m, m do
+        local r, g, b = frame:pixel(x + dx, h - 1 - y - dy)
+        if math.abs(r - r0) > 8 or math.abs(g - g0) > 8 or math.abs(b - b0) > 8 then return false end
+        if d0 and math.abs(frame:depth(x + dx, h - 1 - y - dy) - d0) > 0.005 then return false end
+      end
+    end
+    return true
+  end
+  local function settle(x, y)
+    for r = 0, CLICK_SEARCH do
+      for dy = -r, r do
+        for dx = -r, r do
+          if math.max(math.abs(dx), math.abs(dy)) == r and inside(x + dx, y + dy) then return x + dx, y + dy end
+        end
+      end
+    end
+    return nil
+  end
+  local points = {}
+  for _, d in ipairs(trace.draws) do
+    local b, st = d.bounds, d.state
+    if b and d.vertices > 0 and #points < M.MAX_CLICK_VIEWS then
+      local clip = {W.apply(W.mul(st.GL_PROJECTION_MATRIX, st.GL_MODELVIEW_MATRIX), (b[1] + b[4]) / 2,
+                            (b[2] + b[5]) / 2, (b[3] + b[6]) / 2)}
+      if clip[4] > 0 then
+        local x, y = settle(math.floor((clip[1] / clip[4] + 1) / 2 * w), math.floor((1 - clip[2] / clip[4]) / 2 * h))
+        local apart = x ~= nil
+        for _, p in ipairs(apart and points or {}) do
+          if math.abs(p.x - x) < 3 and math.abs(p.y - y) < 3 then apart = false end
+        end
+        if apart then points[#points + 1] = {x = x, y = y} end
+      end
+    end
+  end
+  local nothing
+  if frame.depth_bits > 0 then
+    for _, p in ipairs({{1, 1}, {w - 2, 1}, {1, h - 2}, {w - 2, h - 2}}) do
+      if not nothing and not shows(p[1], p[2]) then nothing = {x = p[1], y = p[2]} end
+    end
+  end
+  return points, nothing
+end
+
+-- }======
 
 return M
