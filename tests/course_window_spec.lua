@@ -20,7 +20,11 @@ local LABS = {"transforms", "lighting", "blending", "shadows", "textures", "clip
 
 local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
 local function sh(cmd) return os.execute(cmd) == true end
-local function have(cmd) return sh("command -v " .. cmd .. " >/dev/null 2>&1") end
+-- What the shell commands say on the side goes to a log in the spec's own
+-- temporary folder, never to /dev/null.
+local LOG = temp.path("shell.log")
+local function quiet(cmd) return cmd .. " >>" .. q(LOG) .. " 2>&1" end
+local function have(cmd) return sh(quiet("command -v " .. cmd)) end
 local function read(path) return scene.read(path) or "" end
 
 local function poll(fn)
@@ -46,7 +50,7 @@ describe("the course labs' solutions in the window", function()
   end)
 
   lazy_teardown(function()
-    if xvfb_pid then sh("kill " .. xvfb_pid .. " 2>/dev/null") end
+    if xvfb_pid then sh(quiet("kill " .. xvfb_pid)) end
   end)
 
   local function x(cmd) return "DISPLAY=:" .. display .. " " .. cmd end
@@ -62,7 +66,7 @@ describe("the course labs' solutions in the window", function()
       local pid = read(dir .. "/pid"):match("%d+")
       local ok, err = pcall(function()
         local id = poll(function()
-          local p = io.popen(x("xdotool search --name '^glsandbox: solution[.]lua' 2>/dev/null"))
+          local p = io.popen(x("xdotool search --name '^glsandbox: solution[.]lua' 2>>" .. q(LOG)))
           local found = p:read("l")
           p:close()
           return found
@@ -72,7 +76,7 @@ describe("the course labs' solutions in the window", function()
         local result
         local shot = poll(function()
           os.remove(shot_path)
-          if not sh(x(("import -window %s png:%s 2>/dev/null"):format(id, q(shot_path)))) then return nil end
+          if not sh(x(("import -window %s png:%s 2>>%s"):format(id, q(shot_path), q(LOG)))) then return nil end
           local s = gs.load_png(shot_path)
           if not s or s.width ~= ref.width or s.height ~= ref.height then return nil end
           result = gs.compare(ref, s, EXACT)
@@ -83,9 +87,9 @@ describe("the course labs' solutions in the window", function()
           result.mismatched, result.compared, tostring(result.max_diff)))
         assert.is_truthy(shot)
       end)
-      if pid then sh("kill " .. pid .. " 2>/dev/null") end
+      if pid then sh(quiet("kill " .. pid)) end
       -- The next lab's window has the same title: wait until this one is gone.
-      poll(function() return not sh("kill -0 " .. (pid or "0") .. " 2>/dev/null") end)
+      poll(function() return not sh(quiet("kill -0 " .. (pid or "0"))) end)
       assert(ok, err)
     end)
   end
