@@ -11,12 +11,15 @@
 --     bugs = {bug_b = {step = 2, hint = "text the hint holds"}, ...},
 --     errors = {err_c = "text of the reason"},     -- score 0 with the reason
 --     unseen = {bug_d = true},                     -- mistakes no picture shows
+--     default_hints = true,                        -- the default views' hints name each bug too
 --   }
 --
 -- A bug loses the points of its step's group and of the picture group
 -- (unless unseen: then only its step's), keeps every other group's, and
 -- gets one hint, its own. The default views give every ok variant full
--- marks and take points from every bug that is not unseen.
+-- marks and take points from every bug that is not unseen; with
+-- default_hints, the default views' hint rules (glsandbox.grade_hints) give
+-- each bug exactly the spec's hint and the correct variants none.
 
 local LABS = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "examples"
 local ROOT = LABS .. "/.."
@@ -202,6 +205,17 @@ function M.describe_lab(lab)
         assert.are.equal(not (lab.unseen or {})[n], compare_failed, n .. ": " .. summary(r))
       end
     end)
+
+    if lab.default_hints then
+      it("names each mistake in its one hint, as the spec does, and gives the correct variants none", function()
+        for _, n in ipairs(lab.ok) do assert.are.same({}, by_default[n].hints, n) end
+        for n, e in pairs(lab.bugs) do
+          local r = by_default[n]
+          assert.are.equal(1, #r.hints, n .. ": " .. summary(r))
+          assert.is_truthy(r.hints[1].message:find(e.hint, 1, true), n .. ": " .. r.hints[1].message)
+        end
+      end)
+    end
   end)
   end)
 end

@@ -1,6 +1,7 @@
--- Trace rules for planar reflection through the stencil buffer, each turned
--- into a message a student can act on: what their code asked GL to do, what
--- that does to the picture, and the call that fixes it.
+-- Trace rules for planar reflection through the stencil buffer and a clip
+-- plane at the floor, each turned into a message a student can act on: what
+-- their code asked GL to do, what that does to the picture, and the call
+-- that fixes it.
 --
 -- A rule is {id, applies = function(ref), check = function(s, r, ctx)}:
 --   applies(r)  is the technique there in the reference's trace at all (a
@@ -309,6 +310,93 @@ rule {
       :format(s:where(d)), ctx)
   end,
 }
+
+-- {====== a reflection cut at the floor's plane (glClipPlane)
+
+-- A unit plane as glClipPlane's table: "{0, -1, 0, 0}".
+local function plane_call(p)
+  local parts = {}
+  for k = 1, 4 do
+    local v = math.floor(p[k] * 100 + 0.5) / 100
+    parts[k] = ("%g"):format(v == 0 and 0 or v)
+  end
+  return "{" .. table.concat(parts, ", ") .. "}"
+end
+
+local function parallel(a, b)
+  local dot = a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+  return math.abs(math.abs(dot) - 1) < 1e-4
+end
+
+rule {
+  id = "reflection_clipped",
+  requires = needs_reflection,
+  applies = function(r) return r:reflection_clip() ~= nil end,
+  check = function(s, r, ctx)
+    local want = r:reflection_clip()
+    local call = plane_call(want)
+    for _, d in ipairs(s:mirrored()) do
+      local planes = T.writes_color(d) and s:clip_planes(d) or {}
+      local kept = not T.writes_color(d)
+      for _, p in ipairs(planes) do kept = kept or T.same_plane(p.world, want, 1) end
+      if not kept then
+        local where = s:where(d)
+        if #planes == 0 then
+          return false, fill(("your {reflection} (%s) is drawn with no clip plane enabled, so what is under the " ..
+            "{floor} comes out above it in the mirror (the stencil cannot stop that: it stands over the " ..
+            "{floor}'s own pixels). Give the plane with glClipPlane(GL_CLIP_PLANE0, %s) before the mirror's " ..
+            "glScalef, and turn it on with glEnable(GL_CLIP_PLANE0): glClipPlane alone only sets it")
+            :format(where, call), ctx)
+        end
+        local p = planes[1]
+        if T.same_plane(p.world, want, -1) then
+          return false, fill(("the clip plane of your {reflection} (%s) keeps the wrong half: in the world it " ..
+            "keeps %s, the {floor}'s other side, so what is under the {floor} comes out above it and the " ..
+            "{reflection} itself is cut away. GL transforms glClipPlane's equation by the modelview in force " ..
+            "when you call it: before the mirror's glScalef the half to keep is %s; after the mirror the same " ..
+            "numbers mean the other half"):format(where, T.describe_plane(p.world), call), ctx)
+        elseif T.same_plane(p.eye, want, 1) then
+          return false, fill(("the clip plane of your {reflection} (%s) is not the {floor}'s plane: in the world " ..
+            "it keeps %s, and it turns with the camera. It was given where the modelview is the identity (in " ..
+            "init(), before the camera's view is loaded, or after glLoadIdentity), so GL keeps %s in the eye's " ..
+            "coordinates: call glClipPlane(GL_CLIP_PLANE0, %s) in display(), before the mirror's glScalef")
+            :format(where, T.describe_plane(p.world), call, call), ctx)
+        elseif parallel(p.world, want) then
+          return false, fill(("the clip plane of your {reflection} (%s) keeps %s in the world: parallel to the " ..
+            "{floor} but not through it, so the {reflection} is cut at the wrong height. The plane through the " ..
+            "{floor} is %s, given before the mirror's glScalef"):format(where, T.describe_plane(p.world), call), ctx)
+        end
+        return false, fill(("the clip plane of your {reflection} (%s) is not the {floor}'s plane: in the world it " ..
+          "keeps %s. Give glClipPlane(GL_CLIP_PLANE0, %s) in display(), before the mirror's glScalef, where " ..
+          "GL reads it in world coordinates"):format(where, T.describe_plane(p.world), call), ctx)
+      end
+    end
+    return true
+  end,
+}
+
+rule {
+  id = "clip_only_reflection",
+  requires = needs_reflection,
+  applies = function(r)
+    if not r:reflection_clip() then return false end
+    return #r:select(function(d) return not T.mirrored(d) and #r:clip_planes(d) > 0 end) == 0
+  end,
+  check = function(s, _, ctx)
+    for _, d in ipairs(s.draws) do
+      local planes = T.mirrored(d) and {} or s:clip_planes(d)
+      if planes[1] then
+        return false, fill(("a clip plane is still enabled when %s is drawn, so it is cut by the plane too: " ..
+          "whatever of it lies on the plane's other side vanishes, and the {floor}, lying in the plane, comes " ..
+          "and goes with rounding. Call glDisable(GL_CLIP_PLANE%d) right after the {reflection}'s " ..
+          "glPopMatrix()"):format(s:where(d), planes[1].number), ctx)
+      end
+    end
+    return true
+  end,
+}
+
+-- }======
 
 -- The student's draw that plays the part of the reference's draw `want`
 -- among `candidates`: the one in the same place when the trace saw the

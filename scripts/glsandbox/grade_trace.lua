@@ -148,6 +148,48 @@ function M.box(d, to_world)
   return {lo[1], lo[2], lo[3], hi[1], hi[2], hi[3]}
 end
 
+-- A plane {a, b, c, d} as GL keeps it (in eye coordinates) in the world,
+-- scaled to a unit normal: the world point x is on its kept side when
+-- eye(x) is, so n_world = R n_eye and d_world = d_eye - n_world . t for the
+-- inverse view's rotation R and the eye's position t. Without to_world it
+-- is only scaled. nil for a plane with no normal.
+function M.world_plane(eq, to_world)
+  local m, n = to_world, {eq[1], eq[2], eq[3]}
+  if m then
+    n = {m[1] * eq[1] + m[5] * eq[2] + m[9] * eq[3],
+         m[2] * eq[1] + m[6] * eq[2] + m[10] * eq[3],
+         m[3] * eq[1] + m[7] * eq[2] + m[11] * eq[3]}
+  end
+  local len = math.sqrt(n[1] ^ 2 + n[2] ^ 2 + n[3] ^ 2)
+  if len == 0 or len ~= len then return nil end
+  local d = eq[4] - (m and (n[1] * m[13] + n[2] * m[14] + n[3] * m[15]) or 0)
+  return {n[1] / len, n[2] / len, n[3] / len, d / len}
+end
+
+-- Are two unit planes the same (sign 1) or the same with the halves
+-- swapped (sign -1)?
+function M.same_plane(a, b, sign)
+  for k = 1, 4 do
+    if math.abs(a[k] - (sign or 1) * b[k]) > 0.01 then return false end
+  end
+  return true
+end
+
+-- "-0.58 x - 0.66 y + 0.48 z >= 0", "y >= 0": the kept half of a plane.
+function M.describe_plane(p)
+  local out = ""
+  for k, name in ipairs({"x", "y", "z", ""}) do
+    local size = math.abs(p[k])
+    if size >= 0.005 then
+      local text = (math.abs(size - 1) < 0.005 and name ~= "") and name
+        or ("%.2f%s%s"):format(size, name ~= "" and " " or "", name)
+      if out == "" then out = (p[k] < 0 and "-" or "") .. text
+      else out = out .. (p[k] < 0 and " - " or " + ") .. text end
+    end
+  end
+  return (out == "" and "0" or out) .. " >= 0"
+end
+
 -- Largest distance between corresponding faces of two boxes.
 function M.box_distance(a, b)
   local d = 0
@@ -244,6 +286,27 @@ end
 
 function Trace:box(d)
   return M.box(d, self.to_world)
+end
+
+-- The clip planes enabled for a draw: {number = i (GL_CLIP_PLANE0 + i),
+-- world = its unit plane in world coordinates, eye = the same in eye
+-- coordinates, as GL keeps it}, in GL's order.
+function Trace:clip_planes(d)
+  local out = {}
+  for i, p in ipairs(d.state.clip_planes or {}) do
+    local w = p.enabled and p.equation and M.world_plane(p.equation, self.to_world)
+    if w then out[#out + 1] = {number = i - 1, world = w, eye = M.world_plane(p.equation)} end
+  end
+  return out
+end
+
+-- The world plane the reflection is clipped with (the first enabled for a
+-- mirrored draw), or nil.
+function Trace:reflection_clip()
+  for _, d in ipairs(self:mirrored()) do
+    local planes = self:clip_planes(d)
+    if planes[1] then return planes[1].world end
+  end
 end
 
 -- "drawCube() at line 86": the call in the outermost function (display())

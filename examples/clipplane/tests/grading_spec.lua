@@ -13,7 +13,7 @@ checks.describe_lab {
   bugs = {
     bug_plane_after_mirror = {step = 1, hint = "keeps the wrong half: in the world it keeps y >= 0"},
     bug_plane_sign = {step = 1, hint = "keeps the wrong half: in the world it keeps y >= 0"},
-    bug_plane_in_init = {step = 1, hint = "is not the floor's plane: in the world it keeps"},
+    bug_plane_in_init = {step = 1, hint = "it turns with the camera. It was given where the modelview is the identity"},
     bug_no_enable = {step = 1, hint = "is drawn with no clip plane enabled"},
     bug_stencil_only = {step = 1, hint = "is drawn with no clip plane enabled"},
     bug_clip_left_on = {step = 2, hint = "clip plane is still enabled when drawFloor() at line"},
@@ -21,4 +21,7 @@ checks.describe_lab {
     bug_stencil_always = {step = 3, hint = "also passes where the floor is not marked"},
     bug_stencil_left_on = {step = 3, hint = "stencil test is still on when drawFloor() at line"},
   },
+  -- The clip-plane rules are among the default hints: the default views
+  -- name each mistake as the spec does.
+  default_hints = true,
 }
