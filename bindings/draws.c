@@ -266,6 +266,7 @@ static int begin(lua_State *L, int runs_list)
   if (B->draw_limit >= 0 && index >= B->draw_limit) return 0;
   if (B->draw_only && (index >= B->ndraw_only || !B->draw_only[index])) return 0;
   warn_draw_state(L);
+  selection_note_draw(&B->selections);
   /* Forced first: the trace reads the buffers the draw can write in the
    * state it really draws with. Forcing changes no pixel. */
   force_state(B);
