@@ -4,7 +4,7 @@
 -- the polling fallback. The goal is p95 <= 20 ms for every pattern (the window: bench/reload_window.lua).
 --
 --   build/glsandbox exec bench/reload.lua [N] [--patterns a,b,...] [--modes inotify,polling] [--size WxH]
---                                          [--renderers process,in-process]
+--                                          [--renderers process,in-process] [--baseline OTHER/build/glsandbox]
 --
 -- N saves of each pattern (default 100). Each save changes the clear colour
 -- and is timed from the moment the save is complete (the last write or
@@ -20,6 +20,14 @@
 -- the default, where watch renders in a renderer process of its own (a
 -- crash inside Mesa can't end it), and "in-process" (watch --in-process),
 -- what it did before: the difference is the cost of the isolation.
+--
+-- --baseline runs another build's watch beside this one's, each save going
+-- to one and then the other in turn, so both see the same machine (the
+-- machine is shared: a run before and a run after would measure the load
+-- as much as the change). Each row then shows the baseline's p50/p95 and
+-- this build's over the baseline's (the ratio of the medians, and of the
+-- p95s). Last, what each mode's idle watch costs: the CPU it used over a few
+-- seconds with nothing saved, as a share of one core.
 --
 -- From another Lua program: local reload = dofile("bench/reload.lua")
 --   local results = reload.run{n = 20, modes = {"inotify"}}; reload.print(results)
@@ -121,92 +129,152 @@ local function corner_matches(png, want)
   return math.abs(r - want[1]) <= 3 and math.abs(g - want[2]) <= 3 and math.abs(b - want[3]) <= 3
 end
 
--- One pattern, n saves, through the running watch w with its log.
-local function measure(w, log, script, png, pattern, n, counter)
+-- One save of pattern through the running watch of ctx (its log, script
+-- and PNG), added to r, the pattern's results for that watch.
+local function measure_one(ctx, pattern, r, counter)
+  local log, png = ctx.log, ctx.png
   local expect = saves.expected[pattern]
-  local r = {pattern = pattern, latency = {}, reported_seen = {}, reported_save = {}, right = 0, extra = 0,
-             missed = 0, saves = 0}
-  for _ = 1, n do
-    counter.i = counter.i + 1
-    local want = colour(counter.i)
-    local text = scene(want)
-    local before = log.reloads
-    local before_unchanged = log.unchanged
-    local opts = {pause = M.DELETE_PAUSE}
-    if pattern == "truncated" then
-      -- Cut inside the clear-colour call; complete the write once the watch
-      -- has reported the half-file.
-      opts.cut = text:find("glClearColor(", 1, true) + #"glClearColor("
-      opts.during = function() log:wait(function(l) return l.reloads > before end) end
-    end
-    saves.save(pattern, script, text, opts)
-    local done = gs.clock()
-    r.saves = r.saves + 1
-    if expect.reloads == 0 then
-      -- No frame to wait for: the watch says it saw a save of the same text.
-      local seen = log:wait(function(l) return l.unchanged > before_unchanged end)
-      if seen then r.latency[#r.latency + 1] = seen - done else r.missed = r.missed + 1 end
-    else
-      local seen = log:wait(function(l) return l.reloads >= before + expect.reloads end)
-      if not seen then
-        r.missed = r.missed + 1
-        if r.missed >= 3 then break end
-      else
-        r.latency[#r.latency + 1] = seen - done
-        local a, b = log.last_reload:match("written ([%d.]+) ms after the change was seen, ([%d.]+) ms after the save")
-        if a then
-          r.reported_seen[#r.reported_seen + 1] = tonumber(a) / 1000
-          r.reported_save[#r.reported_save + 1] = tonumber(b) / 1000
-        end
-        if corner_matches(png, want) then r.right = r.right + 1 end
-      end
-    end
-    -- A reload the pattern should not have caused shows before the next
-    -- save's: give it the watch's quiet time to appear.
-    system.sleep(0.02)
-    log:update()
-    r.extra = r.extra + math.max(0, log.reloads - before - expect.reloads)
+  counter.i = counter.i + 1
+  local want = colour(counter.i)
+  local text = scene(want)
+  local before = log.reloads
+  local before_unchanged = log.unchanged
+  local opts = {pause = M.DELETE_PAUSE}
+  if pattern == "truncated" then
+    -- Cut inside the clear-colour call; complete the write once the watch
+    -- has reported the half-file.
+    opts.cut = text:find("glClearColor(", 1, true) + #"glClearColor("
+    opts.during = function() log:wait(function(l) return l.reloads > before end) end
   end
-  r.summary = summary(r.latency)
-  r.reported_seen_summary = summary(r.reported_seen)
-  r.reported_save_summary = summary(r.reported_save)
-  return r
+  saves.save(pattern, ctx.script, text, opts)
+  local done = gs.clock()
+  r.saves = r.saves + 1
+  if expect.reloads == 0 then
+    -- No frame to wait for: the watch says it saw a save of the same text.
+    local seen = log:wait(function(l) return l.unchanged > before_unchanged end)
+    if seen then r.latency[#r.latency + 1] = seen - done else r.missed = r.missed + 1 end
+  else
+    local seen = log:wait(function(l) return l.reloads >= before + expect.reloads end)
+    if not seen then
+      r.missed = r.missed + 1
+    else
+      r.latency[#r.latency + 1] = seen - done
+      local a, b = log.last_reload:match("written ([%d.]+) ms after the change was seen, ([%d.]+) ms after the save")
+      if a then
+        -- The rest of the latency is the watcher's: the save seen, waited out, looked at.
+        r.detect[#r.detect + 1] = math.max(0, seen - done - tonumber(a) / 1000)
+        r.reported_seen[#r.reported_seen + 1] = tonumber(a) / 1000
+        r.reported_save[#r.reported_save + 1] = tonumber(b) / 1000
+      end
+      if corner_matches(png, want) then r.right = r.right + 1 end
+    end
+  end
+  -- A reload the pattern should not have caused shows before the next
+  -- save's: give it the watch's quiet time to appear.
+  system.sleep(0.02)
+  log:update()
+  r.extra = r.extra + math.max(0, log.reloads - before - expect.reloads)
 end
 
--- opts: n (saves per pattern), patterns, modes, size ("WxH"; default the
--- lab's own 512x512). Returns {mode = {pattern results...}} in order.
+-- One pattern, n saves, through each running watch in turn (ctxs: this
+-- build's and the baseline's): a result per watch.
+local function measure(ctxs, pattern, n, counter)
+  local rs = {}
+  for k in ipairs(ctxs) do
+    rs[k] = {pattern = pattern, latency = {}, detect = {}, reported_seen = {}, reported_save = {}, right = 0, extra = 0, missed = 0,
+             saves = 0}
+  end
+  for i = 1, n do
+    -- A, B, then B, A: a save that follows another's is not always the same
+    -- build's (the file system is still busy with the one before).
+    for j = 1, #ctxs do
+      local k = i % 2 == 1 and j or #ctxs + 1 - j
+      if rs[k].missed < 3 then measure_one(ctxs[k], pattern, rs[k], counter) end
+    end
+  end
+  for _, r in ipairs(rs) do
+    r.summary = summary(r.latency)
+    r.reported_seen_summary = summary(r.reported_seen)
+    r.reported_save_summary = summary(r.reported_save)
+    r.detect_summary = summary(r.detect)
+  end
+  return rs
+end
+
+-- The CPU time (user + system, seconds) a process and its children still
+-- running have used, from /proc.
+local function cpu_seconds(pid)
+  local total = 0
+  local function add(p)
+    local stat = W.read(("/proc/%d/stat"):format(p))
+    if not stat then return end
+    local fields = {}
+    for f in stat:match("%) (.*)$"):gmatch("%S+") do fields[#fields + 1] = f end
+    -- After the command: state is field 3, utime 14 and stime 15 of the whole line.
+    total = total + (tonumber(fields[12]) + tonumber(fields[13])) / M.CLK_TCK
+    for child in (W.read(("/proc/%d/task/%d/children"):format(p, p)) or ""):gmatch("%d+") do add(tonumber(child)) end
+  end
+  add(pid)
+  return total
+end
+
+M.CLK_TCK = tonumber(shell("getconf CLK_TCK")) or 100
+M.IDLE_SECONDS = 5
+
+-- opts: n (saves per pattern), patterns, modes, renderers, size ("WxH";
+-- default the lab's own 512x512), baseline (another build's glsandbox).
+-- Returns {modes = {per mode and renderer: {pattern results...}}} in order,
+-- with .baseline beside each pattern's result when there is one.
 function M.run(opts)
   opts = opts or {}
   local n = opts.n or 100
   local dir = shell("mktemp -d /tmp/glsandbox-bench-reload.XXXXXX")
-  local results = {n = n, size = opts.size or "512x512", modes = {}}
+  local results = {n = n, size = opts.size or "512x512", modes = {}, baseline = opts.baseline, idle = {}}
+  local builds = {{name = "this", exe = ROOT .. "/build/glsandbox"}}
+  if opts.baseline then builds[2] = {name = "baseline", exe = opts.baseline} end
   local ok, err = pcall(function()
     for _, mode in ipairs(opts.modes or M.MODES) do
      for _, renderer in ipairs(opts.renderers or M.RENDERERS) do
-      local name = mode .. "-" .. renderer
-      local script = dir .. "/lab-" .. name .. ".lua"
-      local png = dir .. "/lab-" .. name .. ".png"
-      saves.write(script, scene(colour(0)))
-      local args = {"--size", results.size, "--quiet", "--exit-after", "3600"}
-      if mode == "polling" then args[#args + 1] = "--polling" end
-      if renderer == "in-process" then args[#args + 1] = "--in-process" end
-      local w = W.start{exe = ROOT .. "/build/glsandbox", script = script, output = png, dir = dir, args = args,
-                        name = "watch-" .. name}
+      local ctxs = {}
       local fine, why = pcall(function()
-        w:wait_ready()
-        local log = open_log(w.log_path)
-        log:update()
+        for k, build in ipairs(builds) do
+          local name = mode .. "-" .. renderer .. "-" .. build.name
+          local ctx = {script = dir .. "/lab-" .. name .. ".lua", png = dir .. "/lab-" .. name .. ".png"}
+          saves.write(ctx.script, scene(colour(0)))
+          local args = {"--size", results.size, "--quiet", "--exit-after", "3600"}
+          if mode == "polling" then args[#args + 1] = "--polling" end
+          if renderer == "in-process" then args[#args + 1] = "--in-process" end
+          ctx.w = W.start{exe = build.exe, script = ctx.script, output = ctx.png, dir = dir, args = args,
+                          name = "watch-" .. name}
+          ctxs[k] = ctx
+          ctx.w:wait_ready()
+          ctx.log = open_log(ctx.w.log_path)
+          ctx.log:update()
+        end
         local counter = {i = 0}
         -- Warm-up, not counted: the first frames after start compile
         -- llvmpipe's shaders for the scene's state.
-        measure(w, log, script, png, "inplace", M.WARMUP, counter)
+        measure(ctxs, "inplace", M.WARMUP, counter)
+        -- What the idle watch costs: nothing saved for a few seconds.
+        if renderer == "process" then
+          local idle = {mode = mode}
+          local t0 = gs.clock()
+          local before = {}
+          for k, ctx in ipairs(ctxs) do before[k] = cpu_seconds(ctx.w.pid) end
+          system.sleep(opts.idle_seconds or M.IDLE_SECONDS)
+          local wall = gs.clock() - t0
+          for k, ctx in ipairs(ctxs) do idle[builds[k].name] = (cpu_seconds(ctx.w.pid) - before[k]) / wall end
+          results.idle[#results.idle + 1] = idle
+        end
         local per = {mode = mode, renderer = renderer}
         for _, pattern in ipairs(opts.patterns or M.PATTERNS) do
-          per[#per + 1] = measure(w, log, script, png, pattern, n, counter)
+          local rs = measure(ctxs, pattern, n, counter)
+          rs[1].baseline = rs[2]
+          per[#per + 1] = rs[1]
         end
         results.modes[#results.modes + 1] = per
       end)
-      w:stop()
+      for _, ctx in ipairs(ctxs) do ctx.w:stop() end
       if not fine then error(why, 0) end
      end
     end
@@ -264,25 +332,52 @@ local function fmt(s)
   return s and ("%6.1f"):format(s * 1000) or "     -"
 end
 
+local function ratio(a, b)
+  return a and b and b > 0 and ("%5.2f"):format(a / b) or "    -"
+end
+
 function M.print(results)
   io.write(("reload latency: save complete -> new PNG written, %d saves per pattern, %s, examples/reflection/solution.lua\n")
     :format(results.n, results.size))
   io.write(("(log read every %.1f ms: latencies are +-%.1f ms; 'right' = PNG shows the saved colour; goal p95 <= %d ms)\n")
     :format(M.POLL * 1000, M.POLL * 1000, M.GOAL_P95_MS))
-  io.write(("%-8s %-10s %-16s %5s %7s %7s %7s  %-17s %-17s %6s %5s %6s\n"):format("mode", "renderer", "pattern", "n", "p50 ms",
-    "p95 ms", "max ms", "watch:seen p50/95", "watch:mtime p50/95", "right", "extra", "missed"))
+  if results.baseline then
+    io.write(("baseline: %s, its saves alternating with this build's; x base = this build's p50 and p95 over the "
+              .. "baseline's\n"):format(results.baseline))
+  end
+  io.write(("%-8s %-10s %-16s %5s %7s %7s %7s %-6s %-17s %-17s %6s %5s %6s"):format("mode", "renderer", "pattern", "n",
+    "p50 ms", "p95 ms", "max ms", "goal", "watch:seen p50/95", "watch:mtime p50/95", "right", "extra", "missed"))
+  io.write(("  %-13s"):format("watcher p50/95"))
+  io.write(results.baseline and ("  %-13s %-13s %-11s\n"):format("base p50/p95", "base watcher", "x base p50/p95") or "\n")
   for _, per in ipairs(results.modes) do
     for _, r in ipairs(per) do
       local s, a, b = r.summary, r.reported_seen_summary, r.reported_save_summary
       local unchanged = saves.expected[r.pattern].reloads == 0
-      io.write(("%-8s %-10s %-16s %5d %7s %7s %7s  %-17s %-17s %6s %5d %6d\n"):format(per.mode, per.renderer, r.pattern, s.n,
-        fmt(s.p50), fmt(s.p95), fmt(s.max),
+      local goal = unchanged and "-" or not s.p95 and "?" or s.p95 * 1000 <= M.GOAL_P95_MS and "met" or "MISSED"
+      io.write(("%-8s %-10s %-16s %5d %7s %7s %7s %-6s %-17s %-17s %6s %5d %6d"):format(per.mode, per.renderer, r.pattern,
+        s.n, fmt(s.p50), fmt(s.p95), fmt(s.max), goal,
         unchanged and "(no reload)" or (fmt(a.p50) .. "/" .. fmt(a.p95)),
         unchanged and "" or (fmt(b.p50) .. "/" .. fmt(b.p95)),
         unchanged and "-" or (r.right .. "/" .. s.n), r.extra, r.missed))
+      local d = r.detect_summary
+      io.write(("  %s"):format(unchanged and "             " or (fmt(d.p50) .. "/" .. fmt(d.p95))))
+      local base = r.baseline
+      if base then
+        local bs, bd = base.summary, base.detect_summary
+        io.write(("  %s/%s %s  %s/%s  (base n %d, extra %d, missed %d)\n"):format(fmt(bs.p50), fmt(bs.p95),
+          unchanged and "             " or (fmt(bd.p50) .. "/" .. fmt(bd.p95)), ratio(s.p50, bs.p50),
+          ratio(s.p95, bs.p95), bs.n, base.extra, base.missed))
+      else
+        io.write("\n")
+      end
     end
   end
+  for _, idle in ipairs(results.idle or {}) do
+    io.write(("idle watch (%s, nothing saved for %g s): %.2f %% of a core%s\n"):format(idle.mode, M.IDLE_SECONDS,
+      idle.this * 100, idle.baseline and (", baseline %.2f %%"):format(idle.baseline * 100) or ""))
+  end
   io.write("renderer: process = watch's default, each save rendered in a renderer process of its own; in-process = --in-process\n")
+  io.write("watcher: the latency less the watch's own 'seen' figure: the save noticed, waited out and looked at\n")
   io.write("unchanged: time to the watch's 'unchanged' line; the save must not reload (extra = 0)\n")
   io.write("truncated: from the write's completion (after the half-file's error) to the good frame\n")
 end
@@ -317,10 +412,17 @@ local function main(argv)
     elseif a == "--size" then
       i = i + 1
       opts.size = argv[i]
+    elseif a == "--baseline" then
+      i = i + 1
+      opts.baseline = argv[i]
+      if not opts.baseline or not io.open(opts.baseline, "r") then
+        io.stderr:write("bench/reload.lua: --baseline needs another build's glsandbox, not '", tostring(opts.baseline), "'\n")
+        return 2
+      end
     elseif math.tointeger(tonumber(a)) and tonumber(a) >= 1 then
       opts.n = math.tointeger(tonumber(a))
     else
-      io.stderr:write("usage: glsandbox exec bench/reload.lua [N] [--patterns a,b] [--modes inotify,polling] [--size WxH] [--renderers process,in-process]\n")
+      io.stderr:write("usage: glsandbox exec bench/reload.lua [N] [--patterns a,b] [--modes inotify,polling] [--size WxH] [--renderers process,in-process] [--baseline EXE]\n")
       return 2
     end
     i = i + 1

@@ -24,7 +24,9 @@ typedef struct {
   uint64_t seen;         /* polling: the hash at the last look */
   struct stat st;        /* polling: the stat at the last look */
   int active;            /* an event or a stat change in the current burst */
-  int settle_ms;         /* inotify: the wait its last event calls for (watch.h) */
+  int settle_ms;         /* the wait its last event or look calls for (watch.h) */
+  double under_way;      /* polling: when a look first found it missing or
+                            empty in this burst (monotonic s); 0: it didn't */
 } Watched;
 
 struct Watcher {
@@ -225,7 +227,7 @@ static int drain_events(Watcher *w)
           f->wd = -1;                /* the folder went away: poll this file */
           look_now(f);
           f->active = relevant = 1;
-          f->settle_ms = WATCH_POLL_QUIET_MS;
+          f->settle_ms = WATCH_SETTLE_MS;
         } else if (ev->wd == f->wd && ev->len && strcmp(ev->name, f->base) == 0) {
           f->active = relevant = 1;
           f->settle_ms = (ev->mask & IN_MOVED_TO) ? 0 : (ev->mask & IN_CLOSE_WRITE) ? WATCH_SETTLE_MS : WATCH_QUIET_MS;
@@ -238,7 +240,9 @@ static int drain_events(Watcher *w)
 }
 
 /* The polled files (all of them without inotify): a stat change, or a new
- * hash while the mtime is recent enough to hide a rewrite. */
+ * hash while the mtime is recent enough to hide a rewrite. Each change sets
+ * the file's next look (watch.h): soon while its save is under way, after
+ * the settle once it has content. */
 static int poll_files(Watcher *w)
 {
   int any = 0;
@@ -253,15 +257,37 @@ static int poll_files(Watcher *w)
     if (now < 0) now = realtime_seconds();
     int racy = st.st_ino != 0 && now - mtime_seconds(&st) < WATCH_RACY_SECONDS;
     if (!moved && !racy) continue;
-    uint64_t h = content_hash(f->path);
+    /* Missing or empty (stat says so, no need to read): nothing to load. */
+    uint64_t h = st.st_size > 0 ? content_hash(f->path) : 0;
     if (moved || h != f->seen) {
       f->st = st;
       f->seen = h;
       f->active = any = 1;
-      f->settle_ms = WATCH_POLL_QUIET_MS;
+      if (h) {
+        f->settle_ms = WATCH_SETTLE_MS;
+        f->under_way = 0;
+      } else {
+        f->settle_ms = WATCH_UNDER_WAY_MS;
+        if (f->under_way == 0) f->under_way = monotonic_seconds();
+      }
     }
   }
   return any;
+}
+
+/* A polled file of the current burst last seen missing or empty, for less
+ * than WATCH_QUIET_MS: its save is under way, so look again soon. After
+ * that it is a deleted file, looked at on the usual poll. */
+static int polled_under_way(const Watcher *w)
+{
+  double now = -1;
+  for (int i = 0; i < w->n; i++) {
+    const Watched *f = &w->files[i];
+    if (f->wd >= 0 || !f->active || f->under_way == 0) continue;
+    if (now < 0) now = monotonic_seconds();
+    if (now - f->under_way < WATCH_QUIET_MS / 1000.0) return 1;
+  }
+  return 0;
 }
 
 static int any_polled(const Watcher *w)
@@ -303,6 +329,7 @@ static int look_for_change(Watcher *w, WatchEvent *ev)
     Watched *f = &w->files[i];
     if (!f->active) continue;
     f->active = 0;
+    f->under_way = 0;
     uint64_t h = content_hash(f->path);
     if (h == 0) continue;
     if (h == f->loaded) {
@@ -329,7 +356,10 @@ int watcher_next(Watcher *w, int timeout_ms, WatchEvent *ev)
   memset(ev, 0, sizeof *ev);
   ev->index = -1;
   double deadline = timeout_ms < 0 ? 1e300 : monotonic_seconds() + timeout_ms / 1000.0;
-  for (int i = 0; i < w->n; i++) w->files[i].active = 0;
+  for (int i = 0; i < w->n; i++) {
+    w->files[i].active = 0;
+    w->files[i].under_way = 0;
+  }
   /* A timeout of 0 still looks once: the window asks that way between its
    * frames. */
   for (int first = 1;; first = 0) {
@@ -347,10 +377,18 @@ int watcher_next(Watcher *w, int timeout_ms, WatchEvent *ev)
     /* Wait out the save: each further event restarts the wait, which is
      * as long as the latest events call for. A wait of 0 still takes the
      * events already queued. */
+    int late_looks = 0;
     while (activity && !signals_seen) {
-      int more = wait_fds(w, settle_ms(w)) && drain_events(w);
+      int ms = settle_ms(w);
+      double asleep = monotonic_seconds();
+      int more = wait_fds(w, ms) && drain_events(w);
       if (any_polled(w)) more |= poll_files(w);
-      if (!more) break;
+      if (more || polled_under_way(w)) continue;
+      /* Woken late: the processors were busy, and a writer between two
+       * writes of a burst may not have had its turn (watch.h). */
+      if (ms > 0 && (monotonic_seconds() - asleep) * 1000 > ms + WATCH_LATE_MS && late_looks++ < WATCH_LATE_LOOKS)
+        continue;
+      break;
     }
     if (activity && look_for_change(w, ev) >= 0) return ev->index;
   }

@@ -341,9 +341,13 @@ describe("glsandbox watch", function()
 end)
 
 -- The watcher itself (gs.watch, core/watch.c): what a save's events say of
--- it. Every save here is complete before the look, so its events are all
--- queued: the tests need no clock.
-describe("gs.watch", function()
+-- it, with inotify and with the polling fallback. Every save here is
+-- complete (or stopped halfway) before the look, so its events are all
+-- queued and its stat is what a poll sees: the tests need no clock. A save
+-- of the text already loaded, reported unchanged, proves what the watcher
+-- took as loaded was the last text written.
+for _, mode in ipairs({"inotify", "polling"}) do
+describe("gs.watch (" .. mode .. ")", function()
   package.path = here .. "?.lua;" .. package.path
   local temp = require "helpers.temp"
   local path, w
@@ -351,8 +355,16 @@ describe("gs.watch", function()
   before_each(function()
     path = temp.path("lab.lua")
     saves.write(path, scene(1, 1, 1))
-    w = gs.watch({path})
+    w = gs.watch({path}, {polling = mode == "polling"})
+    assert.are.equal(mode, w:mode())
   end)
+
+  local function assert_loaded_last()
+    saves.unchanged(path)
+    local seen, event = w:wait(0, {unchanged = true})
+    assert.are.equal(path, seen, "the save of the same text was not seen")
+    assert.is_false(event.changed, "the watcher had not loaded the last text written")
+  end
 
   it("takes a rename onto the file as a finished save: a look that does not wait sees it", function()
     saves.vscode(path, scene(0.2, 0.4, 0.6))
@@ -360,13 +372,17 @@ describe("gs.watch", function()
     assert.are.equal(path, seen)
     assert.is_true(event.changed)
     assert.is_nil(w:wait(0), "one save, one change")
+    assert_loaded_last()
   end)
 
-  it("sees an in-place save, and Vim's and Emacs's, from a look that does not wait", function()
-    for _, pattern in ipairs{"inplace", "vim", "emacs", "delete_recreate"} do
-      saves.save(pattern, path, scene(0.1, 0.2, 0.3, "-- " .. pattern .. "\n"), {pause = 0})
-      assert.are.equal(path, (w:wait(0)), pattern)
-      assert.is_nil(w:wait(0), pattern .. ": one save, one change")
+  it("sees every editor's save from a look that does not wait, each once, none lost", function()
+    for i, pattern in ipairs(saves.patterns) do
+      if saves.expected[pattern].reloads > 0 then
+        saves.save(pattern, path, scene(0.1, 0.2, 0.3, ("-- %s, save %d\n"):format(pattern, i)), {pause = 0})
+        assert.are.equal(path, (w:wait(0)), pattern)
+        assert.is_nil(w:wait(0), pattern .. ": one save, one change")
+        assert_loaded_last()
+      end
     end
   end)
 
@@ -374,6 +390,33 @@ describe("gs.watch", function()
     saves.burst(path, scene(0.5, 0.5, 0.5))
     assert.are.equal(path, (w:wait(0)))
     assert.is_nil(w:wait(0.05), "the burst's earlier writes gave another change")
+    assert_loaded_last()
+  end)
+
+  it("gives each of ten bursts in a row one change, with its last text", function()
+    for i = 1, 10 do
+      saves.burst(path, scene(0.5, 0.5, 0.5, ("-- burst %d\n"):format(i)))
+      assert.are.equal(path, (w:wait(0)), "burst " .. i)
+      assert.is_nil(w:wait(0), "burst " .. i .. ": its earlier writes gave another change")
+      assert_loaded_last()
+    end
+  end)
+
+  it("reports nothing for a save caught halfway, with the file renamed away or emptied, then its end", function()
+    -- Emacs's and Vim's first step: the file renamed to file~, the name empty.
+    assert(os.rename(path, path .. "~"))
+    assert.is_nil(w:wait(0), "a missing file was taken as a change")
+    saves.write(path, scene(0.3, 0.3, 0.3))
+    assert.are.equal(path, (w:wait(0)), "the new file written under the name")
+    assert.is_nil(w:wait(0))
+    -- An in-place save's first step: truncated, nothing written yet.
+    local f = assert(io.open(path, "wb"))
+    assert.is_nil(w:wait(0), "an empty file was taken as a change")
+    assert(f:write(scene(0.6, 0.6, 0.6)))
+    assert(f:close())
+    assert.are.equal(path, (w:wait(0)), "the text written into the emptied file")
+    assert.is_nil(w:wait(0))
+    assert_loaded_last()
   end)
 
   it("reports a save of the same text as unchanged, and a look with nothing saved as nothing", function()
@@ -384,3 +427,4 @@ describe("gs.watch", function()
     assert.is_false(event.changed)
   end)
 end)
+end
