@@ -37,6 +37,8 @@ local system = require "system"
 
 local here = debug.getinfo(1, "S").source:match("^@(.*/)") or "./"
 local saves = dofile(here .. "../tests/helpers/saves.lua")
+-- Its folders go where the tests' do, and go when the run ends.
+local temp = dofile(here .. "../tests/helpers/temp.lua")
 local W = dofile(here .. "../tests/helpers/watch_process.lua")
 
 local M = {}
@@ -228,7 +230,7 @@ M.IDLE_SECONDS = 5
 function M.run(opts)
   opts = opts or {}
   local n = opts.n or 100
-  local dir = shell("mktemp -d /tmp/glsandbox-bench-reload.XXXXXX")
+  local dir = temp.dir()
   local results = {n = n, size = opts.size or "512x512", modes = {}, baseline = opts.baseline, idle = {}}
   local builds = {{name = "this", exe = ROOT .. "/build/glsandbox"}}
   if opts.baseline then builds[2] = {name = "baseline", exe = opts.baseline} end
@@ -279,7 +281,7 @@ function M.run(opts)
      end
     end
   end)
-  os.execute("rm -rf " .. W.quote(dir))
+  pcall(temp.remove_tree, dir)  -- what is left goes when the run ends
   if not ok then error(err, 0) end
   return results
 end
@@ -294,7 +296,7 @@ function M.isolation_cost(opts)
   opts = opts or {}
   local n = opts.n or 100
   local renderer = require "glsandbox.renderer"
-  local dir = shell("mktemp -d /tmp/glsandbox-bench-isolation.XXXXXX")
+  local dir = temp.dir()
   local script = dir .. "/lab.lua"
   saves.write(script, SOLUTION)
   local size = opts.size or 512
@@ -321,7 +323,7 @@ function M.isolation_cost(opts)
     end
   end)
   remote:close()
-  os.execute("rm -rf " .. W.quote(dir))
+  pcall(temp.remove_tree, dir)  -- what is left goes when the run ends
   if not ok then error(err, 0) end
   local r = {n = n, size = size, process = summary(times.process), ["in-process"] = summary(times["in-process"])}
   r.added_p50 = r.process.p50 - r["in-process"].p50

@@ -18,6 +18,8 @@ local system = require "system"
 
 local here = debug.getinfo(1, "S").source:match("^@(.*/)") or "./"
 local saves = dofile(here .. "../tests/helpers/saves.lua")
+-- Its folders go where the tests' do, and go when the run ends.
+local temp = dofile(here .. "../tests/helpers/temp.lua")
 
 local M = {}
 
@@ -89,7 +91,7 @@ end
 
 local function measure(log, script, pattern, n, counter)
   local expect = saves.expected[pattern].reloads
-  local r = {pattern = pattern, latency = {}, seen = {}, missed = 0, extra = 0}
+  local r = {pattern = pattern, latency = {}, seen = {}, detect = {}, missed = 0, extra = 0}
   for _ = 1, n do
     counter.i = counter.i + 1
     local before = #log.shown
@@ -108,19 +110,21 @@ local function measure(log, script, pattern, n, counter)
     else
       r.latency[#r.latency + 1] = shown.at - done
       r.seen[#r.seen + 1] = shown.seen
+      -- The rest is the watcher's: the save noticed, waited out, looked at.
+      r.detect[#r.detect + 1] = math.max(0, shown.at - done - shown.seen)
     end
     system.sleep(0.03)
     log.update()
     r.extra = r.extra + math.max(0, #log.shown - before - expect)
   end
-  r.summary, r.seen_summary = summary(r.latency), summary(r.seen)
+  r.summary, r.seen_summary, r.detect_summary = summary(r.latency), summary(r.seen), summary(r.detect)
   return r
 end
 
 function M.run(opts)
   opts = opts or {}
   local n = opts.n or 100
-  local dir = shell("mktemp -d /tmp/glsandbox-bench-window.XXXXXX")
+  local dir = temp.dir()
   local results = {n = n, mode = opts.polling and "polling" or "inotify", patterns = {}}
   local xpid, wpid
   local ok, err = pcall(function()
@@ -149,7 +153,7 @@ function M.run(opts)
   end)
   if wpid then os.execute("kill " .. wpid .. " 2>/dev/null") end
   if xpid then os.execute("kill " .. xpid .. " 2>/dev/null") end
-  os.execute("rm -rf " .. q(dir))
+  pcall(temp.remove_tree, dir)  -- what is left goes when the run ends
   if not ok then error(err, 0) end
   return results
 end
@@ -159,13 +163,15 @@ local function fmt(s) return s and ("%6.1f"):format(s * 1000) or "     -" end
 function M.print(results)
   io.write(("window reload latency: save complete -> new frame shown, %d saves per pattern, %s, 512x512, "
     .. "examples/reflection/solution.lua under Xvfb (goal p95 <= %d ms)\n"):format(results.n, results.mode, M.GOAL_P95_MS))
-  io.write(("%-16s %5s %7s %7s %7s  %-17s %5s %6s\n"):format("pattern", "n", "p50 ms", "p95 ms", "max ms",
-    "seen->shown p50/95", "extra", "missed"))
+  io.write(("%-16s %5s %7s %7s %7s %-6s  %-18s %-15s %5s %6s\n"):format("pattern", "n", "p50 ms", "p95 ms", "max ms",
+    "goal", "seen->shown p50/95", "watcher p50/95", "extra", "missed"))
   for _, r in ipairs(results.patterns) do
-    local s, a = r.summary, r.seen_summary
-    io.write(("%-16s %5d %7s %7s %7s  %-17s %5d %6d\n"):format(r.pattern, s.n, fmt(s.p50), fmt(s.p95), fmt(s.max),
-      fmt(a.p50) .. "/" .. fmt(a.p95), r.extra, r.missed))
+    local s, a, d = r.summary, r.seen_summary, r.detect_summary
+    local goal = not s.p95 and "?" or s.p95 * 1000 <= M.GOAL_P95_MS and "met" or "MISSED"
+    io.write(("%-16s %5d %7s %7s %7s %-6s  %-18s %-15s %5d %6d\n"):format(r.pattern, s.n, fmt(s.p50), fmt(s.p95),
+      fmt(s.max), goal, fmt(a.p50) .. "/" .. fmt(a.p95), fmt(d.p50) .. "/" .. fmt(d.p95), r.extra, r.missed))
   end
+  io.write("watcher: the latency less the window's own 'seen' figure: the save noticed, waited out and looked at\n")
   io.write("truncated: from the write's completion (after the half-file's error) to the good frame\n")
 end
 

@@ -60,22 +60,23 @@ measure.run("mkdir -p " .. TMP)
 -- from this one, and a child forked after a context hangs inside llvmpipe
 -- (core/isolate.h). The report still shows it as section 6.
 
--- inotify only: the polling fallback takes as long again, past the five
--- minutes make bench may take; `build/glsandbox exec bench/reload.lua 100`
--- measures both.
+-- Both modes, inotify and the polling fallback, with watch's default
+-- renderer (a renderer process) only: the polling fallback takes as long
+-- again, and both renderers in both modes would run past the five minutes
+-- make bench may take. The in-process renderer's cost is isolation_cost's;
+-- `build/glsandbox exec bench/reload.lua 100` measures all four.
 local RELOAD_SAVES = 100
 local reload = {available = file_exists("bench/reload.lua")}
 if reload.available then
   local ok, result = pcall(function()
     local R = dofile("bench/reload.lua")
-    -- Both renderers side by side: the renderer process watch uses by
-    -- default, and --in-process, to show what the isolation costs.
-    return {module = R, results = R.run{n = RELOAD_SAVES, modes = {"inotify"}},
+    return {module = R, results = R.run{n = RELOAD_SAVES, modes = {"inotify", "polling"}, renderers = {"process"}},
             isolation = R.isolation_cost and R.isolation_cost{n = RELOAD_SAVES}}
   end)
   reload.ok = ok
   if ok then
     reload.results, reload.goal_ms = result.results, result.module.GOAL_P95_MS
+    reload.module_idle_s = result.module.IDLE_SECONDS
     reload.isolation = result.isolation
     for _, per in ipairs(reload.results.modes) do
       -- The goal is the default's: the renderer process.
@@ -83,7 +84,7 @@ if reload.available then
         -- "unchanged" times a save that must not reload: not a reload latency.
         if r.pattern ~= "unchanged" and r.summary.p95 and
            (not reload.worst or r.summary.p95 > reload.worst.summary.p95) then
-          reload.worst = r
+          reload.worst, reload.worst_mode = r, per.mode
         end
       end
     end
@@ -574,10 +575,11 @@ goal_rows[#goal_rows + 1] = {"a generated plain binding against a hand-written o
                                fmt_ratio(state_calls.ratio), state_calls.disable.median, state_calls.enable.median,
                                state_calls.plain.median)}
 if reload.worst_p95 then
-  goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", reload.worst_p95, 50, "le",
-                               ("worst p95 %.1f ms (%s, inotify)"):format(reload.worst_p95, reload.worst.pattern)}
+  goal_rows[#goal_rows + 1] = {"reload latency, every save pattern, inotify and polling", "p95 ≤ 20 ms", reload.worst_p95,
+                               20, "le", ("worst p95 %.1f ms (%s, %s)"):format(reload.worst_p95, reload.worst.pattern,
+                                                                              reload.worst_mode)}
 else
-  goal_rows[#goal_rows + 1] = {"reload latency", "p95 ≤ 50 ms", nil, 50, "le",
+  goal_rows[#goal_rows + 1] = {"reload latency, every save pattern, inotify and polling", "p95 ≤ 20 ms", nil, 20, "le",
                                reload.available and ("bench/reload.lua failed: " .. tostring(reload.error)) or "not measured: bench/reload.lua does not exist yet"}
 end
 if grade.headline_s then
@@ -862,28 +864,35 @@ else
   w("From a save being complete to the new PNG written, through a real `glsandbox watch` at %s, over %d saves", r.size, r.n)
   w("of each editor's save pattern (bench/reload.lua, run in this process). \"watch's own\" is the latency the")
   w("watch measured itself, from the moment it saw the change. \"right\" counts PNGs showing the saved colour.")
-  w("The polling fallback is left out to keep `make bench` within five minutes;")
-  w("`build/glsandbox exec bench/reload.lua 100` measures it too.")
+  w("\"watcher\" is the rest: the save noticed, waited out and looked at. Goal: p95 ≤ %d ms for every pattern,", reload.goal_ms)
+  w("with inotify and with the polling fallback (`--polling`).")
   w("")
   w("\"renderer\": *process* is watch's default, every save rendered in a renderer process of its own (a crash")
-  w("inside Mesa ends that process, not the watch); *in-process* is `watch --in-process`, rendering as before.")
-  w("Both run in this one bench, one after the other. The goal row uses the default's worst p95.")
+  w("inside Mesa ends that process, not the watch). `watch --in-process` is left out to keep `make bench` within")
+  w("five minutes (its cost is below); `build/glsandbox exec bench/reload.lua 100` measures it too.")
   w("")
-  w("| mode | renderer | pattern | n | p50 ms | p95 ms | max ms | watch's own p50 / p95 ms | right | extra | missed |")
-  w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+  w("| mode | renderer | pattern | n | p50 ms | p95 ms | max ms | goal | watch's own p50 / p95 ms | watcher p50 / p95 ms | right | extra | missed |")
+  w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
   local function ms(v) return v and ("%.1f"):format(v * 1000) or "—" end
   for _, per in ipairs(r.modes) do
     for _, x in ipairs(per) do
       local unchanged = x.pattern == "unchanged"
-      w("| %s | %s | %s | %d | %s | %s | %s | %s | %s | %d | %d |", per.mode, per.renderer or "process", x.pattern,
+      local goal = unchanged and "—" or not x.summary.p95 and "?" or x.summary.p95 * 1000 <= reload.goal_ms and "met" or "missed"
+      local d = x.detect_summary
+      w("| %s | %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %d | %d |", per.mode, per.renderer or "process", x.pattern,
         x.summary.n, ms(x.summary.p50),
-        ms(x.summary.p95), ms(x.summary.max),
+        ms(x.summary.p95), ms(x.summary.max), goal,
         unchanged and "(no reload)" or (ms(x.reported_seen_summary.p50) .. " / " .. ms(x.reported_seen_summary.p95)),
+        (unchanged or not d) and "—" or (ms(d.p50) .. " / " .. ms(d.p95)),
         unchanged and "—" or (x.right .. "/" .. x.summary.n), x.extra, x.missed)
     end
   end
   w("")
   w("\"unchanged\" saves the same text: the time is to the watch's 'unchanged' line, and it must not reload.")
+  for _, idle in ipairs(r.idle or {}) do
+    w("")
+    w("The idle watch (%s), nothing saved for %g s: %.2f %% of a core.", idle.mode, reload.module_idle_s or 5, idle.this * 100)
+  end
   local c = reload.isolation
   if c then
     w("")

@@ -38,12 +38,14 @@
 #define WATCH_POLL_MS 4
 #define WATCH_UNDER_WAY_MS 1
 /* A settle that woke this much past its time found the processors busy: the
- * writer, waiting for one too, may not have had the time to write again,
- * so the settle is taken once more (up to WATCH_LATE_LOOKS times). A quiet
- * machine never pays for it; a loaded one trades a few ms for one reload
- * per burst. */
+ * writer, waiting for one too, may not have had the time to write again
+ * (a burst's next write, an in-place save's truncate then write), so the
+ * settle is taken once more, WATCH_LATE_LOOKS times at most. A quiet
+ * machine never pays for it; a loaded one, where the render alone misses
+ * the 20 ms anyway, trades one settle and its lateness for one reload per
+ * burst. */
 #define WATCH_LATE_MS 2
-#define WATCH_LATE_LOOKS 2
+#define WATCH_LATE_LOOKS 1
 /* A file modified less than this long ago is hashed on every poll, not only
  * when its stat changes: a same-size rewrite within the file system's mtime
  * granularity leaves stat as it was (git's "racy clean" problem). */
