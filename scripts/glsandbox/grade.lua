@@ -340,21 +340,17 @@ function M.main(args)
     f:close()
     return text
   end)())
-  local ref_views = {}
-  for _, v in ipairs(placed) do
-    local o = run.view_options(render, v, spec)
-    local frame, e, extras = gs.render(opts.reference, o)
-    if not frame then
-      report.script_error(e)
-      return usage_exit("the reference %s fails from the view '%s'", opts.reference, v.name)
-    end
-    ref_frames[v.name] = frame
-    ref_views[v.name] = run.view_record(v, frame, extras, o.trace and ref_lines)
-    if v.name == spec.trace_view then
-      ref_trace = ref_views[v.name].trace
-      views.check_camera(info, frame:trace(), opts.reference)
-    end
+  -- The reference renders its views as each submission will.
+  local frames_of, ref_views, _, _, ref_err, failed_view = run.render_views(opts.reference, placed, render, spec,
+    ref_lines, info)
+  if ref_err then
+    report.script_error(ref_err)
+    return usage_exit("the reference %s fails %s", opts.reference,
+      failed_view and ("from the view '" .. failed_view .. "'") or "while rendering its views")
   end
+  ref_frames = frames_of
+  ref_trace = ref_views[spec.trace_view].trace
+  views.check_camera(info, ref_frames[spec.trace_view]:trace(), opts.reference)
   ref_trace.views = ref_views
   for _, t in ipairs(spec.tests) do
     if t.within and ref_frames[t.view].stencil_bits == 0 then

@@ -220,6 +220,90 @@ function M.view_record(view, frame, extras, lines)
   return rec
 end
 
+-- {====== every view of a submission
+
+local function same_camera(c, eye, target)
+  if not (c and c.eye) then return false end
+  local t = c.target or {0, 0, 0}
+  for k = 1, 3 do
+    if c.eye[k] ~= eye[k] or t[k] ~= (target or {0, 0, 0})[k] then return false end
+  end
+  return true
+end
+
+-- Each view is graded on its second frame, the first drawn from the view
+-- before it in the list. When every view is just that (host camera, same
+-- size and time, no clicks), one render can orbit through them all, each
+-- view's frame coming right after the one before it: one script start and
+-- n + 1 frames instead of n starts and 2n frames, for about half a
+-- submission's grading time. The order ends at the traced view, whose trace
+-- is the last frame's. Returns that order, or nil for one render a view.
+function M.chain_order(views, spec, info)
+  local n = #views
+  if n < 2 or (info and info.mouse_callback) then return nil end
+  local first, traced = views[1], nil
+  for i, v in ipairs(views) do
+    if v.own or v.clicks or not v.eye or (v.frames or 1) ~= 2 or not v.path or #v.path ~= 1 then return nil end
+    if v.size[1] ~= first.size[1] or v.size[2] ~= first.size[2] or v.time ~= first.time then return nil end
+    local before = views[(i - 2) % n + 1]
+    if not same_camera(v.path[1], before.eye, before.target) then return nil end
+    if v.name == spec.trace_view then traced = i end
+  end
+  if not traced then return nil end
+  local order = {}
+  for k = 1, n do order[k] = views[(traced + k - 1) % n + 1] end
+  return order
+end
+
+-- Renders every view: returns the frames and the views' records by name,
+-- the warnings in order (each once), the output, the error that stopped
+-- the renders if one did, and then the name of the view it stopped at
+-- (nil when the views were rendered as one orbit).
+function M.render_views(script, views, render, spec, lines, info)
+  local frames, records, warnings, seen = {}, {}, {}, {}
+  local function take(extras)
+    for _, w in ipairs(extras and extras.warnings or {}) do
+      if not seen[w] then
+        seen[w] = true
+        warnings[#warnings + 1] = w
+      end
+    end
+  end
+  local order = M.chain_order(views, spec, info)
+  if order then
+    local n, last = #order, order[#order]
+    local o = M.view_options(render, last, spec)
+    o.frames, o.path = n + 1, {order[1].path[1]}
+    for k = 1, n - 1 do o.path[k + 1] = {eye = order[k].eye, target = order[k].target or {0, 0, 0}} end
+    local got = {}
+    o.on_frame = function(frame, index)
+      if index >= 1 and index < n then got[order[index].name] = frame else frame:free() end
+    end
+    local f, e, extras = gs.render(script, o)
+    take(extras)
+    if not f then return frames, records, warnings, extras and extras.output or "", e end
+    got[last.name] = f
+    local untraced = {selections = {}}
+    for _, v in ipairs(views) do
+      frames[v.name] = got[v.name]
+      local traced = v == last
+      records[v.name] = M.view_record(v, got[v.name], traced and extras or untraced, traced and lines)
+    end
+    return frames, records, warnings, extras and extras.output or ""
+  end
+  local output = ""
+  for i, view in ipairs(views) do
+    local o = M.view_options(render, view, spec)
+    local f, e, extras = gs.render(script, o)
+    take(extras)
+    if i == 1 and extras then output = extras.output or "" end
+    if not f then return frames, records, warnings, output, e, view.name end
+    frames[view.name] = f
+    records[view.name] = M.view_record(view, f, extras, o.trace and lines)
+  end
+  return frames, records, warnings, output
+end
+
 -- }======
 
 -- {====== one step's draws on their own (a test's `draws`)
@@ -335,25 +419,11 @@ function M.grade(job, ctx)
   if not moved then
     res.graded, res.reason = false, ("cannot enter %s: %s"):format(job.shown, why)
   end
-  local frames, err, seen, recorded = {}, nil, {}, {}
   local lines = T.split_lines(read_file(job.script))
-  for i, view in ipairs(moved and ctx.views or {}) do
-    local o = M.view_options(ctx.render, view, ctx.spec)
-    local f, e, extras = gs.render(job.script, o)
-    for _, w in ipairs(extras and extras.warnings or {}) do
-      if not seen[w] then
-        seen[w] = true
-        res.warnings[#res.warnings + 1] = (M.for_student(w))
-      end
-    end
-    if i == 1 and extras then res.output = extras.output or "" end
-    if not f then
-      err = e
-      break
-    end
-    frames[view.name] = f
-    recorded[view.name] = M.view_record(view, f, extras, o.trace and lines)
-  end
+  local frames, recorded, warnings, output, err = M.render_views(job.script, moved and ctx.views or {}, ctx.render,
+    ctx.spec, lines, ctx.plane)
+  for _, w in ipairs(warnings) do res.warnings[#res.warnings + 1] = (M.for_student(w)) end
+  res.output = output
   if err then
     -- What the student reads leaves out what only the instructor can act
     -- on (the grader's flags); that goes to instructor_notes.
