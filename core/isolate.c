@@ -215,9 +215,12 @@ static int l_parallel(lua_State *L)
   lua_createtable(L, (int)n, 0);
   int results = lua_gettop(L);
   Child kids[ISOLATE_MAX_JOBS];
+  int finished[ISOLATE_MAX_JOBS], nfinished = 0;
   int running = 0;
   lua_Integer next = 1, done = 0;
   while (done < n) {
+    /* Free slots are filled before on_done runs for the task that freed
+     * one: the parent's work on an answer overlaps the next task's. */
     while (running < jobs && next <= n) {
       if (spawn(L, 3, (int)next, timeout, &kids[running]) != 0) {
         lua_createtable(L, 0, 2);
@@ -251,23 +254,38 @@ static int l_parallel(lua_State *L)
       int index = c->index;
       drain(c);
       close(c->fd);
+      luaL_checkstack(L, 4, "gs.parallel: too many answers at once");
       push_result(L, c, status, timeout);
       free(c->buf);
       kids[i] = kids[--running];
       pfd[i] = pfd[running];
       i--;
       done++;
+      lua_pushvalue(L, -1);
+      lua_rawseti(L, results, index);
+      finished[nfinished++] = index;  /* its result stays on the stack for on_done */
+    }
+    /* Refill first (as at the top of the loop), then hand the answers on. */
+    while (running < jobs && next <= n && nfinished > 0) {
+      if (spawn(L, 3, (int)next, timeout, &kids[running]) != 0) break;  /* the top of the loop reports it */
+      running++;
+      next++;
+    }
+    for (int k = 0; k < nfinished; k++) {
+      /* The results were pushed in order: the k-th is at -(nfinished - k). */
+      int at = lua_gettop(L) - (nfinished - 1 - k);
       if (on_done) {
         lua_pushvalue(L, on_done);
-        lua_pushinteger(L, index);
-        lua_pushvalue(L, -3);
+        lua_pushinteger(L, finished[k]);
+        lua_pushvalue(L, at);
         if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
           stop_all(kids, running);
           return lua_error(L);
         }
       }
-      lua_rawseti(L, results, index);
     }
+    lua_pop(L, nfinished);
+    nfinished = 0;
   }
   lua_pushvalue(L, results);
   return 1;

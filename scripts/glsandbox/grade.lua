@@ -38,8 +38,7 @@ M.DEFAULT_MAX_MEMORY = 64
 local MAX_BATCH = 100
 local BATCHES_PER_WORKER = 2   -- so the last batches still spread over the workers
 local PARTIAL = ".grade-answer.json"
--- The script's text kept for the report's identical-submission groups.
-local MAX_SOURCE = 256 * 1024
+local MAX_SOURCE = run.MAX_SOURCE
 -- The run's title, for grade-merge to write the same report.
 local RUN_INFO = ".grade-run.json"
 M.RUN_INFO = RUN_INFO
@@ -476,7 +475,11 @@ function M.main(args)
     for _, e in ipairs(res.grader_errors or {}) do
       io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
     end
+    -- The normalised text is for this run's class page, not the files.
+    local normalized = res.normalized
+    res.normalized = nil
     local written, werr = write_result(out_dir, res, format)
+    res.normalized = normalized
     if not written then
       io.stderr:write("glsandbox grade: ", werr, "\n")
       broken[job.index] = true

@@ -59,7 +59,8 @@ function M.identical(results)
       local k = r.source
       exact[k] = exact[k] or {}
       table.insert(exact[k], r.name)
-      local n = lexer.normalize(r.source)
+      local n = r.normalized
+      if n == nil then n = lexer.normalize(r.source) end
       if n then
         same[n] = same[n] or {}
         table.insert(same[n], r.name)

@@ -12,8 +12,13 @@ local gs = require "glsandbox"
 local lfs = require "lfs"
 local T = require "glsandbox.grade_trace"
 local grade_hints = require "glsandbox.grade_hints"
+local lexer = require "glsandbox.grade_lexer"
+local utf8_text = require "glsandbox.utf8_text"
 
 local M = {}
+
+-- The script's text kept for the report's identical-submission groups.
+M.MAX_SOURCE = 256 * 1024
 
 local RED = {255, 0, 0}
 local WITHIN = {marked = "nonzero", unmarked = "zero"}
@@ -419,7 +424,11 @@ function M.grade(job, ctx)
   if not moved then
     res.graded, res.reason = false, ("cannot enter %s: %s"):format(job.shown, why)
   end
-  local lines = T.split_lines(read_file(job.script))
+  local text = read_file(job.script)
+  local lines = T.split_lines(text)
+  -- The class page's groups of submissions identical once normalised: the
+  -- lexing is done here, in the workers side by side, not in the parent.
+  if text and #text <= M.MAX_SOURCE then res.normalized = lexer.normalize(utf8_text.repair(text)) or false end
   local frames, recorded, warnings, output, err = M.render_views(job.script, moved and ctx.views or {}, ctx.render,
     ctx.spec, lines, ctx.plane)
   for _, w in ipairs(warnings) do res.warnings[#res.warnings + 1] = (M.for_student(w)) end
