@@ -28,48 +28,58 @@ local function long_bracket(text, i)
 end
 
 -- The tokens {kind, text}: kinds name, keyword, number, string, op.
+-- (Runs of spaces, names and numbers are taken whole with string.find and
+-- string.match: the class page lexes every submission.)
+local find, match, sub, byte = string.find, string.match, string.sub, string.byte
+-- First characters of the operators longer than one character.
+local LONG_OP_START = {}
+for _, o in ipairs(OPERATORS) do LONG_OP_START[byte(o)] = true end
+
 function M.tokens(text)
   local out, i, n = {}, 1, #text
-  if text:sub(1, 1) == "#" then i = (text:find("\n", 1, true) or n) + 1 end  -- a #! line
+  if sub(text, 1, 1) == "#" then i = (find(text, "\n", 1, true) or n) + 1 end  -- a #! line
   while i <= n do
-    local c = text:sub(i, i)
-    if c:match("%s") then
-      i = i + 1
-    elseif text:sub(i, i + 1) == "--" then
+    local _, space_end = find(text, "^%s+", i)
+    if space_end then i = space_end + 1 end
+    if i > n then break end
+    local c = sub(text, i, i)
+    if c == "-" and sub(text, i + 1, i + 1) == "-" then
       local e = long_bracket(text, i + 2)
       if e == false then return nil end
-      if e then i = e + 1 else i = (text:find("\n", i, true) or n) + 1 end
-    elseif c:match("[%a_]") then
-      local w = text:match("^[%w_]+", i)
+      if e then i = e + 1 else i = (find(text, "\n", i, true) or n) + 1 end
+    elseif find(c, "^[%a_]") then
+      local w = match(text, "^[%w_]+", i)
       out[#out + 1] = {KEYWORDS[w] and "keyword" or "name", w}
       i = i + #w
-    elseif c:match("%d") or (c == "." and text:sub(i + 1, i + 1):match("%d")) then
-      local num = text:match("^0[xX][%x%.]*[pP][+-]?%d+", i) or text:match("^0[xX][%x%.]*", i) or
-        text:match("^[%d%.]*[eE][+-]?%d+", i) or text:match("^[%d%.]+", i)
+    elseif find(c, "^%d") or (c == "." and find(sub(text, i + 1, i + 1), "^%d")) then
+      local num = match(text, "^0[xX][%x%.]*[pP][+-]?%d+", i) or match(text, "^0[xX][%x%.]*", i) or
+        match(text, "^[%d%.]*[eE][+-]?%d+", i) or match(text, "^[%d%.]+", i)
       out[#out + 1] = {"number", num}
       i = i + #num
     elseif c == '"' or c == "'" then
       local j = i + 1
       while true do
-        local d = text:sub(j, j)
+        local d = sub(text, j, j)
         if d == "" or d == "\n" then return nil end
         if d == "\\" then j = j + 2
         elseif d == c then break
         else j = j + 1 end
       end
-      out[#out + 1] = {"string", text:sub(i, j)}
+      out[#out + 1] = {"string", sub(text, i, j)}
       i = j + 1
-    elseif c == "[" and text:match("^%[=*%[", i) then
+    elseif c == "[" and find(text, "^%[=*%[", i) then
       local e = long_bracket(text, i)
       if not e then return nil end
-      out[#out + 1] = {"string", text:sub(i, e)}
+      out[#out + 1] = {"string", sub(text, i, e)}
       i = e + 1
     else
       local op = c
-      for _, o in ipairs(OPERATORS) do
-        if text:sub(i, i + #o - 1) == o then
-          op = o
-          break
+      if LONG_OP_START[byte(c)] then
+        for _, o in ipairs(OPERATORS) do
+          if sub(text, i, i + #o - 1) == o then
+            op = o
+            break
+          end
         end
       end
       out[#out + 1] = {"op", op}
