@@ -146,6 +146,8 @@ static int frame_stencil(lua_State *L)
 static int frame_depth(lua_State *L)
 {
   Frame *f = frame_check(L, 1);
+  if (!f->depth && f->depth_bits > 0)
+    return luaL_error(L, "this frame was read back without its depth buffer: render it with read_depth = true");
   if (!f->depth) return luaL_error(L, "this frame has no depth buffer: the script's glutInitDisplayMode lacks GLUT_DEPTH");
   lua_pushnumber(L, f->depth[check_xy(L, f)]);
   return 1;
@@ -264,6 +266,8 @@ static int frame_save(lua_State *L)
     if (!f->stencil) return luaL_error(L, "save: this frame has no stencil buffer (add GLUT_STENCIL)");
     r = image_write_png(path, f->width, f->height, IMAGE_GRAY8, f->stencil, err, sizeof err);
   } else {
+    if (!f->depth && f->depth_bits > 0)
+      return luaL_error(L, "save: this frame was read back without its depth buffer (render with read_depth = true)");
     if (!f->depth) return luaL_error(L, "save: this frame has no depth buffer (add GLUT_DEPTH)");
     unsigned short *d = malloc(px * sizeof *d);
     if (!d) return luaL_error(L, "save: out of memory");

@@ -9,7 +9,10 @@
  * gs.parallel_progress(), called in a task, restarts its wall-time budget:
  * a task that works through many items (the grader's batch of submissions)
  * calls it after each, so the timeout bounds one item, not the batch, and a
- * batch can be as long as it likes. Outside a task it does nothing. */
+ * batch can be as long as it likes. Outside a task it does nothing.
+ * opts.on_progress(i, beats), if given, is called in the parent as beats
+ * arrive (beats: how many task i has sent so far), so the parent can take
+ * each item's answer while the task goes on with the next. */
 #include "isolate.h"
 #include "sandbox.h"
 
@@ -34,6 +37,7 @@ typedef struct {
   size_t len, cap;
   int killed_for_time, overflow;
   int answering;          /* the answer's tag came: no more progress bytes */
+  long beats, beats_told; /* progress beats received, and handed to on_progress */
 } Child;
 
 /* A task's progress beats go up the answer's pipe ahead of the answer: a
@@ -116,6 +120,7 @@ static void take_beats(Child *c)
   if (beats == 0) return;
   memmove(c->buf, c->buf + beats, c->len - beats);
   c->len -= beats;
+  c->beats += (long)beats;
   if (!c->killed_for_time) c->deadline = monotonic_seconds() + c->timeout;
 }
 
@@ -203,12 +208,14 @@ static int l_parallel(lua_State *L)
   luaL_argcheck(L, n >= 0 && n <= INT_MAX, 1, "task count must be in 0..2^31-1");
   luaL_argcheck(L, jobs >= 1 && jobs <= ISOLATE_MAX_JOBS, 2, "jobs must be in 1..64");
   double timeout = 60;
-  int on_done = 0;
+  int on_done = 0, on_progress = 0;
   if (lua_istable(L, 4)) {
     lua_getfield(L, 4, "timeout");
     timeout = luaL_optnumber(L, -1, timeout);
     lua_pop(L, 1);
     if (lua_getfield(L, 4, "on_done") == LUA_TFUNCTION) on_done = lua_gettop(L);
+    else lua_pop(L, 1);
+    if (lua_getfield(L, 4, "on_progress") == LUA_TFUNCTION) on_progress = lua_gettop(L);
     else lua_pop(L, 1);
   }
   luaL_argcheck(L, timeout > 0, 4, "timeout must be > 0");
@@ -244,6 +251,16 @@ static int l_parallel(lua_State *L)
     for (int i = 0; i < running; i++) {
       Child *c = &kids[i];
       if (pfd[i].revents) drain(c);
+      if (on_progress && c->beats > c->beats_told) {
+        c->beats_told = c->beats;
+        lua_pushvalue(L, on_progress);
+        lua_pushinteger(L, c->index);
+        lua_pushinteger(L, c->beats);
+        if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
+          stop_all(kids, running);
+          return lua_error(L);
+        }
+      }
       if (now > c->deadline && !c->killed_for_time) {
         c->killed_for_time = 1;
         kill(c->pid, SIGKILL);

@@ -408,6 +408,24 @@ static int l_render(lua_State *L)
     req.echo_to_stderr = get_bool(L, 2, "echo_to_stderr");
     req.timing = get_bool(L, 2, "timing");
     req.every = (int)get_int(L, 2, "every", 1, 1, MAX_FRAMES);
+    /* handed = {first, last}: only frames first..last (0-based, as on_frame
+     * numbers them) go to on_frame. */
+    if (lua_getfield(L, 2, "handed") != LUA_TNIL) {
+      luaL_checktype(L, -1, LUA_TTABLE);
+      lua_Integer v[2];
+      for (int k = 0; k < 2; k++) {
+        lua_geti(L, -1, k + 1);
+        int isnum;
+        v[k] = lua_tointegerx(L, -1, &isnum);
+        if (!isnum || v[k] < 0 || v[k] > MAX_FRAMES) luaL_error(L, "render: handed must be {first, last}, 0..%d", MAX_FRAMES);
+        lua_pop(L, 1);
+      }
+      req.hand_first = (int)v[0];
+      req.hand_last = (int)v[1];
+    }
+    lua_pop(L, 1);
+    req.scene.skip_depth = lua_getfield(L, 2, "read_depth") == LUA_TBOOLEAN && !lua_toboolean(L, -1);
+    lua_pop(L, 1);
     int on_frame = lua_getfield(L, 2, "on_frame");
     lua_pop(L, 1);
     if (on_frame == LUA_TFUNCTION) {

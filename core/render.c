@@ -61,11 +61,15 @@ void render_request_default(RenderRequest *r)
   memset(r, 0, sizeof *r);
   scene_options_default(&r->scene);
   r->frames = 1;
+  r->hand_last = -1;
 }
 
 static Frame *capture(Scene *s, ScriptError *err)
 {
-  Frame *f = frame_alloc(s->spec.width, s->spec.height, s->bind.depth_bits > 0, s->bind.stencil_bits > 0);
+  /* Depth is left out where the caller reads none (the grader without a
+   * depth test): a 4-byte-a-pixel read back and a buffer saved a frame. */
+  Frame *f = frame_alloc(s->spec.width, s->spec.height, s->bind.depth_bits > 0 && !s->opt.skip_depth,
+                         s->bind.stencil_bits > 0);
   if (!f) {
     script_error_set(err, "gl", s->path, 0, "out of memory reading back a %dx%d frame", s->spec.width, s->spec.height);
     return NULL;
@@ -228,7 +232,10 @@ int render_run(const RenderRequest *req, RenderResult *result)
       surface_present(s->surface);
       result->frame_ms[result->nframe_ms++] = (monotonic_seconds() - frame_start) * 1000.0;
     }
-    if (ok && req->on_frame && i % every == 0) ok = hand_over(req, s, i / every) == 0;
+    int handed = i / every;
+    if (ok && req->on_frame && i % every == 0 && handed >= req->hand_first &&
+        (req->hand_last < 0 || handed <= req->hand_last))
+      ok = hand_over(req, s, handed) == 0;
     if (ok && i < frames - 1) ok = scene_idle(s, now) == 0;
   }
   result->camera = s->script_asked_camera ? RENDER_CAMERA_SCRIPT : s->camera_on ? RENDER_CAMERA_OPTIONS : RENDER_CAMERA_NONE;

@@ -40,6 +40,9 @@ typedef struct {
    * back and handed to on_frame, which owns the frame it gets. It returns 0,
    * or -1 with a sentence in err, which stops the render (error kind "output"). */
   int every;
+  /* Of those, only the ones numbered hand_first..hand_last (the index
+   * on_frame gets) are read back and handed over; hand_last < 0: no end. */
+  int hand_first, hand_last;
   /* Clicks, in order, after the frame before the last (its idle included)
    * and before the last frame's timers and display(): the last frame shows
    * what they did, as the window's next frame does after a click. */

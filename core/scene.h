@@ -44,6 +44,7 @@ typedef struct {
   int ndraw_only;
   unsigned char draw_force[DRAW_FORCE_N];
   int reuse_context;           /* may render in a kept context, reset to defaults */
+  int skip_depth;              /* frames read back without their depth buffer */
   WarnFn warn; void *warn_ud;
   PrintFn print; void *print_ud;
   /* Called just before the surface is made (at glutCreateWindow, or when

@@ -305,13 +305,18 @@ function M.main(args)
     return sp
   end
   spec = sized(spec)
+  -- Frames are read back without depth unless a test compares it.
+  render.read_depth = false
+  for _, t in ipairs(spec.tests) do
+    if t.kind == "depth" then render.read_depth = true end
+  end
   local placed, unplaced = place_views(spec, info)
   -- Without a spec, a reference that picks with the mouse is clicked too:
   -- on its draws, from the first view, and once beside them all.
   if default and placed and info.mouse_callback then
     local first = placed[1]
     local o = run.view_options(render, first, spec)
-    o.trace, o.frames, o.path = true, 1, nil
+    o.trace, o.frames, o.path, o.read_depth = true, 1, nil, true  -- the clicks are placed by depth
     local frame = gs.render(opts.reference, o)
     if frame then
       local points, nothing = views.click_points(frame, frame:trace())
@@ -509,7 +514,7 @@ function M.main(args)
     return res
   end
   local function grade_batches(batches, alone)
-    local retry = {}
+    local retry, taken, handled = {}, {}, {}
     gs.parallel(#batches, math.min(jobs, math.max(#batches, 1)), function(b)
       for _, job in ipairs(batches[b]) do
         local done, res = xpcall(run.grade, debug.traceback, job, ctx)
@@ -520,12 +525,26 @@ function M.main(args)
         collectgarbage()
       end
       return "done"
-    end, {timeout = timeout, on_done = function(b, answer)
+    end, {timeout = timeout, on_progress = function(b, beats)
+      -- Each beat is one more submission of batch b answered: its result
+      -- is written out now, while the worker grades the next.
+      for k = (taken[b] or 0) + 1, math.min(beats, #batches[b]) do
+        local job = batches[b][k]
+        local res = take_partial(job)
+        if res then
+          finish(job, res)
+          handled[job] = true
+        end
+      end
+      taken[b] = math.max(taken[b] or 0, math.min(beats, #batches[b]))
+    end, on_done = function(b, answer)
       local unsaved = answer.ok and answer.value:sub(1, #UNSAVED) == UNSAVED and answer.value:sub(#UNSAVED + 1)
       if unsaved then io.stderr:write("glsandbox grade: ", unsaved, "\n") end
       for _, job in ipairs(batches[b]) do
-        local res = take_partial(job)
-        if res then
+        local res = not handled[job] and take_partial(job)
+        if handled[job] then
+          -- answered as it went
+        elseif res then
           finish(job, res)
         elseif unsaved then
           broken[job.index] = true

@@ -280,10 +280,11 @@ function M.render_views(script, views, render, spec, lines, info)
     local o = M.view_options(render, last, spec)
     o.frames, o.path = n + 1, {order[1].path[1]}
     for k = 1, n - 1 do o.path[k + 1] = {eye = order[k].eye, target = order[k].target or {0, 0, 0}} end
+    -- The frames of the views before the last; the first (the view the
+    -- orbit comes from) and the last (the render's own) are not read back.
     local got = {}
-    o.on_frame = function(frame, index)
-      if index >= 1 and index < n then got[order[index].name] = frame else frame:free() end
-    end
+    o.handed = {1, n - 1}
+    o.on_frame = function(frame, index) got[order[index].name] = frame end
     local f, e, extras = gs.render(script, o)
     take(extras)
     if not f then return frames, records, warnings, extras and extras.output or "", e end
