@@ -161,6 +161,15 @@ static void log_selection(lua_State *L, const HitBuffer *b, GLint hits, lua_Inte
   memcpy(sel->viewport, log->viewport, sizeof sel->viewport);
 }
 
+/* Entering GL_SELECT (again): the next draw's projection is the new
+ * selection's; in any other mode no draw is. After the log took the last. */
+static void await_first_draw(lua_State *L, GLenum mode)
+{
+  SelectionLog *log = &bind_state(L)->selections;
+  log->awaiting_draw = mode == GL_SELECT;
+  log->drew = 0;
+}
+
 static int l_glRenderMode(lua_State *L)
 {
   CALL("glRenderMode", 1);
@@ -174,15 +183,11 @@ static int l_glRenderMode(lua_State *L)
   GLint leaving = render_mode();
   GLint r = glRenderMode(mode);
   gl_check(L, "glRenderMode");
-  if (mode == GL_SELECT && leaving != GL_SELECT) {
-    SelectionLog *log = &bind_state(L)->selections;
-    log->awaiting_draw = 1;
-    log->drew = 0;
-  }
   lua_pushinteger(L, r);
   HitBuffer *b = leaving == GL_SELECT ? registered(L, 0) : leaving == GL_FEEDBACK ? registered(L, 1) : NULL;
   if (!b) {
     lua_newtable(L);
+    await_first_draw(L, mode);
     return 2;
   }
   lua_Integer n = r < 0 ? b->size : leaving == GL_SELECT ? hit_words(b, r) : (r < b->size ? r : b->size);
@@ -197,6 +202,7 @@ static int l_glRenderMode(lua_State *L)
     bind_warn(L, 0, "glRenderMode: the %s buffer overflowed, so GL returned -1 and the values are only those "
               "that fitted in its %d; ask %s for more", leaving == GL_SELECT ? "selection" : "feedback", (int)b->size,
               leaving == GL_SELECT ? "glSelectBuffer" : "glFeedbackBuffer");
+  await_first_draw(L, mode);
   return 2;
 }
 

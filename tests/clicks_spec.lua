@@ -117,6 +117,36 @@ describe("extras.selections", function()
     assert.are.equal("2\n1\n1\n", extras.output)
   end)
 
+  it("give each selection the projection of its own first draw, GL_SELECT entered again or not", function()
+    local f, err, extras = render([[
+glutMouseFunc(function(button, state)
+  if state ~= GLUT_DOWN then return end
+  glSelectBuffer(16)
+  glRenderMode(GL_SELECT)
+  glMatrixMode(GL_PROJECTION)
+  glLoadIdentity()
+  glScalef(2, 2, 1)
+  glRectf(-0.1, -0.1, 0.1, 0.1)
+  glRenderMode(GL_SELECT)             -- again: the records so far, and a new selection
+  glLoadIdentity()
+  glScalef(3, 3, 1)
+  glRectf(-0.1, -0.1, 0.1, 0.1)
+  glRenderMode(GL_FEEDBACK)
+  glRenderMode(GL_SELECT)             -- no draw in this one
+  glRenderMode(GL_RENDER)
+  glLoadIdentity()
+end)
+function init() glFeedbackBuffer(16, GL_2D) end
+function display() end
+]], {clicks = {{x = 1, y = 1}}})
+    assert(f, tostring(err))
+    local s = extras.selections
+    assert.are.equal(3, #s)
+    assert.are.equal(2, s[1].projection[1])
+    assert.are.equal(3, s[2].projection[1])
+    assert.is_nil(s[3].projection)
+  end)
+
   it("keep an overflow's -1 and what fitted, and count the picks past the first 16", function()
     local _, _, extras = render("SIZE = 5\n" .. PICK, {clicks = {{x = 16, y = 10}}})
     local s = extras.selections[1]
