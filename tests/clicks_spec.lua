@@ -5,6 +5,13 @@
 -- to judge a pick by its hit records.
 
 local gs = require "glsandbox"
+local here = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "tests"
+package.path = here .. "/?.lua;" .. package.path
+local temp = require "helpers.temp"
+local EXE = here .. "/../build/glsandbox"
+local PICKING = here .. "/../examples/picking/solution.lua"
+
+local function q(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
 
 local function render(source, opts)
   opts = opts or {}
@@ -159,5 +166,39 @@ function display() end
       {clicks = clicks})
     assert.are.equal(16, #more.selections)
     assert.are.equal(3, more.selections_dropped)
+  end)
+end)
+
+describe("glsandbox render --click", function()
+  it("renders the frame after the clicks given, in order", function()
+    local png = temp.path("picked.png")
+    local log = temp.path("log.txt")
+    local ok = os.execute(("%s render %s --size 128 --click 35,25 --click 5,120 --click 107,23,left -o %s 2>%s")
+      :format(q(EXE), q(PICKING), q(png), q(log)))
+    assert.is_true(ok == true)
+    -- The last click picked the purple tile: it is yellow, top right.
+    local f = assert(gs.load_png(png))
+    local n, box = f:count{color = {255, 230, 26}}
+    assert.is_true(n > 50, n .. " yellow pixels")
+    assert.is_true(box[1] > 90 and box[2] > 90)
+  end)
+
+  it("stops with status 2 and why for a click it can't make", function()
+    local log = temp.path("log.txt")
+    for _, c in ipairs({
+      {"35", "glsandbox --click: expected X,Y or X,Y,BUTTON such as 35,25 or 35,25,right (window pixels, y from " ..
+        "the top), got '35'"},
+      {"3,25,wheel", "glsandbox --click: the button is left, middle or right, not 'wheel'"},
+      {"335,25", PICKING .. ": click 1 at (335, 25) is outside the 128x128 window: a click is in window " ..
+        "coordinates, x in 0..127 and y in 0..127 from the top, as GLUT gives them"},
+    }) do
+      local _, _, code = os.execute(("%s render %s --size 128 --click %s -o %s 2>%s"):format(q(EXE), q(PICKING),
+        q(c[1]), q(temp.path("x.png")), q(log)))
+      assert.are.equal(2, code, c[1])
+      local f = assert(io.open(log, "rb"))
+      local text = f:read("a")
+      f:close()
+      assert.are.equal(c[2] .. "\n", text)
+    end
   end)
 end)

@@ -75,6 +75,23 @@ function M.choice(list)
   end
 end
 
+-- --click X,Y[,BUTTON]: a click at window pixels, y from the top as GLUT
+-- gives it (gs.render's clicks).
+function M.click(text, flag)
+  local x, y, button = tostring(text):match("^(%d+),(%d+),?(%a*)$")
+  if not x then
+    M.usage_error("%s: expected X,Y or X,Y,BUTTON such as 35,25 or 35,25,right (window pixels, y from the top), " ..
+      "got '%s'", flag, text)
+  end
+  if button ~= "" and button ~= "left" and button ~= "middle" and button ~= "right" then
+    M.usage_error("%s: the button is left, middle or right, not '%s'", flag, button)
+  end
+  return {x = math.tointeger(tonumber(x)), y = math.tointeger(tonumber(y)), button = button ~= "" and button or nil}
+end
+
+-- A flag that may be given again: its values are collected in order.
+function M.many(parse) return {many = parse} end
+
 function M.text(text) return text end
 M.flag = true
 
@@ -127,7 +144,12 @@ function M.parse(args, spec, command)
           value = args[i]
           if value == nil then M.usage_error("%s: %s needs a value", command, flag) end
         end
-        opts[key] = parse(value, flag)
+        if type(parse) == "table" then
+          opts[key] = opts[key] or {}
+          opts[key][#opts[key] + 1] = parse.many(value, flag)
+        else
+          opts[key] = parse(value, flag)
+        end
       end
     else
       positional[#positional + 1] = a

@@ -23,6 +23,9 @@ goes to standard error), a FIFO or a device (written through), or a link
                            or, with a sequence's name (below), every K-th
 SEQUENCE
   --time S                 time of the first frame, in seconds
+  --click X,Y[,BUTTON]     a mouse click before the last frame, at window pixels
+                           with y from the top as GLUT gives them (BUTTON left,
+                           middle or right; default left); give it again for more
 BUFFER
   --trace OUT.json         write the per-draw GL state trace ("-": standard output)
   --draws N                draw only the first N draws (what step mode shows)
@@ -44,6 +47,7 @@ M.spec = options.merge(options.scene, {
   ["--every"] = options.int(1, 100000),
   ["--trace"] = options.text,
   ["--draws"] = options.int(0, 1 << 30),
+  ["--click"] = options.many(options.click),
   ["--quiet"] = options.flag,
   ["--help"] = options.flag,
 })
@@ -60,6 +64,7 @@ function M.main(args)
   local ropts = options.render_options(opts)
   ropts.trace = opts.trace ~= nil
   ropts.draws = opts.draws
+  ropts.clicks = opts.click
   ropts.echo = true
   -- Standard output then carries only the PNG or the JSON.
   ropts.echo_to_stderr = opts.output == "-" or opts.trace == "-"
