@@ -31,9 +31,12 @@ M.DEFAULT_TIMEOUT = 10
 -- second instead of letting it page the machine.
 M.DEFAULT_MAX_MEMORY = 64
 -- Submissions per worker: a fork and the first render in a fresh worker
--- cost more than grading one more submission in a warm one.
-local MAX_BATCH = 8
-local BATCHES_PER_WORKER = 4   -- so the last batches still spread over the workers
+-- cost more than grading one more submission in a warm one (each fork of
+-- this process, with the reference's context and frames, costs about as
+-- much CPU as grading three submissions). The timeout stays per submission:
+-- a worker reports progress after each (gs.parallel_progress).
+local MAX_BATCH = 100
+local BATCHES_PER_WORKER = 2   -- so the last batches still spread over the workers
 local PARTIAL = ".grade-answer.json"
 -- The script's text kept for the report's identical-submission groups.
 local MAX_SOURCE = 256 * 1024
@@ -65,7 +68,10 @@ by e-mail or uid, with the student's name from the metadata.
                            a stencil compare worth a point, and hints from the
                            state trace; each view is graded on its second
                            frame, the first drawn from the view before it in
-                           the same context, so buffers left uncleared show
+                           the same context, so buffers left uncleared show;
+                           a reference with a mouse callback is also graded
+                           after a click on each of its first four objects
+                           on screen and after one beside them all
   --out DIR                DIR/<name>/results.json and its pictures, and
                            DIR/summary.csv (path in the class folder, name,
                            student, e-mail, score, status, one column per test
@@ -206,9 +212,12 @@ local function write_result(out_dir, res, format)
   local ok, err = files.make_dirs(dir)
   if not ok then return nil, err end
   -- The student's answer first: on a full disk it is the one that matters.
-  ok, err = report.write_json(dir .. "/results.json", formats[format](res))
+  -- In glsandbox's own format the two are the same text: encoded once.
+  local rich = report.encode(formats.json(res)) .. "\n"
+  ok, err = report.write_file(dir .. "/results.json", format == "json" and rich or
+    report.encode(formats[format](res)) .. "\n")
   if not ok then return nil, err end
-  return report.write_json(dir .. "/" .. class_report.RESULT, formats.json(res))
+  return report.write_file(dir .. "/" .. class_report.RESULT, rich)
 end
 
 local function shorten(s, n)
@@ -283,13 +292,37 @@ function M.main(args)
     report.script_error(rerr)
     return usage_exit("the reference %s fails, so nothing can be graded against it", opts.reference)
   end
-  if not spec then spec = specs.default(info.stencil_bits > 0, info.own_view) end
-  if opts.size then
-    for _, v in ipairs(spec.views) do
-      if not v.size_set then v.size = opts.size end
+  local default = not spec
+  if default then spec = specs.default(info.stencil_bits > 0, info.own_view) end
+  local function sized(sp)
+    if opts.size then
+      for _, v in ipairs(sp.views) do
+        if not v.size_set then
+          if v.clicks then v.clicks = specs.scale_clicks(v.clicks, v.size, opts.size) end
+          v.size = opts.size
+        end
+      end
+    end
+    return sp
+  end
+  spec = sized(spec)
+  local placed, unplaced = place_views(spec, info)
+  -- Without a spec, a reference that picks with the mouse is clicked too:
+  -- on its draws, from the first view, and once beside them all.
+  if default and placed and info.mouse_callback then
+    local first = placed[1]
+    local o = run.view_options(render, first, spec)
+    o.trace, o.frames, o.path = true, 1, nil
+    local frame = gs.render(opts.reference, o)
+    if frame then
+      local points, nothing = views.click_points(frame, frame:trace())
+      if #points > 0 then
+        spec = sized(specs.default(info.stencil_bits > 0, info.own_view, {from = first, size = first.size,
+          points = points, nothing = nothing}))
+        placed, unplaced = place_views(spec, info)
+      end
     end
   end
-  local placed, unplaced = place_views(spec, info)
   if not placed then
     report.warnings(info.warnings)
     return usage_exit("%s: the view '%s' is placed by elevation and azimuth around the scene, which moves the "
@@ -307,23 +340,22 @@ function M.main(args)
     f:close()
     return text
   end)())
+  local ref_views = {}
   for _, v in ipairs(placed) do
-    local o = {}
-    for k, x in pairs(render) do o[k] = x end
-    o.size, o.eye, o.target, o.time, o.frames, o.path = v.size, v.eye, v.target, v.time, v.frames, v.path
-    o.trace = v.name == spec.trace_view
-    local frame, e = gs.render(opts.reference, o)
+    local o = run.view_options(render, v, spec)
+    local frame, e, extras = gs.render(opts.reference, o)
     if not frame then
       report.script_error(e)
       return usage_exit("the reference %s fails from the view '%s'", opts.reference, v.name)
     end
     ref_frames[v.name] = frame
-    if o.trace then
-      local raw = frame:trace()
-      ref_trace = T.wrap(raw, v, ref_lines)
-      views.check_camera(info, raw, opts.reference)
+    ref_views[v.name] = run.view_record(v, frame, extras, o.trace and ref_lines)
+    if v.name == spec.trace_view then
+      ref_trace = ref_views[v.name].trace
+      views.check_camera(info, frame:trace(), opts.reference)
     end
   end
+  ref_trace.views = ref_views
   for _, t in ipairs(spec.tests) do
     if t.within and ref_frames[t.view].stencil_bits == 0 then
       return usage_exit("%s: the test '%s' compares within = '%s', the reference's stencil marks, but the reference " ..
@@ -485,6 +517,7 @@ function M.main(args)
         local text = report.encode(done and res or {internal_error = tostring(res)})
         local written, werr = report.write_file(partial_path(job), text)
         if not written then return UNSAVED .. werr end
+        gs.parallel_progress()
         collectgarbage()
       end
       return "done"
@@ -536,7 +569,9 @@ function M.main(args)
   report.write_json(out_dir .. "/" .. RUN_INFO, {title = spec.title or "Class report"})
   -- The class report is the instructor's: a failure to write it is told
   -- and counted, after the students' results.
-  local reported, rerr = class_report.write(out_dir, spec.title)
+  local graded = {}
+  for _, res in pairs(results) do graded[res.name] = res end
+  local reported, rerr = class_report.write(out_dir, spec.title, graded)
   if not reported then io.stderr:write("glsandbox grade: ", rerr, "\n") end
   if kept + replaced > 0 then
     io.write(("merged into the earlier %s/summary.csv: %d regraded (their rows replaced), %d new, %d kept as they " ..
