@@ -31,9 +31,12 @@ M.DEFAULT_TIMEOUT = 10
 -- second instead of letting it page the machine.
 M.DEFAULT_MAX_MEMORY = 64
 -- Submissions per worker: a fork and the first render in a fresh worker
--- cost more than grading one more submission in a warm one.
-local MAX_BATCH = 8
-local BATCHES_PER_WORKER = 4   -- so the last batches still spread over the workers
+-- cost more than grading one more submission in a warm one (each fork of
+-- this process, with the reference's context and frames, costs about as
+-- much CPU as grading three submissions). The timeout stays per submission:
+-- a worker reports progress after each (gs.parallel_progress).
+local MAX_BATCH = 100
+local BATCHES_PER_WORKER = 2   -- so the last batches still spread over the workers
 local PARTIAL = ".grade-answer.json"
 -- The script's text kept for the report's identical-submission groups.
 local MAX_SOURCE = 256 * 1024
@@ -209,9 +212,12 @@ local function write_result(out_dir, res, format)
   local ok, err = files.make_dirs(dir)
   if not ok then return nil, err end
   -- The student's answer first: on a full disk it is the one that matters.
-  ok, err = report.write_json(dir .. "/results.json", formats[format](res))
+  -- In glsandbox's own format the two are the same text: encoded once.
+  local rich = report.encode(formats.json(res)) .. "\n"
+  ok, err = report.write_file(dir .. "/results.json", format == "json" and rich or
+    report.encode(formats[format](res)) .. "\n")
   if not ok then return nil, err end
-  return report.write_json(dir .. "/" .. class_report.RESULT, formats.json(res))
+  return report.write_file(dir .. "/" .. class_report.RESULT, rich)
 end
 
 local function shorten(s, n)
@@ -511,6 +517,7 @@ function M.main(args)
         local text = report.encode(done and res or {internal_error = tostring(res)})
         local written, werr = report.write_file(partial_path(job), text)
         if not written then return UNSAVED .. werr end
+        gs.parallel_progress()
         collectgarbage()
       end
       return "done"
@@ -562,7 +569,9 @@ function M.main(args)
   report.write_json(out_dir .. "/" .. RUN_INFO, {title = spec.title or "Class report"})
   -- The class report is the instructor's: a failure to write it is told
   -- and counted, after the students' results.
-  local reported, rerr = class_report.write(out_dir, spec.title)
+  local graded = {}
+  for _, res in pairs(results) do graded[res.name] = res end
+  local reported, rerr = class_report.write(out_dir, spec.title, graded)
   if not reported then io.stderr:write("glsandbox grade: ", rerr, "\n") end
   if kept + replaced > 0 then
     io.write(("merged into the earlier %s/summary.csv: %d regraded (their rows replaced), %d new, %d kept as they " ..
