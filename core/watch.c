@@ -372,6 +372,10 @@ int watcher_next(Watcher *w, int timeout_ms, WatchEvent *ev)
     int slice = left <= 0 ? 0 : left > 3600 ? 3600000 : (int)(left * 1000) + 1;
     int polled = any_polled(w);
     if (polled && slice > WATCH_POLL_MS) slice = WATCH_POLL_MS;
+    /* Polling, the first look is taken before any sleep: a save made while
+     * the caller was busy (rendering the last one) is seen now, not a poll
+     * later. */
+    if (polled && first) slice = 0;
     int activity = wait_fds(w, slice) && drain_events(w);
     if (polled) activity |= poll_files(w);
     /* Wait out the save: each further event restarts the wait, which is
