@@ -163,13 +163,25 @@ function M.merged(sel, want, tolerance)
   return a ~= nil and c ~= nil and math.abs(a - c) <= tol and math.abs(b - d) <= tol
 end
 
--- The index, in sel.records, of the record each way of choosing takes.
+-- The index of the record for which better(record, best so far) held
+-- last, or nil for no record.
+local function best_by(better)
+  return function(recs)
+    local best
+    for i, r in ipairs(recs) do
+      if not best or better(r, recs[best]) then best = i end
+    end
+    return best
+  end
+end
+
+-- The index, in a list of records, of the record each way of choosing takes.
 M.CHOICES = {
-  nearest = function(recs) local best for i, r in ipairs(recs) do if not best or r.zmin < recs[best].zmin then best = i end end return best end,
+  nearest = best_by(function(a, b) return a.zmin < b.zmin end),
   first = function(recs) return #recs > 0 and 1 or nil end,
   last = function(recs) return #recs > 0 and #recs or nil end,
-  zmax = function(recs) local best for i, r in ipairs(recs) do if not best or r.zmax < recs[best].zmax then best = i end end return best end,
-  farthest = function(recs) local best for i, r in ipairs(recs) do if not best or r.zmin > recs[best].zmin then best = i end end return best end,
+  zmax = best_by(function(a, b) return a.zmax < b.zmax end),
+  farthest = best_by(function(a, b) return a.zmin > b.zmin end),
 }
 
 -- The draws of a trace in the highlight colour ({r, g, b}, 0..1).

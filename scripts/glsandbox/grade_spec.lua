@@ -136,29 +136,27 @@ local function lines_of(path)
   return spec_lines[path]
 end
 
--- The line of click k of the view called name: the k-th "x =" from the
--- view's clicks field on (the view found by its name), or the clicks line.
+-- The line of click k of the view called name: the view is found by its
+-- name = "...", its clicks field after it, and the click as the k-th "x ="
+-- from there, before the next view's name; else the clicks line. A spec
+-- that builds its clicks elsewhere gets the clicks line, or no line.
 local function click_line(path, name, k)
   local lines = lines_of(path)
   local quoted = "name%s*=%s*[\"']" .. tostring(name):gsub("%p", "%%%0") .. "[\"']"
-  local from
+  local from, clicks = nil, nil
   for i, line in ipairs(lines) do
-    if line:match(quoted) then from = i break end
-  end
-  local clicks
-  for i = from or 1, #lines do
-    if lines[i]:match("clicks%s*=") then clicks = i break end
+    if not from and line:match(quoted) then from = i end
+    if from and line:match("clicks%s*=") then clicks = i break end
   end
   if not clicks then return nil end
   local seen = 0
   for i = clicks, #lines do
     local text = i == clicks and lines[i]:match("clicks%s*=(.*)$") or lines[i]
-    for _ in text:gmatch("[%s{,]x%s*=") do
+    if i > clicks and text:match("name%s*=") then break end
+    for _ in (" " .. text):gmatch("[%s{,]x%s*=") do
       seen = seen + 1
       if seen == k then return i end
     end
-    if i > clicks and lines[i]:match("^%s*[%w_]+%s*=") and not lines[i]:match("^%s*[xy]%s*=") and
-       not lines[i]:match("^%s*button%s*=") then break end
   end
   return clicks
 end
