@@ -497,7 +497,7 @@ end
 -- only while there is time left before this.
 local DEADLINE = started + 270
 local grade = grading.run({glsandbox = GLSANDBOX, proc_stat = PROC_STAT, tmp = TMP, runs = RUNS, say = say,
-                           clock = gs.clock, deadline = DEADLINE, profile = profile})
+                           clock = gs.clock, deadline = DEADLINE, profile = profile, cores = tonumber(M.cores) or 1})
 
 -- }======
 
@@ -583,8 +583,13 @@ else
                                reload.available and ("bench/reload.lua failed: " .. tostring(reload.error)) or "not measured: bench/reload.lua does not exist yet"}
 end
 if grade.headline_s then
-  goal_rows[#goal_rows + 1] = {"grading 300 submissions × 4 views at 256²", "≤ 10 s", grade.headline_s, 10, "le",
-                               ("%s s"):format(fmt(grade.headline, 2))}
+  local exact = grade.accuracy and grade.accuracy.exact
+  local beside = ("%s s; %s× the C twin's floor split over %s cores; %s"):format(fmt(grade.headline, 2),
+    grade.floor_ratio and fmt(grade.floor_ratio, 2) or "?", M.cores,
+    exact and "the corpus graded exactly" or "NOT graded exactly")
+  goal_rows[#goal_rows + 1] = {"grading 300 submissions × 4 views at 256²", "≤ 10 s", grade.headline_s, 10, "le", beside}
+  goal_rows[#goal_rows + 1] = {"grading 300 submissions × 4 views at 256², near the floor", "≤ 2.0 s", grade.headline_s,
+                               2.0, "le", beside}
 else
   goal_rows[#goal_rows + 1] = {"grading 300 submissions × 4 views at 256²", "≤ 10 s", nil, 10, "le",
                                "not measured: " .. grade.why}

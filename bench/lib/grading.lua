@@ -192,15 +192,34 @@ function M.run(ctx)
     write(dst, texts[k])
     class[i] = dst
   end
-  local head_walls, head_acc = {}, nil
+  -- Beside each headline run, in the same round, the floor: the C twin of
+  -- the lab rendering the same 1,200 views (300 × grade's four default
+  -- views) in one warm context, each frame's colour, depth and stencil read
+  -- back (build/bench/reflection --grading), as the sum of its frame times
+  -- on one core and that split evenly over the cores.
+  local head_walls, head_acc, floor_one, ratios = {}, nil, {}, {}
+  local views_n = M.HEADLINE.submissions * 4
   for run = 1, ctx.runs do
     local g = grade(ctx, class, dir .. "/out_class", {"--size", M.HEADLINE.size .. "x" .. M.HEADLINE.size})
     head_walls[run] = g.wall / 1000
     if run == 1 then head_acc = accuracy(class, g.results) end
-    ctx.say("grade 300 × 4 views at 256²: run %d, %.2f s", run, g.wall / 1000)
+    local floor_ok, frames = pcall(function()
+      return measure.parse_frames(measure.run(measure.line({LP_NUM_THREADS = "0"}, {"build/bench/reflection", "--size",
+        tostring(M.HEADLINE.size), "--frames", tostring(views_n), "--grading"})))
+    end)
+    if floor_ok then
+      local sum = 0
+      for _, ms in ipairs(frames) do sum = sum + ms end
+      floor_one[run] = sum / 1000
+      ratios[run] = head_walls[run] / (floor_one[run] / ctx.cores)
+    end
+    ctx.say("grade 300 × 4 views at 256²: run %d, %.2f s; the floor %s", run, g.wall / 1000,
+      floor_one[run] and ("%.2f s on one core"):format(floor_one[run]) or "not measured")
     if ctx.deadline and ctx.clock() + g.wall / 1000 > ctx.deadline then break end
   end
   local headline = measure.summary(head_walls)
+  local floor = #floor_one > 0 and measure.summary(floor_one) or nil
+  local ratio = #ratios > 0 and measure.summary(ratios) or nil
   local profile = ctx.profile and ctx.profile(nil, {ctx.glsandbox, "grade", "--reference", "examples/reflection/solution.lua",
     "--out", dir .. "/out_profile", "--quiet", "--size", "256x256", table.unpack(normal)})
 
@@ -262,6 +281,17 @@ function M.run(ctx)
     headline.n < ctx.runs and (" (fewer than %d: more would pass make bench's five minutes)"):format(ctx.runs) or "",
     pct(head_acc.ok, head_acc.ok_n), pct(head_acc.caught, head_acc.bug_n))
   w("")
+  if floor then
+    w("The floor beside it, in the same rounds: the lab's C twin rendering the same %d views in one warm context", views_n)
+    w("and reading each frame's colour, depth and stencil back (`build/bench/reflection --grading`): **%s s** on one",
+      measure.fmt(floor, 2))
+    w("core, %.2f s split over the %d cores. Grading takes **%s×** the split floor (the median of the per-round", floor.median / ctx.cores,
+      ctx.cores, measure.fmt(ratio, 2))
+    w("ratios). Above the floor, grading starts the script and its Lua state once a submission, draws the frame")
+    w("each view comes from (n + 1 frames for n views), traces one view's draws for the hints, compares, writes a")
+    w("picture for each failing test and the results, and forks a worker for each batch of up to 100 submissions.")
+    w("")
+  end
   if profile then
     w("Where grading's time goes: `perf record` of grading the %d ok_* and bug_* files at 256² × 4 views (the", #normal)
     w("parent and its forked workers), share of samples by library, and the largest symbols:")
@@ -274,7 +304,8 @@ function M.run(ctx)
         s and s.name or "", s and ("%.1f %%"):format(s.share) or "")
     end
   end
-  return {lines = L, headline = headline, headline_s = headline.median, cheapest = cheapest, grid = grid, profile = profile,
+  return {lines = L, headline = headline, headline_s = headline.median, floor = floor, floor_ratio = ratio,
+          accuracy = head_acc, cheapest = cheapest, grid = grid, profile = profile,
           class_dir = hdir, normal = normal}
 end
 
