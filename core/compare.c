@@ -74,11 +74,44 @@ static void grey_of(const Frame *a, Frame *diff, size_t i)
   p[3] = 255;
 }
 
-CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOptions *o, Frame *diff_out)
+/* A diff starts white: the pixels outside the region are left out too. */
+static Frame *new_diff(int width, int height)
+{
+  Frame *d = frame_alloc(width, height, 0, 0);
+  if (d) memset(d->rgba, 255, (size_t)width * (size_t)height * 4);
+  return d;
+}
+
+static int left_out(const CompareOptions *o, size_t m)
+{
+  return o->mask && (o->mask->stencil[m] != 0) != o->mask_nonzero;
+}
+
+/* The diff of the pixels before (x, y) in the region, all of them matches
+ * or left out: what a diff made only at the first pixel that isn't a
+ * match must show for them. */
+static void paint_before(const Frame *a, Frame *diff, const CompareOptions *o, int x0, int x1, int y0, int x, int y)
+{
+  for (int yy = y0; yy <= y; yy++)
+    for (int xx = x0; xx <= (yy == y ? x - 1 : x1); xx++) {
+      size_t m = (size_t)yy * (size_t)a->width + (size_t)xx;
+      if (left_out(o, m)) memset(diff->rgba + m * 4, 255, 4);
+      else grey_of(a, diff, m);
+    }
+}
+
+static int pixels_equal(const Cmp *c, size_t i)
+{
+  if (c->use_stencil) return c->a->stencil[i] == c->b->stencil[i];
+  return memcmp(c->a->rgba + i * 4, c->b->rgba + i * 4, 4) == 0;
+}
+
+CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOptions *o, Frame **diff_io, int lazy)
 {
   CompareResult r;
   memset(&r, 0, sizeof r);
   Cmp c = {a, b, o->threshold, o->slack, o->stencil_mask, o->ignore_alpha ? 3 : 4, o->use_stencil};
+  Frame *diff = diff_io ? *diff_io : NULL;
   r.box[0] = a->width;
   r.box[1] = a->height;
   r.box[2] = r.box[3] = -1;
@@ -92,17 +125,21 @@ CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOption
      * its count (and the diff's grey) is left to do. */
     if (!o->mask && x0 <= x1 && rows_equal(&c, y, x0, x1)) {
       r.compared += x1 - x0 + 1;
-      if (diff_out)
-        for (int x = x0; x <= x1; x++) grey_of(a, diff_out, (size_t)y * (size_t)a->width + (size_t)x);
+      if (diff)
+        for (int x = x0; x <= x1; x++) grey_of(a, diff, (size_t)y * (size_t)a->width + (size_t)x);
       continue;
     }
     for (int x = x0; x <= x1; x++) {
-      if (o->mask) {
-        size_t m = (size_t)y * (size_t)a->width + (size_t)x;
-        if ((o->mask->stencil[m] != 0) != o->mask_nonzero) {
-          if (diff_out) memset(diff_out->rgba + m * 4, 255, 4);  /* left out: white */
-          continue;
-        }
+      size_t i = (size_t)y * (size_t)a->width + (size_t)x;
+      if (left_out(o, i)) {
+        if (diff) memset(diff->rgba + i * 4, 255, 4);  /* left out: white */
+        continue;
+      }
+      r.compared++;
+      /* Equal bytes: a match with no difference, whatever the options. */
+      if (pixels_equal(&c, i)) {
+        if (diff) grey_of(a, diff, i);
+        continue;
       }
       int d1 = 0, d2 = 0;
       int k1 = classify(&c, a, b, x, y, &d1);
@@ -112,8 +149,6 @@ CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOption
       int k = k1 > k2 ? k1 : k2;
       int d = d1 > d2 ? d1 : d2;
       if (d > r.max_diff) r.max_diff = d;
-      r.compared++;
-      size_t i = (size_t)y * (size_t)a->width + (size_t)x;
       if (k == 1) r.slack_saved++;
       if (k == 2) {
         r.mismatched++;
@@ -122,17 +157,24 @@ CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOption
         if (x > r.box[2]) r.box[2] = x;
         if (y > r.box[3]) r.box[3] = y;
       }
-      if (diff_out) {
-        unsigned char *p = diff_out->rgba + i * 4;
+      /* A lazy diff is made at the first pixel that is not a plain match. */
+      if (!diff && lazy && k != 0 && !r.out_of_memory) {
+        diff = new_diff(a->width, a->height);
+        if (diff) paint_before(a, diff, o, x0, x1, y0, x, y);
+        else r.out_of_memory = 1;
+      }
+      if (diff) {
+        unsigned char *p = diff->rgba + i * 4;
         if (k == 2) { p[0] = 255; p[1] = 0; p[2] = 0; }
         else if (k == 1) { p[0] = 255; p[1] = 220; p[2] = 0; }
-        else grey_of(a, diff_out, i);
+        else grey_of(a, diff, i);
         p[3] = 255;
       }
     }
   }
   r.fraction = r.compared ? (double)r.mismatched / (double)r.compared : 0;
   r.passed = r.fraction <= o->allowed;
+  if (diff_io) *diff_io = diff;
   return r;
 }
 
@@ -222,14 +264,18 @@ int l_compare(lua_State *L)
   if (o.use_stencil && (!a->stencil || !b->stencil))
     return luaL_error(L, "compare: buffer 'stencil' needs both frames to have a stencil buffer (GLUT_STENCIL)");
   /* diff = "failed": a passing compare (most of them, in grading) neither
-   * allocates nor paints a diff; a failing one is run again to paint it. */
-  CompareResult r;
+   * allocates nor paints a diff; a failing one makes it at its first pixel
+   * that is not a plain match. */
   Frame *diff = NULL;
-  if (diff_when_failed) r = compare_frames(a, b, &o, NULL);
-  if (!diff_when_failed || !r.passed) {
-    diff = frame_alloc(a->width, a->height, 0, 0);
+  if (!diff_when_failed) {
+    diff = new_diff(a->width, a->height);
     if (!diff) return luaL_error(L, "compare: out of memory");
-    r = compare_frames(a, b, &o, diff);
+  }
+  CompareResult r = compare_frames(a, b, &o, &diff, diff_when_failed);
+  if (r.out_of_memory && !r.passed) return luaL_error(L, "compare: out of memory");
+  if (diff && diff_when_failed && r.passed) {
+    frame_free(diff);
+    diff = NULL;
   }
   lua_createtable(L, 0, 8);
   lua_pushboolean(L, r.passed);

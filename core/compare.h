@@ -21,11 +21,15 @@ typedef struct {
   int box[4];
   double fraction;
   int passed;
+  int out_of_memory;  /* a lazy diff could not be made */
 } CompareResult;
 
 void compare_options_default(CompareOptions *o);
-/* diff_out, if not NULL, is a frame of a's size: red fails, yellow slack. */
-CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOptions *o, Frame *diff_out);
+/* *diff_io, if diff_io and it are not NULL, is a frame of a's size painted
+ * with the diff: red fails, yellow slack. With lazy and *diff_io NULL, the
+ * diff is made at the first pixel that is not a plain match and left in
+ * *diff_io (NULL when every pixel matched). */
+CompareResult compare_frames(const Frame *a, const Frame *b, const CompareOptions *o, Frame **diff_io, int lazy);
 int l_compare(lua_State *L);
 int l_triptych(lua_State *L);
 
