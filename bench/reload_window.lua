@@ -151,8 +151,9 @@ function M.run(opts)
       end
     end
   end)
-  if wpid then os.execute("kill " .. wpid .. " 2>/dev/null") end
-  if xpid then os.execute("kill " .. xpid .. " 2>/dev/null") end
+  -- kill's complaints (a process already gone) go to the run's own folder.
+  if wpid then os.execute("kill " .. wpid .. " 2>>" .. q(dir .. "/kill.err")) end
+  if xpid then os.execute("kill " .. xpid .. " 2>>" .. q(dir .. "/kill.err")) end
   pcall(temp.remove_tree, dir)  -- what is left goes when the run ends
   if not ok then error(err, 0) end
   return results

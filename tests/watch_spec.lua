@@ -53,19 +53,21 @@ end
 
 local function assert_corner(png, want) W.assert_corner(png, want, TOLERANCE) end
 
+package.path = here .. "?.lua;" .. package.path
+local temp = require "helpers.temp"
+
 describe("glsandbox watch", function()
   local dir, script, png
 
   before_each(function()
-    dir = shell_output("mktemp -d /tmp/glsandbox-watch.XXXXXX"):gsub("\n$", "")
-    assert(dir:match("^/tmp/glsandbox%-watch%."), "mktemp failed")
+    dir = temp.dir()
     script = dir .. "/lab.lua"
     png = dir .. "/lab.png"
     saves.write(script, scene(1, 1, 1))
   end)
 
   after_each(function()
-    os.execute("rm -rf " .. W.quote(dir))
+    temp.remove_tree(dir)
   end)
 
   -- A watch on the lab, stopped when the test ends however it ends.
@@ -348,8 +350,6 @@ end)
 -- took as loaded was the last text written.
 for _, mode in ipairs({"inotify", "polling"}) do
 describe("gs.watch (" .. mode .. ")", function()
-  package.path = here .. "?.lua;" .. package.path
-  local temp = require "helpers.temp"
   local path, w
 
   before_each(function()

@@ -69,12 +69,15 @@ function M.start(opts)
   self.log_path = ("%s/%s.log"):format(opts.dir, name)
   self.pid_path = ("%s/%s.pid"):format(opts.dir, name)
   self.status_path = ("%s/%s.status"):format(opts.dir, name)
+  -- What the shell and kill say goes here, in the caller's folder, never to
+  -- a path it doesn't own.
+  self.shell_path = ("%s/%s.shell"):format(opts.dir, name)
   for _, p in ipairs({self.log_path, self.pid_path, self.status_path}) do os.remove(p) end
   local words = {quote(opts.exe), "watch", quote(opts.script), "-o", quote(opts.output)}
   for _, a in ipairs(opts.args or {}) do words[#words + 1] = quote(a) end
   -- The subshell records the watch's pid, then its exit status when it ends.
-  local cmd = ("( %s > %s 2>&1 & echo $! > %s; wait $!; echo $? > %s ) > /dev/null 2>&1 &"):format(
-    table.concat(words, " "), quote(self.log_path), quote(self.pid_path), quote(self.status_path))
+  local cmd = ("( %s > %s 2>&1 & echo $! > %s; wait $!; echo $? > %s ) >> %s 2>&1 &"):format(
+    table.concat(words, " "), quote(self.log_path), quote(self.pid_path), quote(self.status_path), quote(self.shell_path))
   assert(os.execute(cmd), "cannot start the shell for: " .. cmd)
   self.pid = self:wait_for(function()
     local text = read(self.pid_path)
@@ -143,11 +146,11 @@ end
 function M:stop(signal, timeout)
   if not self.pid then return nil end
   if self:status() == nil then
-    os.execute(("kill -%s %s 2> /dev/null"):format(signal or "TERM", self.pid))
+    os.execute(("kill -%s %s 2>> %s"):format(signal or "TERM", self.pid, quote(self.shell_path)))
     local deadline = gs.clock() + (timeout or 5)
     while self:status() == nil and gs.clock() < deadline do system.sleep(M.POLL) end
     if self:status() == nil then
-      os.execute(("kill -KILL %s 2> /dev/null"):format(self.pid))
+      os.execute(("kill -KILL %s 2>> %s"):format(self.pid, quote(self.shell_path)))
       deadline = gs.clock() + 5
       while self:status() == nil and gs.clock() < deadline do system.sleep(M.POLL) end
     end
