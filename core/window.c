@@ -327,7 +327,9 @@ static void on_poll(int value)
   }
   live_run_timers();
   Display *dpy = glXGetCurrentDisplay();
-  int ms = nap_ms(dpy);
+  /* Right after a reload the next look comes without a nap: a save made
+   * while it rendered is seen now, not a poll later. */
+  int ms = changed >= 0 ? 0 : nap_ms(dpy);
   if (ms > 0) nap(dpy, ms);
   glutTimerFunc(WINDOW_POLL_MS, on_poll, 0);
 }
