@@ -9,7 +9,10 @@
  * gs.parallel_progress(), called in a task, restarts its wall-time budget:
  * a task that works through many items (the grader's batch of submissions)
  * calls it after each, so the timeout bounds one item, not the batch, and a
- * batch can be as long as it likes. Outside a task it does nothing. */
+ * batch can be as long as it likes. Outside a task it does nothing.
+ * opts.on_progress(i, beats), if given, is called in the parent as beats
+ * arrive (beats: how many task i has sent so far), so the parent can take
+ * each item's answer while the task goes on with the next. */
 #include "isolate.h"
 #include "sandbox.h"
 
@@ -34,6 +37,7 @@ typedef struct {
   size_t len, cap;
   int killed_for_time, overflow;
   int answering;          /* the answer's tag came: no more progress bytes */
+  long beats, beats_told; /* progress beats received, and handed to on_progress */
 } Child;
 
 /* A task's progress beats go up the answer's pipe ahead of the answer: a
@@ -116,6 +120,7 @@ static void take_beats(Child *c)
   if (beats == 0) return;
   memmove(c->buf, c->buf + beats, c->len - beats);
   c->len -= beats;
+  c->beats += (long)beats;
   if (!c->killed_for_time) c->deadline = monotonic_seconds() + c->timeout;
 }
 
@@ -203,21 +208,26 @@ static int l_parallel(lua_State *L)
   luaL_argcheck(L, n >= 0 && n <= INT_MAX, 1, "task count must be in 0..2^31-1");
   luaL_argcheck(L, jobs >= 1 && jobs <= ISOLATE_MAX_JOBS, 2, "jobs must be in 1..64");
   double timeout = 60;
-  int on_done = 0;
+  int on_done = 0, on_progress = 0;
   if (lua_istable(L, 4)) {
     lua_getfield(L, 4, "timeout");
     timeout = luaL_optnumber(L, -1, timeout);
     lua_pop(L, 1);
     if (lua_getfield(L, 4, "on_done") == LUA_TFUNCTION) on_done = lua_gettop(L);
     else lua_pop(L, 1);
+    if (lua_getfield(L, 4, "on_progress") == LUA_TFUNCTION) on_progress = lua_gettop(L);
+    else lua_pop(L, 1);
   }
   luaL_argcheck(L, timeout > 0, 4, "timeout must be > 0");
   lua_createtable(L, (int)n, 0);
   int results = lua_gettop(L);
   Child kids[ISOLATE_MAX_JOBS];
+  int finished[ISOLATE_MAX_JOBS], nfinished = 0;
   int running = 0;
   lua_Integer next = 1, done = 0;
   while (done < n) {
+    /* Free slots are filled before on_done runs for the task that freed
+     * one: the parent's work on an answer overlaps the next task's. */
     while (running < jobs && next <= n) {
       if (spawn(L, 3, (int)next, timeout, &kids[running]) != 0) {
         lua_createtable(L, 0, 2);
@@ -241,6 +251,16 @@ static int l_parallel(lua_State *L)
     for (int i = 0; i < running; i++) {
       Child *c = &kids[i];
       if (pfd[i].revents) drain(c);
+      if (on_progress && c->beats > c->beats_told) {
+        c->beats_told = c->beats;
+        lua_pushvalue(L, on_progress);
+        lua_pushinteger(L, c->index);
+        lua_pushinteger(L, c->beats);
+        if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
+          stop_all(kids, running);
+          return lua_error(L);
+        }
+      }
       if (now > c->deadline && !c->killed_for_time) {
         c->killed_for_time = 1;
         kill(c->pid, SIGKILL);
@@ -251,23 +271,38 @@ static int l_parallel(lua_State *L)
       int index = c->index;
       drain(c);
       close(c->fd);
+      luaL_checkstack(L, 4, "gs.parallel: too many answers at once");
       push_result(L, c, status, timeout);
       free(c->buf);
       kids[i] = kids[--running];
       pfd[i] = pfd[running];
       i--;
       done++;
+      lua_pushvalue(L, -1);
+      lua_rawseti(L, results, index);
+      finished[nfinished++] = index;  /* its result stays on the stack for on_done */
+    }
+    /* Refill first (as at the top of the loop), then hand the answers on. */
+    while (running < jobs && next <= n && nfinished > 0) {
+      if (spawn(L, 3, (int)next, timeout, &kids[running]) != 0) break;  /* the top of the loop reports it */
+      running++;
+      next++;
+    }
+    for (int k = 0; k < nfinished; k++) {
+      /* The results were pushed in order: the k-th is at -(nfinished - k). */
+      int at = lua_gettop(L) - (nfinished - 1 - k);
       if (on_done) {
         lua_pushvalue(L, on_done);
-        lua_pushinteger(L, index);
-        lua_pushvalue(L, -3);
+        lua_pushinteger(L, finished[k]);
+        lua_pushvalue(L, at);
         if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
           stop_all(kids, running);
           return lua_error(L);
         }
       }
-      lua_rawseti(L, results, index);
     }
+    lua_pop(L, nfinished);
+    nfinished = 0;
   }
   lua_pushvalue(L, results);
   return 1;

@@ -38,8 +38,7 @@ M.DEFAULT_MAX_MEMORY = 64
 local MAX_BATCH = 100
 local BATCHES_PER_WORKER = 2   -- so the last batches still spread over the workers
 local PARTIAL = ".grade-answer.json"
--- The script's text kept for the report's identical-submission groups.
-local MAX_SOURCE = 256 * 1024
+local MAX_SOURCE = run.MAX_SOURCE
 -- The run's title, for grade-merge to write the same report.
 local RUN_INFO = ".grade-run.json"
 M.RUN_INFO = RUN_INFO
@@ -306,13 +305,18 @@ function M.main(args)
     return sp
   end
   spec = sized(spec)
+  -- Frames are read back without depth unless a test compares it.
+  render.read_depth = false
+  for _, t in ipairs(spec.tests) do
+    if t.kind == "depth" then render.read_depth = true end
+  end
   local placed, unplaced = place_views(spec, info)
   -- Without a spec, a reference that picks with the mouse is clicked too:
   -- on its draws, from the first view, and once beside them all.
   if default and placed and info.mouse_callback then
     local first = placed[1]
     local o = run.view_options(render, first, spec)
-    o.trace, o.frames, o.path = true, 1, nil
+    o.trace, o.frames, o.path, o.read_depth = true, 1, nil, true  -- the clicks are placed by depth
     local frame = gs.render(opts.reference, o)
     if frame then
       local points, nothing = views.click_points(frame, frame:trace())
@@ -340,21 +344,17 @@ function M.main(args)
     f:close()
     return text
   end)())
-  local ref_views = {}
-  for _, v in ipairs(placed) do
-    local o = run.view_options(render, v, spec)
-    local frame, e, extras = gs.render(opts.reference, o)
-    if not frame then
-      report.script_error(e)
-      return usage_exit("the reference %s fails from the view '%s'", opts.reference, v.name)
-    end
-    ref_frames[v.name] = frame
-    ref_views[v.name] = run.view_record(v, frame, extras, o.trace and ref_lines)
-    if v.name == spec.trace_view then
-      ref_trace = ref_views[v.name].trace
-      views.check_camera(info, frame:trace(), opts.reference)
-    end
+  -- The reference renders its views as each submission will.
+  local frames_of, ref_views, _, _, ref_err, failed_view = run.render_views(opts.reference, placed, render, spec,
+    ref_lines, info)
+  if ref_err then
+    report.script_error(ref_err)
+    return usage_exit("the reference %s fails %s", opts.reference,
+      failed_view and ("from the view '" .. failed_view .. "'") or "while rendering its views")
   end
+  ref_frames = frames_of
+  ref_trace = ref_views[spec.trace_view].trace
+  views.check_camera(info, ref_frames[spec.trace_view]:trace(), opts.reference)
   ref_trace.views = ref_views
   for _, t in ipairs(spec.tests) do
     if t.within and ref_frames[t.view].stencil_bits == 0 then
@@ -480,7 +480,11 @@ function M.main(args)
     for _, e in ipairs(res.grader_errors or {}) do
       io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
     end
+    -- The normalised text is for this run's class page, not the files.
+    local normalized = res.normalized
+    res.normalized = nil
     local written, werr = write_result(out_dir, res, format)
+    res.normalized = normalized
     if not written then
       io.stderr:write("glsandbox grade: ", werr, "\n")
       broken[job.index] = true
@@ -510,7 +514,7 @@ function M.main(args)
     return res
   end
   local function grade_batches(batches, alone)
-    local retry = {}
+    local retry, taken, handled = {}, {}, {}
     gs.parallel(#batches, math.min(jobs, math.max(#batches, 1)), function(b)
       for _, job in ipairs(batches[b]) do
         local done, res = xpcall(run.grade, debug.traceback, job, ctx)
@@ -521,12 +525,26 @@ function M.main(args)
         collectgarbage()
       end
       return "done"
-    end, {timeout = timeout, on_done = function(b, answer)
+    end, {timeout = timeout, on_progress = function(b, beats)
+      -- Each beat is one more submission of batch b answered: its result
+      -- is written out now, while the worker grades the next.
+      for k = (taken[b] or 0) + 1, math.min(beats, #batches[b]) do
+        local job = batches[b][k]
+        local res = take_partial(job)
+        if res then
+          finish(job, res)
+          handled[job] = true
+        end
+      end
+      taken[b] = math.max(taken[b] or 0, math.min(beats, #batches[b]))
+    end, on_done = function(b, answer)
       local unsaved = answer.ok and answer.value:sub(1, #UNSAVED) == UNSAVED and answer.value:sub(#UNSAVED + 1)
       if unsaved then io.stderr:write("glsandbox grade: ", unsaved, "\n") end
       for _, job in ipairs(batches[b]) do
-        local res = take_partial(job)
-        if res then
+        local res = not handled[job] and take_partial(job)
+        if handled[job] then
+          -- answered as it went
+        elseif res then
           finish(job, res)
         elseif unsaved then
           broken[job.index] = true
