@@ -381,18 +381,10 @@ int watcher_next(Watcher *w, int timeout_ms, WatchEvent *ev)
     /* Wait out the save: each further event restarts the wait, which is
      * as long as the latest events call for. A wait of 0 still takes the
      * events already queued. */
-    int late_looks = 0;
     while (activity && !signals_seen) {
-      int ms = settle_ms(w);
-      double asleep = monotonic_seconds();
-      int more = wait_fds(w, ms) && drain_events(w);
+      int more = wait_fds(w, settle_ms(w)) && drain_events(w);
       if (any_polled(w)) more |= poll_files(w);
-      if (more || polled_under_way(w)) continue;
-      /* Woken late: the processors were busy, and a writer between two
-       * writes of a burst may not have had its turn (watch.h). */
-      if (ms > 0 && (monotonic_seconds() - asleep) * 1000 > ms + WATCH_LATE_MS && late_looks++ < WATCH_LATE_LOOKS)
-        continue;
-      break;
+      if (!more && !polled_under_way(w)) break;
     }
     if (activity && look_for_change(w, ev) >= 0) return ev->index;
   }

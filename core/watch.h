@@ -24,28 +24,21 @@
 #define WATCH_QUIET_MS 12
 #define WATCH_SETTLE_MS 3
 /* The polling fallback sees no events, only what a stat and the content
- * show at each look, every WATCH_POLL_MS (about 0.4% of a core; bench
- * reload.lua). A look that finds new content waits WATCH_SETTLE_MS for one
- * more look, the close-after-write settle: a polled save can't be told
- * finished (a rename onto the name and Emacs's new file written under it
- * look the same, a new inode with ctime = mtime), so every save gets the
- * settle that keeps a burst to one reload. A look that finds the file
- * missing or empty has caught a save under way (Emacs and Vim rename the
- * file away before writing the new one, an in-place save truncates first,
- * and ext4 can take a few ms to finish the close): it looks again every
- * WATCH_UNDER_WAY_MS, up to WATCH_QUIET_MS, so the new content is seen
- * when it lands rather than a poll later. */
+ * show at each look, every WATCH_POLL_MS (about 1% of a core; bench
+ * reload.lua measures it). A look that finds new content waits
+ * WATCH_SETTLE_MS for one more look, the close-after-write settle: a polled
+ * save can't be told finished (VS Code's rename onto the name and Emacs's
+ * new file written under it both show a new inode with ctime = mtime), so
+ * every save gets the settle that keeps a burst to one reload. A look that
+ * finds the file missing or empty has caught a save under way, and on ext4
+ * that state lasts: Emacs renames the file to file~ over its last backup,
+ * and the name stays missing while the old backup's blocks are freed; an
+ * in-place save's open(O_TRUNC) leaves the file empty while its old blocks
+ * are freed (2-3 ms, up to 8, on a loaded machine). Such a look is followed
+ * by one every WATCH_UNDER_WAY_MS, for up to WATCH_QUIET_MS, so the new
+ * content is seen as it lands rather than a whole settle and a poll later. */
 #define WATCH_POLL_MS 4
 #define WATCH_UNDER_WAY_MS 1
-/* A settle that woke this much past its time found the processors busy: the
- * writer, waiting for one too, may not have had the time to write again
- * (a burst's next write, an in-place save's truncate then write), so the
- * settle is taken once more, WATCH_LATE_LOOKS times at most. A quiet
- * machine never pays for it; a loaded one, where the render alone misses
- * the 20 ms anyway, trades one settle and its lateness for one reload per
- * burst. */
-#define WATCH_LATE_MS 2
-#define WATCH_LATE_LOOKS 1
 /* A file modified less than this long ago is hashed on every poll, not only
  * when its stat changes: a same-size rewrite within the file system's mtime
  * granularity leaves stat as it was (git's "racy clean" problem). */
