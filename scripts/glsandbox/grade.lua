@@ -65,9 +65,10 @@ by e-mail or uid, with the student's name from the metadata.
                            views around the reference's draws (two above, one
                            grazing the floor, one below), each with a colour and
                            a stencil compare worth a point, and hints from the
-                           state trace; each view is graded on its second
-                           frame, the first drawn from the view before it in
-                           the same context, so buffers left uncleared show;
+                           state trace; each view is graded on a later
+                           frame, the one before it drawn from the view before
+                           it in the same context (one render orbiting through
+                           the views), so buffers left uncleared show;
                            a reference with a mouse callback is also graded
                            after a click on each of its first four objects
                            on screen and after one beside them all
