@@ -37,7 +37,8 @@ M.DEFAULT_MAX_MEMORY = 64
 -- a worker reports progress after each (gs.parallel_progress).
 local MAX_BATCH = 100
 local BATCHES_PER_WORKER = 2   -- so the last batches still spread over the workers
-local PARTIAL = ".grade-answer.json"
+local PARTIAL = ".grade-answer.json"      -- what a worker leaves when the grader itself raised
+local NORMALIZED = ".grade-normalized.txt"
 local MAX_SOURCE = run.MAX_SOURCE
 -- The run's title, for grade-merge to write the same report.
 local RUN_INFO = ".grade-run.json"
@@ -469,26 +470,40 @@ function M.main(args)
 
   -- The submissions the grader itself failed on, by index.
   local broken = {}
-  local function finish(job, res)
+  -- A result as its files keep it: the grade and what the class knows of
+  -- the submission.
+  local function complete(job, res)
     res.status = status_of(res)
-    job = jobs_by_index[job.index] or job
     res.path, res.student, res.email, res.order = job.rel, job.student, job.email, job.order
     if job.dir and job.script then
       local text = report.read_file(job.dir .. "/" .. job.script)
       if text and #text <= MAX_SOURCE then res.source = utf8_text.repair(text) end
     end
-    if (res.rule_errors or 0) > 0 then broken[job.index] = true end
-    for _, e in ipairs(res.grader_errors or {}) do
-      io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
-    end
-    -- The normalised text is for this run's class page, not the files.
+  end
+  -- The normalised text is for this run's class page, not the files: a
+  -- worker leaves it beside them.
+  local function normalized_path(job) return out_dir .. "/" .. job.name .. "/" .. NORMALIZED end
+  local function save(job, res)
     local normalized = res.normalized
     res.normalized = nil
     local written, werr = write_result(out_dir, res, format)
     res.normalized = normalized
-    if not written then
-      io.stderr:write("glsandbox grade: ", werr, "\n")
-      broken[job.index] = true
+    return written, werr
+  end
+  -- saved: the worker completed the result and wrote its files already.
+  local function finish(job, res, saved)
+    job = jobs_by_index[job.index] or job
+    if not saved then complete(job, res) end
+    if (res.rule_errors or 0) > 0 then broken[job.index] = true end
+    for _, e in ipairs(res.grader_errors or {}) do
+      io.stderr:write(("glsandbox grade: %s: %s\n"):format(res.name, e))
+    end
+    if not saved then
+      local written, werr = save(job, res)
+      if not written then
+        io.stderr:write("glsandbox grade: ", werr, "\n")
+        broken[job.index] = true
+      end
     end
     results[job.index] = res
   end
@@ -499,28 +514,41 @@ function M.main(args)
   -- did not finish is graded again alone, so the submission at fault gets
   -- score 0 with the reason and the others their true grade.
   local function partial_path(job) return out_dir .. "/" .. job.name .. "/" .. PARTIAL end
+  -- A worker's answer for job: its result (read back from the files it
+  -- wrote, saved = true), a failed result when the grader itself raised,
+  -- or nil when it left none.
   local function take_partial(job)
-    local f = io.open(partial_path(job), "rb")
-    if not f then return nil end
-    local text = f:read("a")
-    f:close()
+    local failure = report.read_file(partial_path(job))
+    local text = not failure and report.read_file(out_dir .. "/" .. job.name .. "/" .. class_report.RESULT)
+    if not failure and not text then return nil end
     os.remove(partial_path(job))
-    local res = json.decode(text)
-    if type(res) ~= "table" or res.internal_error then
-      local why = type(res) == "table" and res.internal_error or "its answer was not JSON"
+    local res = text and json.decode(text)
+    if type(res) ~= "table" then
+      local answer = failure and json.decode(failure)
+      local why = type(answer) == "table" and answer.internal_error or "its answer was not JSON"
       io.stderr:write(("glsandbox grade: internal error grading %s: %s\n"):format(job.shown, why))
       broken[job.index] = true
-      res = failed_result(job, "the grader failed on this submission; the instructor has been told", true, spec)
+      return failed_result(job, "the grader failed on this submission; the instructor has been told", true, spec)
     end
-    return res
+    res.normalized = report.read_file(normalized_path(job))
+    os.remove(normalized_path(job))
+    return res, true
   end
   local function grade_batches(batches, alone)
     local retry, taken, handled = {}, {}, {}
     gs.parallel(#batches, math.min(jobs, math.max(#batches, 1)), function(b)
       for _, job in ipairs(batches[b]) do
         local done, res = xpcall(run.grade, debug.traceback, job, ctx)
-        local text = report.encode(done and res or {internal_error = tostring(res)})
-        local written, werr = report.write_file(partial_path(job), text)
+        local written, werr
+        if done then
+          -- The worker writes the result's files itself, side by side with
+          -- the other workers, and the parent reads them back.
+          complete(job, res)
+          written, werr = save(job, res)
+          if written and res.normalized then written, werr = report.write_file(normalized_path(job), res.normalized) end
+        else
+          written, werr = report.write_file(partial_path(job), report.encode({internal_error = tostring(res)}))
+        end
         if not written then return UNSAVED .. werr end
         gs.parallel_progress()
         collectgarbage()
@@ -531,9 +559,9 @@ function M.main(args)
       -- is written out now, while the worker grades the next.
       for k = (taken[b] or 0) + 1, math.min(beats, #batches[b]) do
         local job = batches[b][k]
-        local res = take_partial(job)
+        local res, saved = take_partial(job)
         if res then
-          finish(job, res)
+          finish(job, res, saved)
           handled[job] = true
         end
       end
@@ -542,11 +570,12 @@ function M.main(args)
       local unsaved = answer.ok and answer.value:sub(1, #UNSAVED) == UNSAVED and answer.value:sub(#UNSAVED + 1)
       if unsaved then io.stderr:write("glsandbox grade: ", unsaved, "\n") end
       for _, job in ipairs(batches[b]) do
-        local res = not handled[job] and take_partial(job)
+        local res, saved
+        if not handled[job] then res, saved = take_partial(job) end
         if handled[job] then
           -- answered as it went
         elseif res then
-          finish(job, res)
+          finish(job, res, saved)
         elseif unsaved then
           broken[job.index] = true
           finish(job, failed_result(job, "the grader failed on this submission; the instructor has been told", true,

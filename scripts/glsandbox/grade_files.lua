@@ -228,6 +228,7 @@ function M.clear_results(dir)
   if not ok then return end
   for entry in iter, state do
     if entry == "results.json" or entry == "glsandbox.json" or entry == ".grade-answer.json" or
+       entry == ".grade-normalized.txt" or
        entry:match("%.png$") then
       os.remove(dir .. "/" .. entry)
     end
