@@ -244,13 +244,15 @@ describe("a write that fails is reported with the system's reason", function()
     assert.are.same({"out.png"}, entries(dir))
   end)
 
+  -- A worker writes each result's files; when it can't, the grader writes a
+  -- failed result in their place, and says so again when that fails too.
   it("grade under a file-size limit names each file it could not write, exits 3; the small summary.csv fits", function()
     local out = temp.dir()
     local code, _, err = sh("trap '' XFSZ; ulimit -f 1; LP_NUM_THREADS=0 " .. q(EXE) .. " grade --quiet --jobs 1 " ..
       "--reference " .. q(SOLUTION) .. " " .. q(CORPUS .. "/ok_scaled.lua") .. " --out " .. q(out))
     assert.are.equal(3, code)
     assert.are.same({
-      "glsandbox grade: cannot write " .. out .. "/ok_scaled/.grade-answer.json: File too large",
+      "glsandbox grade: cannot write " .. out .. "/ok_scaled/results.json: File too large",
       "glsandbox grade: cannot write " .. out .. "/ok_scaled/results.json: File too large",
       "glsandbox grade: cannot write " .. out .. "/index.html: File too large",
       "glsandbox grade: the grader failed on 1 submission (see above); their results may be wrong",
@@ -296,9 +298,9 @@ describe("on a full disk (a 64 KiB tmpfs, filled)", function()
     local out = disk .. "/out"
     assert.are.equal(3, code)
     assert.are.equal(table.concat({
-      "glsandbox grade: cannot write " .. out .. "/ok_scaled/.grade-answer.json: No space left on device",
       "glsandbox grade: cannot write " .. out .. "/ok_scaled/results.json: No space left on device",
-      "glsandbox grade: cannot write " .. out .. "/bug_depth_test/.grade-answer.json: No space left on device",
+      "glsandbox grade: cannot write " .. out .. "/ok_scaled/results.json: No space left on device",
+      "glsandbox grade: cannot write " .. out .. "/bug_depth_test/results.json: No space left on device",
       "glsandbox grade: cannot write " .. out .. "/bug_depth_test/results.json: No space left on device",
       "glsandbox grade: cannot write " .. out .. "/summary.csv: No space left on device",
       out .. "/bug_depth_test:",
