@@ -43,4 +43,4 @@ BUILD_DEBS = gcc make pkg-config liblua5.4-dev libpng-dev freeglut3-dev lua-dkjs
 # Installed where the distribution still has them (Mesa 25.1 removed OSMesa).
 BACKEND_DEBS = libosmesa6-dev
 TEST_DEBS = lua-busted lua-check xvfb xdotool x11-apps imagemagick man-db bash-completion chromium parallel
-BENCH_DEBS = lua-system python3-opengl python3-numpy python3-pil gnuplot-nox
+BENCH_DEBS = lua-system xvfb python3-opengl python3-numpy python3-pil gnuplot-nox

@@ -99,6 +99,40 @@ end
 
 -- }======
 
+-- {====== 6: reload latency in the window (bench/reload_window.lua)
+
+-- The same goal in a real freeglut window (`glsandbox run`) on a private
+-- Xvfb server, with inotify and polling. Fewer saves than watch's: each
+-- window save also waits out a pause before the next, and make bench should
+-- stay near five minutes. `build/glsandbox exec bench/reload_window.lua 100` runs more.
+local WINDOW_SAVES = 30
+local window_reload = {available = file_exists("bench/reload_window.lua"), modes = {}}
+if window_reload.available then
+  local ok, err = pcall(function()
+    local W = dofile("bench/reload_window.lua")
+    window_reload.goal_ms = W.GOAL_P95_MS
+    for _, polling in ipairs({false, true}) do
+      local r = W.run{n = WINDOW_SAVES, polling = polling}
+      window_reload.modes[#window_reload.modes + 1] = r
+      for _, x in ipairs(r.patterns) do
+        if x.summary.p95 and (not window_reload.worst or x.summary.p95 > window_reload.worst.summary.p95) then
+          window_reload.worst, window_reload.worst_mode = x, r.mode
+        end
+      end
+    end
+  end)
+  window_reload.ok = ok
+  if ok and window_reload.worst then
+    window_reload.worst_p95 = window_reload.worst.summary.p95 * 1000
+  elseif not ok then
+    window_reload.error = tostring(err)
+  end
+  say("reload in the window: %s", ok and ("worst p95 %.1f ms"):format(window_reload.worst_p95 or -1)
+    or ("failed: " .. window_reload.error))
+end
+
+-- }======
+
 -- {====== the machine
 
 local function machine()
@@ -582,6 +616,14 @@ else
   goal_rows[#goal_rows + 1] = {"reload latency, every save pattern, inotify and polling", "p95 ≤ 20 ms", nil, 20, "le",
                                reload.available and ("bench/reload.lua failed: " .. tostring(reload.error)) or "not measured: bench/reload.lua does not exist yet"}
 end
+if window_reload.worst_p95 then
+  goal_rows[#goal_rows + 1] = {"reload latency in the window, every save pattern, inotify and polling", "p95 ≤ 20 ms",
+                               window_reload.worst_p95, 20, "le", ("worst p95 %.1f ms (%s, %s)"):format(
+                                 window_reload.worst_p95, window_reload.worst.pattern, window_reload.worst_mode)}
+elseif window_reload.available then
+  goal_rows[#goal_rows + 1] = {"reload latency in the window, every save pattern, inotify and polling", "p95 ≤ 20 ms",
+                               nil, 20, "le", "bench/reload_window.lua failed: " .. tostring(window_reload.error)}
+end
 if grade.headline_s then
   local exact = grade.accuracy and grade.accuracy.exact
   local beside = ("%s s; %s× the C twin's floor split over %s cores; %s"):format(fmt(grade.headline, 2),
@@ -910,6 +952,37 @@ else
   end
 end
 w("")
+
+if window_reload.available then
+  w("### In the window")
+  w("")
+  if not window_reload.ok then
+    w("bench/reload_window.lua failed:")
+    w("")
+    w("```")
+    w("%s", window_reload.error)
+    w("```")
+  else
+    w("From a save being complete to the new frame shown (after glFinish and the swap) by a real")
+    w("`glsandbox run` window on a private Xvfb server, %d saves of each pattern that reloads", WINDOW_SAVES)
+    w("(bench/reload_window.lua). \"seen to shown\" is the window's own part, from the change seen to the frame;")
+    w("\"watcher\" is the rest. Goal: p95 ≤ %d ms.", window_reload.goal_ms)
+    w("")
+    w("| mode | pattern | n | p50 ms | p95 ms | max ms | goal | seen to shown p50 / p95 ms | watcher p50 / p95 ms "
+      .. "| extra | missed |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    local function ms(v) return v and ("%.1f"):format(v * 1000) or "—" end
+    for _, r in ipairs(window_reload.modes) do
+      for _, x in ipairs(r.patterns) do
+        local s, a, d = x.summary, x.seen_summary, x.detect_summary
+        local goal = not s.p95 and "?" or s.p95 * 1000 <= window_reload.goal_ms and "met" or "missed"
+        w("| %s | %s | %d | %s | %s | %s | %s | %s / %s | %s / %s | %d | %d |", r.mode, x.pattern, s.n, ms(s.p50),
+          ms(s.p95), ms(s.max), goal, ms(a.p50), ms(a.p95), ms(d.p50), ms(d.p95), x.extra, x.missed)
+      end
+    end
+  end
+  w("")
+end
 
 w("## 7. Extreme cases: depth precision")
 w("")

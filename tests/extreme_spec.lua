@@ -1104,8 +1104,10 @@ describe("C calls the instruction hook can't see", function()
     assert.equal("killed after the wall-time budget of 1.5 s (a hang, or an endless loop in C)", results[1].reason)
   end)
 
-  pending("a C call that never returns ends at --max-seconds in glsandbox render: needs the matcher step " ..
-          "counter described in docs/extreme-cases.md")
+  -- render, watch and the window end such a call by their watchdog (tests/budgets_spec.lua);
+  -- a library caller's gs.render has no watchdog and waits for the call.
+  pending("a C call that never returns ends at max_seconds in a library caller's gs.render: needs the " ..
+          "matcher step counter described in docs/extreme-cases.md")
 end)
 
 describe("GLU, selection and feedback at their limits", function()
