@@ -138,8 +138,10 @@ static int move_camera(Scene *s, const RenderRequest *req, int i)
 }
 
 /* The clicks of the request, each a press and a release at its place, as
- * GLUT reports a click in the window. Nothing is traced or left out
- * meanwhile: the trace and the grader's `only` are the last display()'s. */
+ * GLUT reports a click in the window. Nothing is traced, left out or
+ * forced meanwhile: the trace and the grader's `only` and `force` are the
+ * last display()'s, and a pick drawn in the callback draws as the script
+ * set it up. */
 enum { CLICK_DOWN = 0, CLICK_UP = 1 };  /* GLUT_DOWN, GLUT_UP */
 
 static int deliver_clicks(Scene *s, const RenderRequest *req, double now_ms)
@@ -162,9 +164,12 @@ static int deliver_clicks(Scene *s, const RenderRequest *req, double now_ms)
   Trace *trace = B->trace;
   const unsigned char *only = B->draw_only;
   int limit = B->draw_limit;
+  unsigned char force[DRAW_FORCE_N];
+  memcpy(force, B->draw_force, sizeof force);
   B->trace = NULL;
   B->draw_only = NULL;
   B->draw_limit = -1;
+  memset(B->draw_force, DRAW_AS_SCRIPT, sizeof B->draw_force);
   B->time_ms = now_ms;
   int rc = 0;
   for (int i = 0; rc == 0 && i < req->nclicks; i++) {
@@ -180,6 +185,7 @@ static int deliver_clicks(Scene *s, const RenderRequest *req, double now_ms)
   B->trace = trace;
   B->draw_only = only;
   B->draw_limit = limit;
+  memcpy(B->draw_force, force, sizeof force);
   return rc;
 }
 

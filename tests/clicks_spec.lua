@@ -70,6 +70,35 @@ describe("gs.render's clicks", function()
     assert.are.equal("0 0 14 18 after 0 frames, modifiers 0\n0 1 14 18 after 0 frames, modifiers 0\n", extras.output)
   end)
 
+  it("run the mouse callback's draws as the script set them up, not with the grader's only and force", function()
+    -- The pick's quad is clockwise: culled only if GL_CULL_FACE were forced
+    -- on inside the callback. display()'s own (clockwise) draw is forced.
+    local source = [[
+function display()
+  glClear(GL_COLOR_BUFFER_BIT)
+  glColor3f(0, 1, 0)
+  glBegin(GL_QUADS) glVertex2f(-1, -1) glVertex2f(-1, 1) glVertex2f(1, 1) glVertex2f(1, -1) glEnd()
+end
+glutMouseFunc(function(button, state, x, y)
+  if state ~= GLUT_DOWN then return end
+  glClear(GL_COLOR_BUFFER_BIT)
+  glColor3f(1, 0, 0)
+  glBegin(GL_QUADS) glVertex2f(-1, -1) glVertex2f(-1, 1) glVertex2f(1, 1) glVertex2f(1, -1) glEnd()
+  glBegin(GL_QUADS) glVertex2f(-1, -1) glVertex2f(-1, 1) glVertex2f(1, 1) glVertex2f(1, -1) glEnd()
+  local r = glReadPixels(x, 31 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE):byte(1)
+  print(("pick drawn: %s, culling %s"):format(tostring(r == 255), tostring(glIsEnabled(GL_CULL_FACE))))
+end)
+]]
+    local plain = assert(render(source, {clicks = {{x = 16, y = 16}}}))
+    local forced, err, extras = render(source, {clicks = {{x = 16, y = 16}}, only = {1},
+                                                force = {GL_CULL_FACE = true}})
+    assert(forced, tostring(err))
+    assert.are.equal("pick drawn: true, culling false\n", extras.output)
+    assert.are.same({0, 255, 0, 255}, {plain:pixel(16, 16)})
+    -- After the clicks, display()'s one draw is drawn with culling forced on.
+    assert.are.same({0, 0, 0, 255}, {forced:pixel(16, 16)})
+  end)
+
   it("do nothing for a script without a mouse callback, as GLUT calls nothing unregistered", function()
     local f, err = render("function display() glClear(GL_COLOR_BUFFER_BIT) end", {clicks = {{x = 1, y = 1}}})
     assert.is_not_nil(f, tostring(err))
