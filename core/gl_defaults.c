@@ -2,6 +2,7 @@
 #include "../bindings/enums.h"
 
 #include <GL/gl.h>
+#include <string.h>
 
 static unsigned list_high_water;
 
@@ -42,6 +43,64 @@ static void reset_lights(void)
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+}
+
+/* Evaluators: every map of order 1 over [0, 1] holding GL's default point
+ * for its kind, and both grids of one segment over [0, 1]. */
+static void reset_evaluators(void)
+{
+  static const struct { GLenum map1, map2; GLint size; GLfloat point[4]; } maps[] = {
+    {GL_MAP1_COLOR_4, GL_MAP2_COLOR_4, 4, {1, 1, 1, 1}},
+    {GL_MAP1_INDEX, GL_MAP2_INDEX, 1, {1, 0, 0, 0}},
+    {GL_MAP1_NORMAL, GL_MAP2_NORMAL, 3, {0, 0, 1, 0}},
+    {GL_MAP1_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_1, 1, {0, 0, 0, 0}},
+    {GL_MAP1_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_2, 2, {0, 0, 0, 0}},
+    {GL_MAP1_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_3, 3, {0, 0, 0, 0}},
+    {GL_MAP1_TEXTURE_COORD_4, GL_MAP2_TEXTURE_COORD_4, 4, {0, 0, 0, 1}},
+    {GL_MAP1_VERTEX_3, GL_MAP2_VERTEX_3, 3, {0, 0, 0, 0}},
+    {GL_MAP1_VERTEX_4, GL_MAP2_VERTEX_4, 4, {0, 0, 0, 1}},
+  };
+  for (size_t i = 0; i < sizeof maps / sizeof maps[0]; i++) {
+    glMap1f(maps[i].map1, 0, 1, maps[i].size, 1, maps[i].point);
+    glMap2f(maps[i].map2, 0, 1, maps[i].size, 1, 0, 1, maps[i].size, 1, maps[i].point);
+  }
+  glMapGrid1f(1, 0, 1);
+  glMapGrid2f(1, 0, 1, 1, 0, 1);
+}
+
+/* Fog, points, line stipple, coverage, clip planes and the current values
+ * no draw resets. The fog coordinate goes before the raster position is
+ * set again (image_defaults.c): GL copies it into the raster distance. */
+static void reset_fog_points_clips(void)
+{
+  static const GLfloat zero[4] = {0, 0, 0, 0}, attenuation[3] = {1, 0, 0};
+  static const GLdouble no_plane[4] = {0, 0, 0, 0};
+  glFogi(GL_FOG_MODE, GL_EXP);
+  glFogf(GL_FOG_DENSITY, 1);
+  glFogf(GL_FOG_START, 0);
+  glFogf(GL_FOG_END, 1);
+  glFogf(GL_FOG_INDEX, 0);
+  glFogfv(GL_FOG_COLOR, zero);
+  glFogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+  glFogCoordf(0);
+  /* A fresh context's largest point is the larger of the aliased and the
+   * smooth ranges' tops (Mesa's rule; other drivers agree where they differ). */
+  GLfloat aliased[2] = {1, 1}, smooth[2] = {1, 1};
+  glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, aliased);
+  glGetFloatv(GL_SMOOTH_POINT_SIZE_RANGE, smooth);
+  glPointParameterf(GL_POINT_SIZE_MIN, 0);
+  glPointParameterf(GL_POINT_SIZE_MAX, aliased[1] > smooth[1] ? aliased[1] : smooth[1]);
+  glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 1);
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, attenuation);
+  glLineStipple(1, 0xFFFF);
+  glSampleCoverage(1, GL_FALSE);
+  glClearAccum(0, 0, 0, 0);
+  glEdgeFlag(GL_TRUE);
+  glListBase(0);
+  /* A zero plane is zero under any modelview. */
+  GLint planes = 6;
+  glGetIntegerv(GL_MAX_CLIP_PLANES, &planes);
+  for (GLint i = 0; i < planes; i++) glClipPlane(GL_CLIP_PLANE0 + (GLenum)i, no_plane);
 }
 
 static void reset_matrices(void)
@@ -126,6 +185,12 @@ void gl_defaults_reset(int width, int height)
   glColor4f(1, 1, 1, 1);
   glNormal3f(0, 0, 1);
   glTexCoord4f(0, 0, 0, 1);
+  reset_fog_points_clips();
+  reset_evaluators();
   gl_defaults_reset_images();
+  /* Read through the pixel store, which the line above put back. */
+  GLubyte solid[128];
+  memset(solid, 0xFF, sizeof solid);
+  glPolygonStipple(solid);
   while (glGetError() != GL_NO_ERROR) {}
 }

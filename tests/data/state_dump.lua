@@ -33,6 +33,20 @@ function init()
     end
   end
   print("lists", tostring(glIsList(1)), tostring(glIsList(2)))
+  for i = 0, glGetIntegerv(GL_MAX_CLIP_PLANES) - 1 do
+    print("GL_CLIP_PLANE" .. i, show(glGetClipPlane(GL_CLIP_PLANE0 + i)))
+  end
+  local stipple = glGetPolygonStipple()
+  print("polygon stipple", (stipple:gsub(".", function(c) return ("%02x"):format(c:byte()) end)))
+  for _, dim in ipairs{"MAP1", "MAP2"} do
+    for _, what in ipairs{"COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3",
+                          "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4"} do
+      local target = _G["GL_" .. dim .. "_" .. what]
+      for _, q in ipairs{"GL_ORDER", "GL_DOMAIN", "GL_COEFF"} do
+        print("GL_" .. dim .. "_" .. what, q, show(glGetMapfv(target, _G[q])))
+      end
+    end
+  end
 end
 
 function display() end
