@@ -11,8 +11,9 @@
  * calls it after each, so the timeout bounds one item, not the batch, and a
  * batch can be as long as it likes. Outside a task it does nothing.
  * opts.on_progress(i, beats), if given, is called in the parent as beats
- * arrive (beats: how many task i has sent so far), so the parent can take
- * each item's answer while the task goes on with the next. */
+ * arrive (beats: how many task i has sent so far), and for the last ones
+ * before on_done, so the parent can take each item's answer while the task
+ * goes on with the next. */
 #include "isolate.h"
 #include "sandbox.h"
 
@@ -167,6 +168,16 @@ static void stop_all(Child *kids, int running)
   }
 }
 
+/* Hands on_progress a task's beats not yet told: (task index, beats). */
+static int tell_progress(lua_State *L, int on_progress, Child *c)
+{
+  c->beats_told = c->beats;
+  lua_pushvalue(L, on_progress);
+  lua_pushinteger(L, c->index);
+  lua_pushinteger(L, c->beats);
+  return lua_pcall(L, 2, 0, 0);
+}
+
 /* Pushes the result table of a finished child. */
 static void push_result(lua_State *L, Child *c, int status, double timeout)
 {
@@ -251,15 +262,9 @@ static int l_parallel(lua_State *L)
     for (int i = 0; i < running; i++) {
       Child *c = &kids[i];
       if (pfd[i].revents) drain(c);
-      if (on_progress && c->beats > c->beats_told) {
-        c->beats_told = c->beats;
-        lua_pushvalue(L, on_progress);
-        lua_pushinteger(L, c->index);
-        lua_pushinteger(L, c->beats);
-        if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
-          stop_all(kids, running);
-          return lua_error(L);
-        }
+      if (on_progress && c->beats > c->beats_told && tell_progress(L, on_progress, c) != LUA_OK) {
+        stop_all(kids, running);
+        return lua_error(L);
       }
       if (now > c->deadline && !c->killed_for_time) {
         c->killed_for_time = 1;
@@ -270,6 +275,15 @@ static int l_parallel(lua_State *L)
       if (r == 0) continue;
       int index = c->index;
       drain(c);
+      /* Beats that came with the answer are told before on_done runs. A
+       * failure ends the others; this one is reaped, so it is only closed. */
+      if (on_progress && c->beats > c->beats_told && tell_progress(L, on_progress, c) != LUA_OK) {
+        close(c->fd);
+        free(c->buf);
+        kids[i] = kids[--running];
+        stop_all(kids, running);
+        return lua_error(L);
+      }
       close(c->fd);
       luaL_checkstack(L, 4, "gs.parallel: too many answers at once");
       push_result(L, c, status, timeout);

@@ -37,6 +37,28 @@ describe("gs.parallel's timeout", function()
     assert.equal("killed after the wall-time budget of 0.5 s (a hang, or an endless loop in C)", results[1].reason)
   end)
 
+  it("tells on_progress every beat of a task before its on_done, those sent with the answer too", function()
+    local told, checked = {}, 0
+    gs.parallel(8, 2, function()
+      for _ = 1, 20 do gs.parallel_progress() end
+      return "done"
+    end, {
+      timeout = 5,
+      -- A slow on_progress: the tasks' last beats and answers arrive while it runs.
+      on_progress = function(i, beats)
+        told[i] = beats
+        local until_s = gs.clock() + 0.003
+        repeat until gs.clock() > until_s
+      end,
+      on_done = function(i, result)
+        assert.same({ok = true, value = "done"}, result)
+        assert.equal(20, told[i], "task " .. i)
+        checked = checked + 1
+      end,
+    })
+    assert.equal(8, checked)
+  end)
+
   it("does nothing outside a task", function()
     assert.has_no.errors(function() gs.parallel_progress() end)
   end)
