@@ -210,7 +210,12 @@ int l_compare(lua_State *L)
     luaL_checktype(L, 3, LUA_TTABLE);
     o.threshold = opt_int(L, 3, "threshold", o.threshold, 0, 255);
     o.slack = opt_int(L, 3, "slack", o.slack, 0, 8);
-    if (lua_getfield(L, 3, "allowed") != LUA_TNIL) o.allowed = luaL_checknumber(L, -1);
+    if (lua_getfield(L, 3, "allowed") != LUA_TNIL) {
+      o.allowed = luaL_checknumber(L, -1);
+      /* A fraction: below 0 (or NaN) no compare could pass, not even of equal frames. */
+      if (!(o.allowed >= 0 && o.allowed <= 1))
+        luaL_error(L, "compare: allowed is the fraction of pixels that may differ, in 0..1, got %f", o.allowed);
+    }
     lua_pop(L, 1);
     if (lua_getfield(L, 3, "ignore_alpha") != LUA_TNIL) o.ignore_alpha = lua_toboolean(L, -1);
     lua_pop(L, 1);

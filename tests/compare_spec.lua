@@ -1,6 +1,6 @@
 -- gs.compare's diff picture: made only for a failing compare when asked
 -- (diff = "failed"), the same picture either way, and white wherever no
--- pixel was compared.
+-- pixel was compared; and the fraction of pixels it allows to differ.
 
 local gs = require "glsandbox"
 
@@ -59,5 +59,20 @@ describe("gs.compare's diff", function()
     assert.same({255, 255, 255, 255}, {r.diff:pixel(31, 16)})   -- outside the region
     -- Column 8 is inside ref's rectangle (from x = 8) but not moved's (from x = 12).
     assert.same({255, 0, 0, 255}, {r.diff:pixel(8, 16)})
+  end)
+end)
+
+describe("gs.compare's allowed", function()
+  local ref = render(-0.5)
+
+  it("is a fraction in 0..1: below 0 or NaN, which no compare could meet, is refused", function()
+    for _, bad in ipairs({-1, 0 / 0, 1.5}) do
+      local ok, err = pcall(gs.compare, ref, ref, {allowed = bad, diff = "failed"})
+      assert.is_false(ok)
+      assert.is_truthy(tostring(err):find("compare: allowed is the fraction of pixels that may differ, in 0..1", 1, true),
+        tostring(err))
+    end
+    assert.is_true(gs.compare(ref, ref, {allowed = 0}).passed)
+    assert.is_true(gs.compare(ref, render(-0.25), {allowed = 1}).passed)
   end)
 end)
