@@ -424,6 +424,20 @@ static int l_render(lua_State *L)
       req.hand_last = (int)v[1];
     }
     lua_pop(L, 1);
+    /* traced = k: with trace = true, the frame on_frame gets as index k is
+     * the one traced, and carries frame:trace(), instead of the last. */
+    if (lua_getfield(L, 2, "traced") != LUA_TNIL) {
+      int isnum;
+      lua_Integer k = lua_tointegerx(L, -1, &isnum);
+      int frames_n = req.frames < req.npath + 1 ? req.npath + 1 : req.frames;
+      int every_n = req.every < 1 ? 1 : req.every;
+      int hand_last = req.hand_last < 0 ? (frames_n - 1) / every_n : req.hand_last;
+      if (!isnum || k < req.hand_first || k > hand_last || k * every_n >= frames_n)
+        luaL_error(L, "render: traced must be the number of a frame handed to on_frame (%d..%d here)", req.hand_first,
+                   hand_last);
+      req.trace_handed = (int)k;
+    }
+    lua_pop(L, 1);
     req.scene.skip_depth = lua_getfield(L, 2, "read_depth") == LUA_TBOOLEAN && !lua_toboolean(L, -1);
     lua_pop(L, 1);
     int on_frame = lua_getfield(L, 2, "on_frame");
@@ -434,6 +448,7 @@ static int l_render(lua_State *L)
     } else if (on_frame != LUA_TNIL) {
       return luaL_error(L, "render: on_frame must be a function(frame, index)");
     }
+    if (req.trace_handed >= 0 && !req.on_frame) return luaL_error(L, "render: traced needs an on_frame to hand the frame to");
     if (lua_getfield(L, 2, "source") == LUA_TSTRING) req.text = lua_tolstring(L, -1, &req.text_len);
     lua_pop(L, 1);
   }
@@ -523,5 +538,7 @@ int luaopen_glsandbox(lua_State *L)
   gif_writer_lua_open(L);
   lua_pushinteger(L, DEFAULT_SIZE);
   lua_setfield(L, -2, "DEFAULT_SIZE");
+  lua_pushinteger(L, RENDER_MAX_PATH);
+  lua_setfield(L, -2, "RENDER_MAX_PATH");
   return 1;
 }

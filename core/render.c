@@ -62,6 +62,7 @@ void render_request_default(RenderRequest *r)
   scene_options_default(&r->scene);
   r->frames = 1;
   r->hand_last = -1;
+  r->trace_handed = -1;
 }
 
 static Frame *capture(Scene *s, ScriptError *err)
@@ -114,6 +115,11 @@ static int hand_over(const RenderRequest *req, Scene *s, int index)
 {
   Frame *f = capture_sized(s, &s->err);
   if (!f) return -1;
+  if (s->trace && index == req->trace_handed) {  /* the traced frame: its trace goes with it */
+    f->trace = s->trace;
+    s->trace = NULL;
+    s->bind.trace = NULL;
+  }
   char why[1024] = "";
   if (req->on_frame(req->on_frame_ud, index, f, why, sizeof why) == 0) return 0;
   script_error_set(&s->err, "output", s->path, 0, "%s", why[0] ? why : "writing a frame of the sequence failed");
@@ -216,6 +222,7 @@ int render_run(const RenderRequest *req, RenderResult *result)
     }
   }
   int every = req->every < 1 ? 1 : req->every;
+  int traced = req->trace_handed >= 0 ? req->trace_handed * every : frames - 1;
   Camera final_camera = s->camera;
   int final_on = s->camera_on;
   for (int i = 0; ok && i < frames; i++) {
@@ -224,8 +231,8 @@ int render_run(const RenderRequest *req, RenderResult *result)
       s->camera = final_camera;
       s->camera_on = final_on;
     }
-    /* Only the last frame is traced: that is the one written. */
-    if (s->trace) s->bind.trace = i == frames - 1 ? s->trace : NULL;
+    /* One frame is traced: the last (the one written), or the handed one asked for. */
+    if (s->trace) s->bind.trace = i == traced ? s->trace : NULL;
     /* One pass of GLUT's main loop per frame, at 60 Hz in simulated time:
      * the timers due, the display, then idle. */
     double now = (req->time + i / 60.0) * 1000.0;

@@ -43,6 +43,10 @@ typedef struct {
   /* Of those, only the ones numbered hand_first..hand_last (the index
    * on_frame gets) are read back and handed over; hand_last < 0: no end. */
   int hand_first, hand_last;
+  /* With a trace: the frame traced, numbered as on_frame numbers them; that
+   * handed frame carries the trace. < 0: the last frame, which the result's
+   * frame carries. */
+  int trace_handed;
   /* Clicks, in order, after the frame before the last (its idle included)
    * and before the last frame's timers and display(): the last frame shows
    * what they did, as the window's next frame does after a click. */

@@ -669,7 +669,7 @@ int scene_frame(Scene *s, double time_ms)
   B->draw_count = 0;
   B->cleared_bits = 0;
   B->clear_pos.line = 0;
-  if (s->trace) trace_reset(s->trace);
+  if (B->trace) trace_reset(B->trace);  /* a frame not traced keeps the one that was */
   load_camera(s);
   s->frame_index++;
   if (call_callback(s, "display", PHASE_DISPLAY, "display()", 0)) return -1;

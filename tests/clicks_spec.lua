@@ -218,6 +218,7 @@ describe("glsandbox render --click", function()
       {"35", "glsandbox --click: expected X,Y or X,Y,BUTTON such as 35,25 or 35,25,right (window pixels, y from " ..
         "the top), got '35'"},
       {"3,25,wheel", "glsandbox --click: the button is left, middle or right, not 'wheel'"},
+      {"99999999999999999999,5", "glsandbox --click: '99999999999999999999,5' is not a pixel of any window"},
       {"335,25", PICKING .. ": click 1 at (335, 25) is outside the 128x128 window: a click is in window " ..
         "coordinates, x in 0..127 and y in 0..127 from the top, as GLUT gives them"},
     }) do

@@ -47,6 +47,17 @@ describe("a view's clicks in a grading spec", function()
            "    }},\n"))
   end)
 
+  it("name the click's line whatever the field order, the line breaks and the comments around it", function()
+    -- The clicks before the name, the name on the next line, a comment that
+    -- reads like the view, and another view with clicks after it.
+    assert.are.equal("spec.lua:4: views[1].clicks[1]: the click (500, 1) is outside the view's 256x256 pixels: x in " ..
+      "0..255 and y in 0..255, y counted from the top as GLUT gives it",
+      load("    -- {name = 'v', clicks = {{x = 1, y = 1}}} was the old view\n" ..
+           "    {own = true, clicks = {{x = 500, y = 1}},\n" ..
+           "     name = 'v'},\n" ..
+           "    {name = 'q', own = true, clicks = {{x = 1, y = 1}}},\n"))
+  end)
+
   it("refuse coordinates that are not whole numbers, unknown fields and an empty list", function()
     assert.are.equal("spec.lua:3: views[1].clicks[1]: x must be a whole number of pixels, not 1.5",
       load("    {name = 'v', own = true, clicks = {{x = 1.5, y = 1}}},\n"))

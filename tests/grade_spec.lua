@@ -669,6 +669,45 @@ describe("frames after the first", function()
     assert.is_true(clears[1].GL_DEPTH_WRITEMASK)
   end)
 
+  it("orbits through the views in their listed order, whichever view is traced, and takes more than a path holds", function()
+    local dir = tmpdir()
+    -- grade's four default views first (a stencil never cleared keeps what
+    -- each left), then more around them.
+    local places = {{35, 30}, {-35, 90}, {4, 270}, {55, 150}}
+    local function spec(trace_view, n)
+      local views, tests = {}, {}
+      for i = 1, n do
+        local p = places[i] or {i % 2 == 0 and -35 or 35, 20 * i}
+        views[i] = ("{name = 'v%d', elevation = %d, azimuth = %d}"):format(i, p[1], p[2])
+        tests[#tests + 1] = ("{name = 'c%d', view = 'v%d', compare = 'color'}"):format(i, i)
+        tests[#tests + 1] = ("{name = 's%d', view = 'v%d', compare = 'stencil'}"):format(i, i)
+      end
+      return ("return {size = 128, hints = false, trace_view = '%s', views = {%s}, tests = {%s}}\n"):format(
+        trace_view, table.concat(views, ", "), table.concat(tests, ", "))
+    end
+    local subs = q(CORPUS .. "/bug_no_stencil_clear.lua") .. " " .. q(CORPUS .. "/bug_stencil_mask_left_off.lua")
+    local scores = {}
+    for _, traced in ipairs({"v1", "v3"}) do
+      write(dir .. "/" .. traced .. ".lua", spec(traced, 4))
+      local code, _, err = grade(("--reference %s --spec %s --out %s --quiet %s"):format(q(SOLUTION),
+        q(dir .. "/" .. traced .. ".lua"), q(dir .. "/out-" .. traced), subs))
+      assert.are.equal(0, code, err)
+      scores[traced] = {results(dir .. "/out-" .. traced, "bug_no_stencil_clear").score,
+                        results(dir .. "/out-" .. traced, "bug_stencil_mask_left_off").score}
+      assert.is_true(scores[traced][1] < 8 and scores[traced][2] < 8, traced)
+    end
+    assert.are.same(scores.v1, scores.v3)
+    -- More views than gs.render's camera path holds: one render a view.
+    write(dir .. "/many.lua", spec("v1", gs.RENDER_MAX_PATH + 1))
+    write(dir .. "/copy.lua", read(SOLUTION))
+    local code, _, err = grade(("--reference %s --spec %s --out %s --quiet %s"):format(q(SOLUTION),
+      q(dir .. "/many.lua"), q(dir .. "/out-many"), q(dir .. "/copy.lua")))
+    assert.are.equal(0, code, err)
+    local full = results(dir .. "/out-many", "copy")
+    assert.are.equal(2 * (gs.RENDER_MAX_PATH + 1), full.score)
+    rm_rf(dir)
+  end)
+
   it("says which camera of the path is degenerate", function()
     local _, err = gs.render(SOLUTION, view({{eye = {0, 0, 0}, target = {0, 0, 0}}}))
     assert.is_true(find(err.message, "the camera path's frame 1 is degenerate"), err.message)

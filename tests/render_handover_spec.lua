@@ -1,6 +1,6 @@
--- What gs.render reads back: on_frame's frames limited to `handed`, and
--- frames without their depth buffer (read_depth = false), as the grader
--- asks for them.
+-- What gs.render reads back: on_frame's frames limited to `handed`, the
+-- handed frame that carries the trace (traced), and frames without their
+-- depth buffer (read_depth = false), as the grader asks for them.
 
 local gs = require "glsandbox"
 
@@ -27,6 +27,32 @@ describe("gs.render's read back", function()
     local ok, err = pcall(gs.render, "handed.lua", {source = SCENE, size = 8, handed = {1, "last"}})
     assert.is_false(ok)
     assert.matches("render: handed must be {first, last}", err, 1, true)
+  end)
+
+  it("traces the handed frame traced names, which carries the trace, and not the last", function()
+    -- Frame i (counting 0) draws i + 1 rectangles.
+    local counting = "frame = 0\nfunction display()\n  frame = frame + 1\n" ..
+                     "  for _ = 1, frame do glRectf(-0.5, -0.5, 0.5, 0.5) end\nend\n"
+    local traces = {}
+    local last = assert(gs.render("traced.lua", {source = counting, size = 8, frames = 4, handed = {1, 2}, traced = 1,
+      trace = true, on_frame = function(f, index) traces[index] = pcall(f.trace, f) and f:trace() end}))
+    assert.equal(2, #traces[1].draws)
+    assert.is_false(traces[2])
+    assert.is_false((pcall(last.trace, last)))  -- the last frame was not traced
+    local plain = assert(gs.render("traced.lua", {source = counting, size = 8, frames = 4, trace = true}))
+    assert.equal(4, #plain:trace().draws)
+  end)
+
+  it("refuses a traced frame that is not handed to on_frame", function()
+    for _, o in ipairs({{handed = {1, 2}, traced = 3}, {handed = {1, 2}, traced = 0}, {traced = 1}}) do
+      o.source, o.size, o.frames, o.trace = SCENE, 8, 4, true
+      if o.handed then o.on_frame = function() end end
+      local ok, err = pcall(gs.render, "traced.lua", o)
+      assert.is_false(ok)
+      local want = o.handed and "render: traced must be the number of a frame handed to on_frame (1..2 here)"
+        or "render: traced needs an on_frame to hand the frame to"
+      assert.is_truthy(tostring(err):find(want, 1, true), tostring(err))
+    end
   end)
 
   it("reads a frame back without depth when asked, the rest unchanged", function()

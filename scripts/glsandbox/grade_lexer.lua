@@ -27,7 +27,8 @@ local function long_bracket(text, i)
   return s + #close - 1
 end
 
--- The tokens {kind, text}: kinds name, keyword, number, string, op.
+-- The tokens {kind, text, at}: kinds name, keyword, number, string, op;
+-- at is the byte of the text where the token starts.
 -- (Runs of spaces, names and numbers are taken whole with string.find and
 -- string.match: the class page lexes every submission.)
 local find, match, sub, byte = string.find, string.match, string.sub, string.byte
@@ -49,12 +50,12 @@ function M.tokens(text)
       if e then i = e + 1 else i = (find(text, "\n", i, true) or n) + 1 end
     elseif find(c, "^[%a_]") then
       local w = match(text, "^[%w_]+", i)
-      out[#out + 1] = {KEYWORDS[w] and "keyword" or "name", w}
+      out[#out + 1] = {KEYWORDS[w] and "keyword" or "name", w, i}
       i = i + #w
     elseif find(c, "^%d") or (c == "." and find(sub(text, i + 1, i + 1), "^%d")) then
       local num = match(text, "^0[xX][%x%.]*[pP][+-]?%d+", i) or match(text, "^0[xX][%x%.]*", i) or
         match(text, "^[%d%.]*[eE][+-]?%d+", i) or match(text, "^[%d%.]+", i)
-      out[#out + 1] = {"number", num}
+      out[#out + 1] = {"number", num, i}
       i = i + #num
     elseif c == '"' or c == "'" then
       local j = i + 1
@@ -65,12 +66,12 @@ function M.tokens(text)
         elseif d == c then break
         else j = j + 1 end
       end
-      out[#out + 1] = {"string", sub(text, i, j)}
+      out[#out + 1] = {"string", sub(text, i, j), i}
       i = j + 1
     elseif c == "[" and find(text, "^%[=*%[", i) then
       local e = long_bracket(text, i)
       if not e then return nil end
-      out[#out + 1] = {"string", sub(text, i, e)}
+      out[#out + 1] = {"string", sub(text, i, e), i}
       i = e + 1
     else
       local op = c
@@ -82,7 +83,7 @@ function M.tokens(text)
           end
         end
       end
-      out[#out + 1] = {"op", op}
+      out[#out + 1] = {"op", op, i}
       i = i + #op
     end
   end

@@ -238,14 +238,17 @@ end
 
 -- Each view is graded on its second frame, the first drawn from the view
 -- before it in the list. When every view is just that (host camera, same
--- size and time, no clicks), one render can orbit through them all, each
--- view's frame coming right after the one before it: one script start and
--- n + 1 frames instead of n starts and 2n frames, for about half a
--- submission's grading time. The order ends at the traced view, whose trace
--- is the last frame's. Returns that order, or nil for one render a view.
+-- size and time, no clicks), one render can orbit through them all in the
+-- list's order, each view's frame coming right after the one before it, as
+-- a student orbiting in the window makes them: one script start and n + 1
+-- frames instead of n starts and 2n frames, for about half a submission's
+-- grading time. A buffer the script never clears then holds what every
+-- earlier view of the orbit left, whichever view is traced. Returns the
+-- views in order and the traced view's place, or nil for one render a view.
 function M.chain_order(views, spec, info)
   local n = #views
-  if n < 2 or (info and info.mouse_callback) then return nil end
+  -- gs.render's camera path holds the n views' cameras but the last's.
+  if n < 2 or n > gs.RENDER_MAX_PATH or (info and info.mouse_callback) then return nil end
   local first, traced = views[1], nil
   for i, v in ipairs(views) do
     if v.own or v.clicks or not v.eye or (v.frames or 1) ~= 2 or not v.path or #v.path ~= 1 then return nil end
@@ -255,9 +258,7 @@ function M.chain_order(views, spec, info)
     if v.name == spec.trace_view then traced = i end
   end
   if not traced then return nil end
-  local order = {}
-  for k = 1, n do order[k] = views[(traced + k - 1) % n + 1] end
-  return order
+  return views, traced
 end
 
 -- Renders every view: returns the frames and the views' records by name,
@@ -274,7 +275,7 @@ function M.render_views(script, views, render, spec, lines, info)
       end
     end
   end
-  local order = M.chain_order(views, spec, info)
+  local order, traced = M.chain_order(views, spec, info)
   if order then
     local n, last = #order, order[#order]
     local o = M.view_options(render, last, spec)
@@ -282,18 +283,21 @@ function M.render_views(script, views, render, spec, lines, info)
     for k = 1, n - 1 do o.path[k + 1] = {eye = order[k].eye, target = order[k].target or {0, 0, 0}} end
     -- The frames of the views before the last; the first (the view the
     -- orbit comes from) and the last (the render's own) are not read back.
+    -- Frame k is order[k]'s, and the traced view's frame carries the trace.
     local got = {}
     o.handed = {1, n - 1}
+    o.trace = true   -- the traced view is one of the orbit's (chain_order)
+    if traced < n then o.traced = traced end
     o.on_frame = function(frame, index) got[order[index].name] = frame end
     local f, e, extras = gs.render(script, o)
     take(extras)
     if not f then return frames, records, warnings, extras and extras.output or "", e end
     got[last.name] = f
     local untraced = {selections = {}}
-    for _, v in ipairs(views) do
+    for i, v in ipairs(views) do
       frames[v.name] = got[v.name]
-      local traced = v == last
-      records[v.name] = M.view_record(v, got[v.name], traced and extras or untraced, traced and lines)
+      local is_traced = i == traced
+      records[v.name] = M.view_record(v, got[v.name], is_traced and extras or untraced, is_traced and lines)
     end
     return frames, records, warnings, extras and extras.output or ""
   end

@@ -59,6 +59,7 @@
 local hints = require "glsandbox.grade_hints"
 local views = require "glsandbox.grade_views"
 local trace = require "glsandbox.grade_trace"
+local lexer = require "glsandbox.grade_lexer"
 
 local M = {}
 
@@ -120,45 +121,94 @@ end
 
 -- {====== clicks: the line of the spec they are on, for their errors
 
--- The spec's text lines, read once per spec file; {} for a spec given as a
--- table (the default spec) or a file that can't be read.
-local spec_lines = {}
+-- The spec's tokens (glsandbox.grade_lexer, comments left out) and its
+-- text, read once per spec file; nil for a spec given as a table (the
+-- default spec) or a file that can't be read or lexed.
+local spec_tokens = {}
 
-local function lines_of(path)
-  if not spec_lines[path] then
-    local lines, f = {}, io.open(path, "rb")
-    if f then
-      for line in (f:read("a") or ""):gmatch("([^\n]*)\n?") do lines[#lines + 1] = line end
-      f:close()
-    end
-    spec_lines[path] = lines
+local function tokens_of(path)
+  if spec_tokens[path] == nil then
+    local f = io.open(path, "rb")
+    local text = f and f:read("a")
+    if f then f:close() end
+    local toks = text and lexer.tokens(text)
+    spec_tokens[path] = toks and {toks = toks, text = text} or false
   end
-  return spec_lines[path]
+  return spec_tokens[path] or nil
 end
 
--- The line of click k of the view called name: the view is found by its
--- name = "...", its clicks field after it, and the click as the k-th "x ="
--- from there, before the next view's name; else the clicks line. A spec
--- that builds its clicks elsewhere gets the clicks line, or no line.
-local function click_line(path, name, k)
-  local lines = lines_of(path)
-  local quoted = "name%s*=%s*[\"']" .. tostring(name):gsub("%p", "%%%0") .. "[\"']"
-  local from, clicks = nil, nil
-  for i, line in ipairs(lines) do
-    if not from and line:match(quoted) then from = i end
-    if from and line:match("clicks%s*=") then clicks = i break end
-  end
-  if not clicks then return nil end
-  local seen = 0
-  for i = clicks, #lines do
-    local text = i == clicks and lines[i]:match("clicks%s*=(.*)$") or lines[i]
-    if i > clicks and text:match("name%s*=") then break end
-    for _ in (" " .. text):gmatch("[%s{,]x%s*=") do
-      seen = seen + 1
-      if seen == k then return i end
+local function is_op(t, op) return t and t[1] == "op" and t[2] == op end
+
+-- The token after the brace that opens at toks[open], matching it.
+local function matching_brace(toks, open)
+  local depth = 0
+  for j = open, #toks do
+    if is_op(toks[j], "{") then depth = depth + 1
+    elseif is_op(toks[j], "}") then
+      depth = depth - 1
+      if depth == 0 then return j end
     end
   end
-  return clicks
+  return #toks
+end
+
+-- The fields `key = {` directly inside the table whose braces are at
+-- toks[open] and toks[close]: the place of the `{` after the first.
+local function field_table(toks, open, close, key)
+  local depth = 0
+  for j = open + 1, close - 1 do
+    local t = toks[j]
+    if is_op(t, "{") then depth = depth + 1
+    elseif is_op(t, "}") then depth = depth - 1
+    elseif depth == 0 and t[1] == "name" and t[2] == key and is_op(toks[j + 1], "=") and is_op(toks[j + 2], "{") then
+      return j + 2
+    end
+  end
+end
+
+-- The line of click k of the view called name: the table holding the
+-- field name = "..." and a clicks field, and the k-th table in its clicks;
+-- else the clicks line. Tokens, not lines: comments, field order and line
+-- breaks don't matter. A spec that builds its clicks elsewhere, or in a
+-- way tokens can't follow, gets no line.
+local function click_line(path, name, k)
+  local spec = tokens_of(path)
+  if not spec then return nil end
+  local toks = spec.toks
+  local function line(j)
+    local _, newlines = spec.text:sub(1, toks[j][3] - 1):gsub("\n", "")
+    return newlines + 1
+  end
+  for j = 1, #toks - 2 do
+    local s = toks[j + 2]
+    if toks[j][1] == "name" and toks[j][2] == "name" and is_op(toks[j + 1], "=") and s[1] == "string" and
+       (s[2]:sub(1, 1) == '"' or s[2]:sub(1, 1) == "'") and s[2]:sub(2, -2) == tostring(name) then
+      -- The table this field is in: the nearest unclosed brace before it.
+      local depth, open = 0, nil
+      for b = j - 1, 1, -1 do
+        if is_op(toks[b], "}") then depth = depth + 1
+        elseif is_op(toks[b], "{") then
+          if depth == 0 then open = b break end
+          depth = depth - 1
+        end
+      end
+      local clicks = open and field_table(toks, open, matching_brace(toks, open), "clicks")
+      if clicks then
+        local close, seen, depth2 = matching_brace(toks, clicks), 0, 0
+        for c = clicks + 1, close - 1 do
+          if is_op(toks[c], "{") then
+            if depth2 == 0 then
+              seen = seen + 1
+              if seen == k then return line(c) end
+            end
+            depth2 = depth2 + 1
+          elseif is_op(toks[c], "}") then depth2 = depth2 - 1 end
+        end
+        return line(clicks)
+      end
+    end
+  end
+  return nil
 end
 
 local function fail_click(path, view, k, where, fmt, ...)

@@ -86,7 +86,10 @@ function M.click(text, flag)
   if button ~= "" and button ~= "left" and button ~= "middle" and button ~= "right" then
     M.usage_error("%s: the button is left, middle or right, not '%s'", flag, button)
   end
-  return {x = math.tointeger(tonumber(x)), y = math.tointeger(tonumber(y)), button = button ~= "" and button or nil}
+  -- Digits past an integer's range read as a float: no pixel of any window.
+  x, y = math.tointeger(tonumber(x)), math.tointeger(tonumber(y))
+  if not (x and y) then M.usage_error("%s: '%s' is not a pixel of any window", flag, text) end
+  return {x = x, y = y, button = button ~= "" and button or nil}
 end
 
 -- A flag that may be given again: its values are collected in order.
