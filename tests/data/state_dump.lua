@@ -32,7 +32,6 @@ function init()
       print(face, p, show(glGetMaterialfv(_G[face], _G[p])))
     end
   end
-  print("lists", tostring(glIsList(1)), tostring(glIsList(2)))
   for i = 0, glGetIntegerv(GL_MAX_CLIP_PLANES) - 1 do
     print("GL_CLIP_PLANE" .. i, show(glGetClipPlane(GL_CLIP_PLANE0 + i)))
   end
@@ -47,6 +46,8 @@ function init()
       end
     end
   end
+  -- Last: tests/window_spec.lua ends a dump at this line.
+  print("lists", tostring(glIsList(1)), tostring(glIsList(2)))
 end
 
 function display() end
