@@ -895,17 +895,22 @@ w("")
 for _, line in ipairs(grade.lines) do w("%s", line) end
 w("")
 
+-- A part of the bench that raised: its error, as it was.
+local function w_failure(program, err)
+  w("%s failed:", program)
+  w("")
+  w("```")
+  w("%s", err)
+  w("```")
+end
+
 w("## 6. Reload latency")
 w("")
 if not reload.available then
   w("Not measured: bench/reload.lua (a program `build/glsandbox exec bench/reload.lua N` printing p50/p95 per")
   w("save pattern) does not exist yet. run.lua calls it when it does.")
 elseif not reload.ok then
-  w("bench/reload.lua failed:")
-  w("")
-  w("```")
-  w("%s", reload.error)
-  w("```")
+  w_failure("bench/reload.lua", reload.error)
 else
   local r = reload.results
   w("From a save being complete to the new PNG written, through a real `glsandbox watch` at %s, over %d saves", r.size, r.n)
@@ -957,11 +962,7 @@ if window_reload.available then
   w("### In the window")
   w("")
   if not window_reload.ok then
-    w("bench/reload_window.lua failed:")
-    w("")
-    w("```")
-    w("%s", window_reload.error)
-    w("```")
+    w_failure("bench/reload_window.lua", window_reload.error)
   else
     w("From a save being complete to the new frame shown (after glFinish and the swap) by a real")
     w("`glsandbox run` window on a private Xvfb server, %d saves of each pattern that reloads", WINDOW_SAVES)
