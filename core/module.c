@@ -429,10 +429,9 @@ static int l_render(lua_State *L)
     if (lua_getfield(L, 2, "traced") != LUA_TNIL) {
       int isnum;
       lua_Integer k = lua_tointegerx(L, -1, &isnum);
-      int frames_n = req.frames < req.npath + 1 ? req.npath + 1 : req.frames;
-      int every_n = req.every < 1 ? 1 : req.every;
-      int hand_last = req.hand_last < 0 ? (frames_n - 1) / every_n : req.hand_last;
-      if (!isnum || k < req.hand_first || k > hand_last || k * every_n >= frames_n)
+      /* frames and every are read above (at least 1; frames grown to the path). */
+      int hand_last = req.hand_last < 0 ? (req.frames - 1) / req.every : req.hand_last;
+      if (!isnum || k < req.hand_first || k > hand_last || k * req.every >= req.frames)
         luaL_error(L, "render: traced must be the number of a frame handed to on_frame (%d..%d here)", req.hand_first,
                    hand_last);
       req.trace_handed = (int)k;

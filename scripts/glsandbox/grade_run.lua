@@ -244,8 +244,8 @@ end
 -- frames instead of n starts and 2n frames, for about half a submission's
 -- grading time. A buffer the script never clears then holds what every
 -- earlier view of the orbit left, whichever view is traced. Returns the
--- views in order and the traced view's place, or nil for one render a view.
-function M.chain_order(views, spec, info)
+-- traced view's place in the list, or nil for one render a view.
+function M.orbit_traced(views, spec, info)
   local n = #views
   -- gs.render's camera path holds the n views' cameras but the last's.
   if n < 2 or n > gs.RENDER_MAX_PATH or (info and info.mouse_callback) then return nil end
@@ -257,8 +257,7 @@ function M.chain_order(views, spec, info)
     if not same_camera(v.path[1], before.eye, before.target) then return nil end
     if v.name == spec.trace_view then traced = i end
   end
-  if not traced then return nil end
-  return views, traced
+  return traced
 end
 
 -- Renders every view: returns the frames and the views' records by name,
@@ -275,20 +274,20 @@ function M.render_views(script, views, render, spec, lines, info)
       end
     end
   end
-  local order, traced = M.chain_order(views, spec, info)
-  if order then
-    local n, last = #order, order[#order]
+  local traced = M.orbit_traced(views, spec, info)
+  if traced then
+    local n, last = #views, views[#views]
     local o = M.view_options(render, last, spec)
-    o.frames, o.path = n + 1, {order[1].path[1]}
-    for k = 1, n - 1 do o.path[k + 1] = {eye = order[k].eye, target = order[k].target or {0, 0, 0}} end
+    o.frames, o.path = n + 1, {views[1].path[1]}
+    for k = 1, n - 1 do o.path[k + 1] = {eye = views[k].eye, target = views[k].target or {0, 0, 0}} end
     -- The frames of the views before the last; the first (the view the
     -- orbit comes from) and the last (the render's own) are not read back.
-    -- Frame k is order[k]'s, and the traced view's frame carries the trace.
+    -- Frame k is views[k]'s, and the traced view's frame carries the trace.
     local got = {}
     o.handed = {1, n - 1}
-    o.trace = true   -- the traced view is one of the orbit's (chain_order)
+    o.trace = true   -- the traced view is one of the orbit's
     if traced < n then o.traced = traced end
-    o.on_frame = function(frame, index) got[order[index].name] = frame end
+    o.on_frame = function(frame, index) got[views[index].name] = frame end
     local f, e, extras = gs.render(script, o)
     take(extras)
     if not f then return frames, records, warnings, extras and extras.output or "", e end

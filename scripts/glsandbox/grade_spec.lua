@@ -121,10 +121,13 @@ end
 
 -- {====== clicks: the line of the spec they are on, for their errors
 
--- The spec's tokens (glsandbox.grade_lexer, comments left out) and its
--- text, read once per spec file; nil for a spec given as a table (the
--- default spec) or a file that can't be read or lexed.
+-- The spec's tokens (glsandbox.grade_lexer, comments left out), its text,
+-- and for each token the place of the `{` of the table it is directly in
+-- (0 outside every table); read once per spec file; nil for a spec given
+-- as a table (the default spec) or a file that can't be read or lexed.
 local spec_tokens = {}
+
+local function is_op(t, op) return t and t[1] == "op" and t[2] == op end
 
 local function tokens_of(path)
   if spec_tokens[path] == nil then
@@ -132,77 +135,51 @@ local function tokens_of(path)
     local text = f and f:read("a")
     if f then f:close() end
     local toks = text and lexer.tokens(text)
-    spec_tokens[path] = toks and {toks = toks, text = text} or false
+    local parent, open = {}, {0}
+    for j, t in ipairs(toks or {}) do
+      if is_op(t, "}") and #open > 1 then open[#open] = nil end
+      parent[j] = open[#open]
+      if is_op(t, "{") then open[#open + 1] = j end
+    end
+    spec_tokens[path] = toks and {toks = toks, text = text, parent = parent} or false
   end
   return spec_tokens[path] or nil
 end
 
-local function is_op(t, op) return t and t[1] == "op" and t[2] == op end
-
--- The token after the brace that opens at toks[open], matching it.
-local function matching_brace(toks, open)
-  local depth = 0
-  for j = open, #toks do
-    if is_op(toks[j], "{") then depth = depth + 1
-    elseif is_op(toks[j], "}") then
-      depth = depth - 1
-      if depth == 0 then return j end
-    end
-  end
-  return #toks
-end
-
--- The fields `key = {` directly inside the table whose braces are at
--- toks[open] and toks[close]: the place of the `{` after the first.
-local function field_table(toks, open, close, key)
-  local depth = 0
-  for j = open + 1, close - 1 do
-    local t = toks[j]
-    if is_op(t, "{") then depth = depth + 1
-    elseif is_op(t, "}") then depth = depth - 1
-    elseif depth == 0 and t[1] == "name" and t[2] == key and is_op(toks[j + 1], "=") and is_op(toks[j + 2], "{") then
-      return j + 2
-    end
-  end
-end
-
 -- The line of click k of the view called name: the table holding the
--- field name = "..." and a clicks field, and the k-th table in its clicks;
--- else the clicks line. Tokens, not lines: comments, field order and line
--- breaks don't matter. A spec that builds its clicks elsewhere, or in a
--- way tokens can't follow, gets no line.
+-- field name = "..." and a field clicks = {...}, and the k-th table in its
+-- clicks; else the clicks line. Tokens, not lines: comments, field order
+-- and line breaks don't matter. A spec that builds its clicks elsewhere,
+-- or in a way tokens can't follow, gets no line.
 local function click_line(path, name, k)
   local spec = tokens_of(path)
   if not spec then return nil end
-  local toks = spec.toks
+  local toks, parent = spec.toks, spec.parent
   local function line(j)
     local _, newlines = spec.text:sub(1, toks[j][3] - 1):gsub("\n", "")
     return newlines + 1
+  end
+  -- The `{` of field key = {...} directly in the table opened at toks[table].
+  local function field(table, key)
+    for j = table + 1, #toks - 2 do
+      if parent[j] == table and toks[j][1] == "name" and toks[j][2] == key and is_op(toks[j + 1], "=") and
+         is_op(toks[j + 2], "{") then
+        return j + 2
+      end
+    end
   end
   for j = 1, #toks - 2 do
     local s = toks[j + 2]
     if toks[j][1] == "name" and toks[j][2] == "name" and is_op(toks[j + 1], "=") and s[1] == "string" and
        (s[2]:sub(1, 1) == '"' or s[2]:sub(1, 1) == "'") and s[2]:sub(2, -2) == tostring(name) then
-      -- The table this field is in: the nearest unclosed brace before it.
-      local depth, open = 0, nil
-      for b = j - 1, 1, -1 do
-        if is_op(toks[b], "}") then depth = depth + 1
-        elseif is_op(toks[b], "{") then
-          if depth == 0 then open = b break end
-          depth = depth - 1
-        end
-      end
-      local clicks = open and field_table(toks, open, matching_brace(toks, open), "clicks")
+      local clicks = parent[j] > 0 and field(parent[j], "clicks")
       if clicks then
-        local close, seen, depth2 = matching_brace(toks, clicks), 0, 0
-        for c = clicks + 1, close - 1 do
-          if is_op(toks[c], "{") then
-            if depth2 == 0 then
-              seen = seen + 1
-              if seen == k then return line(c) end
-            end
-            depth2 = depth2 + 1
-          elseif is_op(toks[c], "}") then depth2 = depth2 - 1 end
+        local seen = 0
+        for c = clicks + 1, #toks do
+          if parent[c] == clicks and is_op(toks[c], "{") then
+            seen = seen + 1
+            if seen == k then return line(c) end
+          end
         end
         return line(clicks)
       end
