@@ -18,37 +18,6 @@ local M = {}
 -- GL's depth as hit records hold it: 0 .. 2^32 - 1.
 M.DEPTH_MAX = 0xFFFFFFFF
 
--- The inverse of a column-major 4x4 matrix, or nil when it is singular.
-function M.inverse(m)
-  local a = {}
-  for r = 1, 4 do
-    a[r] = {}
-    for c = 1, 4 do a[r][c] = m[(c - 1) * 4 + r] end
-    for c = 1, 4 do a[r][4 + c] = r == c and 1 or 0 end
-  end
-  for c = 1, 4 do
-    local p = c
-    for r = c + 1, 4 do
-      if math.abs(a[r][c]) > math.abs(a[p][c]) then p = r end
-    end
-    if math.abs(a[p][c]) < 1e-12 then return nil end
-    a[c], a[p] = a[p], a[c]
-    local d = a[c][c]
-    for k = 1, 8 do a[c][k] = a[c][k] / d end
-    for r = 1, 4 do
-      if r ~= c and a[r][c] ~= 0 then
-        local f = a[r][c]
-        for k = 1, 8 do a[r][k] = a[r][k] - f * a[c][k] end
-      end
-    end
-  end
-  local out = {}
-  for r = 1, 4 do
-    for c = 1, 4 do out[(c - 1) * 4 + r] = a[r][4 + c] end
-  end
-  return out
-end
-
 -- A gluPickMatrix: a scale and a translation in x and y alone. Returns
 -- sx, sy, tx, ty, or nil for any other matrix.
 function M.pick_form(m)
@@ -87,7 +56,7 @@ end
 function M.pick_kind(sel, scene)
   local p, vp = sel.projection, sel.viewport
   if not (p and vp and scene) then return {kind = "other"} end
-  local inv = M.inverse(scene)
+  local inv = W.inverse(scene)
   if inv then
     local left = W.mul(p, inv)
     if near_identity(left) then return {kind = "identity"} end

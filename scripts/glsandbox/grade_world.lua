@@ -85,6 +85,37 @@ function M.turn_difference(a, b)
   return d
 end
 
+-- The inverse of a column-major 4x4 matrix, or nil when it is singular.
+function M.inverse(m)
+  local a = {}
+  for r = 1, 4 do
+    a[r] = {}
+    for c = 1, 4 do a[r][c] = m[(c - 1) * 4 + r] end
+    for c = 1, 4 do a[r][4 + c] = r == c and 1 or 0 end
+  end
+  for c = 1, 4 do
+    local p = c
+    for r = c + 1, 4 do
+      if math.abs(a[r][c]) > math.abs(a[p][c]) then p = r end
+    end
+    if math.abs(a[p][c]) < 1e-12 then return nil end
+    a[c], a[p] = a[p], a[c]
+    local d = a[c][c]
+    for k = 1, 8 do a[c][k] = a[c][k] / d end
+    for r = 1, 4 do
+      if r ~= c and a[r][c] ~= 0 then
+        local f = a[r][c]
+        for k = 1, 8 do a[r][k] = a[r][k] - f * a[c][k] end
+      end
+    end
+  end
+  local out = {}
+  for r = 1, 4 do
+    for c = 1, 4 do out[(c - 1) * 4 + r] = a[r][4 + c] end
+  end
+  return out
+end
+
 -- The determinant of a whole 4x4 matrix: 0 for a projection onto a plane
 -- (a shadow matrix), which the 3x3 part of view x shadow does not show.
 function M.det4(m)
